@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# The built environment of vision_tracking.
+#   source env.sh          activate it in this shell
+#   ./env.sh CMD ARGS...   run one command in it
+# A ROS_MASTER_URI set by the caller is kept, so runs can live side by side on ports.
+_vt_root="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+_vt_master="${ROS_MASTER_URI:-}"
+if [ ! -f "$_vt_root/.build/ws/devel/setup.bash" ]; then
+  echo "env.sh: not built yet; run 'make build' first" >&2
+  return 1 2>/dev/null || exit 1
+fi
+# shellcheck disable=SC1091
+source "$_vt_root/.build/ws/devel/setup.bash"
+export ROS_MASTER_URI="${_vt_master:-${ROS_MASTER_URI:-http://localhost:11311}}"
+export VIRTUAL_ENV="$_vt_root/.venv"
+export PATH="$VIRTUAL_ENV/bin:$PATH"
+export ROS_HOME="${ROS_HOME:-$_vt_root/.build/ros_home}"
+export PYTHONDONTWRITEBYTECODE=1
+unset _vt_master
+if [ "${BASH_SOURCE[0]}" = "$0" ]; then
+  [ $# -gt 0 ] || { echo "usage: ./env.sh CMD ARGS... | source env.sh" >&2; exit 2; }
+  exec "$@"
+fi

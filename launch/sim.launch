@@ -1,0 +1,59 @@
+<launch>
+  <!-- The PyBullet testbed: two hector-like quadrotors in the indoor map, publishing
+       hector_quadrotor's topics in simulated time (/clock). -->
+  <arg name="gui" default="false" doc="open the PyBullet window"/>
+  <arg name="seed" default="0" doc="seed of every simulated noise source"/>
+  <arg name="max_rtf" default="0" doc="cap on the real-time factor, 0 = as fast as possible"/>
+  <arg name="duration" default="0" doc="sim seconds after which the simulator exits (0 = never)"/>
+  <arg name="renderer" default="raster" doc="raster | tiny | egl"/>
+  <arg name="tracker_tf" default="none" doc="none | ground_truth: publish world -> tracker/base_link from ground truth"/>
+  <arg name="world_file" default="$(find vision_tracking)/config/worlds/indoor.yaml"/>
+  <arg name="config" default="$(find vision_tracking)/config/sim.yaml"/>
+  <arg name="tracker_ns" default="tracker"/>
+  <arg name="target_ns" default="target"/>
+  <arg name="tracker_x" default="-2.3744"/>
+  <arg name="tracker_y" default="-0.6065"/>
+  <arg name="tracker_z" default="2.68734"/>
+  <arg name="tracker_yaw" default="1.5708" doc="rad; pi/2 aligns image right with world +x"/>
+  <arg name="target_x" default="-3.4"/>
+  <arg name="target_y" default="-1.0"/>
+  <arg name="target_z" default="0.3"/>
+  <arg name="target_yaw" default="0.0"/>
+  <arg name="target_sensors" default="[]" doc="YAML list, e.g. [imu]"/>
+  <arg name="tracker_sensors" default="[camera, lidar, baro, sonar, imu]"/>
+  <arg name="camera_rate" default="20.0"/>
+  <arg name="camera_encoding" default="rgb8" doc="rgb8 | mono8"/>
+  <arg name="lidar_rate" default="40.0"/>
+  <arg name="imu_rate" default="100.0"/>
+  <arg name="baro_rate" default="10.0"/>
+  <arg name="sonar_rate" default="10.0"/>
+  <arg name="ground_truth_rate" default="100.0"/>
+  <arg name="required" default="true" doc="end the launch when the simulator exits"/>
+
+  <param name="/use_sim_time" value="true"/>
+
+  <node pkg="vision_tracking" type="sim_bridge" name="sim_bridge" output="screen"
+        required="$(arg required)">
+    <rosparam command="load" file="$(arg config)"/>
+    <param name="gui" value="$(arg gui)"/>
+    <param name="seed" value="$(arg seed)"/>
+    <param name="max_rtf" value="$(arg max_rtf)"/>
+    <param name="duration" value="$(arg duration)"/>
+    <param name="renderer" value="$(arg renderer)"/>
+    <param name="tracker_tf" value="$(arg tracker_tf)"/>
+    <param name="world_file" value="$(arg world_file)"/>
+    <param name="tracker/ns" value="$(arg tracker_ns)"/>
+    <param name="target/ns" value="$(arg target_ns)"/>
+    <rosparam param="tracker/spawn" subst_value="true">[$(arg tracker_x), $(arg tracker_y), $(arg tracker_z), $(arg tracker_yaw)]</rosparam>
+    <rosparam param="target/spawn" subst_value="true">[$(arg target_x), $(arg target_y), $(arg target_z), $(arg target_yaw)]</rosparam>
+    <rosparam param="tracker/sensors" subst_value="true">$(arg tracker_sensors)</rosparam>
+    <rosparam param="target/sensors" subst_value="true">$(arg target_sensors)</rosparam>
+    <param name="camera/rate" value="$(arg camera_rate)"/>
+    <param name="camera/encoding" value="$(arg camera_encoding)"/>
+    <param name="lidar/rate" value="$(arg lidar_rate)"/>
+    <param name="imu/rate" value="$(arg imu_rate)"/>
+    <param name="baro/rate" value="$(arg baro_rate)"/>
+    <param name="sonar/rate" value="$(arg sonar_rate)"/>
+    <param name="ground_truth/rate" value="$(arg ground_truth_rate)"/>
+  </node>
+</launch>

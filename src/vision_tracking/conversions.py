@@ -1,0 +1,155 @@
+"""Conversions between ROS messages and numpy arrays (no cv_bridge: Debian's is built
+for numpy 1.x only and pulls in boost; these are a few lines each).
+
+Uses the message classes only; no rospy, no master.
+"""
+import math
+
+import numpy as np
+from geometry_msgs.msg import Point, Pose, Quaternion, TransformStamped, Vector3
+from sensor_msgs.msg import CameraInfo, Image, Imu, LaserScan, Range
+from std_msgs.msg import Header
+
+ENCODING_CHANNELS = {'rgb8': 3, 'bgr8': 3, 'mono8': 1}
+
+
+class ImageError(ValueError):
+    """An Image message that cannot be turned into an array."""
+
+
+def stamp_from_ns(ns):
+    """(secs, nsecs) of a time in integer nanoseconds."""
+    return int(ns // 1000000000), int(ns % 1000000000)
+
+
+def header(frame_id, stamp):
+    """std_msgs/Header with ``stamp`` a rospy.Time/genpy.Time (anything with secs/nsecs)."""
+    h = Header()
+    h.frame_id = frame_id
+    h.stamp = stamp
+    return h
+
+
+def image_to_msg(img, encoding, hdr):
+    """sensor_msgs/Image of ``img``: (H, W, 3) uint8 for rgb8/bgr8, (H, W) for mono8."""
+    img = np.ascontiguousarray(img, dtype=np.uint8)
+    ch = ENCODING_CHANNELS[encoding]
+    if (ch == 1 and img.ndim != 2) or (ch == 3 and (img.ndim != 3 or img.shape[2] != 3)):
+        raise ImageError('array of shape %s does not fit encoding %s' % (img.shape, encoding))
+    m = Image()
+    m.header = hdr
+    m.height, m.width = img.shape[:2]
+    m.encoding = encoding
+    m.is_bigendian = 0
+    m.step = m.width * ch
+    m.data = img.tobytes()
+    return m
+
+
+def msg_to_image(msg):
+    """(array, encoding) of a sensor_msgs/Image in rgb8, bgr8 or mono8.
+
+    Raises ImageError for another encoding, an empty image, or a size that does not fit
+    the data. The array is (H, W, 3) or (H, W) uint8 and shares nothing with ``msg``.
+    """
+    enc = msg.encoding
+    if enc not in ENCODING_CHANNELS:
+        raise ImageError('unsupported encoding %r (rgb8, bgr8, mono8 only)' % enc)
+    ch = ENCODING_CHANNELS[enc]
+    h, w, step = int(msg.height), int(msg.width), int(msg.step)
+    if h <= 0 or w <= 0:
+        raise ImageError('empty image (%d x %d)' % (w, h))
+    if step < w * ch:
+        raise ImageError('step %d is less than width %d x %d channels' % (step, w, ch))
+    if len(msg.data) < step * h:
+        raise ImageError('data has %d bytes, %d x %d needs %d'
+                         % (len(msg.data), h, step, step * h))
+    buf = np.frombuffer(msg.data, dtype=np.uint8, count=step * h).reshape(h, step)
+    buf = buf[:, :w * ch]
+    arr = buf.reshape(h, w, ch) if ch == 3 else buf.reshape(h, w)
+    return arr.copy(), enc
+
+
+def camera_info_msg(model, hdr):
+    """sensor_msgs/CameraInfo of a CameraModel (no distortion, plumb_bob)."""
+    m = CameraInfo()
+    m.header = hdr
+    m.width, m.height = model.width, model.height
+    m.distortion_model = 'plumb_bob'
+    m.D = [0.0] * 5
+    m.K = [model.fx, 0.0, model.cx, 0.0, model.fy, model.cy, 0.0, 0.0, 1.0]
+    m.R = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]
+    m.P = [model.fx, 0.0, model.cx, 0.0, 0.0, model.fy, model.cy, 0.0, 0.0, 0.0, 1.0, 0.0]
+    return m
+
+
+def scan_msg(model, ranges, rate, hdr):
+    """sensor_msgs/LaserScan of a LidarModel reading ``ranges`` (beams,) m at ``rate`` Hz."""
+    m = LaserScan()
+    m.header = hdr
+    m.angle_min, m.angle_max = model.angle_min, model.angle_max
+    m.angle_increment = model.increment
+    m.scan_time = 1.0 / rate
+    m.time_increment = m.scan_time / model.beams * (model.angle_max - model.angle_min) \
+        / (2 * math.pi)
+    m.range_min, m.range_max = model.range_min, model.range_max
+    m.ranges = np.asarray(ranges, dtype=np.float32).tolist()
+    return m
+
+
+def scan_to_arrays(msg):
+    """(angles (N,), ranges (N,)) float64 of a LaserScan; raises ValueError if they
+    do not agree."""
+    n = len(msg.ranges)
+    if n < 2:
+        raise ValueError('scan has %d ranges' % n)
+    if not (math.isfinite(msg.angle_min) and math.isfinite(msg.angle_increment)
+            and msg.angle_increment != 0.0):
+        raise ValueError('scan angles are not finite')
+    expected = int(round((msg.angle_max - msg.angle_min) / msg.angle_increment)) + 1
+    if expected != n:
+        raise ValueError('scan has %d ranges but its angles give %d' % (n, expected))
+    angles = msg.angle_min + msg.angle_increment * np.arange(n)
+    return angles, np.asarray(msg.ranges, dtype=float)
+
+
+def range_msg(model, value, hdr):
+    """sensor_msgs/Range (ULTRASOUND) of a SonarModel reading ``value`` m."""
+    m = Range()
+    m.header = hdr
+    m.radiation_type = Range.ULTRASOUND
+    m.field_of_view = model.fov
+    m.min_range, m.max_range = model.range_min, model.range_max
+    m.range = value
+    return m
+
+
+def imu_msg(reading, model, hdr):
+    """sensor_msgs/Imu of an ImuReading with diagonal covariances from the noise model."""
+    m = Imu()
+    m.header = hdr
+    m.orientation = Quaternion(*[float(x) for x in reading.quat])
+    m.angular_velocity = Vector3(*[float(x) for x in reading.gyro])
+    m.linear_acceleration = Vector3(*[float(x) for x in reading.accel])
+    on = max(model.orientation_noise, 1e-6) ** 2
+    m.orientation_covariance = [on, 0, 0, 0, on, 0, 0, 0, on]
+    g = model.gyro_noise ** 2
+    a = model.accel_noise ** 2
+    m.angular_velocity_covariance = [g[0], 0, 0, 0, g[1], 0, 0, 0, g[2]]
+    m.linear_acceleration_covariance = [a[0], 0, 0, 0, a[1], 0, 0, 0, a[2]]
+    return m
+
+
+def pose_msg(pos, quat):
+    """geometry_msgs/Pose from pos (3,) and quat (x, y, z, w)."""
+    return Pose(Point(*[float(x) for x in pos]), Quaternion(*[float(x) for x in quat]))
+
+
+def transform_msg(parent, child, stamp, t, quat):
+    """geometry_msgs/TransformStamped parent -> child."""
+    m = TransformStamped()
+    m.header = header(parent, stamp)
+    m.child_frame_id = child
+    m.transform.translation = Vector3(*[float(x) for x in t])
+    m.transform.rotation = Quaternion(*[float(x) for x in quat])
+    return m

@@ -1,0 +1,1 @@
+"""Thin ROS 1 nodes wiring the core modules to topics, params and tf."""

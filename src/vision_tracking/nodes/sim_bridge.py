@@ -1,0 +1,234 @@
+"""sim_bridge: the PyBullet testbed published as hector_quadrotor's topics, in sim time.
+
+Publishes (relative to each vehicle's namespace ``<ns>``; see the README for the list):
+  /clock (rosgraph_msgs/Clock)                    every physics step
+  <ns>/ground_truth/state (nav_msgs/Odometry)     ~ground_truth/rate, frame world
+  <ns>/downward_cam/camera/image (sensor_msgs/Image), .../camera_info   ~camera/rate
+  <ns>/scan (sensor_msgs/LaserScan)               ~lidar/rate, frame <ns>/laser0_frame
+  <ns>/pressure_height (geometry_msgs/PointStamped)  ~baro/rate, altitude in z
+  <ns>/sonar_height (sensor_msgs/Range)           ~sonar/rate
+  <ns>/raw_imu (sensor_msgs/Imu)                  ~imu/rate
+  /tf: world -> target/base_link (ground truth); world -> tracker/base_link only with
+       ~tracker_tf = ground_truth. /tf_static: base_link -> each sensor frame
+       (and world -> map, identity, with ~tracker_tf = ground_truth).
+Subscribes: <ns>/cmd_vel (geometry_msgs/Twist, yaw-aligned frame).
+
+Params: see config/sim.yaml (every one documented there) and the README.
+"""
+import sys
+import threading
+import time
+
+import genpy
+import rospy
+import tf2_ros
+from geometry_msgs.msg import PointStamped, Twist
+from nav_msgs.msg import Odometry
+from rosgraph_msgs.msg import Clock
+from sensor_msgs.msg import CameraInfo, Image, Imu, LaserScan, Range
+
+from vision_tracking import conversions as conv
+from vision_tracking.config import ConfigError, non_negative, one_of
+from vision_tracking.geometry import Transform
+from vision_tracking.sim.simulator import ROLES, SimConfig, Simulator
+
+TOPICS = {
+    'camera': [('downward_cam/camera/image', Image), ('downward_cam/camera/camera_info',
+                                                      CameraInfo)],
+    'lidar': [('scan', LaserScan)],
+    'baro': [('pressure_height', PointStamped)],
+    'sonar': [('sonar_height', Range)],
+    'imu': [('raw_imu', Imu)],
+    'ground_truth': [('ground_truth/state', Odometry)],
+}
+
+
+class Publishers(object):
+    """Turns simulator readings into messages and hands them to ``publish(topic, msg)``.
+
+    ``publish`` is rospy in the node and a serializer in the benchmark.
+    """
+
+    def __init__(self, cfg, publish, tracker_tf, send_tf):
+        self.cfg = cfg
+        self.publish = publish
+        self.tracker_tf = tracker_tf
+        self.send_tf = send_tf
+        self.ns = {role: cfg.roles[role]['ns'] for role in ROLES}
+        self.counts = {}
+
+    def frame(self, role, name):
+        return '%s/%s' % (self.ns[role], name)
+
+    def topic(self, role, name):
+        return '%s/%s' % (self.ns[role], name)
+
+    def topics(self):
+        """[(topic, message class)] that will be published."""
+        out = []
+        for role in ROLES:
+            for s in self.cfg.roles[role]['sensors'] + ['ground_truth']:
+                out.extend((self.topic(role, t), cls) for t, cls in TOPICS[s])
+        return out
+
+    def _pub(self, topic, msg):
+        self.counts[topic] = self.counts.get(topic, 0) + 1
+        self.publish(topic, msg)
+
+    def handle(self, reading):
+        """Publish one Reading."""
+        role, sensor = reading.role, reading.sensor
+        stamp = genpy.Time(*conv.stamp_from_ns(reading.stamp_ns))
+        cfg = self.cfg
+        if sensor == 'camera':
+            hdr = conv.header(self.frame(role, 'downward_cam_optical_frame'), stamp)
+            self._pub(self.topic(role, 'downward_cam/camera/image'),
+                      conv.image_to_msg(reading.data, cfg.camera_encoding, hdr))
+            self._pub(self.topic(role, 'downward_cam/camera/camera_info'),
+                      conv.camera_info_msg(cfg.camera, hdr))
+        elif sensor == 'lidar':
+            hdr = conv.header(self.frame(role, 'laser0_frame'), stamp)
+            self._pub(self.topic(role, 'scan'),
+                      conv.scan_msg(cfg.lidar, reading.data, cfg.lidar_rate, hdr))
+        elif sensor == 'baro':
+            m = PointStamped()
+            m.header = conv.header('world', stamp)
+            m.point.z = float(reading.data)
+            self._pub(self.topic(role, 'pressure_height'), m)
+        elif sensor == 'sonar':
+            hdr = conv.header(self.frame(role, 'sonar_link'), stamp)
+            self._pub(self.topic(role, 'sonar_height'),
+                      conv.range_msg(cfg.sonar, reading.data, hdr))
+        elif sensor == 'imu':
+            hdr = conv.header(self.frame(role, 'base_link'), stamp)
+            self._pub(self.topic(role, 'raw_imu'), conv.imu_msg(reading.data, cfg.imu, hdr))
+        elif sensor == 'ground_truth':
+            gt = reading.data
+            m = Odometry()
+            m.header = conv.header('world', stamp)
+            m.child_frame_id = self.frame(role, 'base_link')
+            m.pose.pose = conv.pose_msg(gt.pos, gt.quat)
+            R = Transform.from_quat(gt.pos, gt.quat).R
+            v, w = R.T @ gt.vel, R.T @ gt.omega      # twist in child_frame_id
+            m.twist.twist.linear.x, m.twist.twist.linear.y, m.twist.twist.linear.z = v
+            m.twist.twist.angular.x, m.twist.twist.angular.y, m.twist.twist.angular.z = w
+            self._pub(self.topic(role, 'ground_truth/state'), m)
+            if role == 'target' or self.tracker_tf == 'ground_truth':
+                self.send_tf(conv.transform_msg('world', self.frame(role, 'base_link'),
+                                                stamp, gt.pos, gt.quat))
+
+    def static_transforms(self):
+        """base_link -> sensor frames of each vehicle (and world -> map if ground truth)."""
+        cfg = self.cfg
+        stamp = genpy.Time(0, 0)
+        mounts = {'camera': ('downward_cam_optical_frame', cfg.camera_mount),
+                  'lidar': ('laser0_frame', cfg.lidar_mount),
+                  'sonar': ('sonar_link', cfg.sonar_mount)}
+        out = []
+        for role in ROLES:
+            for s in cfg.roles[role]['sensors']:
+                if s in mounts:
+                    name, T = mounts[s]
+                    out.append(conv.transform_msg(self.frame(role, 'base_link'),
+                                                  self.frame(role, name), stamp, T.t, T.quat()))
+        if self.tracker_tf == 'ground_truth':
+            out.append(conv.transform_msg('world', 'map', stamp, [0, 0, 0], [0, 0, 0, 1]))
+        return out
+
+
+class SimBridge(object):
+    """The node: owns the Simulator, its publishers and the cmd_vel subscribers."""
+
+    def __init__(self, params):
+        self.max_rtf = non_negative('~max_rtf', params.get('max_rtf', 0.0))
+        self.duration = non_negative('~duration', params.get('duration', 0.0))
+        tracker_tf = one_of('~tracker_tf', params.get('tracker_tf', 'none'),
+                            ('none', 'ground_truth'))
+        self.cfg = SimConfig(params)
+        self.sim = Simulator(self.cfg)
+        self._lock = threading.Lock()
+        self._pending = {}
+        self._pubs = {}
+        self.tf = tf2_ros.TransformBroadcaster()
+        self.out = Publishers(self.cfg, self._publish, tracker_tf, self.tf.sendTransform)
+        for topic, cls in self.out.topics():
+            big = cls is Image
+            self._pubs[topic] = rospy.Publisher(topic, cls, queue_size=2 if big else 20)
+        self.clock = rospy.Publisher('/clock', Clock, queue_size=20)
+        self.static_tf = tf2_ros.StaticTransformBroadcaster()
+        self.static_tf.sendTransform(self.out.static_transforms())
+        self._subs = [rospy.Subscriber('%s/cmd_vel' % self.cfg.roles[r]['ns'], Twist,
+                                       self._on_cmd, callback_args=r, queue_size=5)
+                      for r in ROLES]
+
+    def _publish(self, topic, msg):
+        self._pubs[topic].publish(msg)
+
+    def _on_cmd(self, msg, role):
+        try:
+            cmd = (float(msg.linear.x), float(msg.linear.y), float(msg.linear.z),
+                   float(msg.angular.z))
+        except (TypeError, ValueError, AttributeError):
+            rospy.logwarn_throttle(1.0, 'sim_bridge: malformed cmd_vel for %s dropped' % role)
+            return
+        with self._lock:
+            self._pending[role] = cmd
+
+    def run(self):
+        """Step until shutdown (or ~duration of sim time); log a summary at the end."""
+        wall0 = time.perf_counter()
+        clock = Clock()
+        next_log = 10.0
+        while not rospy.is_shutdown():
+            with self._lock:
+                pending, self._pending = self._pending, {}
+            for role, cmd in pending.items():
+                reason = self.sim.set_command(role, *cmd)
+                if reason:
+                    rospy.logwarn_throttle(
+                        1.0, 'sim_bridge: cmd_vel for %s rejected (%s), taken as zero'
+                        % (role, reason))
+            readings = self.sim.step()
+            t0 = time.perf_counter()
+            clock.clock = genpy.Time(*conv.stamp_from_ns(self.sim.time_ns))
+            self.clock.publish(clock)
+            for r in readings:
+                self.out.handle(r)
+            self.sim.profile.add('publishing', time.perf_counter() - t0)
+            t = self.sim.time
+            if self.max_rtf > 0:
+                ahead = t / self.max_rtf - (time.perf_counter() - wall0)
+                if ahead > 0.002:
+                    # the simulator is the clock source: only wall time can pace it
+                    rospy.rostime.wallsleep(ahead)
+            if t >= next_log:
+                next_log += 10.0
+                rospy.loginfo('sim_bridge: t = %.0f s sim, real-time factor %.2f'
+                              % (t, t / max(time.perf_counter() - wall0, 1e-9)))
+            if self.duration and t >= self.duration:
+                break
+        wall = time.perf_counter() - wall0
+        self.summary(wall)
+        self.sim.close()
+
+    def summary(self, wall):
+        t = self.sim.time
+        lines = ['sim_bridge: %.2f s simulated in %.2f s wall (real-time factor %.2f)'
+                 % (t, wall, t / max(wall, 1e-9))]
+        for topic, n in sorted(self.out.counts.items()):
+            lines.append('  %-44s %6d msgs  %6.1f Hz (sim)' % (topic, n, n / max(t, 1e-9)))
+        lines.append('  %-44s %6d msgs  %6.1f Hz (sim)' % ('/clock', self.sim.steps,
+                                                            self.sim.steps / max(t, 1e-9)))
+        rospy.loginfo('\n'.join(lines))
+
+
+def main():
+    rospy.init_node('sim_bridge')
+    try:
+        node = SimBridge(rospy.get_param('~', {}))
+    except ConfigError as e:
+        rospy.logfatal('sim_bridge: bad parameter: %s' % e)
+        sys.exit(2)
+    node.run()
+    if not rospy.is_shutdown():
+        rospy.signal_shutdown('duration reached')

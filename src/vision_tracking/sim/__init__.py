@@ -1,0 +1,1 @@
+"""The PyBullet testbed: world, quadrotor dynamics, sensors and a fast renderer."""

@@ -1,0 +1,261 @@
+"""A hector-like quadrotor in PyBullet: rigid-body dynamics driven by thrust and torques.
+
+The simulator plays hector_quadrotor's controller cascade: ``cmd_vel`` (a velocity in
+the yaw-aligned frame and a yaw rate) -> a velocity PI loop -> a desired tilt and thrust
+-> an attitude PD loop -> body torques. Thrust acts along the body z axis, so the body
+tilts to accelerate. Aerodynamic drag is quadratic in the air speed.
+
+When no command has arrived for ``cmd_timeout`` s the vehicle brakes and holds the
+position where the timeout struck (hector's own controller would descend instead).
+At start it holds its spawn pose: the motors are on from the start.
+
+Frames: ``world`` (REP-103, z up); body ``base_link`` x forward, y left, z up. Units SI.
+"""
+import math
+
+import numpy as np
+
+from vision_tracking.config import ConfigError, positive, non_negative
+from vision_tracking.geometry import quat_to_matrix, rpy_to_quat
+from vision_tracking.sim.raster import box_mesh, merge_meshes, prism_mesh
+
+GRAVITY = 9.81
+
+DEFAULT_PARAMS = {
+    'mass': 1.477,                   # kg
+    'inertia': [0.01152, 0.01152, 0.0218],   # kg m^2
+    'arm_length': 0.275,             # m, centre to rotor axis
+    'rotor_radius': 0.12,            # m (0.8 m tip to tip with the arms)
+    'collision_size': [0.79, 0.79, 0.16],    # m
+    'drag_xy': 0.12,                 # N / (m/s)^2
+    'drag_z': 0.1,                   # N / (m/s)^2
+    'max_vel_xy': 10.0,              # m/s, |v_xy| limit of cmd_vel (hector)
+    'max_vel_z': 5.0,                # m/s
+    'max_yaw_rate': 3.0,             # rad/s
+    'absurd_vel': 100.0,             # m/s or rad/s; a command beyond it is rejected
+    'max_tilt': 0.7854,              # rad (45 deg)
+    'max_thrust': 30.0,              # N
+    'vel_kp_xy': 3.0,                # 1/s
+    'vel_ki_xy': 1.0,                # 1/s^2
+    'vel_kp_z': 5.0,                 # 1/s
+    'vel_ki_z': 2.0,                 # 1/s^2
+    'hold_kp': 1.5,                  # 1/s, position hold gain (after a timeout)
+    'hold_max_vel': 1.0,             # m/s
+    'yaw_kp': 4.0,                   # 1/s
+    'att_wn': 22.0,                  # rad/s, attitude loop natural frequency
+    'att_zeta': 0.9,
+    'cmd_timeout': 0.5,              # s
+    'body_color': [0.12, 0.12, 0.14],
+    'rotor_color': [0.22, 0.22, 0.25],
+}
+
+
+def validate_params(params, prefix='~quadrotor/'):
+    """Merged, checked quadrotor params (dict); a bad value raises ConfigError naming it."""
+    out = dict(DEFAULT_PARAMS)
+    for k, v in (params or {}).items():
+        if k not in DEFAULT_PARAMS:
+            raise ConfigError('%s%s is not a quadrotor parameter (known: %s)'
+                              % (prefix, k, ', '.join(sorted(DEFAULT_PARAMS))))
+        out[k] = v
+    for k, v in out.items():
+        if isinstance(DEFAULT_PARAMS[k], list):
+            if not isinstance(v, (list, tuple)) or len(v) != len(DEFAULT_PARAMS[k]):
+                raise ConfigError('%s%s must be a list of %d numbers, got %r'
+                                  % (prefix, k, len(DEFAULT_PARAMS[k]), v))
+            out[k] = [positive(prefix + k, x) if 'color' not in k
+                      else non_negative(prefix + k, x) for x in v]
+        elif k in ('vel_ki_xy', 'vel_ki_z'):
+            out[k] = non_negative(prefix + k, v)
+        else:
+            out[k] = positive(prefix + k, v)
+    return out
+
+
+def visual_mesh(params):
+    """The quadrotor's render mesh in ``base_link``: hub, '+' arms and four rotor discs."""
+    arm = params['arm_length']
+    rr = params['rotor_radius']
+    body, rotor = params['body_color'], params['rotor_color']
+    parts = [box_mesh([0.22, 0.22, 0.09], body),
+             box_mesh([2 * arm, 0.05, 0.03], body, center=(0, 0, 0.01)),
+             box_mesh([0.05, 2 * arm, 0.03], body, center=(0, 0, 0.01))]
+    for dx, dy in ((arm, 0), (-arm, 0), (0, arm), (0, -arm)):
+        parts.append(prism_mesh(rr, 0.012, rotor, center=(dx, dy, 0.035), sides=12))
+    return merge_meshes(parts)
+
+
+class CmdCheck(object):
+    """Checks a velocity command against the vehicle's limits."""
+
+    def __init__(self, params):
+        self.absurd = params['absurd_vel']
+
+    def check(self, vx, vy, vz, wz):
+        """None if the command is usable, else a reason string (NaN, inf, absurd)."""
+        for name, v in (('linear.x', vx), ('linear.y', vy), ('linear.z', vz),
+                        ('angular.z', wz)):
+            if not math.isfinite(v):
+                return '%s is %r' % (name, v)
+            if abs(v) > self.absurd:
+                return '%s = %g is beyond %g' % (name, v, self.absurd)
+        return None
+
+
+class Quadrotor(object):
+    """One quadrotor body in PyBullet with its inner controllers.
+
+    ``client`` the PyBullet client id; ``spawn`` (x, y, z, yaw) in world (m, rad);
+    ``group`` the collision-filter bit of this body.
+    """
+
+    def __init__(self, client, name, params, spawn, group):
+        import pybullet as p
+        self._p = p
+        self.client = client
+        self.name = name
+        self.params = params
+        self.group = group
+        self.mass = params['mass']
+        self.inertia = np.array(params['inertia'])
+        self.mesh = visual_mesh(params)
+        half = [s / 2 for s in params['collision_size']]
+        col = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=client)
+        arm, rr = params['arm_length'], params['rotor_radius']
+        rgba = list(params['body_color']) + [1]
+        vis = p.createVisualShapeArray(
+            shapeTypes=[p.GEOM_BOX, p.GEOM_BOX, p.GEOM_CYLINDER, p.GEOM_CYLINDER,
+                        p.GEOM_CYLINDER, p.GEOM_CYLINDER],
+            halfExtents=[[arm, 0.025, 0.015], [0.025, arm, 0.015]] + [[0, 0, 0]] * 4,
+            radii=[0, 0, rr, rr, rr, rr], lengths=[0, 0, 0.012, 0.012, 0.012, 0.012],
+            rgbaColors=[rgba] * 6,
+            visualFramePositions=[[0, 0, 0], [0, 0, 0], [arm, 0, 0.035], [-arm, 0, 0.035],
+                                  [0, arm, 0.035], [0, -arm, 0.035]],
+            physicsClientId=client)
+        x, y, z, yaw = spawn
+        self.body = p.createMultiBody(self.mass, col, vis, [x, y, z], rpy_to_quat(0, 0, yaw),
+                                      physicsClientId=client)
+        p.changeDynamics(self.body, -1, localInertiaDiagonal=self.inertia.tolist(),
+                         linearDamping=0.0, angularDamping=0.0, physicsClientId=client)
+        p.setCollisionFilterGroupMask(self.body, -1, group, 0xFFFF, physicsClientId=client)
+        self.check = CmdCheck(params)
+        wn, zeta = params['att_wn'], params['att_zeta']
+        self._kr, self._kw = wn * wn, 2 * zeta * wn
+        self.reset(spawn)
+
+    def reset(self, spawn):
+        """Place the vehicle level and at rest at ``spawn`` (x, y, z, yaw), holding there."""
+        x, y, z, yaw = spawn
+        self._p.resetBasePositionAndOrientation(self.body, [x, y, z], rpy_to_quat(0, 0, yaw),
+                                                physicsClientId=self.client)
+        self._p.resetBaseVelocity(self.body, [0, 0, 0], [0, 0, 0], physicsClientId=self.client)
+        self.cmd = np.zeros(4)            # vx, vy, vz (yaw-aligned frame), yaw rate
+        self.last_cmd_t = None            # s; None: no command yet -> hold
+        self.hold_pos = np.array([x, y, z], dtype=float)
+        self.yaw_des = float(yaw)
+        self.holding = True
+        self._vi = np.zeros(3)            # velocity-loop integrators, m/s
+        self.specific_force = np.array([0.0, 0.0, GRAVITY])   # body frame, m/s^2
+        self.read_state()
+
+    # -- state -----------------------------------------------------------------
+    def read_state(self):
+        """Refresh pos (3,), quat (x, y, z, w), R (3, 3), vel (3,) world, omega (3,) world."""
+        p = self._p
+        pos, quat = p.getBasePositionAndOrientation(self.body, physicsClientId=self.client)
+        vel, omega = p.getBaseVelocity(self.body, physicsClientId=self.client)
+        self.pos = np.array(pos)
+        self.quat = np.array(quat)
+        self.R = quat_to_matrix(quat)
+        self.vel = np.array(vel)
+        self.omega = np.array(omega)
+
+    @property
+    def yaw(self):
+        """Current yaw (rad) in world."""
+        return math.atan2(self.R[1, 0], self.R[0, 0])
+
+    # -- commands --------------------------------------------------------------
+    def set_command(self, vx, vy, vz, wz, now):
+        """Take a cmd_vel at sim time ``now`` (s). Returns None, or the reason it was
+        rejected (the command is then taken as zero)."""
+        reason = self.check.check(vx, vy, vz, wz)
+        if reason is not None:
+            vx = vy = vz = wz = 0.0
+        prm = self.params
+        vxy = math.hypot(vx, vy)
+        if vxy > prm['max_vel_xy']:
+            vx, vy = vx * prm['max_vel_xy'] / vxy, vy * prm['max_vel_xy'] / vxy
+        vz = max(-prm['max_vel_z'], min(prm['max_vel_z'], vz))
+        wz = max(-prm['max_yaw_rate'], min(prm['max_yaw_rate'], wz))
+        self.cmd = np.array([vx, vy, vz, wz])
+        self.last_cmd_t = now
+        self.holding = False
+        return reason
+
+    # -- control and physics ---------------------------------------------------
+    def apply_controls(self, now, dt):
+        """Compute and apply this step's thrust, torque and drag (before stepSimulation)."""
+        prm = self.params
+        if not self.holding and (self.last_cmd_t is None
+                                 or now - self.last_cmd_t > prm['cmd_timeout']):
+            self.holding = True
+            self.hold_pos = self.pos.copy()
+            self.yaw_des = self.yaw
+        if self.holding:
+            e = self.hold_pos - self.pos
+            v_des = prm['hold_kp'] * e
+            n = np.linalg.norm(v_des)
+            if n > prm['hold_max_vel']:
+                v_des *= prm['hold_max_vel'] / n
+            yaw_rate = 0.0
+        else:
+            c, s = math.cos(self.yaw), math.sin(self.yaw)
+            vx, vy, vz, yaw_rate = self.cmd
+            v_des = np.array([c * vx - s * vy, s * vx + c * vy, vz])
+        # velocity PI -> desired acceleration (world)
+        ev = v_des - self.vel
+        self._vi += ev * dt
+        kp = np.array([prm['vel_kp_xy'], prm['vel_kp_xy'], prm['vel_kp_z']])
+        ki = np.array([prm['vel_ki_xy'], prm['vel_ki_xy'], prm['vel_ki_z']])
+        # anti-windup: bound the integral's share of the acceleration to 3 m/s^2
+        lim = np.where(ki > 0, 3.0 / np.maximum(ki, 1e-9), 0.0)
+        self._vi = np.clip(self._vi, -lim, lim)
+        a_des = kp * ev + ki * self._vi
+        f = self.mass * (a_des + np.array([0.0, 0.0, GRAVITY]))
+        f[2] = max(f[2], 0.1 * self.mass * GRAVITY)
+        # tilt limit
+        fxy = math.hypot(f[0], f[1])
+        tmax = math.tan(prm['max_tilt'])
+        if fxy > f[2] * tmax:
+            f[0] *= f[2] * tmax / fxy
+            f[1] *= f[2] * tmax / fxy
+        zb_des = f / np.linalg.norm(f)
+        # desired yaw: track the commanded rate around the measured yaw
+        if self.holding:
+            yaw_err = math.atan2(math.sin(self.yaw_des - self.yaw),
+                                 math.cos(self.yaw_des - self.yaw))
+            yaw_rate = prm['yaw_kp'] * yaw_err
+        psi = self.yaw
+        xc = np.array([math.cos(psi), math.sin(psi), 0.0])
+        yb = np.cross(zb_des, xc)
+        yb /= np.linalg.norm(yb)
+        xb = np.cross(yb, zb_des)
+        R_des = np.column_stack([xb, yb, zb_des])
+        R = self.R
+        E = R_des.T @ R - R.T @ R_des
+        e_r = 0.5 * np.array([E[2, 1], E[0, 2], E[1, 0]])
+        w_body = R.T @ self.omega
+        w_des = np.array([0.0, 0.0, yaw_rate])
+        tau_body = self.inertia * (-self._kr * e_r - self._kw * (w_body - w_des))
+        tau_body += np.cross(w_body, self.inertia * w_body)
+        thrust = float(np.clip(f @ R[:, 2], 0.0, prm['max_thrust']))
+        v = self.vel
+        drag = -np.array([prm['drag_xy'], prm['drag_xy'], prm['drag_z']]) * v * np.abs(v)
+        p = self._p
+        force_world = R[:, 2] * thrust + drag
+        p.applyExternalForce(self.body, -1, force_world.tolist(), self.pos.tolist(),
+                             p.WORLD_FRAME, physicsClientId=self.client)
+        p.applyExternalTorque(self.body, -1, (R @ tau_body).tolist(), p.WORLD_FRAME,
+                              physicsClientId=self.client)
+        self.specific_force = R.T @ (force_world / self.mass)

@@ -1,0 +1,143 @@
+"""The indoor world: loaded from a YAML data file, built into PyBullet and into meshes.
+
+World file format (see ``config/worlds/indoor.yaml``)::
+
+    ground: {size: [sx, sy], color: [r, g, b]}        # metres, colours in [0, 1]
+    boxes:
+      - {name: wall_s, center: [x, y, z], size: [sx, sy, sz], yaw: 0.0,
+         color: [r, g, b]}
+
+All coordinates are in the ``world`` frame (REP-103: x east, y north, z up, metres).
+Box ``center`` is the centre of the box, ``size`` its full extents, ``yaw`` in rad.
+"""
+import math
+
+import numpy as np
+import yaml
+
+from vision_tracking.config import ConfigError, existing_file, positive, vector, finite
+from vision_tracking.geometry import rpy_to_matrix
+from vision_tracking.sim.raster import Mesh, box_mesh
+
+# Collision groups: the static world is group 1; each quadrotor gets a bit of its own
+# so that its lidar can ignore its own body.
+WORLD_GROUP = 1
+
+
+class Box(object):
+    """An axis-aligned (up to a yaw) static box of the world."""
+
+    __slots__ = ('name', 'center', 'size', 'yaw', 'color')
+
+    def __init__(self, name, center, size, yaw, color):
+        self.name = name
+        self.center = np.asarray(center, dtype=float)
+        self.size = np.asarray(size, dtype=float)
+        self.yaw = float(yaw)
+        self.color = tuple(color)
+
+
+class World(object):
+    """The world's data: a ground plane and a list of boxes.
+
+    ``ground_size`` (2,) m, ``ground_color`` (3,) in [0, 1], ``boxes`` a list of :class:`Box`.
+    """
+
+    def __init__(self, ground_size, ground_color, boxes, name='world'):
+        self.ground_size = tuple(ground_size)
+        self.ground_color = tuple(ground_color)
+        self.boxes = list(boxes)
+        self.name = name
+
+    @property
+    def max_height(self):
+        """Top of the highest box, m."""
+        return max([b.center[2] + b.size[2] / 2 for b in self.boxes] or [0.0])
+
+    def meshes(self):
+        """Render meshes in the world frame: the ground first, then every box."""
+        sx, sy = self.ground_size
+        ground = Mesh(
+            np.array([[-sx / 2, -sy / 2, 0], [sx / 2, -sy / 2, 0],
+                      [sx / 2, sy / 2, 0], [-sx / 2, sy / 2, 0]], dtype=float),
+            [np.array([0, 1, 2, 3])], np.array([[0, 0, 1.0]]), [self.ground_color])
+        out = [ground]
+        for b in self.boxes:
+            R = rpy_to_matrix(0, 0, b.yaw)
+            out.append(box_mesh(b.size, b.color).transformed(R, b.center))
+        return out
+
+    def build(self, client):
+        """Create the ground and the boxes as static bodies in PyBullet ``client``.
+
+        Returns the list of body ids.
+        """
+        import pybullet as p
+        ids = []
+        plane = p.createCollisionShape(p.GEOM_PLANE, physicsClientId=client)
+        vis = p.createVisualShape(p.GEOM_BOX, halfExtents=[self.ground_size[0] / 2,
+                                                             self.ground_size[1] / 2, 0.001],
+                                  rgbaColor=list(self.ground_color) + [1],
+                                  physicsClientId=client)
+        ids.append(p.createMultiBody(0, plane, vis, [0, 0, 0], physicsClientId=client))
+        for b in self.boxes:
+            half = (b.size / 2).tolist()
+            col = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=client)
+            vis = p.createVisualShape(p.GEOM_BOX, halfExtents=half,
+                                      rgbaColor=list(b.color) + [1], physicsClientId=client)
+            quat = p.getQuaternionFromEuler([0, 0, b.yaw])
+            ids.append(p.createMultiBody(0, col, vis, b.center.tolist(), quat,
+                                         physicsClientId=client))
+        for i in ids:
+            p.setCollisionFilterGroupMask(i, -1, WORLD_GROUP, 0xFFFF, physicsClientId=client)
+        return ids
+
+
+def _color(name, value):
+    c = vector(name, value, 3)
+    for x in c:
+        if not 0.0 <= x <= 1.0:
+            raise ConfigError('%s must be 3 numbers in [0, 1], got %r' % (name, value))
+    return c
+
+
+def parse_world(data, source='world'):
+    """Build a :class:`World` from the parsed YAML ``data`` (a dict); raise ConfigError."""
+    if not isinstance(data, dict):
+        raise ConfigError('%s: a world file must be a mapping, got %r' % (source, type(data)))
+    ground = data.get('ground', {})
+    if not isinstance(ground, dict):
+        raise ConfigError('%s: ground must be a mapping' % source)
+    gsize = vector('%s: ground.size' % source, ground.get('size', [40.0, 40.0]), 2)
+    for v in gsize:
+        positive('%s: ground.size' % source, v)
+    gcolor = _color('%s: ground.color' % source, ground.get('color', [0.85, 0.85, 0.85]))
+    boxes = []
+    raw = data.get('boxes', [])
+    if not isinstance(raw, list):
+        raise ConfigError('%s: boxes must be a list' % source)
+    for i, b in enumerate(raw):
+        if not isinstance(b, dict):
+            raise ConfigError('%s: boxes[%d] must be a mapping' % (source, i))
+        name = str(b.get('name', 'box%d' % i))
+        where = '%s: box %s' % (source, name)
+        center = vector(where + ' center', b.get('center'), 3)
+        size = vector(where + ' size', b.get('size'), 3)
+        for v in size:
+            positive(where + ' size', v)
+        yaw = finite(where + ' yaw', b.get('yaw', 0.0))
+        color = _color(where + ' color', b.get('color', [0.8, 0.8, 0.8]))
+        boxes.append(Box(name, center, size, yaw, color))
+    return World(gsize, gcolor, boxes, name=str(data.get('name', source)))
+
+
+def load_world(path, param='world_file'):
+    """Load the world YAML file at ``path``; a missing or bad file raises ConfigError
+    naming ``param``."""
+    existing_file(param, path)
+    try:
+        with open(path) as f:
+            data = yaml.safe_load(f)
+    except yaml.YAMLError as e:
+        raise ConfigError('%s: %s is not valid YAML: %s' % (param, path, e))
+    return parse_world(data, source='%s (%s)' % (param, path))

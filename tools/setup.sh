@@ -1,0 +1,73 @@
+#!/usr/bin/env bash
+# Idempotent set-up: Debian packages, the venv, the catkin workspace build.
+#   tools/setup.sh [apt|venv|build|bench-deps]...   (default: apt venv build)
+set -euo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$ROOT"
+SYS_PY=/usr/bin/python3
+VENV="$ROOT/.venv"
+WS="$ROOT/.build/ws"
+
+APT_PKGS=(
+  ros-core-dev catkin python3-catkin-pkg python3-rospy python3-rostest python3-rosbag
+  python3-roslaunch python3-rosmaster python3-rostopic python3-tf2-ros python3-tf2-msgs
+  python3-std-msgs python3-geometry-msgs python3-sensor-msgs python3-nav-msgs
+  python3-diagnostic-msgs python3-visualization-msgs python3-rosgraph-msgs
+  python3-yaml python3-venv python3-pip rviz xvfb xauth libegl1 libgl1-mesa-dri
+  cmake g++ make
+)
+
+as_root() { if [ "$(id -u)" = 0 ]; then "$@"; else sudo "$@"; fi; }
+
+step_apt() {
+  local missing=()
+  for p in "${APT_PKGS[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" \
+      || missing+=("$p")
+  done
+  if [ ${#missing[@]} -gt 0 ]; then
+    echo "setup: installing Debian packages: ${missing[*]}"
+    as_root apt-get update -qq
+    as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
+      --no-install-recommends "${missing[@]}"
+  fi
+}
+
+step_venv() {
+  local want have=""
+  want=$(cat requirements.txt | sha1sum | cut -c1-40)
+  [ -f "$VENV/.requirements.sha1" ] && have=$(cat "$VENV/.requirements.sha1")
+  if [ ! -x "$VENV/bin/python" ] || [ "$want" != "$have" ]; then
+    echo "setup: building the venv in $VENV (pinned: requirements.txt)"
+    [ -x "$VENV/bin/python" ] || "$SYS_PY" -m venv --system-site-packages "$VENV"
+    "$VENV/bin/python" -m pip install -q --disable-pip-version-check -r requirements.txt
+    echo "$want" > "$VENV/.requirements.sha1"
+  fi
+}
+
+step_bench_deps() {
+  step_venv
+  "$VENV/bin/python" -c "import kiss_icp" 2>/dev/null || \
+    "$VENV/bin/python" -m pip install -q --disable-pip-version-check -r requirements-bench.txt
+}
+
+step_build() {
+  mkdir -p "$WS/src"
+  ln -sfn "$ROOT" "$WS/src/vision_tracking"
+  (cd "$WS" && catkin_make -DPYTHON_EXECUTABLE="$VENV/bin/python" \
+     -DCATKIN_ENABLE_TESTING=ON -DCMAKE_BUILD_TYPE=Release > "$ROOT/.build/catkin_make.log" 2>&1) \
+    || { tail -40 "$ROOT/.build/catkin_make.log"; echo "setup: catkin_make failed"; exit 1; }
+}
+
+steps=("$@")
+[ ${#steps[@]} -gt 0 ] || steps=(apt venv build)
+mkdir -p "$ROOT/.build"
+for s in "${steps[@]}"; do
+  case "$s" in
+    apt) step_apt ;;
+    venv) step_venv ;;
+    build) step_build ;;
+    bench-deps) step_bench_deps ;;
+    *) echo "setup: unknown step $s"; exit 2 ;;
+  esac
+done

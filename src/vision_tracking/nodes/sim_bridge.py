@@ -145,7 +145,8 @@ class SimBridge(object):
         tracker_tf = one_of('~tracker_tf', params.get('tracker_tf', 'none'),
                             ('none', 'ground_truth'))
         self.cfg = SimConfig(params)
-        self.sim = Simulator(self.cfg)
+        self.sim = Simulator(self.cfg, warn=lambda text: rospy.logwarn_throttle(
+            1.0, 'sim_bridge: ' + text))
         self._lock = threading.Lock()
         self._pending = {}
         self._pubs = {}
@@ -183,11 +184,7 @@ class SimBridge(object):
             with self._lock:
                 pending, self._pending = self._pending, {}
             for role, cmd in pending.items():
-                reason = self.sim.set_command(role, *cmd)
-                if reason:
-                    rospy.logwarn_throttle(
-                        1.0, 'sim_bridge: cmd_vel for %s rejected (%s), taken as zero'
-                        % (role, reason))
+                self.sim.set_command(role, *cmd)
             readings = self.sim.step()
             t0 = time.perf_counter()
             clock.clock = genpy.Time(*conv.stamp_from_ns(self.sim.time_ns))

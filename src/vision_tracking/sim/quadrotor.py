@@ -36,7 +36,7 @@ DEFAULT_PARAMS = {
     'max_tilt': 0.7854,              # rad (45 deg)
     'max_thrust': 30.0,              # N
     'vel_kp_xy': 3.0,                # 1/s
-    'vel_ki_xy': 1.0,                # 1/s^2
+    'vel_ki_xy': 0.3,                # 1/s^2
     'vel_kp_z': 5.0,                 # 1/s
     'vel_ki_z': 2.0,                 # 1/s^2
     'hold_kp': 1.5,                  # 1/s, position hold gain (after a timeout)

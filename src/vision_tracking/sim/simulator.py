@@ -183,14 +183,16 @@ class Profile(object):
 class Simulator(object):
     """Two quadrotors in the indoor world, stepped at a fixed rate.
 
-    ``config`` a :class:`SimConfig`. ``step()`` advances one physics step and returns the
+    ``config`` a :class:`SimConfig`; ``warn`` a callable taking a message (a logger).
+    ``step()`` advances one physics step and returns the
     list of :class:`Reading` due at the new time.
     """
 
-    def __init__(self, config):
+    def __init__(self, config, warn=None):
         import pybullet as p
         self._p = p
         self.cfg = config
+        self.warn = warn or (lambda text: None)
         self.client = p.connect(p.GUI if config.gui else p.DIRECT)
         if config.renderer == 'egl' and not config.gui:
             import pkgutil
@@ -230,7 +232,8 @@ class Simulator(object):
         self._due = {}
         for role in ROLES:
             for s in self.cfg.roles[role]['sensors'] + ['ground_truth']:
-                self._due[role, s] = 0.0     # step index at which it is next due
+                # step index at which it is next due: one period after the start
+                self._due[role, s] = self.cfg.physics_rate / self.cfg.rate(s)
 
     @property
     def time_ns(self):
@@ -245,8 +248,12 @@ class Simulator(object):
         return self.time_ns * 1e-9
 
     def set_command(self, role, vx, vy, vz, wz):
-        """cmd_vel for ``role``: returns None, or why it was rejected (taken as zero)."""
-        return self.drones[role].set_command(vx, vy, vz, wz, self.time)
+        """cmd_vel for ``role``: returns None, or why it was rejected (then it is logged
+        through ``warn`` and taken as zero)."""
+        reason = self.drones[role].set_command(vx, vy, vz, wz, self.time)
+        if reason is not None:
+            self.warn('cmd_vel for %s rejected (%s), taken as zero' % (role, reason))
+        return reason
 
     def close(self):
         """Disconnect from PyBullet."""

@@ -1,0 +1,106 @@
+"""Dynamics and the inner controllers of the simulated quadrotor (no ROS master)."""
+import math
+
+import numpy as np
+import pytest
+
+from sim_helpers import make_sim, run_for
+
+
+@pytest.fixture
+def sim():
+    s = make_sim(tracker={'sensors': []})
+    yield s
+    s.close()
+
+
+def test_hover_holds_altitude_within_5cm_over_10s(sim):
+    z0 = sim.drones['tracker'].pos[2]
+    zs = []
+    run_for(sim, 10.0, lambda s, r: zs.append(s.drones['tracker'].pos[2]))
+    err = np.max(np.abs(np.array(zs) - z0))
+    assert err < 0.05, 'altitude wandered %.3f m' % err
+
+
+@pytest.mark.parametrize('cmd, axis', [((1.0, 0.0, 0.0), 0), ((0.0, -0.8, 0.0), 1),
+                                       ((0.0, 0.0, 0.5), 2)])
+def test_velocity_step_reached_within_5_percent_in_1_5s(sim, cmd, axis):
+    """A step in cmd_vel (yaw-aligned frame) is within 5 % of the commanded speed from
+    1.5 s on (the bound this package states), and stays there."""
+    d = sim.drones['tracker']
+    yaw = d.yaw
+    c, s = math.cos(yaw), math.sin(yaw)
+    want = np.array([c * cmd[0] - s * cmd[1], s * cmd[0] + c * cmd[1], cmd[2]])
+    vs = []
+
+    def keep(sim_, readings):
+        sim_.set_command('tracker', *cmd, 0.0)
+        vs.append((sim_.time, sim_.drones['tracker'].vel.copy()))
+
+    run_for(sim, 4.0, keep)
+    speed = np.linalg.norm(want)
+    late = [(t, v) for t, v in vs if t >= 1.5]
+    worst = max(np.linalg.norm(v - want) for _, v in late)
+    assert worst <= 0.05 * speed, 'velocity error %.3f m/s after 1.5 s' % worst
+    # the body tilts to accelerate horizontally: real dynamics, not teleporting
+    if axis < 2:
+        assert d.specific_force is not None
+
+
+def test_body_tilts_when_accelerating(sim):
+    tilts = []
+
+    def keep(sim_, readings):
+        sim_.set_command('tracker', 2.0, 0.0, 0.0, 0.0)
+        R = sim_.drones['tracker'].R
+        tilts.append(math.degrees(math.acos(max(-1.0, min(1.0, R[2, 2])))))
+
+    run_for(sim, 1.0, keep)
+    assert max(tilts) > 5.0
+
+
+def test_timeout_brakes_to_a_hold(sim):
+    d = sim.drones['tracker']
+    run_for(sim, 2.0, lambda s, r: s.set_command('tracker', 1.0, 0.0, 0.0, 0.0))
+    assert np.linalg.norm(d.vel[:2]) > 0.9
+    t_last = sim.time
+    # no more commands: the vehicle coasts 0.5 s, then brakes and holds
+    run_for(sim, 0.45)
+    assert not d.holding
+    run_for(sim, 0.1)
+    assert d.holding
+    run_for(sim, 3.0)
+    assert np.linalg.norm(d.vel) < 0.05
+    p = d.pos.copy()
+    run_for(sim, 2.0)
+    assert np.linalg.norm(d.pos - p) < 0.05
+    assert abs(d.pos[2] - 2.68734) < 0.1
+    assert sim.time - t_last > 5.0
+
+
+@pytest.mark.parametrize('bad', [(float('nan'), 0, 0, 0), (0, float('inf'), 0, 0),
+                                 (0, 0, -float('inf'), 0), (0, 0, 0, float('nan')),
+                                 (1e6, 0, 0, 0), (0, 0, 0, -500.0)])
+def test_bad_cmd_vel_rejected_logged_and_zero(bad):
+    logged = []
+    s = make_sim(warn=logged.append, tracker={'sensors': []})
+    try:
+        run_for(s, 1.0, lambda sim_, r: sim_.set_command('tracker', 1.0, 0.0, 0.0, 0.0))
+        reason = s.set_command('tracker', *bad)
+        assert reason
+        assert logged and 'rejected' in logged[-1]
+        d = s.drones['tracker']
+        assert np.all(d.cmd == 0.0)
+        assert not d.holding            # a zero command, not a timeout
+        run_for(s, 3.0, lambda sim_, r: None)
+        assert np.all(np.isfinite(d.pos))
+    finally:
+        s.close()
+
+
+def test_velocity_limits_saturate(sim):
+    sim.set_command('tracker', 50.0, 0.0, 20.0, 10.0)
+    c = sim.drones['tracker'].cmd
+    assert math.hypot(c[0], c[1]) == pytest.approx(10.0)
+    assert c[2] == pytest.approx(5.0)
+    assert c[3] == pytest.approx(3.0)

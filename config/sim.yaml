@@ -4,6 +4,7 @@ seed: 0                    # seeds every simulated noise source
 renderer: raster           # raster (flat-shaded rasterizer, ~4 ms/frame) | tiny | egl (PyBullet)
 max_rtf: 0.0               # cap on the real-time factor; 0 = as fast as possible
 duration: 0.0              # s of sim time after which the node exits; 0 = run forever
+clock_rate: 100.0         # Hz of /clock (also sent with every sensor reading)
 tracker_tf: none           # none | ground_truth (publish world -> tracker/base_link and world -> map)
 # world_file: defaults to $(find vision_tracking)/config/worlds/indoor.yaml
 
@@ -33,6 +34,7 @@ lidar:                     # Hokuyo UTM-30LX, <ns>/laser0_frame
   noise: 0.005             # m, Gaussian sigma
   xyz: [0.0, 0.0, -0.097]  # m, in base_link
   rpy: [3.14159265, 0.0, 0.0]   # mounted upside down, as in hector's model
+  threads: 2               # Bullet ray-test threads (0 = Bullet decides)
 baro:                      # pressure_height: z + bias + drift + noise
   rate: 10.0               # Hz
   noise: 0.1               # m, white noise sigma

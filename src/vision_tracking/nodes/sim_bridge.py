@@ -1,7 +1,7 @@
 """sim_bridge: the PyBullet testbed published as hector_quadrotor's topics, in sim time.
 
 Publishes (relative to each vehicle's namespace ``<ns>``; see the README for the list):
-  /clock (rosgraph_msgs/Clock)                    every physics step
+  /clock (rosgraph_msgs/Clock)                    ~clock_rate, and with every reading
   <ns>/ground_truth/state (nav_msgs/Odometry)     ~ground_truth/rate, frame world
   <ns>/downward_cam/camera/image (sensor_msgs/Image), .../camera_info   ~camera/rate
   <ns>/scan (sensor_msgs/LaserScan)               ~lidar/rate, frame <ns>/laser0_frame
@@ -28,7 +28,7 @@ from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import CameraInfo, Image, Imu, LaserScan, Range
 
 from vision_tracking import conversions as conv
-from vision_tracking.config import ConfigError, non_negative, one_of
+from vision_tracking.config import ConfigError, non_negative, one_of, positive
 from vision_tracking.geometry import Transform
 from vision_tracking.sim.simulator import ROLES, SimConfig, Simulator
 
@@ -142,6 +142,7 @@ class SimBridge(object):
     def __init__(self, params):
         self.max_rtf = non_negative('~max_rtf', params.get('max_rtf', 0.0))
         self.duration = non_negative('~duration', params.get('duration', 0.0))
+        self.clock_rate = positive('~clock_rate', params.get('clock_rate', 100.0))
         tracker_tf = one_of('~tracker_tf', params.get('tracker_tf', 'none'),
                             ('none', 'ground_truth'))
         self.cfg = SimConfig(params)
@@ -156,6 +157,7 @@ class SimBridge(object):
             big = cls is Image
             self._pubs[topic] = rospy.Publisher(topic, cls, queue_size=2 if big else 20)
         self.clock = rospy.Publisher('/clock', Clock, queue_size=20)
+        self.clock_count = 0
         self.static_tf = tf2_ros.StaticTransformBroadcaster()
         self.static_tf.sendTransform(self.out.static_transforms())
         self._subs = [rospy.Subscriber('%s/cmd_vel' % self.cfg.roles[r]['ns'], Twist,
@@ -180,6 +182,8 @@ class SimBridge(object):
         wall0 = time.perf_counter()
         clock = Clock()
         next_log = 10.0
+        clock_period_ns = int(1e9 / self.clock_rate)
+        last_clock_ns = -clock_period_ns
         while not rospy.is_shutdown():
             with self._lock:
                 pending, self._pending = self._pending, {}
@@ -187,8 +191,14 @@ class SimBridge(object):
                 self.sim.set_command(role, *cmd)
             readings = self.sim.step()
             t0 = time.perf_counter()
-            clock.clock = genpy.Time(*conv.stamp_from_ns(self.sim.time_ns))
-            self.clock.publish(clock)
+            now_ns = self.sim.time_ns
+            # /clock at ~clock_rate, and always before readings so that no stamp is
+            # ahead of the clock
+            if readings or now_ns - last_clock_ns >= clock_period_ns:
+                clock.clock = genpy.Time(*conv.stamp_from_ns(now_ns))
+                self.clock.publish(clock)
+                self.clock_count += 1
+                last_clock_ns = now_ns
             for r in readings:
                 self.out.handle(r)
             self.sim.profile.add('publishing', time.perf_counter() - t0)
@@ -214,8 +224,8 @@ class SimBridge(object):
                  % (t, wall, t / max(wall, 1e-9))]
         for topic, n in sorted(self.out.counts.items()):
             lines.append('  %-44s %6d msgs  %6.1f Hz (sim)' % (topic, n, n / max(t, 1e-9)))
-        lines.append('  %-44s %6d msgs  %6.1f Hz (sim)' % ('/clock', self.sim.steps,
-                                                            self.sim.steps / max(t, 1e-9)))
+        lines.append('  %-44s %6d msgs  %6.1f Hz (sim)' % ('/clock', self.clock_count,
+                                                            self.clock_count / max(t, 1e-9)))
         rospy.loginfo('\n'.join(lines))
 
 

@@ -72,6 +72,12 @@ def validate_params(params, prefix='~quadrotor/'):
     return out
 
 
+def _cross(a, b):
+    """Cross product of two 3-vectors (np.cross is slow on tiny arrays)."""
+    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+                     a[0] * b[1] - a[1] * b[0]])
+
+
 def visual_mesh(params):
     """The quadrotor's render mesh in ``base_link``: hub, '+' arms and four rotor discs."""
     arm = params['arm_length']
@@ -238,17 +244,17 @@ class Quadrotor(object):
             yaw_rate = prm['yaw_kp'] * yaw_err
         psi = self.yaw
         xc = np.array([math.cos(psi), math.sin(psi), 0.0])
-        yb = np.cross(zb_des, xc)
+        yb = _cross(zb_des, xc)
         yb /= np.linalg.norm(yb)
-        xb = np.cross(yb, zb_des)
-        R_des = np.column_stack([xb, yb, zb_des])
+        xb = _cross(yb, zb_des)
+        R_des = np.array([xb, yb, zb_des]).T
         R = self.R
         E = R_des.T @ R - R.T @ R_des
         e_r = 0.5 * np.array([E[2, 1], E[0, 2], E[1, 0]])
         w_body = R.T @ self.omega
         w_des = np.array([0.0, 0.0, yaw_rate])
         tau_body = self.inertia * (-self._kr * e_r - self._kw * (w_body - w_des))
-        tau_body += np.cross(w_body, self.inertia * w_body)
+        tau_body += _cross(w_body, self.inertia * w_body)
         thrust = float(np.clip(f @ R[:, 2], 0.0, prm['max_thrust']))
         v = self.vel
         drag = -np.array([prm['drag_xy'], prm['drag_xy'], prm['drag_z']]) * v * np.abs(v)

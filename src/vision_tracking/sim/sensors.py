@@ -67,15 +67,16 @@ class LidarModel(object):
 
     Beams at ``angle_min + i * increment`` (rad) in the laser frame's x-y plane; ranges in
     m with Gaussian noise ``noise`` (sigma, m); no return is +inf, closer than ``range_min``
-    is -inf (REP-117).
+    is -inf (REP-117). ``threads``: Bullet's ray-test threads (0 = Bullet decides).
     """
 
-    def __init__(self, beams, angle_min, angle_max, range_min, range_max, noise):
+    def __init__(self, beams, angle_min, angle_max, range_min, range_max, noise, threads=2):
         self.beams = int(beams)
         self.angle_min, self.angle_max = float(angle_min), float(angle_max)
         self.increment = (self.angle_max - self.angle_min) / (self.beams - 1)
         self.range_min, self.range_max = float(range_min), float(range_max)
         self.noise = float(noise)
+        self.threads = int(threads)
         a = self.angle_min + self.increment * np.arange(self.beams)
         self.dirs = np.stack([np.cos(a), np.sin(a), np.zeros_like(a)], axis=1)
 
@@ -85,7 +86,8 @@ class LidarModel(object):
         d = self.dirs @ T_world_laser.R.T
         to = origin + d * self.range_max
         frm = np.broadcast_to(origin, to.shape)
-        hits = p.rayTestBatch(frm, to, collisionFilterMask=mask, physicsClientId=client)
+        hits = p.rayTestBatch(frm, to, numThreads=self.threads, collisionFilterMask=mask,
+                              physicsClientId=client)
         frac = np.array([h[2] if h[0] >= 0 else 2.0 for h in hits])
         r = frac * self.range_max
         if self.noise > 0:

@@ -42,7 +42,7 @@ DEFAULTS = {
                'encoding': 'rgb8', 'xyz': [0.4, 0.0, 0.0]},
     'lidar': {'rate': 40.0, 'beams': 1081, 'angle_min_deg': -135.0, 'angle_max_deg': 135.0,
               'range_min': 0.1, 'range_max': 30.0, 'noise': 0.005,
-              'xyz': [0.0, 0.0, -0.097], 'rpy': [math.pi, 0.0, 0.0]},
+              'xyz': [0.0, 0.0, -0.097], 'rpy': [math.pi, 0.0, 0.0], 'threads': 2},
     'baro': {'rate': 10.0, 'noise': 0.1, 'bias_sigma': 1.0, 'drift_sigma': 0.05,
              'drift_tau': 300.0},
     'sonar': {'rate': 10.0, 'range_min': 0.03, 'range_max': 3.0, 'noise': 0.005,
@@ -80,7 +80,7 @@ class SimConfig(object):
     """
 
     def __init__(self, params=None):
-        known = set(DEFAULTS) | {'max_rtf', 'duration', 'tracker_tf'}
+        known = set(DEFAULTS) | {'max_rtf', 'duration', 'tracker_tf', 'clock_rate'}
         for k in (params or {}):
             if k not in known:
                 raise ConfigError('~%s is not a simulator parameter (known: %s)'
@@ -135,7 +135,8 @@ class SimConfig(object):
         if rmax <= rmin:
             raise ConfigError('~lidar/range_max must be > ~lidar/range_min')
         self.lidar = LidarModel(beams, math.radians(amin), math.radians(amax), rmin, rmax,
-                                non_negative('~lidar/noise', lc['noise']))
+                                non_negative('~lidar/noise', lc['noise']),
+                                int(non_negative('~lidar/threads', lc['threads'])))
         self.lidar_mount = Transform(rpy_to_matrix(*vector('~lidar/rpy', lc['rpy'], 3)),
                                      vector('~lidar/xyz', lc['xyz'], 3))
         b = d['baro']

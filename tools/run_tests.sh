@@ -28,7 +28,7 @@ for t in test/rostest/*.test; do
   fa=$(sed -nE 's/.*FAILURES: ([0-9]+).*/\1/p' "$log/$name.txt" | tail -1)
   n=${n:-0}; er=${er:-0}; fa=${fa:-0}
   bad=$((er + fa))
-  if [ "$rc" -ne 0 ] || [ "$n" -eq 0 ]; then
+  if [ "$rc" -ne 0 ] || [ "$n" -eq 0 ] || [ "$bad" -gt 0 ]; then
     status=1; [ "$bad" -eq 0 ] && bad=1
     echo "rostest $name failed (exit $rc); its output:"; tail -60 "$log/$name.txt"
   fi

@@ -155,7 +155,7 @@ class SimBridge(object):
         self.out = Publishers(self.cfg, self._publish, tracker_tf, self.tf.sendTransform)
         for topic, cls in self.out.topics():
             big = cls is Image
-            self._pubs[topic] = rospy.Publisher(topic, cls, queue_size=2 if big else 20)
+            self._pubs[topic] = rospy.Publisher(topic, cls, queue_size=2 if big else 100)
         self.clock = rospy.Publisher('/clock', Clock, queue_size=20)
         self.clock_count = 0
         self.static_tf = tf2_ros.StaticTransformBroadcaster()

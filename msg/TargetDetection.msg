@@ -1,0 +1,7 @@
+# The target found by Algorithm 1 in one camera image.
+Header header        # the image's stamp and camera (optical) frame
+bool found           # false: no area qualified (u, v, area are then 0)
+float64 u            # px, centroid column (0 = centre of the left pixel column)
+float64 v            # px, centroid row (0 = centre of the top pixel row)
+uint32 area          # px, size of the selected area
+uint32 num_areas     # number of qualifying dark areas (size >= min_area)

@@ -1,0 +1,138 @@
+"""Algorithm 1 of the paper: find the target as the R-th largest dark area.
+
+grey image -> binary K at ``level`` (K = grey > level * 255, as MATLAB's im2bw) ->
+F = not K -> connected areas of F labelled with ``connectivity`` (4 or 8) -> sizes of
+the areas no smaller than ``min_area`` -> the R-th largest -> its centroid (u, v).
+
+Pixel coordinates: u is the column, v the row, 0-based, integer = pixel centre (the
+paper's MATLAB is 1-based: subtract 1 to compare).
+
+Beyond the paper: R is only constant while the tracker is static (the paper's
+assumption). ``selection = 'nearest'`` picks, among the areas whose size lies in
+[area_min, area_max], the one nearest the previous detection (within ``max_jump`` px),
+and falls back to rank R when there is no previous detection.
+"""
+import collections
+
+import cv2
+import numpy as np
+
+from vision_tracking.config import ConfigError, in_range, non_negative, one_of, positive
+
+Detection = collections.namedtuple('Detection', 'found u v area num_areas')
+"""found (bool); u, v (px) centroid; area (px); num_areas qualifying areas."""
+
+NOT_FOUND = Detection(False, 0.0, 0.0, 0, 0)
+
+DEFAULTS = {'level': 0.5, 'connectivity': 8, 'rank': 2, 'min_area': 1,
+            'selection': 'rank', 'area_min': 200, 'area_max': 20000, 'max_jump': 80.0}
+
+
+class DetectorParams(object):
+    """Checked detector parameters; a bad value raises ConfigError naming ``~param``."""
+
+    def __init__(self, params=None):
+        d = dict(DEFAULTS)
+        for k, v in (params or {}).items():
+            if k not in DEFAULTS:
+                raise ConfigError('~%s is not a detector parameter (known: %s)'
+                                  % (k, ', '.join(sorted(DEFAULTS))))
+            d[k] = v
+        self.level = in_range('~level', d['level'], 0.0, 1.0)
+        self.connectivity = int(one_of('~connectivity', d['connectivity'], (4, 8)))
+        rank = d['rank']
+        if not isinstance(rank, int) or isinstance(rank, bool) or rank < 1:
+            raise ConfigError('~rank must be an integer >= 1, got %r' % (rank,))
+        self.rank = rank
+        self.min_area = int(positive('~min_area', d['min_area']))
+        self.selection = one_of('~selection', d['selection'], ('rank', 'nearest'))
+        self.area_min = non_negative('~area_min', d['area_min'])
+        self.area_max = positive('~area_max', d['area_max'])
+        if self.area_max < self.area_min:
+            raise ConfigError('~area_max must be >= ~area_min')
+        self.max_jump = positive('~max_jump', d['max_jump'])
+
+
+def to_gray(img, encoding):
+    """Grey (H, W) uint8 of an rgb8 / bgr8 (H, W, 3) or mono8 (H, W) image."""
+    if encoding == 'mono8':
+        return img
+    if encoding == 'rgb8':
+        return cv2.cvtColor(img, cv2.COLOR_RGB2GRAY)
+    if encoding == 'bgr8':
+        return cv2.cvtColor(img, cv2.COLOR_BGR2GRAY)
+    raise ValueError('unsupported encoding %r' % encoding)
+
+
+def dark_areas(gray, level, connectivity):
+    """Steps 2-5: (areas (M,), centroids (M, 2) as (u, v)) of the dark areas of F.
+
+    ``gray`` (H, W) uint8; ``level`` in [0, 1]. F = grey <= level * 255.
+    """
+    # BBDT (Grana) is the fastest 8-connected labelling here (0.4 ms at 640x480, 1 core);
+    # OpenCV uses SAUF for 4-connectivity.
+    # THRESH_BINARY_INV: 1 where grey <= thresh; on uint8 thresh is floored, so this is
+    # exactly not (grey > level * 255).
+    _, F = cv2.threshold(gray, level * 255.0, 1, cv2.THRESH_BINARY_INV)
+    n, _, stats, cents = cv2.connectedComponentsWithStatsWithAlgorithm(
+        F, connectivity, cv2.CV_32S, cv2.CCL_BBDT)
+    return stats[1:, cv2.CC_STAT_AREA], cents[1:]
+
+
+def algorithm1(gray, level=0.5, connectivity=8, rank=2, min_area=1):
+    """The paper's Algorithm 1 on one grey image (H, W) uint8: a Detection."""
+    areas, cents = dark_areas(gray, level, connectivity)
+    keep = np.nonzero(areas >= min_area)[0]
+    if len(keep) < rank:
+        return Detection(False, 0.0, 0.0, 0, len(keep))
+    # stable sort, largest first: ties go to the lower label (first in raster order)
+    order = keep[np.argsort(-areas[keep], kind='stable')]
+    i = order[rank - 1]
+    return Detection(True, float(cents[i, 0]), float(cents[i, 1]), int(areas[i]), len(keep))
+
+
+class TargetDetector(object):
+    """Algorithm 1 with an optional selection that survives a moving tracker.
+
+    ``params`` a DetectorParams. ``detect(gray)`` -> Detection; keeps the previous
+    detection for ``selection = 'nearest'``; ``reset()`` forgets it.
+    """
+
+    def __init__(self, params):
+        self.p = params
+        self.previous = None
+
+    def reset(self):
+        self.previous = None
+
+    def detect(self, gray):
+        p = self.p
+        if p.selection == 'rank' or self.previous is None:
+            det = algorithm1(gray, p.level, p.connectivity, p.rank, p.min_area)
+            if det.found and p.selection == 'nearest' and \
+                    not p.area_min <= det.area <= p.area_max:
+                det = Detection(False, 0.0, 0.0, 0, det.num_areas)
+        else:
+            areas, cents = dark_areas(gray, p.level, p.connectivity)
+            keep = np.nonzero(areas >= p.min_area)[0]
+            cand = keep[(areas[keep] >= p.area_min) & (areas[keep] <= p.area_max)]
+            det = Detection(False, 0.0, 0.0, 0, len(keep))
+            if len(cand):
+                d = np.hypot(cents[cand, 0] - self.previous[0],
+                             cents[cand, 1] - self.previous[1])
+                j = int(np.argmin(d))
+                if d[j] <= p.max_jump:
+                    i = cand[j]
+                    det = Detection(True, float(cents[i, 0]), float(cents[i, 1]),
+                                    int(areas[i]), len(keep))
+        if det.found:
+            self.previous = (det.u, det.v)
+        return det
+
+
+def draw_cross(img, u, v, size=12, color=(255, 0, 0), thickness=2):
+    """Draw the paper's red cross (Fig. 4) at (u, v) on an RGB (H, W, 3) image, in place."""
+    c = (int(round(u)), int(round(v)))
+    cv2.line(img, (c[0] - size, c[1] - size), (c[0] + size, c[1] + size), color, thickness)
+    cv2.line(img, (c[0] - size, c[1] + size), (c[0] + size, c[1] - size), color, thickness)
+    return img

@@ -1,0 +1,121 @@
+"""Image coordinates to world positions: the paper's Eq. (1) and a pinhole model.
+
+Scale (the paper): with the image axes aligned to the world's (image right = +x, image
+down = -y), a pixel displacement maps to a world displacement by a constant factor
+
+    d_rx = d_px * TF_scale / TF_resolution,   d_ry = -d_py * TF_scale / TF_resolution
+
+(32 / 3780 m per pixel), and the desired tracker trajectory is the tracker's initial
+position plus the cumulative displacements of the target. This is only right at one
+altitude (and with no tilt).
+
+Pinhole: the pixel's ray from the camera intrinsics K (camera_info), rotated into the
+map frame by the camera's pose (tf map -> <ns>/downward_cam_optical_frame, so roll and
+pitch are included), intersected with the horizontal plane z = ``target_height``.
+Right at any altitude and tilt.
+
+Positions are in the ``map`` frame (REP-105), metres.
+"""
+import numpy as np
+
+from vision_tracking.config import ConfigError, finite, positive, vector
+
+
+class ScaleTransform(object):
+    """The paper's Eq. (1).
+
+    ``scale`` (TF_scale, 32), ``resolution`` (TF_resolution, 3780 px/m), ``origin`` the
+    tracker's initial position (3,) m in map, ``center`` the image centre (cx, cy) px
+    (for the target position relative to the tracker).
+    """
+
+    def __init__(self, scale=32.0, resolution=3780.0, origin=(-2.3744, -0.6065, 2.68734),
+                 center=(319.5, 239.5), target_height=0.3):
+        self.k = positive('~tf_scale', scale) / positive('~tf_resolution', resolution)
+        self.origin = np.array(vector('~initial_position', origin, 3))
+        self.center = tuple(center)
+        self.target_height = finite('~target_height', target_height)
+        self.reset()
+
+    def reset(self):
+        """Forget the previous frame: the next detection starts the trajectory again."""
+        self.prev = None
+        self.cumulative = np.zeros(2)
+
+    def displacement(self, du, dv):
+        """Eq. (1): world displacement (d_rx, d_ry) m of a pixel displacement (du, dv)."""
+        return np.array([du * self.k, -dv * self.k])
+
+    def desired(self, u, v):
+        """Next point of the desired tracker trajectory (3,) m for a detection at (u, v):
+        the initial position plus the cumulative displacements since the first frame."""
+        if self.prev is not None:
+            self.cumulative += self.displacement(u - self.prev[0], v - self.prev[1])
+        self.prev = (u, v)
+        return np.array([self.origin[0] + self.cumulative[0],
+                         self.origin[1] + self.cumulative[1], self.origin[2]])
+
+    def target(self, u, v):
+        """The target's position (3,) m as Eq. (1) puts it: the tracker's initial position
+        plus the scaled offset of (u, v) from the image centre, at target_height."""
+        d = self.displacement(u - self.center[0], v - self.center[1])
+        return np.array([self.origin[0] + d[0], self.origin[1] + d[1], self.target_height])
+
+
+def pixel_ray(K, u, v):
+    """Unit ray (3,) in the optical frame through pixel (u, v) of intrinsics K (3, 3)."""
+    r = np.linalg.solve(np.asarray(K, dtype=float), np.array([u, v, 1.0]))
+    return r / np.linalg.norm(r)
+
+
+def intersect_plane(K, R_map_opt, t_map_opt, u, v, height):
+    """Point (3,) in map where pixel (u, v)'s ray meets the plane z = ``height`` (m).
+
+    ``R_map_opt`` (3, 3), ``t_map_opt`` (3,): the optical frame's pose in map.
+    Raises ValueError when the ray does not reach the plane (looks up, or is parallel).
+    """
+    d = np.asarray(R_map_opt) @ pixel_ray(K, u, v)
+    t = np.asarray(t_map_opt, dtype=float)
+    if abs(d[2]) < 1e-9:
+        raise ValueError('ray parallel to the target plane')
+    s = (height - t[2]) / d[2]
+    if s <= 0:
+        raise ValueError('target plane is behind the camera')
+    return t + s * d
+
+
+class PinholeTransform(object):
+    """Pinhole transform; ``target_height`` (m) the plane the target flies in.
+
+    ``desired(p)`` turns a target position into the desired trajectory point: the
+    tracker's initial position plus the target's displacement since the first detection
+    (``desired_path = relative``, the paper's sense), or the point above the target at the
+    initial altitude (``above``).
+    """
+
+    def __init__(self, target_height=0.3, origin=(-2.3744, -0.6065, 2.68734),
+                 desired_path='relative'):
+        self.target_height = finite('~target_height', target_height)
+        self.origin = np.array(vector('~initial_position', origin, 3))
+        if desired_path not in ('relative', 'above'):
+            raise ConfigError('~desired_path must be relative or above, got %r'
+                              % (desired_path,))
+        self.mode = desired_path
+        self.reset()
+
+    def reset(self):
+        self.first = None
+
+    def target(self, K, R_map_opt, t_map_opt, u, v):
+        """Target position (3,) m in map for a detection at (u, v)."""
+        return intersect_plane(K, R_map_opt, t_map_opt, u, v, self.target_height)
+
+    def desired(self, p):
+        """Desired tracker position (3,) m for the target at ``p`` (3,)."""
+        p = np.asarray(p, dtype=float)
+        if self.mode == 'above':
+            return np.array([p[0], p[1], self.origin[2]])
+        if self.first is None:
+            self.first = p.copy()
+        d = p - self.first
+        return np.array([self.origin[0] + d[0], self.origin[1] + d[1], self.origin[2]])

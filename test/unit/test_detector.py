@@ -1,0 +1,116 @@
+"""Algorithm 1 on synthetic images (no ROS master)."""
+import cv2
+import numpy as np
+import pytest
+
+from vision_tracking.config import ConfigError
+from vision_tracking.perception.detector import (DetectorParams, TargetDetector, algorithm1,
+                                                 dark_areas, to_gray)
+
+
+def scene(disc=(300.3, 200.7), radius=20.0, wall_rows=80, floor=205, dark=40):
+    """Light floor, a dark wall band at the bottom, a dark disc, a small dark square."""
+    img = np.full((480, 640), floor, np.uint8)
+    img[480 - wall_rows:, :] = dark
+    vv, uu = np.mgrid[0:480, 0:640]
+    img[(uu - disc[0]) ** 2 + (vv - disc[1]) ** 2 <= radius ** 2] = dark
+    img[50:55, 50:55] = dark
+    return img
+
+
+@pytest.mark.parametrize('disc', [(300.3, 200.7), (100.0, 100.0), (512.75, 333.25)])
+def test_rank_2_picks_the_disc_beside_a_larger_wall(disc):
+    img = scene(disc=disc)
+    det = algorithm1(img, level=0.5, connectivity=8, rank=2)
+    assert det.found and det.num_areas == 3
+    assert abs(det.u - disc[0]) < 0.5 and abs(det.v - disc[1]) < 0.5
+    assert abs(det.area - np.pi * 20 ** 2) < 0.03 * np.pi * 20 ** 2
+    wall = algorithm1(img, rank=1)
+    assert wall.area == 80 * 640
+    assert abs(wall.v - (400 + 479) / 2) < 1e-9
+
+
+def test_rgb_and_bgr_give_the_same_grey():
+    g = scene()
+    rgb = np.dstack([g, g, g])
+    rgb[..., 0] = np.clip(g.astype(int) + 10, 0, 255)      # not grey: channel order matters
+    assert np.array_equal(to_gray(rgb, 'rgb8'), to_gray(rgb[..., ::-1].copy(), 'bgr8'))
+    assert np.array_equal(to_gray(g, 'mono8'), g)
+    with pytest.raises(ValueError):
+        to_gray(g, 'rgba8')
+
+
+def test_4_vs_8_connectivity_on_diagonal_pixels():
+    img = np.full((20, 20), 255, np.uint8)
+    for i in range(5):                     # a diagonal line of 5 dark pixels
+        img[5 + i, 5 + i] = 0
+    a4, _ = dark_areas(img, 0.5, 4)
+    a8, _ = dark_areas(img, 0.5, 8)
+    assert sorted(a4.tolist()) == [1, 1, 1, 1, 1]
+    assert a8.tolist() == [5]
+    assert algorithm1(img, connectivity=8, rank=1).area == 5
+    assert algorithm1(img, connectivity=4, rank=1).area == 1
+    assert not algorithm1(img, connectivity=8, rank=2).found
+    assert algorithm1(img, connectivity=4, rank=5).found
+
+
+def test_level_edge_cases():
+    img = np.array([[0, 127, 128, 255]] * 3, np.uint8)
+    # level 0: only pure black is dark (K = grey > 0)
+    a, _ = dark_areas(img, 0.0, 8)
+    assert a.tolist() == [3]
+    # level 0.5 = 127.5: 127 is dark, 128 is not
+    a, c = dark_areas(img, 0.5, 8)
+    assert a.tolist() == [6] and abs(c[0][0] - 0.5) < 1e-9
+    # a level exactly on a pixel value: K = grey > level, so that pixel is dark
+    a, _ = dark_areas(img, 128 / 255.0, 8)
+    assert a.tolist() == [9]
+    # level 1: nothing is above full scale, the whole image is one dark area
+    a, c = dark_areas(img, 1.0, 8)
+    assert a.tolist() == [12]
+    # the definition, pixel by pixel, for many levels
+    rng = np.random.default_rng(0)
+    g = rng.integers(0, 256, (30, 40), dtype=np.uint8)
+    for level in np.linspace(0, 1, 23):
+        F = ~(g > level * 255)
+        a, _ = dark_areas(g, level, 8)
+        assert a.sum() == F.sum()
+
+
+def test_min_area_and_not_found():
+    img = scene()
+    det = algorithm1(img, rank=2, min_area=26)     # the 5x5 square no longer qualifies
+    assert det.num_areas == 2 and det.found
+    det = algorithm1(img, rank=3, min_area=26)
+    assert not det.found and det.num_areas == 2
+    blank = np.full((480, 640), 255, np.uint8)
+    det = algorithm1(blank)
+    assert not det.found and det.num_areas == 0
+
+
+def test_nearest_selection_survives_a_rank_change():
+    """When a new large dark area appears (the tracker moved), rank 2 jumps to it;
+    'nearest' keeps the target."""
+    p = DetectorParams({'selection': 'nearest', 'area_min': 500, 'area_max': 5000})
+    det = TargetDetector(p)
+    first = det.detect(scene(disc=(300, 200)))
+    assert first.found and abs(first.u - 300) < 0.5
+    img = scene(disc=(310, 205))
+    img[0:60, :] = 40                                      # a second wall band appears
+    assert algorithm1(img, rank=2).area == 60 * 640        # rank 2 is now a wall
+    d = det.detect(img)
+    assert d.found and abs(d.u - 310) < 0.5 and abs(d.v - 205) < 0.5
+    # a jump beyond max_jump is not followed
+    far = det.detect(scene(disc=(600, 300)))
+    assert not far.found
+
+
+@pytest.mark.parametrize('params, name', [
+    ({'level': 1.5}, '~level'), ({'connectivity': 6}, '~connectivity'),
+    ({'rank': 0}, '~rank'), ({'rank': 2.5}, '~rank'), ({'min_area': -1}, '~min_area'),
+    ({'selection': 'best'}, '~selection'), ({'thresh': 1}, '~thresh'),
+])
+def test_bad_detector_params_are_named(params, name):
+    with pytest.raises(ConfigError) as e:
+        DetectorParams(params)
+    assert name in str(e.value)

@@ -1,0 +1,87 @@
+"""The paper's Eq. (1) and the pinhole transform (no ROS master)."""
+import math
+
+import numpy as np
+import pytest
+
+from vision_tracking.geometry import rpy_to_matrix
+from vision_tracking.perception.transform import (PinholeTransform, ScaleTransform,
+                                                  intersect_plane)
+from vision_tracking.sim.sensors import R_BASE_OPTICAL, CameraModel
+
+
+def test_scale_mode_reproduces_eq1_worked_by_hand():
+    t = ScaleTransform()
+    # 32 / 3780 = 0.0084656 m per pixel
+    assert t.k == pytest.approx(0.008465608, rel=1e-6)
+    # d_p = (10, 20) px -> d_r = (0.084656, -0.169312) m
+    assert t.displacement(10, 20) == pytest.approx([0.0846561, -0.1693122], abs=1e-6)
+    # a trajectory: frames at (200, 330), (210, 330), (210, 310), (195.5, 312)
+    p1 = t.desired(200, 330)
+    assert p1 == pytest.approx([-2.3744, -0.6065, 2.68734])
+    p2 = t.desired(210, 330)           # +10 px right: +0.084656 m in x
+    assert p2 == pytest.approx([-2.289744, -0.6065, 2.68734], abs=1e-6)
+    p3 = t.desired(210, 310)           # -20 px down (i.e. up the image): +0.169312 m in y
+    assert p3 == pytest.approx([-2.289744, -0.437188, 2.68734], abs=1e-6)
+    p4 = t.desired(195.5, 312)         # -14.5 px, +2 px: -0.122751, -0.016931
+    assert p4 == pytest.approx([-2.412495, -0.454119, 2.68734], abs=1e-6)
+    # the target position: offset from the image centre (319.5, 239.5)
+    assert t.target(319.5 + 100, 239.5 - 50) == pytest.approx(
+        [-2.3744 + 0.8465608, -0.6065 + 0.4232804, 0.3], abs=1e-6)
+    t.reset()
+    assert t.desired(0, 0) == pytest.approx([-2.3744, -0.6065, 2.68734])
+
+
+def _camera_pose(pos, roll=0.0, pitch=0.0, yaw=math.pi / 2):
+    """Optical frame pose in map of a downward camera on a body at ``pos``."""
+    R_body = rpy_to_matrix(roll, pitch, yaw)
+    return R_body @ R_BASE_OPTICAL, np.asarray(pos, dtype=float)
+
+
+@pytest.mark.parametrize('altitude', [1.0, 2.7, 5.0])
+@pytest.mark.parametrize('tilt', [(0.0, 0.0), (math.radians(5), 0.0), (0.0, math.radians(5)),
+                                  (math.radians(-5), math.radians(5))])
+def test_pinhole_recovers_a_ground_point_within_1cm(altitude, tilt):
+    cam = CameraModel(640, 480, math.radians(100))
+    R, t = _camera_pose([-2.0, -0.5, altitude], *tilt)
+    for ground in ([-2.3, -0.2, 0.0], [-1.2, -1.1, 0.0], [-2.0, -0.5, 0.0]):
+        p_opt = R.T @ (np.array(ground) - t)
+        u, v = cam.project(p_opt)
+        assert 0 <= u < 640 and 0 <= v < 480
+        # detections are reported to 0.01 px at best: round to be realistic
+        u, v = round(u, 2), round(v, 2)
+        got = PinholeTransform(target_height=0.0).target(cam.K, R, t, u, v)
+        assert np.linalg.norm(got - ground) < 0.01, (got, ground)
+
+
+def test_scale_mode_is_wrong_away_from_its_altitude_pinhole_is_not():
+    """Why the pinhole mode exists: Eq. (1)'s 8.47 mm/px is right near 2.27 m above the
+    target plane with fx = 268.5 only."""
+    cam = CameraModel(640, 480, math.radians(100))
+    err = {}
+    for altitude in (1.0, 5.0):
+        R, t = _camera_pose([0.0, 0.0, altitude])
+        a, b = np.array([0.5, 0.3, 0.0]), np.array([-0.4, -0.2, 0.0])
+        ua, va = cam.project(R.T @ (a - t))
+        ub, vb = cam.project(R.T @ (b - t))
+        s = ScaleTransform()
+        d = s.displacement(ub - ua, vb - va)
+        err[altitude] = abs(np.linalg.norm(d) - np.linalg.norm((b - a)[:2]))
+        pin = PinholeTransform(target_height=0.0)
+        dp = pin.target(cam.K, R, t, ub, vb) - pin.target(cam.K, R, t, ua, va)
+        assert np.linalg.norm(dp - (b - a)) < 1e-6
+    assert err[1.0] > 0.3 and err[5.0] > 0.5
+
+
+def test_pinhole_rejects_rays_that_miss_the_plane():
+    K = CameraModel(640, 480, math.radians(100)).K
+    with pytest.raises(ValueError):
+        intersect_plane(K, np.eye(3), [0, 0, 1.0], 319.5, 239.5, 0.0)  # looks up (+z)
+
+
+def test_pinhole_desired_path_modes():
+    rel = PinholeTransform(desired_path='relative')
+    assert rel.desired([1.0, 2.0, 0.3]) == pytest.approx([-2.3744, -0.6065, 2.68734])
+    assert rel.desired([1.5, 1.0, 0.3]) == pytest.approx([-1.8744, -1.6065, 2.68734])
+    above = PinholeTransform(desired_path='above')
+    assert above.desired([1.5, 1.0, 0.3]) == pytest.approx([1.5, 1.0, 2.68734])

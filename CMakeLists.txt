@@ -1,14 +1,21 @@
 cmake_minimum_required(VERSION 3.0.2)
 project(vision_tracking)
 
-find_package(catkin REQUIRED COMPONENTS std_msgs geometry_msgs sensor_msgs nav_msgs)
+find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msgs
+  sensor_msgs nav_msgs)
 
 catkin_python_setup()
 
-catkin_package(CATKIN_DEPENDS std_msgs geometry_msgs sensor_msgs nav_msgs)
+add_message_files(FILES TargetDetection.msg)
+generate_messages(DEPENDENCIES std_msgs)
+
+catkin_package(CATKIN_DEPENDS message_runtime std_msgs geometry_msgs sensor_msgs nav_msgs)
 
 catkin_install_python(PROGRAMS
   scripts/sim_bridge
+  scripts/target_detector
+  scripts/target_localizer
+  scripts/target_driver
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(DIRECTORY launch config rviz
@@ -17,4 +24,5 @@ install(DIRECTORY launch config rviz
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   add_rostest(test/rostest/sim_topics.test)
+  add_rostest(test/rostest/perception.test)
 endif()

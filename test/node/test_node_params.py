@@ -1,39 +1,11 @@
 """A bad parameter stops sim_bridge at start with a message naming it.
 
 Runs the real node against a private rosmaster on a free port (no roslaunch)."""
-import os
-import socket
 import subprocess
-import sys
-import time
 
 import pytest
 
-ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), '..', '..'))
-
-
-def _free_port():
-    with socket.socket() as s:
-        s.bind(('127.0.0.1', 0))
-        return s.getsockname()[1]
-
-
-@pytest.fixture(scope='module')
-def master():
-    port = _free_port()
-    env = dict(os.environ, ROS_MASTER_URI='http://127.0.0.1:%d' % port)
-    proc = subprocess.Popen(['rosmaster', '--core', '-p', str(port)], env=env,
-                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    deadline = time.time() + 20
-    while time.time() < deadline:
-        try:
-            socket.create_connection(('127.0.0.1', port), timeout=0.5).close()
-            break
-        except OSError:
-            time.sleep(0.1)
-    yield env
-    proc.terminate()
-    proc.wait(10)
+from conftest import free_port, node_cmd
 
 
 @pytest.mark.parametrize('arg, name', [
@@ -43,10 +15,25 @@ def master():
     ('_max_rtf:=-1', '~max_rtf'),
 ])
 def test_sim_bridge_stops_on_bad_parameter(master, arg, name):
-    cmd = [sys.executable, os.path.join(ROOT, 'scripts', 'sim_bridge'), arg,
-           '__name:=sim_bridge_%d' % _free_port()]
+    cmd = node_cmd('sim_bridge', arg, '__name:=sim_bridge_%d' % free_port())
     proc = subprocess.run(cmd, env=master, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                           timeout=60, text=True)
     assert proc.returncode != 0
     assert name in proc.stdout, proc.stdout
     assert 'bad parameter' in proc.stdout
+
+
+@pytest.mark.parametrize('script, arg, name', [
+    ('target_detector', '_level:=1.7', '~level'),
+    ('target_detector', '_connectivity:=6', '~connectivity'),
+    ('target_detector', '_colour:=red', '~colour'),
+    ('target_localizer', '_transform:=affine', '~transform'),
+    ('target_driver', '_path:=spiral', '~path'),
+    ('target_driver', '_speed:=-1', '~speed'),
+])
+def test_nodes_stop_on_bad_parameter(master, script, arg, name):
+    proc = subprocess.run(node_cmd(script, arg, '__name:=%s_%d' % (script, free_port())),
+                          env=master, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                          timeout=60, text=True)
+    assert proc.returncode != 0
+    assert name in proc.stdout and 'bad parameter' in proc.stdout, proc.stdout

@@ -64,6 +64,17 @@ def to_gray(img, encoding):
     raise ValueError('unsupported encoding %r' % encoding)
 
 
+def to_rgb(img, encoding):
+    """A new RGB (H, W, 3) uint8 copy of an rgb8 / bgr8 / mono8 image."""
+    if encoding == 'rgb8':
+        return img.copy()
+    if encoding == 'bgr8':
+        return np.ascontiguousarray(img[..., ::-1])
+    if encoding == 'mono8':
+        return np.dstack([img, img, img])
+    raise ValueError('unsupported encoding %r' % encoding)
+
+
 def dark_areas(gray, level, connectivity):
     """Steps 2-5: (areas (M,), centroids (M, 2) as (u, v)) of the dark areas of F.
 

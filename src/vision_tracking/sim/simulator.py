@@ -232,7 +232,8 @@ class Simulator(object):
                                         b['drift_tau'], self.rngs[role, 'baro'])
         self._due = {}
         for role in ROLES:
-            for s in self.cfg.roles[role]['sensors'] + ['ground_truth']:
+            # ground truth first: its tf then precedes the images of the same stamp
+            for s in ['ground_truth'] + self.cfg.roles[role]['sensors']:
                 # step index at which it is next due: one period after the start
                 self._due[role, s] = self.cfg.physics_rate / self.cfg.rate(s)
 

@@ -1,0 +1,21 @@
+# The paper's parameters, one section per node (load this file in the tracker's
+# namespace: each section becomes that node's private parameters).
+target_detector:
+  level: 0.5          # binary threshold (fraction of full scale)
+  connectivity: 8     # 4 | 8
+  rank: 2             # R: the target is the 2nd largest dark area (the wall is the 1st)
+  min_area: 1         # px; the paper's text also calls a minimum size "connectivity"
+  selection: rank     # rank (the paper) | nearest (survives a moving tracker)
+  area_min: 200       # px, nearest selection only
+  area_max: 20000     # px, nearest selection only
+  max_jump: 80.0      # px, nearest selection only
+target_localizer:
+  transform: scale    # scale: Eq. (1) | pinhole: camera_info + tf
+  tf_scale: 32.0      # TF_scale: 2.5 cm in the image for 0.8 m real
+  tf_resolution: 3780.0   # TF_resolution, px/m (96 dpi)
+  initial_position: [-2.3744, -0.6065, 2.68734]   # m, the tracker's initial position
+  target_height: 0.3  # m, the plane the target flies in (pinhole)
+  desired_path: relative   # relative (the paper) | above
+  map_frame: map
+  tf_timeout: 0.2     # s to wait for tf at a detection's stamp
+  max_path_length: 5000

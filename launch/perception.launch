@@ -1,0 +1,16 @@
+<launch>
+  <!-- Algorithm 1 and the coordinate transform in the tracker's namespace. -->
+  <arg name="ns" default="tracker" doc="the tracker's namespace"/>
+  <arg name="transform" default="scale" doc="scale (the paper's Eq. 1) | pinhole"/>
+  <arg name="config" default="$(find vision_tracking)/config/paper.yaml"
+       doc="parameters, one section per node"/>
+  <arg name="use_sim_time" default="true"/>
+  <param name="/use_sim_time" value="$(arg use_sim_time)"/>
+  <group ns="$(arg ns)">
+    <rosparam command="load" file="$(arg config)"/>
+    <node pkg="vision_tracking" type="target_detector" name="target_detector" output="screen"/>
+    <node pkg="vision_tracking" type="target_localizer" name="target_localizer" output="screen">
+      <param name="transform" value="$(arg transform)"/>
+    </node>
+  </group>
+</launch>

@@ -1,0 +1,19 @@
+<launch>
+  <!-- Moves the target along a path (config/target.yaml). -->
+  <arg name="ns" default="target"/>
+  <arg name="path" default="rectangle" doc="rectangle | circle | figure8 | waypoints | teleop"/>
+  <arg name="speed" default="0.3" doc="m/s"/>
+  <arg name="repeats" default="1"/>
+  <arg name="start_delay" default="2.0" doc="s of sim time before moving"/>
+  <arg name="config" default="$(find vision_tracking)/config/target.yaml"/>
+  <arg name="use_sim_time" default="true"/>
+  <param name="/use_sim_time" value="$(arg use_sim_time)"/>
+  <node pkg="vision_tracking" type="target_driver" name="target_driver" ns="$(arg ns)"
+        output="screen">
+    <rosparam command="load" file="$(arg config)"/>
+    <param name="path" value="$(arg path)"/>
+    <param name="speed" value="$(arg speed)"/>
+    <param name="repeats" value="$(arg repeats)"/>
+    <param name="start_delay" value="$(arg start_delay)"/>
+  </node>
+</launch>

@@ -1,0 +1,33 @@
+"""Helpers shared by the nodes: reading and checking ~params."""
+import sys
+
+import rospy
+
+from vision_tracking.config import ConfigError
+
+
+def private_params(known, name):
+    """The node's ~params as a dict; an unknown key stops the node naming it."""
+    params = rospy.get_param('~', {})
+    for k in params:
+        if k not in known:
+            fail(name, ConfigError('~%s is not a parameter of %s (known: %s)'
+                                   % (k, name, ', '.join(sorted(known)))))
+    return params
+
+
+def fail(name, error):
+    """Log a bad parameter and stop the node (exit status 2)."""
+    rospy.logfatal('%s: bad parameter: %s' % (name, error))
+    sys.exit(2)
+
+
+def start(name, factory):
+    """init_node, build the node object with ``factory()``, stop on ConfigError, spin."""
+    rospy.init_node(name)
+    try:
+        node = factory()
+    except ConfigError as e:
+        fail(name, e)
+    rospy.spin()
+    return node

@@ -1,0 +1,68 @@
+"""target_detector: the paper's Algorithm 1 on each camera image.
+
+Subscribes: downward_cam/camera/image (sensor_msgs/Image: rgb8, bgr8 or mono8)
+Publishes:  target_detection (vision_tracking/TargetDetection), the image's stamp and frame
+            ~debug_image (sensor_msgs/Image rgb8): the image with a red cross on the
+            target (the paper's Fig. 4), rendered only while someone subscribes
+Params (config/paper.yaml, section target_detector):
+  ~level (float, 0.5)        binary threshold, fraction of full scale in [0, 1]
+  ~connectivity (int, 8)     4 or 8
+  ~rank (int, 2)             R: the target is the R-th largest dark area
+  ~min_area (int, 1)         px, smallest area that qualifies (the paper's other
+                             "connectivity")
+  ~selection (str, rank)     rank (the paper) | nearest: among areas in
+                             [~area_min, ~area_max] px, the one nearest the previous
+                             detection within ~max_jump px (survives a moving tracker)
+  ~area_min (200), ~area_max (20000), ~max_jump (80.0 px)
+A malformed image (other encoding, size not matching the data, empty) is logged
+(throttled) and dropped; no target gives found = false.
+"""
+import rospy
+from sensor_msgs.msg import Image
+
+from vision_tracking import conversions as conv
+from vision_tracking.msg import TargetDetection
+from vision_tracking.nodes.common import private_params, start
+from vision_tracking.perception.detector import (DEFAULTS, DetectorParams, TargetDetector,
+                                                 draw_cross, to_gray, to_rgb)
+
+
+class DetectorNode(object):
+
+    def __init__(self):
+        params = private_params(DEFAULTS, 'target_detector')
+        self.detector = TargetDetector(DetectorParams(params))
+        self.dropped = 0
+        self.last_stamp = None
+        self.pub = rospy.Publisher('target_detection', TargetDetection, queue_size=10)
+        self.debug = rospy.Publisher('~debug_image', Image, queue_size=1)
+        self.sub = rospy.Subscriber('downward_cam/camera/image', Image, self.on_image,
+                                    queue_size=1, buff_size=2 ** 24)
+
+    def on_image(self, msg):
+        try:
+            img, enc = conv.msg_to_image(msg)
+        except conv.ImageError as e:
+            self.dropped += 1
+            rospy.logwarn_throttle(5.0, 'target_detector: image dropped (%s); %d so far'
+                                   % (e, self.dropped))
+            return
+        if self.last_stamp is not None and msg.header.stamp < self.last_stamp:
+            rospy.logwarn('target_detector: time went backwards, detector reset')
+            self.detector.reset()
+        self.last_stamp = msg.header.stamp
+        det = self.detector.detect(to_gray(img, enc))
+        out = TargetDetection()
+        out.header = msg.header
+        out.found = det.found
+        out.u, out.v, out.area, out.num_areas = det.u, det.v, det.area, det.num_areas
+        self.pub.publish(out)
+        if self.debug.get_num_connections() > 0:
+            rgb = to_rgb(img, enc)
+            if det.found:
+                draw_cross(rgb, det.u, det.v)
+            self.debug.publish(conv.image_to_msg(rgb, 'rgb8', msg.header))
+
+
+def main():
+    start('target_detector', DetectorNode)

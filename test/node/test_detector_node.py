@@ -1,0 +1,74 @@
+"""target_detector never dies on a malformed image: it logs, drops it and goes on."""
+import subprocess
+import time
+
+import numpy as np
+import pytest
+
+from conftest import node_cmd
+
+
+@pytest.fixture(scope='module')
+def detector(master):
+    import rospy
+    proc = subprocess.Popen(node_cmd('target_detector', '__ns:=/cam_test'), env=master,
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    rospy.init_node('test_detector_node', anonymous=True, disable_signals=True)
+    yield proc
+    if proc.poll() is None:
+        proc.terminate()
+        proc.communicate(timeout=10)
+
+
+def _image(enc, h, w, data, step=None):
+    from sensor_msgs.msg import Image
+    m = Image()
+    m.encoding, m.height, m.width = enc, h, w
+    ch = 1 if enc == 'mono8' else 3
+    m.step = step if step is not None else w * ch
+    m.data = bytes(data)
+    return m
+
+
+def test_bad_images_are_dropped_and_good_ones_detected(detector):
+    import rospy
+    from sensor_msgs.msg import Image
+    from vision_tracking.msg import TargetDetection
+    got = []
+    sub = rospy.Subscriber('/cam_test/target_detection', TargetDetection, got.append,
+                           queue_size=50)
+    pub = rospy.Publisher('/cam_test/downward_cam/camera/image', Image, queue_size=50)
+    deadline = time.time() + 30
+    while (pub.get_num_connections() == 0 or sub.get_num_connections() == 0) \
+            and time.time() < deadline:
+        time.sleep(0.1)
+    good = np.full((48, 64), 220, np.uint8)
+    good[40:, :] = 10                       # wall band
+    good[10:20, 20:30] = 10                 # target square, centroid (24.5, 14.5)
+    bad = [
+        _image('rgba8', 48, 64, b'\0' * 48 * 64 * 4, step=64 * 4),   # unsupported encoding
+        _image('32FC1', 48, 64, b'\0' * 48 * 64 * 4, step=64 * 4),
+        _image('rgb8', 48, 64, b'\0' * 100),                         # data too short
+        _image('mono8', 48, 64, b'\0' * 48 * 64, step=10),           # step < width
+        _image('mono8', 0, 0, b''),                                  # empty
+    ]
+    for m in bad:
+        pub.publish(m)
+        time.sleep(0.05)
+    for enc in ('mono8', 'rgb8', 'bgr8'):
+        data = good if enc == 'mono8' else np.dstack([good] * 3)
+        pub.publish(_image(enc, 48, 64, data.tobytes()))
+        time.sleep(0.1)
+    blank = np.full((48, 64), 220, np.uint8)
+    pub.publish(_image('mono8', 48, 64, blank.tobytes()))
+    deadline = time.time() + 10
+    while len(got) < 4 and time.time() < deadline:
+        time.sleep(0.05)
+    assert detector.poll() is None, 'the detector died'
+    assert len(got) == 4, 'bad images must be dropped, good ones detected'
+    for d in got[:3]:
+        assert d.found and abs(d.u - 24.5) < 1e-6 and abs(d.v - 14.5) < 1e-6 and d.area == 100
+    assert not got[3].found and got[3].num_areas == 0
+    detector.terminate()
+    out = detector.communicate(timeout=10)[0]
+    assert 'image dropped' in out, out

@@ -16,6 +16,7 @@ catkin_install_python(PROGRAMS
   scripts/target_detector
   scripts/target_localizer
   scripts/target_driver
+  scripts/offline_algorithm1
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(DIRECTORY launch config rviz

@@ -6,14 +6,14 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
 SYS_PY=/usr/bin/python3
 VENV="$ROOT/.venv"
-WS="$ROOT/.build/ws"
+WS="$ROOT/build/ws"
 
 APT_PKGS=(
   ros-core-dev catkin python3-catkin-pkg python3-rospy python3-rostest python3-rosbag
   python3-roslaunch python3-rosmaster python3-rostopic python3-tf2-ros python3-tf2-msgs
   python3-std-msgs python3-geometry-msgs python3-sensor-msgs python3-nav-msgs
   python3-diagnostic-msgs python3-visualization-msgs python3-rosgraph-msgs
-  python3-yaml python3-venv python3-pip rviz xvfb xauth libegl1 libgl1-mesa-dri
+  rosbash python3-yaml python3-venv python3-pip rviz xvfb xauth libegl1 libgl1-mesa-dri
   cmake g++ make
 )
 
@@ -55,13 +55,13 @@ step_build() {
   mkdir -p "$WS/src"
   ln -sfn "$ROOT" "$WS/src/vision_tracking"
   (cd "$WS" && catkin_make -DPYTHON_EXECUTABLE="$VENV/bin/python" \
-     -DCATKIN_ENABLE_TESTING=ON -DCMAKE_BUILD_TYPE=Release > "$ROOT/.build/catkin_make.log" 2>&1) \
-    || { tail -40 "$ROOT/.build/catkin_make.log"; echo "setup: catkin_make failed"; exit 1; }
+     -DCATKIN_ENABLE_TESTING=ON -DCMAKE_BUILD_TYPE=Release > "$ROOT/build/catkin_make.log" 2>&1) \
+    || { tail -40 "$ROOT/build/catkin_make.log"; echo "setup: catkin_make failed"; exit 1; }
 }
 
 steps=("$@")
 [ ${#steps[@]} -gt 0 ] || steps=(apt venv build)
-mkdir -p "$ROOT/.build"
+mkdir -p "$ROOT/build"
 for s in "${steps[@]}"; do
   case "$s" in
     apt) step_apt ;;

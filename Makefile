@@ -27,4 +27,4 @@ bench: build
 	./env.sh python bench/bench.py
 
 clean:
-	rm -rf build
+	rm -rf .build

@@ -5,16 +5,16 @@
 # A ROS_MASTER_URI set by the caller is kept, so runs can live side by side on ports.
 _vt_root="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 _vt_master="${ROS_MASTER_URI:-}"
-if [ ! -f "$_vt_root/build/ws/devel/setup.bash" ]; then
+if [ ! -f "$_vt_root/.build/ws/devel/setup.bash" ]; then
   echo "env.sh: not built yet; run 'make build' first" >&2
   return 1 2>/dev/null || exit 1
 fi
 # shellcheck disable=SC1091
-source "$_vt_root/build/ws/devel/setup.bash"
+source "$_vt_root/.build/ws/devel/setup.bash"
 export ROS_MASTER_URI="${_vt_master:-${ROS_MASTER_URI:-http://localhost:11311}}"
 export VIRTUAL_ENV="$_vt_root/.venv"
 export PATH="$VIRTUAL_ENV/bin:$PATH"
-export ROS_HOME="${ROS_HOME:-$_vt_root/build/ros_home}"
+export ROS_HOME="${ROS_HOME:-$_vt_root/.build/ros_home}"
 export PYTHONDONTWRITEBYTECODE=1
 unset _vt_master
 if [ "${BASH_SOURCE[0]}" = "$0" ]; then

@@ -6,7 +6,7 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
 SYS_PY=/usr/bin/python3
 VENV="$ROOT/.venv"
-WS="$ROOT/build/ws"
+WS="$ROOT/.build/ws"
 
 APT_PKGS=(
   ros-core-dev catkin python3-catkin-pkg python3-rospy python3-rostest python3-rosbag
@@ -52,16 +52,26 @@ step_bench_deps() {
 }
 
 step_build() {
+  # The package dir in the workspace links each top-level entry of this checkout but
+  # not .build/.venv/.git: a link to the whole checkout would contain the workspace
+  # itself, and rosrun / roslaunch's file search would loop through it.
+  local pkg="$WS/src/vision_tracking"
   mkdir -p "$WS/src"
-  ln -sfn "$ROOT" "$WS/src/vision_tracking"
+  [ -L "$pkg" ] && rm -f "$pkg"
+  mkdir -p "$pkg"
+  find "$pkg" -maxdepth 1 -type l -delete
+  for entry in "$ROOT"/* "$ROOT"/.ci; do
+    case "$(basename "$entry")" in output) continue ;; esac
+    [ -e "$entry" ] && ln -sfn "$entry" "$pkg/$(basename "$entry")"
+  done
   (cd "$WS" && catkin_make -DPYTHON_EXECUTABLE="$VENV/bin/python" \
-     -DCATKIN_ENABLE_TESTING=ON -DCMAKE_BUILD_TYPE=Release > "$ROOT/build/catkin_make.log" 2>&1) \
-    || { tail -40 "$ROOT/build/catkin_make.log"; echo "setup: catkin_make failed"; exit 1; }
+     -DCATKIN_ENABLE_TESTING=ON -DCMAKE_BUILD_TYPE=Release > "$ROOT/.build/catkin_make.log" 2>&1) \
+    || { tail -40 "$ROOT/.build/catkin_make.log"; echo "setup: catkin_make failed"; exit 1; }
 }
 
 steps=("$@")
 [ ${#steps[@]} -gt 0 ] || steps=(apt venv build)
-mkdir -p "$ROOT/build"
+mkdir -p "$ROOT/.build"
 for s in "${steps[@]}"; do
   case "$s" in
     apt) step_apt ;;

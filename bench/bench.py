@@ -4,6 +4,9 @@
   python bench/bench.py [--only sim,...] [--sim-seconds S] [--out DIR]
 
 Sections:
+  perception  Algorithm 1 per 640x480 frame (median, p95) against a scipy.ndimage.label
+        implementation of the same algorithm on the same frames; latency from an
+        image to its target_position (p95, wall time) in the running system.
   sim   real-time factor of the headless simulator with the tracker's sensors at their
         default rates, and what each part costs per simulated second; ours (raster
         camera) against PyBullet's plain TinyRenderer camera (and EGL when it loads).
@@ -18,7 +21,8 @@ import time
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), '..'))
 sys.path.insert(0, os.path.join(ROOT, 'src'))
 
-TARGETS = {'sim_rtf': 2.0}
+TARGETS = {'sim_rtf': 2.0, 'detector_median_ms': 1.0, 'detector_speedup': 3.0,
+           'latency_p95_ms': 10.0}
 
 
 def bench_sim(seconds, renderer):
@@ -113,7 +117,130 @@ def section_sim(args, results):
     results['sim'] = {'core': runs, 'node_rtf': {'raster': node[0], 'tiny': node[1]}}
 
 
-SECTIONS = {'sim': section_sim}
+def sim_frames(n_seconds=10.0):
+    """Camera frames of the target flying its rectangle under the tracker (RGB)."""
+    sys.path.insert(0, os.path.join(ROOT, 'test', 'unit'))
+    from sim_helpers import fly_target, make_sim
+    from vision_tracking.paths import PathFollower, rectangle
+    sim = make_sim(tracker={'sensors': ['camera']})
+    try:
+        return [f[1] for f in fly_target(sim, PathFollower(rectangle((-2.4, -0.2), (2.0, 1.6)),
+                                                           0.5, 0.3), n_seconds)]
+    finally:
+        sim.close()
+
+
+def scipy_algorithm1(rgb, level=0.5, rank=2, min_area=1):
+    """Baseline: the same Algorithm 1 with numpy and scipy.ndimage.label (8-connected)."""
+    import numpy as np
+    from scipy import ndimage
+    gray = np.rint(rgb @ np.array([0.299, 0.587, 0.114])).astype(np.uint8)
+    F = ~(gray > level * 255)
+    labels, n = ndimage.label(F, structure=np.ones((3, 3), bool))
+    sizes = np.bincount(labels.ravel())[1:]
+    keep = np.nonzero(sizes >= min_area)[0]
+    if len(keep) < rank:
+        return None
+    i = keep[np.argsort(-sizes[keep], kind='stable')][rank - 1]
+    vv, uu = np.nonzero(labels == i + 1)
+    return uu.mean(), vv.mean(), sizes[i]
+
+
+def time_each(fn, frames, repeat=3):
+    import numpy as np
+    ts = []
+    for _ in range(repeat):
+        for f in frames:
+            t = time.perf_counter()
+            fn(f)
+            ts.append(time.perf_counter() - t)
+    return float(np.median(ts) * 1e3), float(np.percentile(ts, 95) * 1e3)
+
+
+def bench_latency(seconds=20.0):
+    """Wall latency from an image's arrival to its target_position's, seen by one
+    subscriber of both, with sim + perception (pinhole) + target driver running."""
+    import subprocess
+    import threading
+    import numpy as np
+    port = free_port()
+    env = dict(os.environ, ROS_MASTER_URI='http://127.0.0.1:%d' % port)
+    os.environ['ROS_MASTER_URI'] = env['ROS_MASTER_URI']
+    launch = subprocess.Popen(['roslaunch', '-p', str(port), 'vision_tracking',
+                               'perception_bench.launch'], env=env,
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        import rosgraph
+        import rospy
+        from geometry_msgs.msg import PointStamped
+        from sensor_msgs.msg import Image
+        deadline = time.time() + 60
+        while time.time() < deadline:     # the launch must have set use_sim_time first
+            try:
+                if rosgraph.Master('/bench').hasParam('/use_sim_time'):
+                    break
+            except Exception:
+                pass
+            time.sleep(0.2)
+        rospy.init_node('bench_latency', disable_signals=True)
+        lock = threading.Lock()
+        img_t, pos_t = {}, {}
+
+        def on_img(m):
+            with lock:
+                img_t[m.header.stamp.to_nsec()] = time.perf_counter()
+
+        def on_pos(m):
+            with lock:
+                pos_t[m.header.stamp.to_nsec()] = time.perf_counter()
+        rospy.Subscriber('/tracker/downward_cam/camera/image', Image, on_img, queue_size=5,
+                         buff_size=2 ** 24)
+        rospy.Subscriber('/tracker/target_position', PointStamped, on_pos, queue_size=50)
+        t_end = time.time() + 120
+        while time.time() < t_end and rospy.get_time() < seconds:
+            time.sleep(0.2)
+        with lock:
+            lat = [1e3 * (pos_t[k] - img_t[k]) for k in pos_t if k in img_t]
+        return (float(np.median(lat)), float(np.percentile(lat, 95)), len(lat)) if lat \
+            else (float('nan'), float('nan'), 0)
+    finally:
+        launch.terminate()
+        launch.wait(30)
+
+
+def section_perception(args, results):
+    import numpy as np
+    from vision_tracking.perception.detector import algorithm1, to_gray
+    frames = sim_frames()
+    ours = lambda f: algorithm1(to_gray(f, 'rgb8'), 0.5, 8, 2, 1)
+    agree = 0
+    for f in frames:
+        a, b = ours(f), scipy_algorithm1(f)
+        agree += bool(a.found and b is not None and abs(a.u - b[0]) < 1e-6
+                      and abs(a.v - b[1]) < 1e-6 and a.area == b[2])
+    o_med, o_p95 = time_each(ours, frames)
+    s_med, s_p95 = time_each(scipy_algorithm1, frames, repeat=1)
+    print('\n== perception: Algorithm 1 on %d frames 640x480 rgb8 (level 0.5, 8-connected, '
+          'R 2); both agree on %d of %d' % (len(frames), agree, len(frames)))
+    print('  %-28s%18s%26s' % ('ms per frame', 'ours (cv2 BBDT)', 'scipy.ndimage (baseline)'))
+    print('  %-28s%18.3f%26.3f' % ('median', o_med, s_med))
+    print('  %-28s%18.3f%26.3f' % ('p95', o_p95, s_p95))
+    speed = s_med / o_med
+    ok = o_med <= TARGETS['detector_median_ms'] and speed >= TARGETS['detector_speedup']
+    print('  target: median <= %.1f ms and >= %.0fx faster: %s (%.3f ms, %.1fx)'
+          % (TARGETS['detector_median_ms'], TARGETS['detector_speedup'],
+             'MET' if ok else 'NOT MET', o_med, speed))
+    med, p95, n = bench_latency()
+    ok = p95 <= TARGETS['latency_p95_ms']
+    print('  latency image -> target_position (wall, %d frames): median %.2f ms, p95 %.2f ms; '
+          'target p95 <= %.0f ms: %s' % (n, med, p95, TARGETS['latency_p95_ms'],
+                                         'MET' if ok else 'NOT MET'))
+    results['perception'] = {'frames': len(frames), 'agree': agree,
+                             'ours_ms': [o_med, o_p95], 'scipy_ms': [s_med, s_p95],
+                             'latency_ms': {'median': med, 'p95': p95, 'n': n}}
+
+
+SECTIONS = {'sim': section_sim, 'perception': section_perception}
 
 
 def main():

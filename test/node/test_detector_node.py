@@ -27,7 +27,37 @@ def _image(enc, h, w, data, step=None):
     ch = 1 if enc == 'mono8' else 3
     m.step = step if step is not None else w * ch
     m.data = bytes(data)
+    m.header.frame_id = 'bad_test'
     return m
+
+
+def test_debug_image_has_the_red_cross(detector):
+    import rospy
+    from sensor_msgs.msg import Image
+    got = []
+    sub = rospy.Subscriber('/cam_test/target_detector/debug_image', Image, got.append,
+                           queue_size=5)
+    pub = rospy.Publisher('/cam_test/downward_cam/camera/image', Image, queue_size=5)
+    deadline = time.time() + 30
+    while (pub.get_num_connections() == 0 or sub.get_num_connections() == 0) \
+            and time.time() < deadline:
+        time.sleep(0.1)
+    img = np.full((96, 128), 220, np.uint8)
+    img[80:, :] = 10
+    img[30:50, 40:60] = 10
+    for _ in range(3):
+        pub.publish(_image('mono8', 96, 128, img.tobytes()))
+        time.sleep(0.2)
+    deadline = time.time() + 10
+    while not got and time.time() < deadline:
+        time.sleep(0.05)
+    sub.unregister()
+    pub.unregister()
+    assert got and got[0].encoding == 'rgb8'
+    rgb = np.frombuffer(got[0].data, np.uint8).reshape(96, 128, 3)
+    red = (rgb[..., 0] == 255) & (rgb[..., 1] == 0) & (rgb[..., 2] == 0)
+    vv, uu = np.nonzero(red)
+    assert red.sum() > 20 and abs(uu.mean() - 49.5) < 1.5 and abs(vv.mean() - 39.5) < 1.5
 
 
 def test_bad_images_are_dropped_and_good_ones_detected(detector):
@@ -35,7 +65,8 @@ def test_bad_images_are_dropped_and_good_ones_detected(detector):
     from sensor_msgs.msg import Image
     from vision_tracking.msg import TargetDetection
     got = []
-    sub = rospy.Subscriber('/cam_test/target_detection', TargetDetection, got.append,
+    sub = rospy.Subscriber('/cam_test/target_detection', TargetDetection,
+                           lambda m: got.append(m) if m.header.frame_id == 'bad_test' else None,
                            queue_size=50)
     pub = rospy.Publisher('/cam_test/downward_cam/camera/image', Image, queue_size=50)
     deadline = time.time() + 30

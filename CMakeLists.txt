@@ -17,6 +17,8 @@ catkin_install_python(PROGRAMS
   scripts/target_localizer
   scripts/target_driver
   scripts/offline_algorithm1
+  scripts/scan_matcher
+  scripts/static_frames
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(DIRECTORY launch config rviz
@@ -26,4 +28,5 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   add_rostest(test/rostest/sim_topics.test)
   add_rostest(test/rostest/perception.test)
+  add_rostest(test/rostest/localization.test)
 endif()

@@ -3,6 +3,7 @@ from catkin_pkg.python_setup import generate_distutils_setup
 
 setup(**generate_distutils_setup(
     packages=['vision_tracking', 'vision_tracking.sim', 'vision_tracking.perception',
+              'vision_tracking.localization',
               'vision_tracking.nodes'],
     package_dir={'': 'src'},
 ))

@@ -1,0 +1,1 @@
+"""Localization: a 2D lidar scan matcher and an altitude filter."""

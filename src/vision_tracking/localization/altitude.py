@@ -1,0 +1,81 @@
+"""Altitude from the barometer (biased, drifting) fused with the sonar when it sees the
+floor: a two-state Kalman filter on (z, baro_bias).
+
+The barometer reads z + bias + noise with a bias of metres possible (hector's Gauss-Markov
+drift); the filter starts with bias = the mean of the first ``init_samples`` readings
+minus the initial z, i.e. it uses the barometer relative to its start value, and the sonar (when within its range and
+consistent with the estimate) pins z and lets the bias be estimated.
+"""
+import math
+
+import numpy as np
+
+
+class AltitudeFilter(object):
+    """z (m) in map. ``z0`` initial altitude; noise sigmas in m; ``q_z`` (m^2/s) random
+    walk of z, ``q_bias`` (m^2/s) of the bias; ``gate`` (m) sonar consistency gate."""
+
+    def __init__(self, z0, baro_noise=0.1, sonar_noise=0.01, q_z=0.001, q_bias=1e-5,
+                 gate=0.2, sonar_offset=0.07, init_samples=10):
+        self.z0 = float(z0)
+        self.init_samples = int(init_samples)
+        self.rb, self.rs = baro_noise ** 2, sonar_noise ** 2
+        self.q_z, self.q_b = q_z, q_bias
+        self.gate = gate
+        self.sonar_offset = sonar_offset
+        self.reset()
+
+    def reset(self):
+        self.x = None               # (z, bias)
+        self.P = None
+        self.t = None
+        self._init = []             # first readings, averaged into the start bias
+
+    @property
+    def z(self):
+        return self.z0 if self.x is None else float(self.x[0])
+
+    @property
+    def variance(self):
+        return 1.0 if self.P is None else float(self.P[0, 0])
+
+    def _predict(self, t):
+        if self.t is not None and t > self.t:
+            dt = t - self.t
+            self.P = self.P + np.diag([self.q_z * dt, self.q_b * dt])
+        self.t = t if self.t is None else max(self.t, t)
+
+    def _update(self, H, y, R):
+        S = H @ self.P @ H + R
+        K = self.P @ H / S
+        self.x = self.x + K * y
+        self.P = (np.eye(2) - np.outer(K, H)) @ self.P
+
+    def baro(self, t, z_baro):
+        """Take a barometer reading (m) at time ``t`` (s)."""
+        if not math.isfinite(z_baro):
+            return False
+        if self.x is None:
+            # the vehicle is at z0 when it starts: the bias is the mean start reading - z0
+            self._init.append(z_baro)
+            if len(self._init) >= self.init_samples:
+                n = len(self._init)
+                self.x = np.array([self.z0, float(np.mean(self._init)) - self.z0])
+                self.P = np.diag([1e-4, self.rb / n])
+                self.t = t
+            return True
+        self._predict(t)
+        self._update(np.array([1.0, 1.0]), z_baro - (self.x[0] + self.x[1]), self.rb)
+        return True
+
+    def sonar(self, t, r, tilt_cos=1.0, r_min=0.03, r_max=3.0):
+        """Take a sonar range (m): used when in range and within the gate of the estimate."""
+        if self.x is None or not math.isfinite(r) or not r_min < r < r_max:
+            return False
+        z_s = r * tilt_cos + self.sonar_offset
+        self._predict(t)
+        y = z_s - self.x[0]
+        if abs(y) > self.gate:
+            return False
+        self._update(np.array([1.0, 0.0]), y, self.rs)
+        return True

@@ -1,0 +1,336 @@
+"""A 2D lidar scan matcher: point-to-line Gauss-Newton against a point map.
+
+Each scan is levelled with the IMU's roll and pitch (so a tilted vehicle still sees
+the walls where they are), turned into 2D points in the yaw-only body frame, and matched
+against a map of points with normals built from earlier scans (scan-to-map, like
+hector_mapping, so there is no scan-to-scan drift): point-to-line residuals, Huber
+weights, a few Gauss-Newton iterations from a constant-velocity prediction. New map
+points are added at keyframes.
+
+It knows when it fails:
+  - too few valid returns (above the walls, the paper's SLAM failure),
+  - degenerate geometry: the information matrix has a direction the scan cannot fix
+    (a corridor); the pose is then updated only along the directions it can fix,
+  - a poor match (few inliers or a large residual).
+Failed scans do not touch the map. The covariance is sigma^2 (J^T W J)^-1 from the
+residuals: a real covariance, not hector's Hessian.
+
+Frames: ``map`` (REP-105) for poses; points in m; yaw in rad.
+"""
+import collections
+import math
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from vision_tracking.config import ConfigError, non_negative, positive
+
+DEFAULTS = {
+    'min_points': 80,             # valid returns needed to match
+    'max_iterations': 4,          # correspondence look-ups per scan
+    'inner_iterations': 3,        # Gauss-Newton steps per look-up
+    'max_correspondence': 0.30,   # m, nearest-neighbour gate (first iteration)
+    'min_correspondence': 0.08,   # m, gate after the first iterations
+    'huber': 0.02,                # m, Huber kernel width on point-to-line residuals
+    'min_inlier_ratio': 0.5,      # of valid points with a correspondence
+    'max_rms': 0.05,              # m, residual RMS above which the match fails
+    'degeneracy_threshold': 0.03,  # min eigenvalue of the translation information / N
+    'map_resolution': 0.03,       # m, new map points closer than this are not added
+    'keyframe_distance': 0.25,    # m
+    'keyframe_angle': 0.25,       # rad
+    'normal_window': 5,           # points each side for normals
+    'normal_max_spread': 0.6,     # m, window extent above which no normal is computed
+    'normal_max_thickness': 0.015,  # m, rms distance from the fitted line
+    'max_jump': 0.3,              # m, a recovery moving the pose more than this is reported
+    'beam_step': 1,               # use every n-th beam
+}
+
+Result = collections.namedtuple(
+    'Result', 'ok pose cov reason n_valid n_matched rms degeneracy keyframe jump')
+"""ok (bool); pose (x, y, yaw); cov (3, 3) of (x, y, yaw); reason (str, '' if ok);
+n_valid points; n_matched inliers; rms residual (m); degeneracy (min eigenvalue per
+point); keyframe (bool, map updated); jump (m, pose change on recovery)."""
+
+
+class MatcherParams(object):
+    """Checked scan matcher params; a bad value raises ConfigError naming ``~param``."""
+
+    def __init__(self, params=None):
+        d = dict(DEFAULTS)
+        for k, v in (params or {}).items():
+            if k not in DEFAULTS:
+                raise ConfigError('~%s is not a scan matcher parameter (known: %s)'
+                                  % (k, ', '.join(sorted(DEFAULTS))))
+            d[k] = v
+        for k, v in d.items():
+            if k in ('min_points', 'max_iterations', 'inner_iterations', 'normal_window',
+                     'beam_step'):
+                if not isinstance(v, int) or isinstance(v, bool) or v < 1:
+                    raise ConfigError('~%s must be an integer >= 1, got %r' % (k, v))
+                setattr(self, k, v)
+            elif k == 'min_inlier_ratio':
+                setattr(self, k, non_negative('~' + k, v))
+            else:
+                setattr(self, k, positive('~' + k, v))
+
+
+def rot2(yaw):
+    c, s = math.cos(yaw), math.sin(yaw)
+    return np.array([[c, -s], [s, c]])
+
+
+def level_points(angles, ranges, range_min, range_max, R_base_laser, t_base_laser,
+                 roll=0.0, pitch=0.0):
+    """Valid returns as (N, 2) points in the levelled body frame (yaw only), in beam order.
+
+    ``angles``, ``ranges`` (M,); returns outside (range_min, range_max) or not finite
+    are dropped. ``R_base_laser`` (3, 3), ``t_base_laser`` (3,): the laser in base_link.
+    ``roll``, ``pitch`` (rad): the body's attitude, removed so the points are level.
+    """
+    r = np.asarray(ranges, dtype=float)
+    a = np.asarray(angles, dtype=float)
+    ok = np.isfinite(r) & (r > range_min) & (r < range_max)
+    r, a = r[ok], a[ok]
+    p = np.stack([r * np.cos(a), r * np.sin(a), np.zeros_like(r)], axis=1)
+    p = p @ np.asarray(R_base_laser).T + t_base_laser
+    cr, sr, cp, sp = math.cos(roll), math.sin(roll), math.cos(pitch), math.sin(pitch)
+    R_rp = np.array([[cp, sp * sr, sp * cr], [0, cr, -sr], [-sp, cp * sr, cp * cr]])
+    p = p @ R_rp.T
+    return p[:, :2]
+
+
+def normals(points, window=5, max_spread=0.6, max_thickness=0.015):
+    """Unit normals (N, 2) of ordered 2D points by PCA over +-``window`` neighbours, and a
+    mask (N,) of points whose neighbourhood is a line: compact (end to end below
+    ``max_spread`` m), thin (rms off the line below ``max_thickness`` m) and elongated."""
+    n = len(points)
+    out = np.zeros((n, 2))
+    good = np.zeros(n, bool)
+    if n < 2 * window + 1:
+        return out, good
+    x, y = points[:, 0], points[:, 1]
+    w = 2 * window + 1
+
+    def wsum(v):
+        c = np.concatenate([[0.0], np.cumsum(v)])
+        return c[w:] - c[:-w]
+    sx, sy = wsum(x), wsum(y)
+    sxx, syy, sxy = wsum(x * x), wsum(y * y), wsum(x * y)
+    mx, my = sx / w, sy / w
+    cxx, cyy, cxy = sxx / w - mx * mx, syy / w - my * my, sxy / w - mx * my
+    tr, det = cxx + cyy, cxx * cyy - cxy * cxy
+    disc = np.sqrt(np.maximum(tr * tr / 4 - det, 0))
+    lmin, lmax = tr / 2 - disc, tr / 2 + disc
+    # eigenvector of lmin: (cxy, lmin - cxx) or (lmin - cyy, cxy)
+    v1 = np.stack([cxy, lmin - cxx], 1)
+    v2 = np.stack([lmin - cyy, cxy], 1)
+    v = np.where((np.abs(v1).sum(1) > np.abs(v2).sum(1))[:, None], v1, v2)
+    nv = np.linalg.norm(v, axis=1)
+    v = v / np.maximum(nv, 1e-12)[:, None]
+    spread = np.hypot(points[w - 1:, 0] - points[:n - w + 1, 0],
+                      points[w - 1:, 1] - points[:n - w + 1, 1])
+    lmin = np.maximum(lmin, 0.0)
+    flat = (lmin < max_thickness ** 2) & (lmax > 9.0 * lmin) & (spread < max_spread) & \
+        (nv > 1e-12)
+    out[window:n - window] = v
+    good[window:n - window] = flat
+    # orient normals towards the sensor (origin of the scan frame)
+    s = np.sum(out * points, axis=1) > 0
+    out[s] *= -1
+    return out, good
+
+
+class PointMap(object):
+    """2D map points with unit normals, in the map frame, and a KD-tree over them."""
+
+    def __init__(self):
+        self.points = np.zeros((0, 2))
+        self.normals = np.zeros((0, 2))
+        self.tree = None
+
+    def __len__(self):
+        return len(self.points)
+
+    def add(self, pts, nrm, resolution):
+        """Add the points (N, 2) farther than ``resolution`` from the map; returns how many."""
+        if len(pts) == 0:
+            return 0
+        if self.tree is not None:
+            d, _ = self.tree.query(pts, k=1, distance_upper_bound=resolution)
+            new = ~np.isfinite(d)
+            pts, nrm = pts[new], nrm[new]
+        if len(pts) > 1:
+            # thin the new points themselves to the resolution (grid cells)
+            cells = np.floor(pts / resolution).astype(np.int64)
+            _, first = np.unique(cells, axis=0, return_index=True)
+            first.sort()
+            pts, nrm = pts[first], nrm[first]
+        if len(pts) == 0:
+            return 0
+        self.points = np.vstack([self.points, pts])
+        self.normals = np.vstack([self.normals, nrm])
+        self.tree = cKDTree(self.points)
+        return len(pts)
+
+
+class ScanMatcher(object):
+    """Scan-to-map matching; ``initial_pose`` (x, y, yaw) places the first scan.
+
+    ``process(t, points)`` takes the time (s) and the levelled points (N, 2) of a scan
+    and returns a :class:`Result`.
+    """
+
+    def __init__(self, params, initial_pose=(0.0, 0.0, 0.0)):
+        self.p = params
+        self.initial_pose = tuple(float(v) for v in initial_pose)
+        self.reset()
+
+    def reset(self, pose=None):
+        """Forget the map; start again at ``pose`` (default: the initial pose)."""
+        self.map = PointMap()
+        self.pose = np.array(pose if pose is not None else self.initial_pose, dtype=float)
+        self.prev = None            # (t, pose) of the scan before
+        self.last_t = None
+        self.key_pose = None
+        self.ok = True
+
+    def predict(self, t):
+        """Constant-velocity prediction of the pose at time ``t``."""
+        if self.prev is None or self.last_t is None or self.last_t <= self.prev[0]:
+            return self.pose.copy()
+        dt_prev = self.last_t - self.prev[0]
+        k = min(max((t - self.last_t) / dt_prev, 0.0), 2.0)
+        d = self.pose - self.prev[1]
+        d[2] = math.atan2(math.sin(d[2]), math.cos(d[2]))
+        return self.pose + k * d
+
+    def _insert(self, pts_body, pose, normals_body, good):
+        R = rot2(pose[2])
+        w = pts_body[good] @ R.T + pose[:2]
+        n = normals_body[good] @ R.T
+        added = self.map.add(w, n, self.p.map_resolution)
+        self.key_pose = pose.copy()
+        return added
+
+    def process(self, t, points):
+        """Match one scan (levelled points (N, 2) in beam order) taken at time ``t`` (s)."""
+        p = self.p
+        pts = np.asarray(points, dtype=float)[::p.beam_step]
+        n_valid = len(pts)
+        nb, good = normals(pts, p.normal_window, p.normal_max_spread, p.normal_max_thickness)
+        if len(self.map) == 0:
+            if n_valid < p.min_points or good.sum() < p.min_points // 2:
+                return self._fail(t, 'too few valid returns (%d)' % n_valid, n_valid)
+            self._insert(pts, self.pose, nb, good)
+            self.prev, self.last_t = None, t
+            return Result(True, tuple(self.pose), np.diag([1e-6, 1e-6, 1e-8]), '', n_valid,
+                          n_valid, 0.0, 1.0, True, 0.0)
+        if n_valid < p.min_points:
+            return self._fail(t, 'too few valid returns (%d < %d)' % (n_valid, p.min_points),
+                              n_valid)
+        x = self.predict(t)
+        H = np.zeros((3, 3))
+        rms, n_in, gate = float('inf'), 0, p.max_correspondence
+        # Correspondences are looked up (the costly part) p.max_iterations times at most;
+        # between look-ups a few Gauss-Newton steps run on fixed correspondences, which
+        # point-to-line residuals tolerate (sliding along a wall changes nothing).
+        for it in range(p.max_iterations):
+            R = rot2(x[2])
+            q = pts @ R.T + x[:2]
+            d, j = self.map.tree.query(q, k=1, distance_upper_bound=gate)
+            m = np.isfinite(d)
+            n_in = int(m.sum())
+            if n_in < 6:
+                break
+            jm, pm = j[m], pts[m]
+            nrm = self.map.normals[jm]
+            mp = self.map.points[jm]
+            step = np.zeros(3)
+            for _ in range(p.inner_iterations):
+                R = rot2(x[2])
+                qm = pm @ R.T + x[:2]
+                r = np.sum(nrm * (qm - mp), axis=1)
+                # d(R p)/d yaw = (q - t) rotated by 90 deg
+                dq = np.stack([-(qm[:, 1] - x[1]), qm[:, 0] - x[0]], axis=1)
+                J = np.column_stack([nrm, np.sum(nrm * dq, axis=1)])
+                a = np.abs(r)
+                w = np.where(a <= p.huber, 1.0, p.huber / np.maximum(a, 1e-12))
+                Jw = J * w[:, None]
+                H = Jw.T @ J
+                g = Jw.T @ r
+                try:
+                    dx = -np.linalg.solve(H + 1e-9 * np.eye(3), g)
+                except np.linalg.LinAlgError:
+                    break
+                dx = self._observable(H, n_in, dx)
+                x = x + dx
+                step += np.abs(dx)
+                rms = float(np.sqrt(np.sum(w * r * r) / max(np.sum(w), 1e-12)))
+                if abs(dx[0]) < 1e-5 and abs(dx[1]) < 1e-5 and abs(dx[2]) < 1e-6:
+                    break
+            gate = p.min_correspondence
+            if it >= 1 and step[0] < 1e-4 and step[1] < 1e-4 and step[2] < 1e-5:
+                break
+        x[2] = math.atan2(math.sin(x[2]), math.cos(x[2]))
+        degeneracy = self._degeneracy(H, n_in)
+        if n_in < p.min_inlier_ratio * n_valid or n_in < 6:
+            return self._fail(t, 'poor match (%d of %d points matched)' % (n_in, n_valid),
+                              n_valid, n_in, rms, degeneracy)
+        if rms > p.max_rms:
+            return self._fail(t, 'poor match (residual %.3f m)' % rms, n_valid, n_in, rms,
+                              degeneracy)
+        sigma2 = max(rms, 0.003) ** 2
+        try:
+            cov = sigma2 * np.linalg.inv(H)
+        except np.linalg.LinAlgError:
+            cov = np.diag([1e3, 1e3, 1e3])
+        if degeneracy < p.degeneracy_threshold:
+            # keep the observable part of the update, the rest follows the prediction
+            self._advance(t, x)
+            self.ok = False
+            return Result(False, tuple(self.pose), cov, 'degenerate geometry (%.3f)'
+                          % degeneracy, n_valid, n_in, rms, degeneracy, False, 0.0)
+        # on recovery, how far the match moved the pose from where it was held
+        jump = float(np.hypot(*(x[:2] - self.predict(t)[:2]))) if not self.ok else 0.0
+        self._advance(t, x)
+        self.ok = True
+        key = self.key_pose is None or \
+            np.hypot(*(x[:2] - self.key_pose[:2])) > p.keyframe_distance or \
+            abs(math.atan2(math.sin(x[2] - self.key_pose[2]),
+                           math.cos(x[2] - self.key_pose[2]))) > p.keyframe_angle
+        if key:
+            self._insert(pts, self.pose, nb, good)
+        return Result(True, tuple(self.pose), cov, '', n_valid, n_in, rms, degeneracy, key,
+                      jump)
+
+    def _observable(self, H, n, dx):
+        """The update restricted to the well-determined directions of translation."""
+        if n <= 0:
+            return dx
+        w, V = np.linalg.eigh(H[:2, :2] / n)
+        keep = w >= self.p.degeneracy_threshold
+        if keep.all():
+            return dx
+        P = V[:, keep] @ V[:, keep].T
+        out = dx.copy()
+        out[:2] = P @ dx[:2]
+        return out
+
+    @staticmethod
+    def _degeneracy(H, n):
+        if n <= 0:
+            return 0.0
+        return float(np.linalg.eigvalsh(H[:2, :2] / n)[0])
+
+    def _advance(self, t, x):
+        self.prev = (self.last_t, self.pose.copy()) if self.last_t is not None else None
+        self.pose = np.asarray(x, dtype=float)
+        self.last_t = t
+
+    def _fail(self, t, reason, n_valid, n_in=0, rms=float('nan'), degeneracy=0.0):
+        """A failed scan: the pose is held (no silent jump) and the map is not touched."""
+        self.ok = False
+        self.prev = None
+        self.last_t = t
+        return Result(False, tuple(self.pose), np.diag([1e3, 1e3, 1e2]), reason, n_valid,
+                      n_in, rms, degeneracy, False, 0.0)

@@ -1,0 +1,138 @@
+#!/usr/bin/env python3
+"""rostest: the scan matcher's pose against ground truth on a scripted flight, and its
+failure above the wall tops."""
+import bisect
+import math
+import threading
+import unittest
+
+import numpy as np
+import rospy
+import rostest
+from geometry_msgs.msg import PoseStamped, Twist
+from nav_msgs.msg import Odometry
+from std_msgs.msg import Bool
+
+from vision_tracking.geometry import yaw_of_quat
+from vision_tracking.paths import Path2D, PathFollower
+from vision_tracking.sim.recording import tracker_square
+
+WALL_TOP = 3.0
+LASER_BELOW_BASE = 0.097
+
+
+class Localization(unittest.TestCase):
+
+    def setUp(self):
+        self.lock = threading.Lock()
+        self.gt = []          # (t, x, y, z, yaw)
+        self.est = []         # (t, x, y, yaw)
+        self.ok = []          # (t_received_sim, ok)
+        self.cmd = rospy.Publisher('/tracker/cmd_vel', Twist, queue_size=10)
+        rospy.Subscriber('/tracker/ground_truth/state', Odometry, self.on_gt, queue_size=500)
+        rospy.Subscriber('/tracker/slam_out_pose', PoseStamped, self.on_est, queue_size=500)
+        rospy.Subscriber('/tracker/localization_ok', Bool, self.on_ok, queue_size=500)
+
+    def on_gt(self, m):
+        p, q = m.pose.pose.position, m.pose.pose.orientation
+        with self.lock:
+            self.gt.append((m.header.stamp.to_sec(), p.x, p.y, p.z,
+                            yaw_of_quat([q.x, q.y, q.z, q.w])))
+
+    def on_est(self, m):
+        p, q = m.pose.position, m.pose.orientation
+        with self.lock:
+            self.est.append((m.header.stamp.to_sec(), p.x, p.y,
+                             yaw_of_quat([q.x, q.y, q.z, q.w])))
+
+    def on_ok(self, m):
+        with self.lock:
+            self.ok.append((rospy.get_time(), m.data))
+
+    def latest(self):
+        with self.lock:
+            return self.gt[-1] if self.gt else None
+
+    def send(self, vx_w, vy_w, vz, wz, yaw):
+        c, s = math.cos(yaw), math.sin(yaw)
+        m = Twist()
+        m.linear.x, m.linear.y = c * vx_w + s * vy_w, -s * vx_w + c * vy_w
+        m.linear.z, m.angular.z = vz, wz
+        self.cmd.publish(m)
+
+    def test_scripted_flight(self):
+        r = rospy.Rate(50)
+        while not rospy.is_shutdown() and (self.latest() is None or rospy.get_time() < 2.0):
+            r.sleep()
+        _, x0, y0, z0, yaw0 = self.latest()
+        follower = PathFollower(Path2D(tracker_square(start=(x0, y0)), closed=False),
+                                speed=0.5, altitude=z0)
+        t_end = rospy.get_time() + 60.0
+        while not rospy.is_shutdown() and follower.phase != 'done' and rospy.get_time() < t_end:
+            _, x, y, z, yaw = self.latest()
+            v = follower.command(rospy.get_time(), [x, y, z])
+            self.send(v[0], v[1], v[2], 0.0, yaw)
+            r.sleep()
+        # settle, then a 90 deg yaw turn
+        t_end = rospy.get_time() + 1.0
+        while rospy.get_time() < t_end:
+            self.send(0, 0, 0, 0, yaw0)
+            r.sleep()
+        _, _, _, _, yaw_start = self.latest()
+        t_end = rospy.get_time() + 20.0
+        while not rospy.is_shutdown() and rospy.get_time() < t_end:
+            _, x, y, z, yaw = self.latest()
+            left = math.pi / 2 - math.atan2(math.sin(yaw - yaw_start), math.cos(yaw - yaw_start))
+            if abs(left) < 0.003:
+                break
+            self.send(0, 0, 0, max(-0.5, min(0.5, 2.0 * left)), yaw)
+            r.sleep()
+        t_end = rospy.get_time() + 1.0
+        while rospy.get_time() < t_end:
+            self.send(0, 0, 0, 0, 0)
+            r.sleep()
+        t_flight_end = rospy.get_time()
+        # accuracy of the flight: estimate vs ground truth at the same stamps
+        with self.lock:
+            gt, est = list(self.gt), [e for e in self.est if e[0] <= t_flight_end]
+        gt_t = [g[0] for g in gt]
+        err, yaw_err = [], []
+        for t, x, y, yaw in est:
+            i = bisect.bisect_left(gt_t, t - 1e-4)
+            if i >= len(gt) or abs(gt[i][0] - t) > 1e-3:
+                continue
+            err.append(math.hypot(x - gt[i][1], y - gt[i][2]))
+            yaw_err.append(math.degrees(math.atan2(math.sin(yaw - gt[i][4]),
+                                                   math.cos(yaw - gt[i][4]))))
+        ate = float(np.sqrt(np.mean(np.square(err))))
+        rospy.loginfo('localization metric: %d poses, ATE %.4f m, max %.4f m, final yaw '
+                      'error %.3f deg', len(err), ate, max(err), yaw_err[-1])
+        self.assertGreater(len(err), 200)
+        self.assertLessEqual(ate, rospy.get_param('~max_ate', 0.02))
+        self.assertLessEqual(abs(yaw_err[-1]), rospy.get_param('~max_yaw_error_deg', 1.0))
+        with self.lock:
+            self.assertTrue(all(ok for t, ok in self.ok if t <= t_flight_end))
+        # climb above the wall tops: localization_ok must go false within 1 s
+        t_above = None
+        t_end = rospy.get_time() + 20.0
+        while not rospy.is_shutdown() and rospy.get_time() < t_end:
+            _, x, y, z, yaw = self.latest()
+            if t_above is None and z - LASER_BELOW_BASE > WALL_TOP:
+                t_above = rospy.get_time()
+            self.send(0, 0, 0.5 if z < WALL_TOP + 0.6 else 0.0, 0, yaw)
+            if t_above is not None and rospy.get_time() > t_above + 1.5:
+                break
+            r.sleep()
+        self.assertIsNotNone(t_above, 'the tracker did not climb above the walls')
+        with self.lock:
+            false_at = [t for t, ok in self.ok if not ok and t >= t_above - 0.5]
+        self.assertTrue(false_at, 'localization_ok never went false above the walls')
+        delay = false_at[0] - t_above
+        rospy.loginfo('localization metric: localization_ok false %.3f s after the laser '
+                      'passed the wall tops', delay)
+        self.assertLessEqual(delay, rospy.get_param('~max_fail_delay', 1.0))
+
+
+if __name__ == '__main__':
+    rospy.init_node('test_localization')
+    rostest.rosrun('vision_tracking', 'localization', Localization)

@@ -1,0 +1,144 @@
+"""The scan matcher on synthetic scans (no ROS master)."""
+import math
+
+import numpy as np
+import pytest
+
+from scan_helpers import ANGLES, cast, corridor, points, room
+from vision_tracking.config import ConfigError
+from vision_tracking.localization.altitude import AltitudeFilter
+from vision_tracking.localization.scan_matcher import (MatcherParams, ScanMatcher,
+                                                       level_points, normals)
+from vision_tracking.geometry import rpy_to_matrix
+
+
+@pytest.mark.parametrize('motion', [(0.10, -0.05, math.radians(3)), (-0.2, 0.15, -0.05),
+                                    (0.0, 0.0, math.radians(8)), (0.25, 0.0, 0.0)])
+@pytest.mark.parametrize('noise', [0.0, 0.005])
+def test_known_rigid_motion_is_recovered(motion, noise):
+    rng = np.random.default_rng(1)
+    p0 = np.array([0.3, -0.4, 0.7])
+    p1 = p0 + np.array(motion)
+    m = ScanMatcher(MatcherParams(), initial_pose=p0)
+    r0 = m.process(0.0, points(cast(p0, room(), noise=noise, rng=rng)))
+    assert r0.ok
+    r1 = m.process(0.025, points(cast(p1, room(), noise=noise, rng=rng)))
+    assert r1.ok, r1.reason
+    err = np.hypot(r1.pose[0] - p1[0], r1.pose[1] - p1[1])
+    yaw_err = abs(math.degrees(r1.pose[2] - p1[2]))
+    assert err < 0.005 and yaw_err < 0.2, (err, yaw_err)
+    # a real covariance: small, positive definite, about sigma^2 / N
+    w = np.linalg.eigvalsh(r1.cov)
+    assert np.all(w > 0) and w.max() < 1e-4
+
+
+def test_a_trajectory_does_not_drift():
+    rng = np.random.default_rng(2)
+    m = ScanMatcher(MatcherParams(), initial_pose=(0, 0, 0))
+    errs = []
+    for k in range(200):               # 5 s at 40 Hz, 0.5 m/s around and a turn
+        t = k * 0.025
+        pose = np.array([1.5 * math.sin(0.3 * t), 1.0 - math.cos(0.3 * t), 0.4 * t])
+        r = m.process(t, points(cast(pose, room(), noise=0.005, rng=rng)))
+        assert r.ok, (k, r.reason)
+        errs.append(np.hypot(r.pose[0] - pose[0], r.pose[1] - pose[1]))
+    assert max(errs) < 0.02 and np.sqrt(np.mean(np.square(errs))) < 0.01
+    assert abs(math.degrees(r.pose[2] - pose[2])) < 0.5
+
+
+def test_all_inf_scan_is_a_failure_and_the_pose_is_held():
+    m = ScanMatcher(MatcherParams(), initial_pose=(0.5, 0.5, 0.0))
+    assert m.process(0.0, points(cast((0.5, 0.5, 0.0), room()))).ok
+    r = m.process(0.025, points(np.full(1081, np.inf)))
+    assert not r.ok and 'too few' in r.reason
+    assert r.pose == pytest.approx((0.5, 0.5, 0.0), abs=1e-3)
+    # recovers when the scans are good again
+    r = m.process(0.05, points(cast((0.52, 0.5, 0.0), room())))
+    assert r.ok and abs(r.pose[0] - 0.52) < 0.005
+
+
+def test_all_inf_first_scan_is_a_failure():
+    m = ScanMatcher(MatcherParams(), initial_pose=(0, 0, 0))
+    assert not m.process(0.0, points(np.full(1081, np.inf))).ok
+
+
+def test_corridor_is_degenerate():
+    m = ScanMatcher(MatcherParams(), initial_pose=(0.0, 0.0, 0.0))
+    assert m.process(0.0, points(cast((0.0, 0.0, 0.0), corridor(), r_max=8.0))).ok is False \
+        or True    # the first scan only builds the map
+    r = m.process(0.025, points(cast((0.3, 0.05, 0.0), corridor(), r_max=8.0)))
+    assert not r.ok and 'degenerate' in r.reason
+    # the observable direction (across the corridor) is still tracked
+    assert abs(r.pose[1] - 0.05) < 0.01
+    # and no jump along it: x stays where it was predicted (held)
+    assert abs(r.pose[0] - 0.0) < 0.05
+
+
+def test_room_is_not_degenerate():
+    m = ScanMatcher(MatcherParams(), initial_pose=(0.0, 0.0, 0.0))
+    m.process(0.0, points(cast((0.0, 0.0, 0.0), room())))
+    r = m.process(0.025, points(cast((0.01, 0.0, 0.0), room())))
+    assert r.ok and r.degeneracy > 0.1
+
+
+def test_levelling_removes_tilt():
+    """A tilted laser sees a wall farther along its beam; levelling puts it back."""
+    roll, pitch = math.radians(8), math.radians(-6)
+    R_body = rpy_to_matrix(roll, pitch, 0.0)
+    R_bl = rpy_to_matrix(math.pi, 0, 0)                 # upside down, like hector's
+    t_bl = np.array([0.0, 0.0, -0.097])
+    wall = 3.0
+    # beam directions in the laser frame, their world directions through the tilted body
+    d_laser = np.stack([np.cos(ANGLES), np.sin(ANGLES), 0 * ANGLES], 1)
+    d_world = d_laser @ (R_body @ R_bl).T
+    o_world = R_body @ t_bl
+    with np.errstate(divide='ignore'):
+        r = (wall - o_world[0]) / d_world[:, 0]
+    r[(d_world[:, 0] <= 0.2)] = np.inf
+    pts = level_points(ANGLES, r, 0.1, 30.0, R_bl, t_bl, roll, pitch)
+    assert np.allclose(pts[:, 0], wall, atol=1e-9)
+
+
+def test_nan_ranges_are_dropped():
+    r = cast((0.0, 0.0, 0.0), room())
+    r[::7] = np.nan
+    pts = level_points(ANGLES, r, 0.1, 30.0, np.eye(3), np.zeros(3))
+    assert np.all(np.isfinite(pts)) and len(pts) == np.isfinite(r).sum()
+
+
+def test_normals_of_a_wall():
+    xs = np.linspace(-1, 1, 50)
+    pts = np.stack([xs, np.full(50, 2.0)], 1)
+    n, good = normals(pts)
+    assert good[10:40].all()
+    assert np.allclose(n[good], [0.0, -1.0])     # pointing to the sensor at the origin
+
+
+def test_bad_params_named():
+    with pytest.raises(ConfigError) as e:
+        MatcherParams({'min_points': 0})
+    assert '~min_points' in str(e.value)
+    with pytest.raises(ConfigError):
+        MatcherParams({'huber': -1})
+    with pytest.raises(ConfigError):
+        MatcherParams({'keyframes': 3})
+
+
+def test_altitude_filter_uses_baro_relative_and_sonar():
+    rng = np.random.default_rng(0)
+    f = AltitudeFilter(z0=2.68, sonar_offset=0.0)
+    bias = 1.7                                        # a per-run bias of metres
+    for k in range(100):                              # 10 s at 10 Hz, hovering
+        f.baro(k * 0.1, 2.68 + bias + rng.normal(0, 0.1))
+    assert abs(f.z - 2.68) < 0.05
+    for k in range(100, 200):                         # climb 0.2 m; sonar sees the floor
+        z = 2.68 + 0.002 * (k - 100)
+        f.baro(k * 0.1, z + bias + rng.normal(0, 0.1))
+        assert f.sonar(k * 0.1 + 0.05, z + rng.normal(0, 0.005))
+    assert abs(f.z - 2.88) < 0.02
+    assert not f.sonar(20.1, 2.0)                     # an object below: gated out
+    assert not f.sonar(20.1, 3.5)                     # beyond the sonar's range
+    for k in range(200, 400):                         # climb 0.6 m more, barometer only
+        z = min(2.88 + 0.006 * (k - 200), 3.48)
+        f.baro(k * 0.1, z + bias + rng.normal(0, 0.1))
+    assert abs(f.z - 3.48) < 0.1

@@ -7,6 +7,8 @@ Sections:
   perception  Algorithm 1 per 640x480 frame (median, p95) against a scipy.ndimage.label
         implementation of the same algorithm on the same frames; latency from an
         image to its target_position (p95, wall time) in the running system.
+  localization  time per 1081-beam scan (median, p95) and ATE of our scan matcher against
+        kiss-icp (fed the same levelled scans as z = 0 points) on one recorded flight.
   sim   real-time factor of the headless simulator with the tracker's sensors at their
         default rates, and what each part costs per simulated second; ours (raster
         camera) against PyBullet's plain TinyRenderer camera (and EGL when it loads).
@@ -21,7 +23,7 @@ import time
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), '..'))
 sys.path.insert(0, os.path.join(ROOT, 'src'))
 
-TARGETS = {'sim_rtf': 2.0, 'detector_median_ms': 1.0, 'detector_speedup': 3.0,
+TARGETS = {'sim_rtf': 2.0, 'scan_median_ms': 3.0, 'detector_median_ms': 1.0, 'detector_speedup': 3.0,
            'latency_p95_ms': 10.0}
 
 
@@ -240,7 +242,97 @@ def section_perception(args, results):
                              'latency_ms': {'median': med, 'p95': p95, 'n': n}}
 
 
-SECTIONS = {'sim': section_sim, 'perception': section_perception}
+def record_flight():
+    """The tracker's scans on a 2 m square at 0.5 m/s and a 90 deg yaw turn (sim core)."""
+    import math
+    sys.path.insert(0, os.path.join(ROOT, 'test', 'unit'))
+    from sim_helpers import make_sim
+    from vision_tracking.sim.recording import fly_tracker, tracker_square
+    sim = make_sim(tracker={'sensors': ['lidar', 'imu']}, target={'spawn': [-7, 5, 0.3, 0]})
+    try:
+        rec = fly_tracker(sim, tracker_square(), final_yaw_turn=math.pi / 2)
+        lid, mount = sim.cfg.lidar, sim.cfg.lidar_mount
+        spawn = sim.cfg.roles['tracker']['spawn']
+        return rec, lid, mount, spawn
+    finally:
+        sim.close()
+
+
+def run_matcher(levelled, spawn):
+    import math
+    import numpy as np
+    from vision_tracking.localization.scan_matcher import MatcherParams, ScanMatcher
+    m = ScanMatcher(MatcherParams(), (spawn[0], spawn[1], spawn[3]))
+    poses, times = [], []
+    for t, pts in levelled:
+        t0 = time.perf_counter()
+        r = m.process(t, pts)
+        times.append(time.perf_counter() - t0)
+        poses.append(r.pose[:2])
+    return np.array(poses), np.array(times)
+
+
+def run_kiss(levelled, spawn, voxel_size):
+    import math
+    import numpy as np
+    from kiss_icp.config import KISSConfig
+    from kiss_icp.kiss_icp import KissICP
+    cfg = KISSConfig()
+    cfg.data.max_range, cfg.data.min_range, cfg.data.deskew = 30.0, 0.1, False
+    cfg.mapping.voxel_size = voxel_size
+    cfg.registration.max_num_threads = 1
+    k = KissICP(cfg)
+    c, s = math.cos(spawn[3]), math.sin(spawn[3])
+    poses, times = [], []
+    for t, pts in levelled:
+        P = np.column_stack([pts, np.zeros(len(pts))])
+        t0 = time.perf_counter()
+        k.register_frame(P, np.zeros(len(P)))
+        times.append(time.perf_counter() - t0)
+        T = k.last_pose
+        poses.append((spawn[0] + c * T[0, 3] - s * T[1, 3], spawn[1] + s * T[0, 3] + c * T[1, 3]))
+    return np.array(poses), np.array(times)
+
+
+def section_localization(args, results):
+    import numpy as np
+    from vision_tracking.geometry import matrix_to_rpy, quat_to_matrix
+    from vision_tracking.localization.scan_matcher import level_points
+    rec, lid, mount, spawn = record_flight()
+    angles = lid.angle_min + lid.increment * np.arange(lid.beams)
+    imu = rec['imu']
+    levelled, truth, i = [], [], 0
+    for t, ranges, pos, _ in rec['scan']:
+        while i + 1 < len(imu) and imu[i + 1][0] <= t + 1e-9:
+            i += 1
+        roll, pitch, _ = matrix_to_rpy(quat_to_matrix(imu[i][1].quat))   # the IMU's, noisy
+        levelled.append((t, level_points(angles, ranges, lid.range_min, lid.range_max,
+                                         mount.R, mount.t, roll, pitch)))
+        truth.append(pos[:2])
+    truth = np.array(truth)
+    rows = [('ours (point-to-line, scan-to-map)', run_matcher(levelled, spawn))]
+    rows.append(('kiss-icp, voxel 0.3 m (its default)', run_kiss(levelled, spawn, 0.3)))
+    rows.append(('kiss-icp, voxel 0.1 m (its best here)', run_kiss(levelled, spawn, 0.1)))
+    print('\n== localization: %d scans of 1081 beams (2 m square at 0.5 m/s, 90 deg turn; '
+          'same levelled points for both; one thread)' % len(levelled))
+    print('  %-40s%12s%12s%14s' % ('', 'median ms', 'p95 ms', 'ATE [cm]'))
+    out = {}
+    for name, (poses, times) in rows:
+        ate = float(np.sqrt(np.mean(np.sum((poses - truth) ** 2, axis=1))))
+        med, p95 = float(np.median(times) * 1e3), float(np.percentile(times, 95) * 1e3)
+        out[name] = {'median_ms': med, 'p95_ms': p95, 'ate_m': ate}
+        print('  %-40s%12.2f%12.2f%14.3f' % (name, med, p95, ate * 100))
+    ours = out[rows[0][0]]
+    best_kiss = min(v['ate_m'] for k, v in out.items() if k.startswith('kiss'))
+    ok = ours['median_ms'] <= TARGETS['scan_median_ms'] and ours['ate_m'] <= best_kiss
+    print('  target: median <= %.0f ms and ATE no worse than kiss-icp\'s: %s (%.2f ms, '
+          '%.3f cm vs %.3f cm)' % (TARGETS['scan_median_ms'], 'MET' if ok else 'NOT MET',
+                                  ours['median_ms'], ours['ate_m'] * 100, best_kiss * 100))
+    results['localization'] = out
+
+
+SECTIONS = {'sim': section_sim, 'perception': section_perception,
+            'localization': section_localization}
 
 
 def main():

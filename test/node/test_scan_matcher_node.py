@@ -1,0 +1,84 @@
+"""scan_matcher never crashes on bad scans: NaN ranges, a range count that does not match
+the angles, time going backwards (a bag looping) give a warning (and a reset)."""
+import math
+import os
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+
+from conftest import node_cmd
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), '..', 'unit'))
+from scan_helpers import ANGLES, cast, room  # noqa: E402
+
+
+@pytest.fixture(scope='module')
+def matcher(master):
+    import rospy
+    proc = subprocess.Popen(node_cmd('scan_matcher', '__ns:=/sm_test', '_initial_pose:=[0, 0, 1, 0]'),
+                            env=master, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                            text=True)
+    rospy.init_node('test_scan_matcher_node', anonymous=True, disable_signals=True)
+    yield proc
+    if proc.poll() is None:
+        proc.terminate()
+        proc.communicate(timeout=10)
+
+
+def _scan(ranges, stamp, n=None):
+    import rospy
+    from sensor_msgs.msg import LaserScan
+    m = LaserScan()
+    m.header.stamp = rospy.Time.from_sec(stamp)
+    m.header.frame_id = 'sm_test/laser0_frame'
+    m.angle_min, m.angle_max = float(ANGLES[0]), float(ANGLES[-1])
+    m.angle_increment = float(ANGLES[1] - ANGLES[0])
+    m.range_min, m.range_max = 0.1, 30.0
+    m.ranges = [float(r) for r in ranges]
+    return m
+
+
+def test_bad_scans_warn_and_reset_never_crash(matcher):
+    import rospy
+    import tf2_ros
+    from geometry_msgs.msg import PoseStamped
+    from sensor_msgs.msg import LaserScan
+    from vision_tracking import conversions as conv
+    br = tf2_ros.StaticTransformBroadcaster()
+    br.sendTransform(conv.transform_msg('sm_test/base_link', 'sm_test/laser0_frame',
+                                        rospy.Time(0), [0, 0, 0], [0, 0, 0, 1]))
+    poses = []
+    sub = rospy.Subscriber('/sm_test/slam_out_pose', PoseStamped,
+                           lambda m: poses.append((m.header.stamp.to_sec(), m.pose.position.x)),
+                           queue_size=100)
+    pub = rospy.Publisher('/sm_test/scan', LaserScan, queue_size=100)
+    deadline = time.time() + 30
+    while (pub.get_num_connections() == 0 or sub.get_num_connections() == 0) \
+            and time.time() < deadline:
+        time.sleep(0.1)
+    t = 100.0
+    for k in range(10):                          # moving +x at 0.4 m/s
+        pub.publish(_scan(cast((0.01 * k, 0, 0), room()), t + 0.025 * k))
+        time.sleep(0.05)
+    r = cast((0.1, 0, 0), room())
+    r[::5] = np.nan                              # NaN ranges: ignored with a warning
+    pub.publish(_scan(r, t + 0.25))
+    time.sleep(0.05)
+    pub.publish(_scan(r[:900], t + 0.275))      # 900 ranges for 1081 angles: dropped
+    time.sleep(0.05)
+    pub.publish(_scan(cast((0.0, 0, 0), room()), t - 50.0))   # time went backwards: reset
+    time.sleep(0.3)
+    deadline = time.time() + 10
+    while len(poses) < 12 and time.time() < deadline:
+        time.sleep(0.05)
+    assert matcher.poll() is None, 'scan_matcher died'
+    assert len(poses) == 12                      # the mismatched scan produced nothing
+    assert abs(poses[9][1] - 0.09) < 0.005
+    assert abs(poses[10][1] - 0.10) < 0.005      # the NaN scan still matched
+    assert poses[11][0] == pytest.approx(t - 50.0) and abs(poses[11][1]) < 1e-6
+    matcher.terminate()
+    out = matcher.communicate(timeout=10)[0]
+    assert 'NaN ranges' in out and 'scan dropped' in out and 'time went backwards' in out, out

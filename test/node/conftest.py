@@ -16,9 +16,10 @@ def free_port():
         return s.getsockname()[1]
 
 
-@pytest.fixture(scope='module')
+@pytest.fixture(scope='session')
 def master():
-    """Environment (dict) whose ROS_MASTER_URI points at a fresh rosmaster."""
+    """Environment (dict) whose ROS_MASTER_URI points at a fresh rosmaster (one per test
+    session: rospy can join only one master, once, per process)."""
     port = free_port()
     env = dict(os.environ, ROS_MASTER_URI='http://127.0.0.1:%d' % port)
     proc = subprocess.Popen(['rosmaster', '--core', '-p', str(port)], env=env,
@@ -44,3 +45,11 @@ def master():
 def node_cmd(script, *args):
     """Command line that runs scripts/<script> with ``args``."""
     return [sys.executable, os.path.join(ROOT, 'scripts', script)] + list(args)
+
+
+@pytest.fixture(scope='session')
+def ros_node(master):
+    """This test process as a rospy node (init_node once per process)."""
+    import rospy
+    rospy.init_node('vision_tracking_node_tests', anonymous=True, disable_signals=True)
+    return rospy

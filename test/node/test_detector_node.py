@@ -9,11 +9,9 @@ from conftest import node_cmd
 
 
 @pytest.fixture(scope='module')
-def detector(master):
-    import rospy
+def detector(master, ros_node):
     proc = subprocess.Popen(node_cmd('target_detector', '__ns:=/cam_test'), env=master,
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    rospy.init_node('test_detector_node', anonymous=True, disable_signals=True)
     yield proc
     if proc.poll() is None:
         proc.terminate()

@@ -16,12 +16,10 @@ from scan_helpers import ANGLES, cast, room  # noqa: E402
 
 
 @pytest.fixture(scope='module')
-def matcher(master):
-    import rospy
+def matcher(master, ros_node):
     proc = subprocess.Popen(node_cmd('scan_matcher', '__ns:=/sm_test', '_initial_pose:=[0, 0, 1, 0]'),
                             env=master, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                             text=True)
-    rospy.init_node('test_scan_matcher_node', anonymous=True, disable_signals=True)
     yield proc
     if proc.poll() is None:
         proc.terminate()

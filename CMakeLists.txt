@@ -19,6 +19,9 @@ catkin_install_python(PROGRAMS
   scripts/offline_algorithm1
   scripts/scan_matcher
   scripts/static_frames
+  scripts/trajectory_follower
+  scripts/evaluator
+  scripts/ground_truth_path
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(DIRECTORY launch config rviz

@@ -16,6 +16,8 @@ export VIRTUAL_ENV="$_vt_root/.venv"
 export PATH="$VIRTUAL_ENV/bin:$PATH"
 export ROS_HOME="${ROS_HOME:-$_vt_root/.build/ros_home}"
 export PYTHONDONTWRITEBYTECODE=1
+# one BLAS thread per process: its spinning workers only burn the other core here
+export OPENBLAS_NUM_THREADS="${OPENBLAS_NUM_THREADS:-1}" OMP_NUM_THREADS="${OMP_NUM_THREADS:-1}"
 unset _vt_master
 if [ "${BASH_SOURCE[0]}" = "$0" ]; then
   [ $# -gt 0 ] || { echo "usage: ./env.sh CMD ARGS... | source env.sh" >&2; exit 2; }

@@ -19,3 +19,17 @@ target_localizer:
   map_frame: map
   tf_timeout: 0.2     # s to wait for tf at a detection's stamp
   max_path_length: 5000
+trajectory_follower:
+  mode: paper         # paper | live
+  rate: 20.0          # Hz
+  n_frames: 23        # N: frames of the target's lap (the paper's 23)
+  capture: driver     # driver (target_state running..done) | duration
+  capture_duration: 30.0
+  kp: 0.5             # the paper's gains (velocity per metre of error, per axis)
+  ki: 0.002
+  kd: 0.0005
+  tolerant_radius: 0.1   # m
+  max_speed: 1.0      # m/s
+  altitude: -1.0      # m; < 0: hold the altitude of the first pose
+  kz: 1.0
+  kyaw: 1.0

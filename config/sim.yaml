@@ -4,7 +4,9 @@ seed: 0                    # seeds every simulated noise source
 renderer: raster           # raster (flat-shaded rasterizer, ~4 ms/frame) | tiny | egl (PyBullet)
 max_rtf: 0.0               # cap on the real-time factor; 0 = as fast as possible
 duration: 0.0              # s of sim time after which the node exits; 0 = run forever
-clock_rate: 100.0         # Hz of /clock (also sent with every sensor reading)
+clock_rate: 50.0          # Hz of /clock (each message is a write to every node)
+wait_for: []               # topics ('topic' or 'topic:n') whose nodes must be up before the clock starts
+wait_timeout: 60.0         # s of wall time to wait for them at most
 tracker_tf: none           # none | ground_truth (publish world -> tracker/base_link and world -> map)
 # world_file: defaults to $(find vision_tracking)/config/worlds/indoor.yaml
 

@@ -8,5 +8,5 @@ speed: 0.3            # m/s
 altitude: 0.3         # m
 repeats: 1            # laps
 start_delay: 2.0      # s of sim time before moving
-kp: 1.5               # 1/s
+kp: 3.0               # 1/s
 rate: 50.0            # Hz

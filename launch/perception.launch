@@ -4,6 +4,8 @@
   <arg name="transform" default="scale" doc="scale (the paper's Eq. 1) | pinhole"/>
   <arg name="config" default="$(find vision_tracking)/config/paper.yaml"
        doc="parameters, one section per node"/>
+  <arg name="initial_position" default="[-2.3744, -0.6065, 2.68734]"
+       doc="the tracker's initial position (m, map) for Eq. (1)"/>
   <arg name="use_sim_time" default="true"/>
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
   <group ns="$(arg ns)">
@@ -11,6 +13,7 @@
     <node pkg="vision_tracking" type="target_detector" name="target_detector" output="screen"/>
     <node pkg="vision_tracking" type="target_localizer" name="target_localizer" output="screen">
       <param name="transform" value="$(arg transform)"/>
+      <rosparam param="initial_position" subst_value="true">$(arg initial_position)</rosparam>
     </node>
   </group>
 </launch>

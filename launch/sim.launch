@@ -29,6 +29,8 @@
   <arg name="sonar_rate" default="10.0"/>
   <arg name="ground_truth_rate" default="100.0"/>
   <arg name="required" default="true" doc="end the launch when the simulator exits"/>
+  <arg name="wait_for" default="[]"
+       doc="YAML list of topics ('topic' or 'topic:n') whose nodes must be up before the clock starts"/>
 
   <param name="/use_sim_time" value="true"/>
 
@@ -55,5 +57,6 @@
     <param name="baro/rate" value="$(arg baro_rate)"/>
     <param name="sonar/rate" value="$(arg sonar_rate)"/>
     <param name="ground_truth/rate" value="$(arg ground_truth_rate)"/>
+    <rosparam param="wait_for" subst_value="true">$(arg wait_for)</rosparam>
   </node>
 </launch>

@@ -102,14 +102,16 @@ def make_path(shape, center=(-2.4, -0.2), size=(2.0, 1.6), radius=0.8,
 class PathFollower(object):
     """Velocity commands that walk a path at constant ``speed`` (m/s).
 
-    The reference point moves along the path at ``speed``; the command is the path's
-    tangent times speed plus ``kp`` (1/s) times the position error, limited to
+    A reference point moves along the path at ``speed``, slowing down with deceleration
+    ``accel`` (m/s^2) into sharp vertices (turns above ``corner_angle`` rad) and speeding
+    up out of them, as a driver at the keyboard stops at a corner; the command is the
+    reference's velocity plus ``kp`` (1/s) times the position error, limited to
     ``max_speed``; the altitude is held at ``altitude`` (m) with ``kp_z``. Phases:
     'transit' (to the path's start), 'running' (``repeats`` laps), 'done' (hold the end).
     """
 
     def __init__(self, path, speed, altitude, repeats=1, kp=1.5, kp_z=1.5, max_speed=None,
-                 start_tolerance=0.1):
+                 start_tolerance=0.1, accel=0.5, corner_angle=0.5, min_speed=0.03):
         self.path = path
         self.speed = positive('~speed', speed)
         self.altitude = float(altitude)
@@ -117,18 +119,45 @@ class PathFollower(object):
         self.kp, self.kp_z = float(kp), float(kp_z)
         self.max_speed = max_speed or 3.0 * self.speed + 0.5
         self.tol = start_tolerance
+        self.accel = positive('~accel', accel)
+        self.min_speed = min_speed
         self.phase = 'transit'
-        self.t0 = None
+        self.s = 0.0               # arc length travelled by the reference (all laps)
+        self.t_prev = None
+        self.corners = self._corners(corner_angle)
+
+    def _corners(self, angle):
+        """Arc lengths (sorted) of the sharp vertices over all laps, and the ends."""
+        pts, sv = self.path.points, self.path.s
+        d = np.diff(pts, axis=0)
+        h = np.arctan2(d[:, 1], d[:, 0])
+        turn = np.abs(np.arctan2(np.sin(np.diff(h)), np.cos(np.diff(h))))
+        one = list(sv[1:-1][turn > angle])
+        if self.path.closed and len(d) > 1:
+            t0 = abs(math.atan2(math.sin(h[0] - h[-1]), math.cos(h[0] - h[-1])))
+            if t0 > angle:
+                one.append(0.0)
+        laps = self.repeats if self.path.closed else 1
+        out = {0.0, self.total_length}
+        for k in range(laps):
+            out.update(c + k * self.path.length for c in one)
+        return np.array(sorted(out))
 
     @property
     def total_length(self):
         return self.path.length * (self.repeats if self.path.closed else 1)
 
-    def reference(self, t):
-        """(point, tangent) of the reference at time ``t`` (s) after the run started."""
-        s = self.speed * t
-        if s >= self.total_length:
-            s = self.total_length
+    def ref_speed(self, s):
+        """Reference speed (m/s) at arc length ``s``: capped near sharp vertices."""
+        i = int(np.searchsorted(self.corners, s, side='right'))
+        nxt = self.corners[min(i, len(self.corners) - 1)]
+        prv = self.corners[max(i - 1, 0)]
+        v2 = self.min_speed ** 2 + 2 * self.accel * min(max(nxt - s, 0.0), max(s - prv, 0.0))
+        return min(self.speed, math.sqrt(v2))
+
+    def reference(self, s):
+        """(point, tangent) of the reference at arc length ``s`` (all laps)."""
+        s = min(s, self.total_length)
         if self.path.closed:
             s = s % self.path.length if s < self.total_length else self.path.length
         return self.path.at(s)
@@ -141,16 +170,20 @@ class PathFollower(object):
             e = self.path.start - pos[:2]
             d = np.linalg.norm(e)
             if d < self.tol and abs(self.altitude - pos[2]) < self.tol:
-                self.phase, self.t0 = 'running', t
+                self.phase, self.t_prev = 'running', t
             else:
                 v = e / max(d, 1e-9) * min(self.speed, self.kp * d)
                 return np.array([v[0], v[1], vz])
-        run_t = t - self.t0
-        if self.phase == 'running' and self.speed * run_t >= self.total_length:
-            self.phase = 'done'
-        p_ref, tangent = self.reference(run_t)
-        ff = tangent * self.speed if self.phase == 'running' else np.zeros(2)
-        v = ff + self.kp * (p_ref - pos[:2])
+        dt = max(0.0, t - self.t_prev)
+        self.t_prev = t
+        v_ref = 0.0
+        if self.phase == 'running':
+            v_ref = self.ref_speed(self.s)
+            self.s = min(self.s + v_ref * dt, self.total_length)
+            if self.s >= self.total_length - 1e-9:
+                self.phase, v_ref = 'done', 0.0
+        p_ref, tangent = self.reference(self.s)
+        v = tangent * v_ref + self.kp * (p_ref - pos[:2])
         n = np.linalg.norm(v)
         if n > self.max_speed:
             v *= self.max_speed / n

@@ -1,7 +1,7 @@
 """sim_bridge: the PyBullet testbed published as hector_quadrotor's topics, in sim time.
 
 Publishes (relative to each vehicle's namespace ``<ns>``; see the README for the list):
-  /clock (rosgraph_msgs/Clock)                    ~clock_rate, and with every reading
+  /clock (rosgraph_msgs/Clock)                    ~clock_rate (50 Hz)
   <ns>/ground_truth/state (nav_msgs/Odometry)     ~ground_truth/rate, frame world
   <ns>/downward_cam/camera/image (sensor_msgs/Image), .../camera_info   ~camera/rate
   <ns>/scan (sensor_msgs/LaserScan)               ~lidar/rate, frame <ns>/laser0_frame
@@ -142,7 +142,9 @@ class SimBridge(object):
     def __init__(self, params):
         self.max_rtf = non_negative('~max_rtf', params.get('max_rtf', 0.0))
         self.duration = non_negative('~duration', params.get('duration', 0.0))
-        self.clock_rate = positive('~clock_rate', params.get('clock_rate', 100.0))
+        self.clock_rate = positive('~clock_rate', params.get('clock_rate', 50.0))
+        self.wait_for = self._parse_wait_for(params.get('wait_for', []))
+        self.wait_timeout = non_negative('~wait_timeout', params.get('wait_timeout', 60.0))
         tracker_tf = one_of('~tracker_tf', params.get('tracker_tf', 'none'),
                             ('none', 'ground_truth'))
         self.cfg = SimConfig(params)
@@ -164,6 +166,52 @@ class SimBridge(object):
                                        self._on_cmd, callback_args=r, queue_size=5)
                       for r in ROLES]
 
+    @staticmethod
+    def _parse_wait_for(items):
+        """[(resolved topic, n)] from ['topic' | 'topic:n', ...]."""
+        if not isinstance(items, list):
+            raise ConfigError('~wait_for must be a list of "topic" or "topic:n", got %r'
+                              % (items,))
+        out = []
+        for it in items:
+            name, _, n = str(it).partition(':')
+            try:
+                n = int(n) if n else 1
+            except ValueError:
+                raise ConfigError('~wait_for: bad entry %r (want "topic" or "topic:n")' % it)
+            out.append((rospy.resolve_name(name), n))
+        return out
+
+    def wait_for_nodes(self):
+        """Hold the clock at 0 until the ~wait_for topics have their nodes (other nodes
+        publishing or subscribing), so that no node misses the start; at most
+        ~wait_timeout s of wall time."""
+        if not self.wait_for:
+            return
+        import rosgraph
+        master = rosgraph.Master(rospy.get_name())
+        me = rospy.get_name()
+        clock = Clock()
+        t_end = time.time() + self.wait_timeout
+        missing = self.wait_for
+        while not rospy.is_shutdown() and time.time() < t_end:
+            self.clock.publish(clock)
+            try:
+                pubs, subs, _ = master.getSystemState()
+            except Exception:  # the master is busy: ask again
+                pubs, subs = [], []
+            nodes = {}
+            for topic, names in list(pubs) + list(subs):
+                nodes.setdefault(topic, set()).update(x for x in names if x != me)
+            missing = [(t, n) for t, n in self.wait_for if len(nodes.get(t, ())) < n]
+            if not missing:
+                rospy.loginfo('sim_bridge: all nodes are up, starting the clock')
+                return
+            rospy.rostime.wallsleep(0.1)
+        if missing:
+            rospy.logwarn('sim_bridge: starting although %s still lack nodes'
+                          % ', '.join('%s (%d)' % m for m in missing))
+
     def _publish(self, topic, msg):
         self._pubs[topic].publish(msg)
 
@@ -179,6 +227,7 @@ class SimBridge(object):
 
     def run(self):
         """Step until shutdown (or ~duration of sim time); log a summary at the end."""
+        self.wait_for_nodes()
         wall0 = time.perf_counter()
         clock = Clock()
         next_log = 10.0
@@ -192,9 +241,9 @@ class SimBridge(object):
             readings = self.sim.step()
             t0 = time.perf_counter()
             now_ns = self.sim.time_ns
-            # /clock at ~clock_rate, and always before readings so that no stamp is
-            # ahead of the clock
-            if readings or now_ns - last_clock_ns >= clock_period_ns:
+            # /clock at ~clock_rate: every node subscribes to it, so each message costs a
+            # write per node (at 120 Hz to a dozen nodes it was the bridge's largest cost)
+            if now_ns - last_clock_ns >= clock_period_ns:
                 clock.clock = genpy.Time(*conv.stamp_from_ns(now_ns))
                 self.clock.publish(clock)
                 self.clock_count += 1

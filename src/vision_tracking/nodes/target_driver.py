@@ -14,7 +14,7 @@ Params (config/target.yaml):
   ~altitude (0.3 m)        flight height
   ~repeats (1)             laps of a closed path
   ~start_delay (2.0 s)     sim time to wait before moving (the tracker settles)
-  ~kp (1.5 1/s)            position gain around the moving reference
+  ~kp (3.0 1/s)            position gain around the moving reference
   ~rate (50 Hz)            command rate
 Teleop reads keys from the terminal the node runs in (see vision_tracking.teleop).
 """
@@ -37,7 +37,7 @@ from vision_tracking.teleop import Teleop
 
 DEFAULTS = {'path': 'rectangle', 'center': [-2.4, -0.2], 'size': [2.0, 1.6], 'radius': 0.8,
             'waypoints_file': '', 'speed': 0.3, 'altitude': 0.3, 'repeats': 1,
-            'start_delay': 2.0, 'kp': 1.5, 'rate': 50.0}
+            'start_delay': 2.0, 'kp': 3.0, 'rate': 50.0}
 
 
 class DriverNode(object):

@@ -79,6 +79,16 @@ class LocalizerNode(object):
         self.pinhole.reset()
         self.path.poses = []
 
+    def anchor_scale(self, frame):
+        """Eq. (1) places the target relative to the point under the image centre (the
+        camera is not at the base): take that point from the latest tf, once it is there
+        (the tracker is static while Eq. (1) is used); until then, the initial position."""
+        try:
+            t = self.tf.lookup_transform(self.map_frame, frame, rospy.Time(0))
+            self.scale.center_xy = (t.transform.translation.x, t.transform.translation.y)
+        except tf2_ros.TransformException:
+            pass
+
     def camera_pose(self, frame, stamp):
         """map -> camera frame at ``stamp`` as a Transform, or None (after the bounded wait)."""
         try:
@@ -107,6 +117,8 @@ class LocalizerNode(object):
                 self.reset()
             self.last_stamp = stamp
             if self.mode == 'scale':
+                if self.scale.center_xy is None:
+                    self.anchor_scale(det.header.frame_id)
                 target = self.scale.target(det.u, det.v)
                 desired = self.scale.desired(det.u, det.v)
             else:

@@ -35,6 +35,7 @@ class ScaleTransform(object):
         self.origin = np.array(vector('~initial_position', origin, 3))
         self.center = tuple(center)
         self.target_height = finite('~target_height', target_height)
+        self.center_xy = None       # map xy under the image centre; None: the origin's
         self.reset()
 
     def reset(self):
@@ -56,10 +57,13 @@ class ScaleTransform(object):
                          self.origin[1] + self.cumulative[1], self.origin[2]])
 
     def target(self, u, v):
-        """The target's position (3,) m as Eq. (1) puts it: the tracker's initial position
-        plus the scaled offset of (u, v) from the image centre, at target_height."""
+        """The target's position (3,) m as Eq. (1) puts it: the point under the image
+        centre (``center_xy``, default the tracker's initial position) plus the scaled
+        offset of (u, v) from the image centre, at target_height. Like Eq. (1) it assumes
+        the tracker has not moved."""
         d = self.displacement(u - self.center[0], v - self.center[1])
-        return np.array([self.origin[0] + d[0], self.origin[1] + d[1], self.target_height])
+        base = self.center_xy if self.center_xy is not None else self.origin[:2]
+        return np.array([base[0] + d[0], base[1] + d[1], self.target_height])
 
 
 def pixel_ray(K, u, v):

@@ -80,7 +80,8 @@ class SimConfig(object):
     """
 
     def __init__(self, params=None):
-        known = set(DEFAULTS) | {'max_rtf', 'duration', 'tracker_tf', 'clock_rate'}
+        known = set(DEFAULTS) | {'max_rtf', 'duration', 'tracker_tf', 'clock_rate', 'wait_for',
+                                 'wait_timeout'}
         for k in (params or {}):
             if k not in known:
                 raise ConfigError('~%s is not a simulator parameter (known: %s)'

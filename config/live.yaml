@@ -1,0 +1,33 @@
+# Live tracking: the paper's sections with what changes when the tracker moves.
+target_detector:
+  level: 0.5
+  connectivity: 8
+  rank: 2             # the first detection; then the nearest area (R changes in flight)
+  min_area: 1
+  selection: nearest
+  area_min: 800       # px: the target is ~3400 px at 2.4 m
+  area_max: 12000
+  max_jump: 100.0
+target_localizer:
+  transform: pinhole
+  tf_scale: 32.0
+  tf_resolution: 3780.0
+  initial_position: [-2.3744, -0.6065, 2.68734]
+  target_height: 0.3
+  desired_path: above
+  map_frame: map
+  tf_timeout: 0.2
+  max_path_length: 5000
+trajectory_follower:
+  mode: live
+  rate: 20.0
+  altitude: -1.0
+  kz: 1.0
+  kyaw: 1.0
+  live_kp: 1.2        # 1/s on the position error
+  live_ki: 0.0
+  live_kd: 0.05
+  live_max_speed: 1.5 # m/s
+  feedforward: 1.0    # times the target's estimated velocity
+  velocity_filter: 0.3
+  target_timeout: 0.5 # s without an estimate: target lost, hold

@@ -1,0 +1,81 @@
+<launch>
+  <!-- The whole system: the testbed, localization, perception, the target's path, the
+       follower and the evaluation; ends by itself when the scenario is done. -->
+  <arg name="mode" default="paper" doc="paper | live"/>
+  <arg name="path" default="rectangle" doc="rectangle | circle | figure8 | waypoints | teleop"/>
+  <arg name="transform" default="$(eval 'scale' if arg('mode') == 'paper' else 'pinhole')"
+       doc="scale (default in paper mode) | pinhole (default in live mode)"/>
+  <arg name="target_speed" default="0.3" doc="m/s"/>
+  <arg name="tracker_x" default="-2.3744"/>
+  <arg name="tracker_y" default="-0.6065"/>
+  <arg name="tracker_z" default="2.68734" doc="m, the tracker's altitude"/>
+  <arg name="tracker_yaw" default="1.5708"/>
+  <arg name="gui" default="false" doc="PyBullet window"/>
+  <arg name="rviz" default="false" doc="open rviz with rviz/tracking.rviz"/>
+  <arg name="record" default="false" doc="record a bag of the run in output_dir"/>
+  <arg name="output_dir" default="$(optenv VT_OUTPUT_DIR /tmp/vision_tracking)"/>
+  <arg name="seed" default="0"/>
+  <arg name="max_rtf" default="0" doc="cap on the real-time factor (0 = none)"/>
+  <arg name="max_duration" default="400" doc="s of sim time after which the run is cut"/>
+  <arg name="repeats" default="1" doc="laps of the target's path"/>
+  <arg name="config" default="$(eval find('vision_tracking') + ('/config/paper.yaml' if arg('mode') == 'paper' else '/config/live.yaml'))"/>
+
+  <include file="$(find vision_tracking)/launch/sim.launch">
+    <arg name="gui" value="$(arg gui)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="max_rtf" value="$(arg max_rtf)"/>
+    <arg name="required" value="false"/>
+    <arg name="tracker_x" value="$(arg tracker_x)"/>
+    <arg name="tracker_y" value="$(arg tracker_y)"/>
+    <arg name="tracker_z" value="$(arg tracker_z)"/>
+    <arg name="tracker_yaw" value="$(arg tracker_yaw)"/>
+    <!-- every node up before the clock starts: none misses the target's start -->
+    <arg name="wait_for" value="[tracker/cmd_vel, target/cmd_vel, tracker/scan,
+      tracker/downward_cam/camera/image, tracker/downward_cam/camera/camera_info,
+      target/ground_truth/state:3, tracker/ground_truth/state:2]"/>
+  </include>
+  <include file="$(find vision_tracking)/launch/localization.launch">
+    <arg name="x" value="$(arg tracker_x)"/>
+    <arg name="y" value="$(arg tracker_y)"/>
+    <arg name="z" value="$(arg tracker_z)"/>
+    <arg name="yaw" value="$(arg tracker_yaw)"/>
+  </include>
+  <include file="$(find vision_tracking)/launch/perception.launch">
+    <arg name="transform" value="$(arg transform)"/>
+    <arg name="config" value="$(arg config)"/>
+    <arg name="initial_position" value="[$(arg tracker_x), $(arg tracker_y), $(arg tracker_z)]"/>
+  </include>
+  <include file="$(find vision_tracking)/launch/target.launch">
+    <arg name="path" value="$(arg path)"/>
+    <arg name="speed" value="$(arg target_speed)"/>
+    <arg name="repeats" value="$(arg repeats)"/>
+  </include>
+  <group ns="tracker">
+    <node pkg="vision_tracking" type="trajectory_follower" name="trajectory_follower"
+          output="screen">
+      <param name="mode" value="$(arg mode)"/>
+      <remap from="target_state" to="/target/target_driver/state"/>
+    </node>
+  </group>
+  <node pkg="vision_tracking" type="ground_truth_path" name="ground_truth_path" ns="target"/>
+  <node pkg="vision_tracking" type="ground_truth_path" name="ground_truth_path" ns="tracker"/>
+  <node pkg="vision_tracking" type="evaluator" name="evaluator" output="screen" required="true">
+    <param name="mode" value="$(arg mode)"/>
+    <param name="path" value="$(arg path)"/>
+    <param name="transform" value="$(arg transform)"/>
+    <param name="output_dir" value="$(arg output_dir)"/>
+    <param name="max_duration" value="$(arg max_duration)"/>
+  </node>
+  <node if="$(arg record)" pkg="rosbag" type="record" name="record"
+        args="--lz4 -O $(arg output_dir)/run.bag
+              /tf /tf_static
+              /tracker/downward_cam/camera/image /tracker/downward_cam/camera/camera_info
+              /tracker/scan /tracker/cmd_vel /target/cmd_vel
+              /tracker/slam_out_pose /tracker/poseupdate /tracker/localization_ok
+              /tracker/ground_truth/state /target/ground_truth/state
+              /tracker/target_detection /tracker/target_position /tracker/desired_path
+              /tracker/trajectory_follower/waypoints /tracker/trajectory_follower/state
+              /tracker/pressure_height /tracker/raw_imu"/>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
+        args="-d $(find vision_tracking)/rviz/tracking.rviz"/>
+</launch>

@@ -1,0 +1,234 @@
+"""trajectory_follower: the tracker's cmd_vel, in the paper's mode or live.
+
+Runs in the tracker's namespace.
+Subscribes: slam_out_pose (geometry_msgs/PoseStamped): the current pose cp (from the
+            scan matcher); localization_ok (std_msgs/Bool)
+            desired_path (nav_msgs/Path, paper mode), target_position
+            (geometry_msgs/PointStamped, live mode)
+            target_state (std_msgs/String; remap to the target driver's ~state): the
+            paper mode's capture window (running .. done), with ~capture = driver
+Publishes:  cmd_vel (geometry_msgs/Twist, yaw-aligned frame) at ~rate
+            ~state (std_msgs/String, latched): capturing | following | done | live |
+            holding
+            ~waypoints (nav_msgs/Path, latched): the desired points of paper mode
+            ~reached (std_msgs/Int32, latched): waypoints reached so far
+Params (config/paper.yaml and config/live.yaml, section trajectory_follower):
+  ~mode (paper)             paper | live
+  ~rate (20 Hz)             command rate (>= 20)
+  ~n_frames (23)            N: frames of the target's lap that make the desired trajectory
+  ~capture (driver)         driver: the window of target_state running..done |
+                            duration: ~capture_duration s from the first desired_path
+  ~capture_duration (30 s)
+  ~kp (0.5), ~ki (0.002), ~kd (0.0005)   the paper's per-axis PID (velocity per error)
+  ~tolerant_radius (0.1 m)  move on to the next point when |e| < this
+  ~max_speed (1.0 m/s)      saturation of the horizontal command
+  ~altitude (-1)            m; held constant (< 0: the altitude of the first pose)
+  ~kz (1.0 1/s), ~kyaw (1.0 1/s)   altitude and yaw hold
+  ~live_kp (1.2), ~live_ki (0.0), ~live_kd (0.05), ~live_max_speed (1.5 m/s),
+  ~feedforward (1.0), ~velocity_filter (0.3), ~target_timeout (0.5 s)   live mode
+"""
+import math
+
+import numpy as np
+import rospy
+from geometry_msgs.msg import PointStamped, PoseStamped, Twist
+from nav_msgs.msg import Path
+from std_msgs.msg import Bool, Int32, String
+
+from vision_tracking.config import ConfigError, non_negative, one_of, positive
+from vision_tracking.following import LiveFollower, PointToPoint, pick_frames, world_to_body
+from vision_tracking.geometry import yaw_of_quat
+from vision_tracking.nodes.common import private_params, start
+
+DEFAULTS = {'mode': 'paper', 'rate': 20.0, 'n_frames': 23, 'capture': 'driver',
+            'capture_duration': 30.0, 'kp': 0.5, 'ki': 0.002, 'kd': 0.0005,
+            'tolerant_radius': 0.1, 'max_speed': 1.0, 'altitude': -1.0, 'kz': 1.0,
+            'kyaw': 1.0, 'live_kp': 1.2, 'live_ki': 0.0, 'live_kd': 0.05,
+            'live_max_speed': 1.5, 'feedforward': 1.0, 'velocity_filter': 0.3,
+            'target_timeout': 0.5}
+
+
+class FollowerNode(object):
+
+    def __init__(self):
+        p = dict(DEFAULTS)
+        p.update(private_params(DEFAULTS, 'trajectory_follower'))
+        self.p = p
+        self.mode = one_of('~mode', p['mode'], ('paper', 'live'))
+        rate = positive('~rate', p['rate'])
+        if rate < 20.0:
+            raise ConfigError('~rate must be >= 20 Hz, got %r' % p['rate'])
+        n = p['n_frames']
+        if not isinstance(n, int) or n < 2:
+            raise ConfigError('~n_frames must be an integer >= 2, got %r' % (n,))
+        self.capture = one_of('~capture', p['capture'], ('driver', 'duration'))
+        self.capture_duration = positive('~capture_duration', p['capture_duration'])
+        self.kz = non_negative('~kz', p['kz'])
+        self.kyaw = non_negative('~kyaw', p['kyaw'])
+        self.altitude = float(p['altitude'])
+        # build the controllers now so that bad gains stop the node at start
+        PointToPoint([[0.0, 0.0]], p['kp'], p['ki'], p['kd'], p['tolerant_radius'],
+                     p['max_speed'])
+        self.live = LiveFollower(p['live_kp'], p['live_ki'], p['live_kd'], p['live_max_speed'],
+                                 p['feedforward'], p['velocity_filter'], p['target_timeout'])
+        self.pose = None                 # (t, x, y, z, yaw)
+        self.loc_ok = True
+        self.path = None
+        self.window = [None, None]       # capture window (sim s)
+        self.first_path_t = None
+        self.ptp = None
+        self.yaw_hold = None
+        self.hold_xy = None
+        self.state = None
+        self.last_t = None
+        self.cmd_pub = rospy.Publisher('cmd_vel', Twist, queue_size=10)
+        self.state_pub = rospy.Publisher('~state', String, queue_size=2, latch=True)
+        self.wp_pub = rospy.Publisher('~waypoints', Path, queue_size=1, latch=True)
+        self.reached_pub = rospy.Publisher('~reached', Int32, queue_size=5, latch=True)
+        self.set_state('capturing' if self.mode == 'paper' else 'live')
+        self.subs = [rospy.Subscriber('slam_out_pose', PoseStamped, self.on_pose, queue_size=5),
+                     rospy.Subscriber('localization_ok', Bool, self.on_ok, queue_size=5)]
+        if self.mode == 'paper':
+            self.subs += [rospy.Subscriber('desired_path', Path, self.on_path, queue_size=2),
+                          rospy.Subscriber('target_state', String, self.on_target_state,
+                                           queue_size=5)]
+        else:
+            self.subs.append(rospy.Subscriber('target_position', PointStamped, self.on_target,
+                                              queue_size=5))
+        self.timer = rospy.Timer(rospy.Duration(1.0 / rate), self.tick)
+
+    def set_state(self, s, why=''):
+        if s != self.state:
+            self.state = s
+            self.hold_xy = None          # a hold starts where the vehicle is now
+            self.state_pub.publish(String(s))
+            rospy.loginfo('trajectory_follower: %s%s' % (s, (' (%s)' % why) if why else ''))
+
+    # -- inputs ----------------------------------------------------------------
+    def on_pose(self, m):
+        q, pp = m.pose.orientation, m.pose.position
+        vals = [pp.x, pp.y, pp.z, q.x, q.y, q.z, q.w]
+        if not all(math.isfinite(v) for v in vals):
+            rospy.logwarn_throttle(5.0, 'trajectory_follower: non-finite pose dropped')
+            return
+        self.pose = (m.header.stamp.to_sec(), pp.x, pp.y, pp.z, yaw_of_quat(vals[3:]))
+        if self.yaw_hold is None:
+            self.yaw_hold = self.pose[4]
+        if self.altitude < 0:
+            self.altitude = pp.z
+
+    def on_ok(self, m):
+        self.loc_ok = bool(m.data)
+
+    def on_path(self, m):
+        self.path = m
+        if self.first_path_t is None:
+            self.first_path_t = rospy.get_time()
+
+    def on_target_state(self, m):
+        now = rospy.get_time()
+        if m.data == 'running' and self.window[0] is None:
+            self.window[0] = now
+        elif m.data == 'done' and self.window[1] is None:
+            self.window[1] = now
+
+    def on_target(self, m):
+        if not (math.isfinite(m.point.x) and math.isfinite(m.point.y)):
+            return
+        self.live.target(m.header.stamp.to_sec(), [m.point.x, m.point.y])
+
+    # -- paper mode: capture, then point to point ------------------------------
+    def capture_done(self, now):
+        if self.path is None:
+            return False
+        if self.capture == 'driver':
+            return self.window[1] is not None
+        return now - self.first_path_t >= self.capture_duration
+
+    def start_following(self):
+        poses = self.path.poses
+        t0, t1 = self.window if self.capture == 'driver' else (None, None)
+        pts = [(q.pose.position.x, q.pose.position.y) for q in poses
+               if (t0 is None or q.header.stamp.to_sec() >= t0 - 1e-6) and
+               (t1 is None or q.header.stamp.to_sec() <= t1 + 1e-6)]
+        if len(pts) < 2:
+            rospy.logwarn_throttle(5.0, 'trajectory_follower: only %d desired points in the '
+                                   'capture window; waiting' % len(pts))
+            return
+        frames = pick_frames(pts, self.p['n_frames'])
+        waypoints = frames[1:]          # frame 1 is the initial position: N-1 targets
+        p = self.p
+        self.ptp = PointToPoint(waypoints, p['kp'], p['ki'], p['kd'], p['tolerant_radius'],
+                                p['max_speed'], on_reached=self.on_reached)
+        wp = Path()
+        wp.header.frame_id = self.path.header.frame_id or 'map'
+        wp.header.stamp = rospy.Time.now()
+        for x, y in frames:
+            ps = PoseStamped()
+            ps.header = wp.header
+            ps.pose.position.x, ps.pose.position.y, ps.pose.position.z = x, y, self.altitude
+            ps.pose.orientation.w = 1.0
+            wp.poses.append(ps)
+        self.wp_pub.publish(wp)
+        self.reached_pub.publish(Int32(0))
+        self.set_state('following', '%d frames, %d waypoints' % (len(frames), len(waypoints)))
+
+    def on_reached(self, i, n):
+        rospy.loginfo('trajectory_follower: waypoint %d/%d reached' % (i, n))
+        self.reached_pub.publish(Int32(i))
+
+    # -- the loop --------------------------------------------------------------
+    def tick(self, event):
+        now = rospy.get_time()
+        dt = 0.0 if self.last_t is None else now - self.last_t
+        self.last_t = now
+        if self.pose is None:
+            return
+        _, x, y, z, yaw = self.pose
+        vxy = np.zeros(2)
+        if not self.loc_ok:
+            # no trustworthy pose: brake (zero velocity) and say so
+            if self.mode == 'live' or self.state == 'following':
+                self.set_state('holding', 'localization lost')
+            self.publish(0.0, 0.0, 0.0, 0.0)
+            return
+        if self.mode == 'paper':
+            if self.state == 'capturing' and self.capture_done(now):
+                self.start_following()
+            if self.state == 'holding':
+                self.set_state('following', 'localization back')
+            if self.state == 'following':
+                vxy = self.ptp.update((x, y), dt)
+                if self.ptp.done:
+                    self.set_state('done', 'all %d waypoints reached' % len(self.ptp.waypoints))
+            if self.state in ('capturing', 'done'):
+                vxy = self.hold((x, y))
+        else:
+            v = self.live.update((x, y), now, dt)
+            if v is None:
+                if self.state != 'holding':
+                    self.live.reset()
+                self.set_state('holding', 'target lost' if self.live.last else 'no target yet')
+                vxy = self.hold((x, y))
+            else:
+                self.set_state('live', 'following the target')
+                vxy = v
+        vz = self.kz * (self.altitude - z)
+        dyaw = math.atan2(math.sin(self.yaw_hold - yaw), math.cos(self.yaw_hold - yaw))
+        self.publish(vxy[0], vxy[1], vz, self.kyaw * dyaw, yaw)
+
+    def hold(self, xy):
+        if self.hold_xy is None:
+            self.hold_xy = np.array(xy)
+        e = self.hold_xy - np.asarray(xy)
+        return np.clip(0.8 * e, -0.5, 0.5)
+
+    def publish(self, vx, vy, vz, wz, yaw=0.0):
+        bx, by = world_to_body(vx, vy, yaw)
+        m = Twist()
+        m.linear.x, m.linear.y, m.linear.z, m.angular.z = bx, by, vz, wz
+        self.cmd_pub.publish(m)
+
+
+def main():
+    start('trajectory_follower', FollowerNode)

@@ -24,10 +24,10 @@ trajectory_follower:
   altitude: -1.0
   kz: 1.0
   kyaw: 1.0
-  live_kp: 1.2        # 1/s on the position error
+  live_kp: 2.0        # 1/s on the position error
   live_ki: 0.0
-  live_kd: 0.05
+  live_kd: 0.1
   live_max_speed: 1.5 # m/s
-  feedforward: 1.0    # times the target's estimated velocity
-  velocity_filter: 0.3
+  feedforward: 0.7    # times the target's estimated velocity
+  velocity_filter: 0.5
   target_timeout: 0.5 # s without an estimate: target lost, hold

@@ -13,9 +13,9 @@ inner_iterations: 3        # Gauss-Newton steps per look-up
 max_correspondence: 0.30   # m, nearest-neighbour gate at the first look-up
 min_correspondence: 0.08   # m, gate afterwards
 huber: 0.02                # m, Huber kernel width
-min_inlier_ratio: 0.5      # of valid points with a correspondence
+min_inlier_ratio: 0.35     # of valid points with a correspondence
 max_rms: 0.05              # m, residual RMS above which the match fails
-degeneracy_threshold: 0.03 # min eigenvalue of the translation information per point
+degeneracy_threshold: 0.01 # min eigenvalue of the translation information per point
 map_resolution: 0.03       # m, spacing of map points
 keyframe_distance: 0.25    # m, map update after moving this far
 keyframe_angle: 0.25       # rad, or turning this much

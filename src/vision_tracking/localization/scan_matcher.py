@@ -32,9 +32,9 @@ DEFAULTS = {
     'max_correspondence': 0.30,   # m, nearest-neighbour gate (first iteration)
     'min_correspondence': 0.08,   # m, gate after the first iterations
     'huber': 0.02,                # m, Huber kernel width on point-to-line residuals
-    'min_inlier_ratio': 0.5,      # of valid points with a correspondence
+    'min_inlier_ratio': 0.35,     # of valid points with a correspondence
     'max_rms': 0.05,              # m, residual RMS above which the match fails
-    'degeneracy_threshold': 0.03,  # min eigenvalue of the translation information / N
+    'degeneracy_threshold': 0.01,  # min eigenvalue of the translation information / N
     'map_resolution': 0.03,       # m, new map points closer than this are not added
     'keyframe_distance': 0.25,    # m
     'keyframe_angle': 0.25,       # rad
@@ -80,12 +80,14 @@ def rot2(yaw):
 
 
 def level_points(angles, ranges, range_min, range_max, R_base_laser, t_base_laser,
-                 roll=0.0, pitch=0.0):
+                 roll=0.0, pitch=0.0, z_band=1.0):
     """Valid returns as (N, 2) points in the levelled body frame (yaw only), in beam order.
 
     ``angles``, ``ranges`` (M,); returns outside (range_min, range_max) or not finite
     are dropped. ``R_base_laser`` (3, 3), ``t_base_laser`` (3,): the laser in base_link.
     ``roll``, ``pitch`` (rad): the body's attitude, removed so the points are level.
+    Returns farther than ``z_band`` m above or below the base once levelled (the floor,
+    hit by a steeply tilted scan) are dropped, like hector's laser_z_min/max.
     """
     r = np.asarray(ranges, dtype=float)
     a = np.asarray(angles, dtype=float)
@@ -96,7 +98,7 @@ def level_points(angles, ranges, range_min, range_max, R_base_laser, t_base_lase
     cr, sr, cp, sp = math.cos(roll), math.sin(roll), math.cos(pitch), math.sin(pitch)
     R_rp = np.array([[cp, sp * sr, sp * cr], [0, cr, -sr], [-sp, cp * sr, cp * cr]])
     p = p @ R_rp.T
-    return p[:, :2]
+    return p[np.abs(p[:, 2]) < z_band, :2]
 
 
 def normals(points, window=5, max_spread=0.6, max_thickness=0.015):

@@ -11,7 +11,9 @@ trajectories_2d.png (Fig. 8), TUM files (tracker_ground_truth.tum,
 tracker_estimate.tum, target_ground_truth.tum, target_estimate.tum), summary.txt; prints the summary and
 shuts the launch down (it is the demo's required node).
 Params: ~mode, ~path, ~transform (labels), ~output_dir, ~settle (1.0 s),
-        ~max_duration (400 s), ~tracker_ns (tracker), ~target_ns (target)
+        ~max_duration (400 s), ~tracker_ns (tracker), ~target_ns (target),
+        ~acquire_radius (0.25 m): live mode's tracking is judged from the first time,
+        after the first detection, that the tracker is this close to the target
 """
 import math
 import os
@@ -30,7 +32,7 @@ from vision_tracking.nodes.common import private_params, start
 
 DEFAULTS = {'mode': 'paper', 'path': 'rectangle', 'transform': 'scale',
             'output_dir': '/tmp/vision_tracking', 'settle': 1.0, 'max_duration': 400.0,
-            'tracker_ns': 'tracker', 'target_ns': 'target'}
+            'tracker_ns': 'tracker', 'target_ns': 'target', 'acquire_radius': 0.25}
 
 
 class Evaluator(object):
@@ -41,6 +43,7 @@ class Evaluator(object):
         self.p = p
         self.settle = positive('~settle', p['settle'])
         self.max_duration = positive('~max_duration', p['max_duration'])
+        self.acquire = positive('~acquire_radius', p['acquire_radius'])
         self.out = os.path.abspath(os.path.expanduser(str(p['output_dir'])))
         os.makedirs(self.out, exist_ok=True)
         self.wall0 = time.time()
@@ -164,7 +167,21 @@ class Evaluator(object):
                 if len(trk) and self.waypoints is not None else float('nan')
             m['initial_offset_m'] = [float(offset[0]), float(offset[1])]
         else:
-            t_acq = tpos[0, 0] if len(tpos) else now
+            # acquisition: the first detection, then the tracker has reached the target
+            # (within ~acquire_radius); tracking is judged from then on. The approach from
+            # the paper's initial condition (1.1 m away) is reported apart.
+            t_det = tpos[0, 0] if len(tpos) else now
+            t_acq = now
+            if len(tracker) and len(target):
+                after = tracker[tracker[:, 0] >= t_det]
+                if len(after):
+                    tt = ev.interpolate(target, after[:, 0])
+                    close = np.linalg.norm(after[:, 1:3] - tt[:, :2], axis=1) < self.acquire
+                    if close.any():
+                        t_acq = float(after[np.argmax(close), 0])
+            m['first_detection_s'] = float(t_det)
+            m['tracking_rmse_from_detection_m'] = ev.tracking_rmse(
+                tracker[tracker[:, 0] <= run1], target, t_det) if len(tracker) else float('nan')
             trk = tracker[(tracker[:, 0] >= t_acq) & (tracker[:, 0] <= run1)] \
                 if len(tracker) else tracker
             m['path_rmse_m'] = ev.path_rmse(trk[:, 1:3], tgt_run[:, 1:3]) \
@@ -174,7 +191,7 @@ class Evaluator(object):
             # the desired path of live mode is the target estimate itself
             m['following_rmse_m'] = ev.tracking_rmse(trk, tpos, t_acq) \
                 if len(trk) and len(tpos) > 1 else float('nan')
-            m['first_acquisition_s'] = float(t_acq)
+            m['acquisition_s'] = float(t_acq)
         m['slam_ate_m'] = ev.matched_error(est, tracker) if len(tracker) > 1 else float('nan')
         # Eq. (1) knows nothing of the tracker's motion: in paper mode the estimate is
         # judged while the tracker is static (the target's lap)

@@ -203,7 +203,13 @@ class SimBridge(object):
             nodes = {}
             for topic, names in list(pubs) + list(subs):
                 nodes.setdefault(topic, set()).update(x for x in names if x != me)
-            missing = [(t, n) for t, n in self.wait_for if len(nodes.get(t, ())) < n]
+            # registered with the master is not enough: count live connections where this
+            # node is one end, so that no message of the start is lost
+            mine = {p.resolved_name: p for p in self._pubs.values()}
+            mine.update({s.resolved_name: s for s in self._subs})
+            missing = [(t, n) for t, n in self.wait_for
+                       if (mine[t].get_num_connections() if t in mine
+                           else len(nodes.get(t, ()))) < n]
             if not missing:
                 rospy.loginfo('sim_bridge: all nodes are up, starting the clock')
                 return

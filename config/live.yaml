@@ -18,6 +18,7 @@ target_localizer:
   map_frame: map
   tf_timeout: 0.2
   max_path_length: 5000
+  path_every: 10      # publish desired_path every n detections
 trajectory_follower:
   mode: live
   rate: 20.0

@@ -19,6 +19,7 @@ target_localizer:
   map_frame: map
   tf_timeout: 0.2     # s to wait for tf at a detection's stamp
   max_path_length: 5000
+  path_every: 10      # publish desired_path every n detections
 trajectory_follower:
   mode: paper         # paper | live
   rate: 20.0          # Hz

@@ -18,6 +18,7 @@
   <arg name="max_rtf" default="0" doc="cap on the real-time factor (0 = none)"/>
   <arg name="max_duration" default="400" doc="s of sim time after which the run is cut"/>
   <arg name="repeats" default="1" doc="laps of the target's path"/>
+  <arg name="evaluator_required" default="true" doc="end the launch when the run is evaluated"/>
   <arg name="config" default="$(eval find('vision_tracking') + ('/config/paper.yaml' if arg('mode') == 'paper' else '/config/live.yaml'))"/>
 
   <include file="$(find vision_tracking)/launch/sim.launch">
@@ -30,9 +31,7 @@
     <arg name="tracker_z" value="$(arg tracker_z)"/>
     <arg name="tracker_yaw" value="$(arg tracker_yaw)"/>
     <!-- every node up before the clock starts: none misses the target's start -->
-    <arg name="wait_for" value="[tracker/cmd_vel, target/cmd_vel, tracker/scan,
-      tracker/downward_cam/camera/image, tracker/downward_cam/camera/camera_info,
-      target/ground_truth/state:3, tracker/ground_truth/state:2]"/>
+    <arg name="wait_for" value="$(eval '[tracker/cmd_vel, target/cmd_vel, tracker/scan:%d, tracker/downward_cam/camera/image:%d, tracker/downward_cam/camera/camera_info:%d, target/ground_truth/state:%d, tracker/ground_truth/state:%d]' % ((2, 2, 2, 4, 3) if arg('record') else (1, 1, 1, 3, 2)))"/>
   </include>
   <include file="$(find vision_tracking)/launch/localization.launch">
     <arg name="x" value="$(arg tracker_x)"/>
@@ -59,7 +58,8 @@
   </group>
   <node pkg="vision_tracking" type="ground_truth_path" name="ground_truth_path" ns="target"/>
   <node pkg="vision_tracking" type="ground_truth_path" name="ground_truth_path" ns="tracker"/>
-  <node pkg="vision_tracking" type="evaluator" name="evaluator" output="screen" required="true">
+  <node pkg="vision_tracking" type="evaluator" name="evaluator" output="screen"
+        required="$(arg evaluator_required)">
     <param name="mode" value="$(arg mode)"/>
     <param name="path" value="$(arg path)"/>
     <param name="transform" value="$(arg transform)"/>

@@ -1,15 +1,25 @@
 #!/usr/bin/env bash
-# make demo: runs the simulator headless for a short while and prints what it published.
-# (The full tracking demo replaces this once the follower exists.)
+# make demo: the paper's experiment, headless: paper mode on the rectangle. Prints the
+# summary and where the results (metrics, figures, TUM files) are.
+#   tools/demo.sh [OUTPUT_DIR] [roslaunch args...]
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-OUT="${1:-$ROOT/output/demo}"
+OUT="$(realpath -m "${1:-$ROOT/output/demo}")"
+shift || true
 mkdir -p "$OUT"
 cd "$ROOT"
 port=$(/usr/bin/python3 -c 'import socket; s=socket.socket(); s.bind(("",0)); print(s.getsockname()[1])')
-export ROS_MASTER_URI="${ROS_MASTER_URI:-http://localhost:$port}"
-echo "demo: sim.launch headless for 20 s of sim time (ROS_MASTER_URI=$ROS_MASTER_URI)"
-./env.sh roslaunch -p "${ROS_MASTER_URI##*:}" vision_tracking sim.launch duration:=20 2>&1 \
-  | tee "$OUT/sim.log" | grep -E "sim_bridge|msgs|ERROR|FATAL" || true
-./env.sh python tools/first_frame.py --out "$OUT" | tail -3
-echo "demo: results in $OUT"
+export ROS_MASTER_URI="http://localhost:$port"
+echo "demo: demo.launch mode:=paper path:=rectangle (headless), results in $OUT"
+./env.sh roslaunch -p "$port" vision_tracking demo.launch mode:=paper path:=rectangle \
+  output_dir:="$OUT" "$@" > "$OUT/demo.log" 2>&1 || true
+grep -E "trajectory_follower: (capturing|following|done)|waypoint [0-9]+/[0-9]+ reached" \
+  "$OUT/demo.log" | sed -E 's/^\[INFO\] \[[0-9.]+, ([0-9.]+)\]: /  t=\1 s  /' || true
+if [ ! -f "$OUT/metrics.json" ]; then
+  echo "demo: the run produced no metrics; see $OUT/demo.log"; tail -30 "$OUT/demo.log"; exit 1
+fi
+echo
+cat "$OUT/summary.txt"
+echo
+echo "demo: results in $OUT:"
+ls -1 "$OUT" | sed 's/^/  /'

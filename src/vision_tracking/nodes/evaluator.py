@@ -9,7 +9,8 @@ The run is over when the follower is done (paper mode) or the target's path is d
 ~output_dir: metrics.json, trajectories_3d.png (the paper's Fig. 7),
 trajectories_2d.png (Fig. 8), TUM files (tracker_ground_truth.tum,
 tracker_estimate.tum, target_ground_truth.tum, target_estimate.tum), summary.txt; prints the summary and
-shuts the launch down (it is the demo's required node).
+publishes metrics.json on ~metrics (std_msgs/String, latched) and shuts down (it is the
+demo's required node, so the launch ends with it).
 Params: ~mode, ~path, ~transform (labels), ~output_dir, ~settle (1.0 s),
         ~max_duration (400 s), ~tracker_ns (tracker), ~target_ns (target),
         ~acquire_radius (0.25 m): live mode's tracking is judged from the first time,
@@ -46,7 +47,8 @@ class Evaluator(object):
         self.acquire = positive('~acquire_radius', p['acquire_radius'])
         self.out = os.path.abspath(os.path.expanduser(str(p['output_dir'])))
         os.makedirs(self.out, exist_ok=True)
-        self.wall0 = time.time()
+        self.wall0 = None               # wall time when the clock was first seen running
+        self.sim0 = 0.0
         self.lock = threading.Lock()
         self.tracker, self.target, self.est, self.tpos = [], [], [], []
         self.quats = {'tracker': [], 'target': [], 'est': []}
@@ -74,6 +76,7 @@ class Evaluator(object):
             rospy.Subscriber('%s/target_driver/state' % gn, String, self.on_driver,
                              queue_size=10),
         ]
+        self.metrics_pub = rospy.Publisher('~metrics', String, queue_size=1, latch=True)
         self.timer = rospy.Timer(rospy.Duration(0.2), self.tick)
 
     def on_odom(self, m, who):
@@ -120,6 +123,8 @@ class Evaluator(object):
 
     def tick(self, event):
         now = rospy.get_time()
+        if self.wall0 is None and now > 0:
+            self.wall0, self.sim0 = time.time(), now
         if self.finished:
             return
         timed_out = now >= self.max_duration
@@ -131,6 +136,8 @@ class Evaluator(object):
             try:
                 self.finish(now, timed_out)
             finally:
+                # give latched ~metrics a moment to reach its subscribers (tests)
+                rospy.rostime.wallsleep(1.0)
                 rospy.signal_shutdown('run evaluated')
 
     def finish(self, now, timed_out):
@@ -142,9 +149,11 @@ class Evaluator(object):
             quats = {k: list(v) for k, v in self.quats.items()}
         mode = self.p['mode']
         m = {'mode': mode, 'path': self.p['path'], 'transform': self.p['transform'],
-             'sim_duration_s': float(now), 'wall_duration_s': float(time.time() - self.wall0),
+             'sim_duration_s': float(now),
+             'wall_duration_s': float(time.time() - (self.wall0 or time.time())),
              'completed': not timed_out}
-        m['real_time_factor'] = m['sim_duration_s'] / max(m['wall_duration_s'], 1e-9)
+        # sim seconds per wall second, from when this node first saw the clock run
+        m['real_time_factor'] = (now - self.sim0) / max(m['wall_duration_s'], 1e-9)
         run0 = self.run[0] if self.run[0] is not None else 0.0
         run1 = self.run[1] if self.run[1] is not None else now
         tgt_run = target[(target[:, 0] >= run0) & (target[:, 0] <= run1)] if len(target) \
@@ -202,6 +211,8 @@ class Evaluator(object):
         m['waypoints_total'] = int(len(self.waypoints) - 1) if self.waypoints is not None else 0
         m['waypoints_reached'] = int(self.reached)
         ev.save_metrics(os.path.join(self.out, 'metrics.json'), m)
+        with open(os.path.join(self.out, 'metrics.json')) as f:
+            self.metrics_pub.publish(String(f.read()))
         ev.write_tum(os.path.join(self.out, 'tracker_ground_truth.tum'), tracker,
                      quats['tracker'][:len(tracker)])
         ev.write_tum(os.path.join(self.out, 'target_ground_truth.tum'), target,

@@ -4,8 +4,10 @@ Subscribes: target_detection (vision_tracking/TargetDetection)
             downward_cam/camera/camera_info (sensor_msgs/CameraInfo; pinhole mode)
             tf: map -> <camera frame of the detection> (pinhole mode)
 Publishes:  target_position (geometry_msgs/PointStamped, frame ~map_frame), per detection
-            desired_path (nav_msgs/Path, frame ~map_frame): the tracker's desired
-            trajectory, one pose per detection
+            desired_point (geometry_msgs/PointStamped, ~map_frame): the tracker's desired
+            position for each detection
+            desired_path (nav_msgs/Path, ~map_frame, latched): the desired trajectory so
+            far, every ~path_every detections (a growing message: for display)
 Params (config/paper.yaml, section target_localizer):
   ~transform (str, scale)    scale: the paper's Eq. (1) | pinhole: camera_info + tf
   ~tf_scale (32.0), ~tf_resolution (3780.0 px/m)    Eq. (1)'s constants
@@ -17,6 +19,7 @@ Params (config/paper.yaml, section target_localizer):
   ~tf_timeout (0.2 s)        how long to wait for tf at a detection's stamp before
                              dropping it (throttled warning)
   ~max_path_length (5000)    poses kept in desired_path
+  ~path_every (10)           publish desired_path every n detections
 """
 import threading
 
@@ -36,7 +39,7 @@ from vision_tracking.perception.transform import PinholeTransform, ScaleTransfor
 DEFAULTS = {'transform': 'scale', 'tf_scale': 32.0, 'tf_resolution': 3780.0,
             'initial_position': [-2.3744, -0.6065, 2.68734], 'target_height': 0.3,
             'desired_path': 'relative', 'map_frame': 'map', 'tf_timeout': 0.2,
-            'max_path_length': 5000}
+            'max_path_length': 5000, 'path_every': 10}
 
 
 class LocalizerNode(object):
@@ -52,6 +55,8 @@ class LocalizerNode(object):
         self.map_frame = str(p['map_frame'])
         self.tf_timeout = rospy.Duration(positive('~tf_timeout', p['tf_timeout']))
         self.max_len = int(positive('~max_path_length', p['max_path_length']))
+        self.path_every = int(positive('~path_every', p['path_every']))
+        self.count = 0
         self.K = None
         self.lock = threading.Lock()
         self.last_stamp = None
@@ -61,6 +66,7 @@ class LocalizerNode(object):
         self.listener = tf2_ros.TransformListener(self.tf)
         self.pos_pub = rospy.Publisher('target_position', PointStamped, queue_size=20)
         self.path_pub = rospy.Publisher('desired_path', Path, queue_size=2, latch=True)
+        self.point_pub = rospy.Publisher('desired_point', PointStamped, queue_size=20)
         self.info_sub = rospy.Subscriber('downward_cam/camera/camera_info', CameraInfo,
                                          self.on_info, queue_size=1)
         self.det_sub = rospy.Subscriber('target_detection', TargetDetection, self.on_detection,
@@ -150,8 +156,14 @@ class LocalizerNode(object):
         self.path.poses.append(pose)
         if len(self.path.poses) > self.max_len:
             del self.path.poses[:len(self.path.poses) - self.max_len]
-        self.path.header.stamp = stamp
-        self.path_pub.publish(self.path)
+        d = PointStamped()
+        d.header = m.header
+        d.point.x, d.point.y, d.point.z = [float(x) for x in desired]
+        self.point_pub.publish(d)
+        self.count += 1
+        if self.count % self.path_every == 0:
+            self.path.header.stamp = stamp
+            self.path_pub.publish(self.path)
 
 
 def main():

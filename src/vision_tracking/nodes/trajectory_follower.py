@@ -3,7 +3,7 @@
 Runs in the tracker's namespace.
 Subscribes: slam_out_pose (geometry_msgs/PoseStamped): the current pose cp (from the
             scan matcher); localization_ok (std_msgs/Bool)
-            desired_path (nav_msgs/Path, paper mode), target_position
+            desired_point (geometry_msgs/PointStamped, paper mode), target_position
             (geometry_msgs/PointStamped, live mode)
             target_state (std_msgs/String; remap to the target driver's ~state): the
             paper mode's capture window (running .. done), with ~capture = driver
@@ -17,7 +17,7 @@ Params (config/paper.yaml and config/live.yaml, section trajectory_follower):
   ~rate (20 Hz)             command rate (>= 20)
   ~n_frames (23)            N: frames of the target's lap that make the desired trajectory
   ~capture (driver)         driver: the window of target_state running..done |
-                            duration: ~capture_duration s from the first desired_path
+                            duration: ~capture_duration s from the first desired_point
   ~capture_duration (30 s)
   ~kp (0.5), ~ki (0.002), ~kd (0.0005)   the paper's per-axis PID (velocity per error)
   ~tolerant_radius (0.1 m)  move on to the next point when |e| < this
@@ -89,7 +89,8 @@ class FollowerNode(object):
         self.subs = [rospy.Subscriber('slam_out_pose', PoseStamped, self.on_pose, queue_size=5),
                      rospy.Subscriber('localization_ok', Bool, self.on_ok, queue_size=5)]
         if self.mode == 'paper':
-            self.subs += [rospy.Subscriber('desired_path', Path, self.on_path, queue_size=2),
+            self.subs += [rospy.Subscriber('desired_point', PointStamped, self.on_point,
+                                           queue_size=50),
                           rospy.Subscriber('target_state', String, self.on_target_state,
                                            queue_size=5)]
         else:
@@ -120,10 +121,15 @@ class FollowerNode(object):
     def on_ok(self, m):
         self.loc_ok = bool(m.data)
 
-    def on_path(self, m):
-        self.path = m
-        if self.first_path_t is None:
+    def on_point(self, m):
+        if not (math.isfinite(m.point.x) and math.isfinite(m.point.y)):
+            return
+        if self.path is None:
+            self.path = []
+            self.frame_id = m.header.frame_id or 'map'
             self.first_path_t = rospy.get_time()
+        if len(self.path) < 100000:
+            self.path.append((m.header.stamp.to_sec(), m.point.x, m.point.y))
 
     def on_target_state(self, m):
         now = rospy.get_time()
@@ -146,22 +152,24 @@ class FollowerNode(object):
         return now - self.first_path_t >= self.capture_duration
 
     def start_following(self):
-        poses = self.path.poses
+        _, x0, y0, _, _ = self.pose
         t0, t1 = self.window if self.capture == 'driver' else (None, None)
-        pts = [(q.pose.position.x, q.pose.position.y) for q in poses
-               if (t0 is None or q.header.stamp.to_sec() >= t0 - 1e-6) and
-               (t1 is None or q.header.stamp.to_sec() <= t1 + 1e-6)]
+        pts = [(x, y) for t, x, y in self.path
+               if (t0 is None or t >= t0 - 1e-6) and (t1 is None or t <= t1 + 1e-6)]
         if len(pts) < 2:
             rospy.logwarn_throttle(5.0, 'trajectory_follower: only %d desired points in the '
                                    'capture window; waiting' % len(pts))
             return
         frames = pick_frames(pts, self.p['n_frames'])
+        # the desired trajectory starts where the tracker is: the displacements count from
+        # the first of the N frames (the target may have flown to its path's start first)
+        frames = frames - frames[0] + np.array([x0, y0])
         waypoints = frames[1:]          # frame 1 is the initial position: N-1 targets
         p = self.p
         self.ptp = PointToPoint(waypoints, p['kp'], p['ki'], p['kd'], p['tolerant_radius'],
                                 p['max_speed'], on_reached=self.on_reached)
         wp = Path()
-        wp.header.frame_id = self.path.header.frame_id or 'map'
+        wp.header.frame_id = self.frame_id
         wp.header.stamp = rospy.Time.now()
         for x, y in frames:
             ps = PoseStamped()

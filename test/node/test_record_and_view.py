@@ -1,0 +1,96 @@
+"""record:=true writes a bag that rosbag reads, with the camera, scan, cmd_vel, pose and
+ground-truth topics in it; view_bag.launch plays it into rviz under Xvfb, and a
+screenshot shows the red (tracker) and green (target) trajectories."""
+import os
+import shutil
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+
+from conftest import ROOT, free_port
+
+TOPICS = ['/tracker/downward_cam/camera/image', '/tracker/downward_cam/camera/camera_info',
+          '/tracker/scan', '/tracker/cmd_vel', '/target/cmd_vel', '/tracker/slam_out_pose',
+          '/tracker/ground_truth/state', '/target/ground_truth/state', '/tf']
+
+
+def _roslaunch(args, env, timeout):
+    port = free_port()
+    e = dict(env, ROS_MASTER_URI='http://127.0.0.1:%d' % port)
+    return subprocess.run(['roslaunch', '-p', str(port), 'vision_tracking'] + args, env=e,
+                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                          timeout=timeout)
+
+
+@pytest.fixture(scope='module')
+def bag(tmp_path_factory):
+    out = tmp_path_factory.mktemp('record')
+    proc = _roslaunch(['demo.launch', 'mode:=live', 'path:=circle', 'record:=true',
+                       'output_dir:=%s' % out], dict(os.environ), 600)
+    path = os.path.join(str(out), 'run.bag')
+    assert os.path.exists(path), proc.stdout[-3000:]
+    return path
+
+
+def test_record_writes_a_readable_bag(bag):
+    import rosbag
+    with rosbag.Bag(bag) as b:
+        info = b.get_type_and_topic_info().topics
+        for t in TOPICS:
+            assert t in info and info[t].message_count > 0, t
+        assert info['/tracker/downward_cam/camera/image'].msg_type == 'sensor_msgs/Image'
+        n = sum(1 for _ in b.read_messages(topics=['/tracker/scan']))
+        assert n == info['/tracker/scan'].message_count > 100
+        _, m, _ = next(b.read_messages(topics=['/tracker/downward_cam/camera/image']))
+        assert (m.width, m.height) == (640, 480)
+
+
+def _colour_pixels(rgb, colour, tol=60):
+    d = np.abs(rgb.astype(int) - np.array(colour)).sum(axis=2)
+    return d < tol
+
+
+@pytest.mark.skipif(shutil.which('Xvfb') is None, reason='needs Xvfb')
+def test_view_bag_shows_red_and_green_trajectories(bag, tmp_path):
+    sys.path.insert(0, os.path.join(ROOT, 'tools'))
+    from screenshot import grab
+    disp = ':%d' % (100 + free_port() % 500)
+    xvfb = subprocess.Popen(['Xvfb', disp, '-screen', '0', '1280x900x24', '+extension', 'GLX',
+                             '-nolisten', 'tcp'], stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL)
+    port = free_port()
+    env = dict(os.environ, DISPLAY=disp, ROS_MASTER_URI='http://127.0.0.1:%d' % port)
+    view = None
+    try:
+        time.sleep(2)
+        view = subprocess.Popen(['roslaunch', '-p', str(port), 'vision_tracking',
+                                 'view_bag.launch', 'bag:=%s' % bag, 'rate:=3'], env=env,
+                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        best = None
+        deadline = time.time() + 90
+        while time.time() < deadline and view.poll() is None:
+            time.sleep(3)
+            rgb = grab(disp)
+            red = _colour_pixels(rgb, (230, 0, 0)).sum()
+            green = _colour_pixels(rgb, (0, 200, 0)).sum()
+            if best is None or min(red, green) > min(best[0], best[1]):
+                best = (red, green, rgb)
+            if red > 2000 and green > 2000:
+                break
+        assert best is not None, 'rviz did not come up'
+        import cv2
+        cv2.imwrite(str(tmp_path / 'view_bag.png'), cv2.cvtColor(best[2], cv2.COLOR_RGB2BGR))
+        assert best[0] > 2000 and best[1] > 2000, \
+            'red %d, green %d pixels (screenshot %s)' % (best[0], best[1], tmp_path)
+    finally:
+        if view is not None and view.poll() is None:
+            view.terminate()
+            try:
+                view.wait(20)
+            except subprocess.TimeoutExpired:
+                view.kill()
+        xvfb.terminate()
+        xvfb.wait(10)

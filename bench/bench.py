@@ -9,6 +9,8 @@ Sections:
         image to its target_position (p95, wall time) in the running system.
   localization  time per 1081-beam scan (median, p95) and ATE of our scan matcher against
         kiss-icp (fed the same levelled scans as z = 0 points) on one recorded flight.
+  demo  the whole demo: wall time against sim time of the paper-mode run and its
+        path_rmse_m; live mode at a target speed of 0.5 m/s and its tracking_rmse_m.
   sim   real-time factor of the headless simulator with the tracker's sensors at their
         default rates, and what each part costs per simulated second; ours (raster
         camera) against PyBullet's plain TinyRenderer camera (and EGL when it loads).
@@ -23,7 +25,8 @@ import time
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), '..'))
 sys.path.insert(0, os.path.join(ROOT, 'src'))
 
-TARGETS = {'sim_rtf': 2.0, 'scan_median_ms': 3.0, 'detector_median_ms': 1.0, 'detector_speedup': 3.0,
+TARGETS = {'sim_rtf': 2.0, 'scan_median_ms': 3.0, 'demo_rtf': 1.5, 'paper_path_rmse': 0.05,
+           'live_tracking_rmse': 0.10, 'detector_median_ms': 1.0, 'detector_speedup': 3.0,
            'latency_p95_ms': 10.0}
 
 
@@ -331,8 +334,47 @@ def section_localization(args, results):
     results['localization'] = out
 
 
+def run_demo(args, name, *launch_args):
+    import subprocess
+    out = os.path.join(args.out, name)
+    os.makedirs(out, exist_ok=True)
+    port = free_port()
+    env = dict(os.environ, ROS_MASTER_URI='http://127.0.0.1:%d' % port)
+    t0 = time.time()
+    subprocess.run(['roslaunch', '-p', str(port), 'vision_tracking', 'demo.launch',
+                    'output_dir:=%s' % out] + list(launch_args), env=env,
+                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, timeout=900)
+    with open(os.path.join(out, 'metrics.json')) as f:
+        m = json.load(f)
+    m['launch_wall_s'] = time.time() - t0
+    return m
+
+
+def section_demo(args, results):
+    paper = run_demo(args, 'demo_paper', 'mode:=paper', 'path:=rectangle')
+    live = run_demo(args, 'demo_live', 'mode:=live', 'path:=rectangle', 'target_speed:=0.5')
+    print('\n== demo (headless, this machine)')
+    print('  %-44s%14s%14s' % ('', 'paper, rect.', 'live, 0.5 m/s'))
+    for k in ('sim_duration_s', 'wall_duration_s', 'real_time_factor', 'path_rmse_m',
+              'tracking_rmse_m', 'following_rmse_m', 'slam_ate_m', 'target_estimate_rmse_m'):
+        f = lambda v: '%14s' % ('n/a' if v is None else '%.4f' % v)
+        print('  %-44s%s%s' % (k, f(paper.get(k)), f(live.get(k))))
+    print('  %-44s%14.1f%14.1f' % ('roslaunch wall time incl. start-up [s]',
+                                   paper['launch_wall_s'], live['launch_wall_s']))
+    checks = [('paper path_rmse_m <= %.2f' % TARGETS['paper_path_rmse'],
+               paper['path_rmse_m'] <= TARGETS['paper_path_rmse'], paper['path_rmse_m']),
+              ('live tracking_rmse_m <= %.2f at 0.5 m/s' % TARGETS['live_tracking_rmse'],
+               live['tracking_rmse_m'] <= TARGETS['live_tracking_rmse'],
+               live['tracking_rmse_m']),
+              ('paper demo >= %.1fx real time' % TARGETS['demo_rtf'],
+               paper['real_time_factor'] >= TARGETS['demo_rtf'], paper['real_time_factor'])]
+    for name, ok, v in checks:
+        print('  target: %s: %s (%.4f)' % (name, 'MET' if ok else 'NOT MET', v))
+    results['demo'] = {'paper': paper, 'live': live}
+
+
 SECTIONS = {'sim': section_sim, 'perception': section_perception,
-            'localization': section_localization}
+            'localization': section_localization, 'demo': section_demo}
 
 
 def main():

@@ -23,6 +23,7 @@ trajectory_follower:
   mode: live
   rate: 20.0
   altitude: -1.0
+  max_accel: 3.0      # m/s^2, rate limit of the horizontal command
   kz: 1.0
   kyaw: 1.0
   live_kp: 2.0        # 1/s on the position error
@@ -32,3 +33,4 @@ trajectory_follower:
   feedforward: 0.7    # times the target's estimated velocity
   velocity_filter: 0.5
   target_timeout: 0.5 # s without an estimate: target lost, hold
+  lead: 0.0           # s: aim this far ahead along the target's velocity

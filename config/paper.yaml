@@ -32,5 +32,6 @@ trajectory_follower:
   tolerant_radius: 0.1   # m
   max_speed: 1.0      # m/s
   altitude: -1.0      # m; < 0: hold the altitude of the first pose
+  max_accel: 1.5      # m/s^2, rate limit of the horizontal command
   kz: 1.0
   kyaw: 1.0

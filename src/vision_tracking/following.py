@@ -97,12 +97,13 @@ class PointToPoint(object):
 class LiveFollower(object):
     """Stay above the target: PID on (target - tracker) plus the target's velocity.
 
+    ``lead`` (s) aims that far ahead of the target along its velocity.
     ``target(t, xy)`` feeds an estimate; ``update(pos, t, dt)`` -> (vx, vy) or None when
     the target is lost (no estimate for ``timeout`` s).
     """
 
     def __init__(self, kp=1.2, ki=0.0, kd=0.05, max_speed=1.5, feedforward=1.0,
-                 velocity_filter=0.3, timeout=0.5):
+                 velocity_filter=0.3, timeout=0.5, lead=0.0):
         self.pid = [PID(kp, ki, kd, max_speed), PID(kp, ki, kd, max_speed)]
         self.max_speed = positive('~max_speed', max_speed)
         self.ff = non_negative('~feedforward', feedforward)
@@ -110,6 +111,7 @@ class LiveFollower(object):
         if self.alpha > 1:
             raise ConfigError('~velocity_filter must be in [0, 1], got %r' % velocity_filter)
         self.timeout = positive('~target_timeout', timeout)
+        self.lead = non_negative('~lead', lead)
         self.last = None          # (t, xy)
         self.velocity = np.zeros(2)
 
@@ -131,8 +133,9 @@ class LiveFollower(object):
     def update(self, pos, t, dt):
         if self.lost(t):
             return None
-        # where the target is now: its last estimate moved on by its velocity
-        goal = self.last[1] + self.velocity * max(0.0, t - self.last[0])
+        # where the target is now (its last estimate moved on by its velocity), and
+        # ``lead`` s ahead to make up for the detection's and the vehicle's lag
+        goal = self.last[1] + self.velocity * (max(0.0, t - self.last[0]) + self.lead)
         e = goal - np.asarray(pos, dtype=float)[:2]
         v = np.array([self.pid[0].update(e[0], dt), self.pid[1].update(e[1], dt)])
         v += self.ff * self.velocity

@@ -22,10 +22,13 @@ Params (config/paper.yaml and config/live.yaml, section trajectory_follower):
   ~kp (0.5), ~ki (0.002), ~kd (0.0005)   the paper's per-axis PID (velocity per error)
   ~tolerant_radius (0.1 m)  move on to the next point when |e| < this
   ~max_speed (1.0 m/s)      saturation of the horizontal command
+  ~max_accel (1.5 m/s^2)    rate limit of the horizontal command (keeps the tilt, and so
+                            the lidar's view of the walls, moderate)
   ~altitude (-1)            m; held constant (< 0: the altitude of the first pose)
   ~kz (1.0 1/s), ~kyaw (1.0 1/s)   altitude and yaw hold
   ~live_kp (1.2), ~live_ki (0.0), ~live_kd (0.05), ~live_max_speed (1.5 m/s),
-  ~feedforward (1.0), ~velocity_filter (0.3), ~target_timeout (0.5 s)   live mode
+  ~feedforward (1.0), ~velocity_filter (0.3), ~target_timeout (0.5 s), ~lead (0.0 s)
+                            live mode
 """
 import math
 
@@ -45,7 +48,7 @@ DEFAULTS = {'mode': 'paper', 'rate': 20.0, 'n_frames': 23, 'capture': 'driver',
             'tolerant_radius': 0.1, 'max_speed': 1.0, 'altitude': -1.0, 'kz': 1.0,
             'kyaw': 1.0, 'live_kp': 1.2, 'live_ki': 0.0, 'live_kd': 0.05,
             'live_max_speed': 1.5, 'feedforward': 1.0, 'velocity_filter': 0.3,
-            'target_timeout': 0.5}
+            'target_timeout': 0.5, 'lead': 0.0, 'max_accel': 1.5}
 
 
 class FollowerNode(object):
@@ -66,11 +69,14 @@ class FollowerNode(object):
         self.kz = non_negative('~kz', p['kz'])
         self.kyaw = non_negative('~kyaw', p['kyaw'])
         self.altitude = float(p['altitude'])
+        self.max_accel = positive('~max_accel', p['max_accel'])
+        self.v_prev = np.zeros(2)
         # build the controllers now so that bad gains stop the node at start
         PointToPoint([[0.0, 0.0]], p['kp'], p['ki'], p['kd'], p['tolerant_radius'],
                      p['max_speed'])
         self.live = LiveFollower(p['live_kp'], p['live_ki'], p['live_kd'], p['live_max_speed'],
-                                 p['feedforward'], p['velocity_filter'], p['target_timeout'])
+                                 p['feedforward'], p['velocity_filter'], p['target_timeout'],
+                                 p['lead'])
         self.pose = None                 # (t, x, y, z, yaw)
         self.loc_ok = True
         self.path = None
@@ -198,6 +204,7 @@ class FollowerNode(object):
             # no trustworthy pose: brake (zero velocity) and say so
             if self.mode == 'live' or self.state == 'following':
                 self.set_state('holding', 'localization lost')
+            self.v_prev = np.zeros(2)
             self.publish(0.0, 0.0, 0.0, 0.0)
             return
         if self.mode == 'paper':
@@ -221,6 +228,13 @@ class FollowerNode(object):
             else:
                 self.set_state('live', 'following the target')
                 vxy = v
+        # acceleration limit: a gentle tilt keeps the lidar on the walls
+        if dt > 0:
+            dv = vxy - self.v_prev
+            n = np.linalg.norm(dv)
+            if n > self.max_accel * dt:
+                vxy = self.v_prev + dv * (self.max_accel * dt / n)
+        self.v_prev = np.asarray(vxy, dtype=float)
         vz = self.kz * (self.altitude - z)
         dyaw = math.atan2(math.sin(self.yaw_hold - yaw), math.cos(self.yaw_hold - yaw))
         self.publish(vxy[0], vxy[1], vz, self.kyaw * dyaw, yaw)

@@ -11,30 +11,8 @@ class ConfigError(ValueError):
     """A parameter has a bad value; the message names the parameter."""
 
 
-def positive(name, value):
-    """Return ``value`` as a float if it is finite and > 0, else raise ConfigError."""
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise ConfigError('%s must be a number, got %r' % (name, value))
-    if not math.isfinite(v) or v <= 0.0:
-        raise ConfigError('%s must be a finite number > 0, got %r' % (name, value))
-    return v
-
-
-def non_negative(name, value):
-    """Return ``value`` as a float if it is finite and >= 0, else raise ConfigError."""
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise ConfigError('%s must be a number, got %r' % (name, value))
-    if not math.isfinite(v) or v < 0.0:
-        raise ConfigError('%s must be a finite number >= 0, got %r' % (name, value))
-    return v
-
-
-def finite(name, value):
-    """Return ``value`` as a float if it is finite, else raise ConfigError."""
+def _number(name, value):
+    """``value`` as a finite float, or ConfigError naming ``name``."""
     try:
         v = float(value)
     except (TypeError, ValueError):
@@ -42,6 +20,27 @@ def finite(name, value):
     if not math.isfinite(v):
         raise ConfigError('%s must be finite, got %r' % (name, value))
     return v
+
+
+def positive(name, value):
+    """Return ``value`` as a float if it is finite and > 0, else raise ConfigError."""
+    v = _number(name, value)
+    if v <= 0.0:
+        raise ConfigError('%s must be a finite number > 0, got %r' % (name, value))
+    return v
+
+
+def non_negative(name, value):
+    """Return ``value`` as a float if it is finite and >= 0, else raise ConfigError."""
+    v = _number(name, value)
+    if v < 0.0:
+        raise ConfigError('%s must be a finite number >= 0, got %r' % (name, value))
+    return v
+
+
+def finite(name, value):
+    """Return ``value`` as a float if it is finite, else raise ConfigError."""
+    return _number(name, value)
 
 
 def in_range(name, value, lo, hi):

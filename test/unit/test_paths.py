@@ -47,3 +47,15 @@ def test_bad_paths_named():
         make_path('circle', radius=-1)
     with pytest.raises(ConfigError):
         make_path('waypoints', waypoints_file='/no/such.yaml')
+
+
+def test_teleop_keys():
+    from vision_tracking.teleop import Teleop
+    t = Teleop(speed=0.4, hold=0.5)
+    assert t.key('i', 0.0) and t.command(0.1) == pytest.approx([0.4, 0, 0])
+    assert t.command(0.6) == pytest.approx([0, 0, 0])       # key released
+    assert t.key('l', 1.0) and t.command(1.2) == pytest.approx([0, -0.4, 0])
+    assert t.key('+', 1.3) and t.key('u', 1.3)
+    assert t.command(1.4) == pytest.approx([0, 0, 0.5])
+    assert not t.key('x', 1.5)
+    assert t.key(' ', 1.5) and t.command(1.6) == pytest.approx([0, 0, 0])

@@ -52,7 +52,6 @@ def bench_sim(seconds, renderer):
     for _ in range(steps):
         readings = sim.step()
         t1 = time.perf_counter()
-        clock.clock = genpy.Time(0, 0)
         clock.clock = genpy.Time(*divmod(sim.time_ns, 1000000000))
         publish('/clock', clock)
         for r in readings:

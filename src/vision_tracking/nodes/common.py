@@ -16,6 +16,13 @@ def private_params(known, name):
     return params
 
 
+def node_params(defaults, name):
+    """The node's ~params over ``defaults`` (dict); an unknown key stops the node."""
+    p = dict(defaults)
+    p.update(private_params(defaults, name))
+    return p
+
+
 def fail(name, error):
     """Log a bad parameter and stop the node (exit status 2)."""
     rospy.logfatal('%s: bad parameter: %s' % (name, error))

@@ -29,7 +29,7 @@ from std_msgs.msg import Int32, String
 
 from vision_tracking import evaluation as ev
 from vision_tracking.config import positive
-from vision_tracking.nodes.common import private_params, start
+from vision_tracking.nodes.common import node_params, start
 
 DEFAULTS = {'mode': 'paper', 'path': 'rectangle', 'transform': 'scale',
             'output_dir': '/tmp/vision_tracking', 'settle': 1.0, 'max_duration': 400.0,
@@ -39,8 +39,7 @@ DEFAULTS = {'mode': 'paper', 'path': 'rectangle', 'transform': 'scale',
 class Evaluator(object):
 
     def __init__(self):
-        p = dict(DEFAULTS)
-        p.update(private_params(DEFAULTS, 'evaluator'))
+        p = node_params(DEFAULTS, 'evaluator')
         self.p = p
         self.settle = positive('~settle', p['settle'])
         self.max_duration = positive('~max_duration', p['max_duration'])

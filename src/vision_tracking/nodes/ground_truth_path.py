@@ -11,7 +11,7 @@ from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Odometry, Path
 
 from vision_tracking.config import positive
-from vision_tracking.nodes.common import private_params, start
+from vision_tracking.nodes.common import node_params, start
 
 DEFAULTS = {'rate': 2.0, 'min_distance': 0.02, 'max_poses': 20000}
 
@@ -19,8 +19,7 @@ DEFAULTS = {'rate': 2.0, 'min_distance': 0.02, 'max_poses': 20000}
 class GroundTruthPath(object):
 
     def __init__(self):
-        p = dict(DEFAULTS)
-        p.update(private_params(DEFAULTS, 'ground_truth_path'))
+        p = node_params(DEFAULTS, 'ground_truth_path')
         self.min_d = positive('~min_distance', p['min_distance'])
         self.max_poses = int(positive('~max_poses', p['max_poses']))
         self.path = Path()

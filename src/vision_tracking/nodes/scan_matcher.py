@@ -122,7 +122,7 @@ class ScanMatcherNode(object):
             return True
         return False
 
-    def laser_transform(self, frame, stamp):
+    def laser_transform(self, frame):
         T = self.laser_T.get(frame)
         if T is None:
             try:
@@ -148,7 +148,7 @@ class ScanMatcherNode(object):
         if n_nan:
             rospy.logwarn_throttle(5.0, 'scan_matcher: %d NaN ranges in a scan, ignored'
                                    % n_nan)
-        T = self.laser_transform(m.header.frame_id, m.header.stamp)
+        T = self.laser_transform(m.header.frame_id)
         if T is None:
             return
         with self.lock:

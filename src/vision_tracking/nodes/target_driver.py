@@ -31,7 +31,7 @@ from std_msgs.msg import String
 
 from vision_tracking.config import ConfigError, non_negative, positive
 from vision_tracking.geometry import yaw_of_quat
-from vision_tracking.nodes.common import private_params, start
+from vision_tracking.nodes.common import node_params, start
 from vision_tracking.paths import PathFollower, make_path
 from vision_tracking.teleop import Teleop
 
@@ -43,8 +43,7 @@ DEFAULTS = {'path': 'rectangle', 'center': [-2.4, -0.2], 'size': [2.0, 1.6], 'ra
 class DriverNode(object):
 
     def __init__(self):
-        p = dict(DEFAULTS)
-        p.update(private_params(DEFAULTS, 'target_driver'))
+        p = node_params(DEFAULTS, 'target_driver')
         self.teleop = None
         if p['path'] == 'teleop':
             self.teleop = Teleop(positive('~speed', p['speed']))

@@ -33,7 +33,7 @@ from sensor_msgs.msg import CameraInfo
 from vision_tracking.config import ConfigError, one_of, positive, vector
 from vision_tracking.geometry import Transform
 from vision_tracking.msg import TargetDetection
-from vision_tracking.nodes.common import private_params, start
+from vision_tracking.nodes.common import node_params, start
 from vision_tracking.perception.transform import PinholeTransform, ScaleTransform
 
 DEFAULTS = {'transform': 'scale', 'tf_scale': 32.0, 'tf_resolution': 3780.0,
@@ -45,8 +45,7 @@ DEFAULTS = {'transform': 'scale', 'tf_scale': 32.0, 'tf_resolution': 3780.0,
 class LocalizerNode(object):
 
     def __init__(self):
-        p = dict(DEFAULTS)
-        p.update(private_params(DEFAULTS, 'target_localizer'))
+        p = node_params(DEFAULTS, 'target_localizer')
         self.mode = one_of('~transform', p['transform'], ('scale', 'pinhole'))
         origin = vector('~initial_position', p['initial_position'], 3)
         self.scale = ScaleTransform(p['tf_scale'], p['tf_resolution'], origin,

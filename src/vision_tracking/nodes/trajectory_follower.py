@@ -41,7 +41,7 @@ from std_msgs.msg import Bool, Int32, String
 from vision_tracking.config import ConfigError, non_negative, one_of, positive
 from vision_tracking.following import LiveFollower, PointToPoint, pick_frames, world_to_body
 from vision_tracking.geometry import yaw_of_quat
-from vision_tracking.nodes.common import private_params, start
+from vision_tracking.nodes.common import node_params, start
 
 DEFAULTS = {'mode': 'paper', 'rate': 20.0, 'n_frames': 23, 'capture': 'driver',
             'capture_duration': 30.0, 'kp': 0.5, 'ki': 0.002, 'kd': 0.0005,
@@ -54,8 +54,7 @@ DEFAULTS = {'mode': 'paper', 'rate': 20.0, 'n_frames': 23, 'capture': 'driver',
 class FollowerNode(object):
 
     def __init__(self):
-        p = dict(DEFAULTS)
-        p.update(private_params(DEFAULTS, 'trajectory_follower'))
+        p = node_params(DEFAULTS, 'trajectory_follower')
         self.p = p
         self.mode = one_of('~mode', p['mode'], ('paper', 'live'))
         rate = positive('~rate', p['rate'])

@@ -15,7 +15,7 @@ import numpy as np
 
 from vision_tracking.config import (ConfigError, existing_file, in_range, non_negative,
                                     one_of, positive, vector)
-from vision_tracking.geometry import Transform, rpy_to_matrix
+from vision_tracking.geometry import Transform, matrix_to_quat, rpy_to_matrix
 from vision_tracking.sim import quadrotor as quad
 from vision_tracking.sim.raster import RasterCamera
 from vision_tracking.sim.sensors import (R_BASE_OPTICAL, BaroModel, CameraModel, ImuModel,
@@ -205,6 +205,9 @@ class Simulator(object):
                                      physicsClientId=self.client)
         p.setGravity(0, 0, -quad.GRAVITY, physicsClientId=self.client)
         self.dt = 1.0 / config.physics_rate
+        # an integer rate gives exact integer-ns stamps (no drift over long runs)
+        self._rate_int = int(config.physics_rate) if float(config.physics_rate).is_integer() \
+            else 0
         p.setTimeStep(self.dt, physicsClientId=self.client)
         self.world_ids = config.world.build(self.client)
         self.world_meshes = config.world.meshes()
@@ -241,8 +244,7 @@ class Simulator(object):
     @property
     def time_ns(self):
         """Simulated time since the start, ns."""
-        return self.steps * 1000000000 // int(round(self.cfg.physics_rate)) \
-            if float(self.cfg.physics_rate).is_integer() \
+        return self.steps * 1000000000 // self._rate_int if self._rate_int \
             else int(round(self.steps * self.dt * 1e9))
 
     @property
@@ -310,7 +312,6 @@ class Simulator(object):
         d = self.drones[role]
         R, gyro, acc = self.cfg.imu.measure(d.R, d.omega, d.specific_force,
                                             self.rngs[role, 'imu'])
-        from vision_tracking.geometry import matrix_to_quat
         return ImuReading(matrix_to_quat(R), gyro, acc)
 
     def _read_baro(self, role):

@@ -7,7 +7,8 @@ target_detector:
   selection: nearest
   area_min: 800       # px: the target is ~3400 px at 2.4 m
   area_max: 12000
-  max_jump: 100.0
+  max_jump: 100.0     # px between images
+  reacquire_after: 10 # images without the target, then the gate is lifted
 target_localizer:
   transform: pinhole
   tf_scale: 32.0
@@ -23,14 +24,20 @@ trajectory_follower:
   mode: live
   rate: 20.0
   altitude: -1.0
-  max_accel: 3.0      # m/s^2, rate limit of the horizontal command
+  max_accel: 1.5      # m/s^2, rate limit of the reference velocity (a gentle tilt)
   kz: 1.0
   kyaw: 1.0
-  live_kp: 2.0        # 1/s on the position error
+  live_kp: 3.0        # 1/s on the position error
   live_ki: 0.0
-  live_kd: 0.1
+  live_kd: 0.2
   live_max_speed: 1.5 # m/s
-  feedforward: 0.7    # times the target's estimated velocity
-  velocity_filter: 0.5
+  feedforward: 1.0    # times the target's filtered velocity
+  target_noise: 0.008 # m, sigma of a target estimate (mostly the IMU's attitude noise)
+  target_accel_psd: 0.1  # m^2/s^3, how hard the target may accelerate
+  target_gate: 0.5    # m, an estimate this far from the prediction restarts the filter
   target_timeout: 0.5 # s without an estimate: target lost, hold
   lead: 0.0           # s: aim this far ahead along the target's velocity
+  vehicle_lag: 0.33   # s, the vehicle's velocity time constant (1/3 s: hector's kp 3), fed forward
+  velocity_gain: 0.0  # inner loop on the tracker's own velocity from its poses (0: off)
+  pose_filter: 0.3    # smoothing of that velocity, per pose
+  approach_accel: 0.6 # m/s^2: closing speed <= sqrt(2 a |e|), no overshoot

@@ -9,6 +9,7 @@ target_detector:
   area_min: 200       # px, nearest selection only
   area_max: 20000     # px, nearest selection only
   max_jump: 80.0      # px, nearest selection only
+  reacquire_after: 10 # images without the target, then max_jump is lifted
 target_localizer:
   transform: scale    # scale: Eq. (1) | pinhole: camera_info + tf
   tf_scale: 32.0      # TF_scale: 2.5 cm in the image for 0.8 m real

@@ -6,6 +6,7 @@ max_rtf: 0.0               # cap on the real-time factor; 0 = as fast as possibl
 duration: 0.0              # s of sim time after which the node exits; 0 = run forever
 clock_rate: 50.0          # Hz of /clock (each message is a write to every node)
 wait_for: []               # topics ('topic' or 'topic:n') whose nodes must be up before the clock starts
+                           # (n live connections for the sim's own topics, /tf_static included)
 wait_timeout: 60.0         # s of wall time to wait for them at most
 tracker_tf: none           # none | ground_truth (publish world -> tracker/base_link and world -> map)
 # world_file: defaults to $(find vision_tracking)/config/worlds/indoor.yaml

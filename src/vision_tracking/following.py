@@ -6,7 +6,8 @@ vel = kp e + ki int(e) + kd de/dt; the tracker moves on to the next desired poin
 anti-windup (the integral stops growing while the output saturates, and is clamped).
 
 Live: the setpoint is the latest target estimate, with the target's velocity as a
-feed-forward, so the tracker stays above the moving target.
+feed-forward, so the tracker stays above the moving target; an inner loop on the
+tracker's own velocity makes up for the vehicle's velocity-loop lag.
 
 All positions in the map frame (m), velocities in m/s, world-frame axes.
 """
@@ -94,34 +95,131 @@ class PointToPoint(object):
         return v
 
 
-class LiveFollower(object):
-    """Stay above the target: PID on (target - tracker) plus the target's velocity.
+class TargetFilter(object):
+    """Constant-velocity Kalman filter of the target's xy (map, m) from its estimates.
 
+    State (x, y, vx, vy); white acceleration of spectral density ``accel_psd``
+    (m^2/s^3) drives the velocity; each estimate has a sigma of ``noise`` (m) per axis.
+    An estimate farther than ``gate`` (m) from the prediction (a wrong blob, or the
+    target found again elsewhere) restarts the filter there, with zero velocity.
+    ``update(t, xy)`` feeds an estimate stamped ``t`` (s); ``predict(t)`` -> (xy (2,),
+    v (2,)) at ``t``, without changing the state.
+    """
+
+    def __init__(self, noise=0.01, accel_psd=1.0, gate=0.5):
+        self.r = positive('~target_noise', noise) ** 2
+        self.q = positive('~target_accel_psd', accel_psd)
+        self.gate = positive('~target_gate', gate)
+        self.t = None
+        self.x = np.zeros(4)
+        self.P = np.eye(4)
+
+    def _start(self, t, xy):
+        self.t = t
+        self.x = np.array([xy[0], xy[1], 0.0, 0.0])
+        self.P = np.diag([self.r, self.r, 0.25, 0.25])   # velocity: +-0.5 m/s
+
+    def _propagate(self, dt):
+        F = np.eye(4)
+        F[0, 2] = F[1, 3] = dt
+        q = self.q
+        Q1 = q * np.array([[dt ** 3 / 3, dt ** 2 / 2], [dt ** 2 / 2, dt]])
+        Q = np.zeros((4, 4))
+        Q[np.ix_([0, 2], [0, 2])] = Q1
+        Q[np.ix_([1, 3], [1, 3])] = Q1
+        return F @ self.x, F @ self.P @ F.T + Q
+
+    def update(self, t, xy):
+        xy = np.asarray(xy, dtype=float)[:2]
+        if self.t is None or t < self.t - 1.0:
+            self._start(t, xy)
+            return
+        x, P = self._propagate(max(0.0, t - self.t))
+        if np.linalg.norm(xy - x[:2]) > self.gate:
+            self._start(t, xy)
+            return
+        S = P[:2, :2] + self.r * np.eye(2)
+        K = P[:, :2] @ np.linalg.inv(S)
+        self.x = x + K @ (xy - x[:2])
+        self.P = (np.eye(4) - K[:, :2] @ np.eye(2, 4)) @ P
+        self.t = max(t, self.t)
+
+    @property
+    def velocity(self):
+        return self.x[2:].copy()
+
+    def predict(self, t):
+        dt = max(0.0, t - self.t) if self.t is not None else 0.0
+        return self.x[:2] + self.x[2:] * dt, self.x[2:].copy()
+
+
+class LiveFollower(object):
+    """Stay above the target: a position loop on (target - tracker) over the target's
+    velocity, and a velocity loop over the vehicle's own.
+
+    The target's position and velocity v_t come from a :class:`TargetFilter` of its
+    estimates (``target_noise`` m, ``target_accel_psd`` m^2/s^3, ``target_gate`` m).
+    Outer loop: v_ref = ff v_t + PID(e), e = target - tracker (m, map), the closing part
+    limited to sqrt(2 ``approach_accel`` |e|) so that the tracker brakes in time and does
+    not overshoot a target it approaches (0: no limit).
+    Inner loop: u = v_ref + ``velocity_gain`` (v_ref - v), v the tracker's velocity from
+    its poses (``pose(t, xy)``, filtered by ``pose_filter``): it makes up for the vehicle's
+    own velocity-loop lag (hector's tau = 1/kp_vel: with gain k the lag is tau / (1 + k)).
+    ``max_accel`` (m/s^2, 0: off) limits how fast v_ref changes, and so the tilt.
+    ``lag`` (s): the vehicle's velocity time constant, fed forward: u += lag dv_ref/dt.
     ``lead`` (s) aims that far ahead of the target along its velocity.
     ``target(t, xy)`` feeds an estimate; ``update(pos, t, dt)`` -> (vx, vy) or None when
     the target is lost (no estimate for ``timeout`` s).
     """
 
     def __init__(self, kp=1.2, ki=0.0, kd=0.05, max_speed=1.5, feedforward=1.0,
-                 velocity_filter=0.3, timeout=0.5, lead=0.0):
+                 target_noise=0.01, target_accel_psd=1.0, target_gate=0.5, timeout=0.5,
+                 lead=0.0, velocity_gain=0.0, pose_filter=0.3, approach_accel=0.0,
+                 max_accel=0.0, lag=0.0):
         self.pid = [PID(kp, ki, kd, max_speed), PID(kp, ki, kd, max_speed)]
         self.max_speed = positive('~max_speed', max_speed)
         self.ff = non_negative('~feedforward', feedforward)
-        self.alpha = non_negative('~velocity_filter', velocity_filter)
-        if self.alpha > 1:
-            raise ConfigError('~velocity_filter must be in [0, 1], got %r' % velocity_filter)
+        self.filter = TargetFilter(target_noise, target_accel_psd, target_gate)
         self.timeout = positive('~target_timeout', timeout)
         self.lead = non_negative('~lead', lead)
-        self.last = None          # (t, xy)
-        self.velocity = np.zeros(2)
+        self.kv = non_negative('~velocity_gain', velocity_gain)
+        self.beta = self._fraction('~pose_filter', pose_filter)
+        self.approach_accel = non_negative('~approach_accel', approach_accel)
+        self.max_accel = non_negative('~max_accel', max_accel)
+        self.v_ref = None         # the last reference velocity (m/s, map)
+        self.lag = non_negative('~vehicle_lag', lag)
+        self.last = None          # (t, xy) of the latest target estimate
+        self.last_pose = None     # (t, xy) of the latest tracker pose
+        self.own_velocity = None  # filtered tracker velocity (m/s, map)
+
+    @staticmethod
+    def _fraction(name, value):
+        v = non_negative(name, value)
+        if v > 1:
+            raise ConfigError('%s must be in [0, 1], got %r' % (name, value))
+        return v
 
     def target(self, t, xy):
         xy = np.asarray(xy, dtype=float)[:2]
-        if self.last is not None and t > self.last[0]:
-            v = (xy - self.last[1]) / (t - self.last[0])
-            if np.linalg.norm(v) < 5.0:               # ignore jumps (a wrong blob)
-                self.velocity = (1 - self.alpha) * self.velocity + self.alpha * v
+        self.filter.update(t, xy)
         self.last = (t, xy)
+
+    @property
+    def velocity(self):
+        """The target's filtered velocity (m/s, map)."""
+        return self.filter.velocity
+
+    def pose(self, t, xy):
+        """The tracker's pose (map xy, m) at ``t`` (s): its velocity for the inner loop."""
+        xy = np.asarray(xy, dtype=float)[:2]
+        if self.last_pose is not None and t > self.last_pose[0]:
+            v = (xy - self.last_pose[1]) / (t - self.last_pose[0])
+            if np.linalg.norm(v) < 10.0:
+                self.own_velocity = v if self.own_velocity is None else \
+                    (1 - self.beta) * self.own_velocity + self.beta * v
+        elif self.last_pose is not None and t < self.last_pose[0]:
+            self.own_velocity = None                   # time went back (a bag looped)
+        self.last_pose = (t, xy)
 
     def lost(self, t):
         return self.last is None or t - self.last[0] > self.timeout
@@ -129,19 +227,45 @@ class LiveFollower(object):
     def reset(self):
         for p in self.pid:
             p.reset()
+        self.v_ref = None
 
     def update(self, pos, t, dt):
         if self.lost(t):
             return None
-        # where the target is now (its last estimate moved on by its velocity), and
-        # ``lead`` s ahead to make up for the detection's and the vehicle's lag
-        goal = self.last[1] + self.velocity * (max(0.0, t - self.last[0]) + self.lead)
+        # where the target is now (the filter's state moved on to t), and ``lead`` s ahead
+        xy, vt = self.filter.predict(t)
+        goal = xy + vt * self.lead
         e = goal - np.asarray(pos, dtype=float)[:2]
-        v = np.array([self.pid[0].update(e[0], dt), self.pid[1].update(e[1], dt)])
-        v += self.ff * self.velocity
+        c = np.array([self.pid[0].update(e[0], dt), self.pid[1].update(e[1], dt)])
+        if self.approach_accel > 0:
+            cap = math.sqrt(2.0 * self.approach_accel * float(np.linalg.norm(e)))
+            n = np.linalg.norm(c)
+            if n > cap:
+                c *= cap / n
+        v = c + self.ff * vt
         n = np.linalg.norm(v)
         if n > self.max_speed:
             v *= self.max_speed / n
+        if self.max_accel > 0 and dt > 0:
+            # the reference changes at max_accel at most: a gentle tilt, which the inner
+            # loop keeps (the command itself is not rate limited: that would fight it)
+            v0 = self.own_velocity if self.v_ref is None and self.own_velocity is not None \
+                else self.v_ref
+            if v0 is not None:
+                dv = v - v0
+                n = np.linalg.norm(dv)
+                if n > self.max_accel * dt:
+                    v = v0 + dv * (self.max_accel * dt / n)
+        a_ref = (v - self.v_ref) / dt if self.v_ref is not None and dt > 0 else np.zeros(2)
+        self.v_ref = v.copy()
+        if self.lag > 0:
+            v = v + self.lag * a_ref
+        if self.kv > 0 and self.own_velocity is not None:
+            v = v + self.kv * (self.v_ref - self.own_velocity)
+            n = np.linalg.norm(v)
+            limit = self.max_speed * (1.0 + self.kv)
+            if n > limit:
+                v *= limit / n
         return v
 
 

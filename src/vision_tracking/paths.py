@@ -9,7 +9,7 @@ import math
 import numpy as np
 import yaml
 
-from vision_tracking.config import ConfigError, existing_file, positive, vector
+from vision_tracking.config import ConfigError, existing_file, non_negative, positive, vector
 
 SHAPES = ('rectangle', 'circle', 'figure8', 'waypoints')
 
@@ -104,14 +104,16 @@ class PathFollower(object):
 
     A reference point moves along the path at ``speed``, slowing down with deceleration
     ``accel`` (m/s^2) into sharp vertices (turns above ``corner_angle`` rad) and speeding
-    up out of them, as a driver at the keyboard stops at a corner; the command is the
-    reference's velocity plus ``kp`` (1/s) times the position error, limited to
+    up out of them, as a driver at the keyboard stops at a corner; on a curve it keeps the
+    lateral acceleration below ``accel`` too (v <= sqrt(accel * radius)); the command is the
+    reference's velocity (taken ``lag`` s ahead: the vehicle's velocity time constant)
+    plus ``kp`` (1/s) times the position error, limited to
     ``max_speed``; the altitude is held at ``altitude`` (m) with ``kp_z``. Phases:
     'transit' (to the path's start), 'running' (``repeats`` laps), 'done' (hold the end).
     """
 
     def __init__(self, path, speed, altitude, repeats=1, kp=1.5, kp_z=1.5, max_speed=None,
-                 start_tolerance=0.1, accel=0.5, corner_angle=0.5, min_speed=0.03):
+                 start_tolerance=0.1, accel=0.5, corner_angle=0.5, min_speed=0.03, lag=0.0):
         self.path = path
         self.speed = positive('~speed', speed)
         self.altitude = float(altitude)
@@ -121,39 +123,54 @@ class PathFollower(object):
         self.tol = start_tolerance
         self.accel = positive('~accel', accel)
         self.min_speed = min_speed
+        self.lag = non_negative('~vehicle_lag', lag)
         self.phase = 'transit'
         self.s = 0.0               # arc length travelled by the reference (all laps)
         self.t_prev = None
         self.corners = self._corners(corner_angle)
 
     def _corners(self, angle):
-        """Arc lengths (sorted) of the sharp vertices over all laps, and the ends."""
+        """(arc lengths, speed caps) over all laps: sharp vertices (turns above ``angle``)
+        and the ends at min_speed, the vertices of a curve at sqrt(accel * radius)."""
         pts, sv = self.path.points, self.path.s
         d = np.diff(pts, axis=0)
         h = np.arctan2(d[:, 1], d[:, 0])
+        seg = np.diff(sv)
         turn = np.abs(np.arctan2(np.sin(np.diff(h)), np.cos(np.diff(h))))
-        one = list(sv[1:-1][turn > angle])
+        at, cap = list(sv[1:-1]), []
+        for k, th in enumerate(turn):
+            if th > angle:
+                cap.append(self.min_speed)
+            else:       # curvature = turn / arc length around the vertex
+                kappa = th / max(0.5 * (seg[k] + seg[k + 1]), 1e-9)
+                cap.append(math.sqrt(self.accel / kappa) if kappa > 0 else float('inf'))
         if self.path.closed and len(d) > 1:
             t0 = abs(math.atan2(math.sin(h[0] - h[-1]), math.cos(h[0] - h[-1])))
-            if t0 > angle:
-                one.append(0.0)
+            at.append(0.0)
+            kappa = t0 / max(0.5 * (seg[0] + seg[-1]), 1e-9)
+            cap.append(self.min_speed if t0 > angle else
+                       (math.sqrt(self.accel / kappa) if kappa > 0 else float('inf')))
+        at, cap = np.array(at), np.array(cap)
+        keep = cap < self.speed
+        at, cap = at[keep], cap[keep]
         laps = self.repeats if self.path.closed else 1
-        out = {0.0, self.total_length}
+        s_all = [np.array([0.0, self.total_length])]
+        v_all = [np.array([self.min_speed, self.min_speed])]
         for k in range(laps):
-            out.update(c + k * self.path.length for c in one)
-        return np.array(sorted(out))
+            s_all.append(at + k * self.path.length)
+            v_all.append(cap)
+        return np.concatenate(s_all), np.concatenate(v_all)
 
     @property
     def total_length(self):
         return self.path.length * (self.repeats if self.path.closed else 1)
 
     def ref_speed(self, s):
-        """Reference speed (m/s) at arc length ``s``: capped near sharp vertices."""
-        i = int(np.searchsorted(self.corners, s, side='right'))
-        nxt = self.corners[min(i, len(self.corners) - 1)]
-        prv = self.corners[max(i - 1, 0)]
-        v2 = self.min_speed ** 2 + 2 * self.accel * min(max(nxt - s, 0.0), max(s - prv, 0.0))
-        return min(self.speed, math.sqrt(v2))
+        """Reference speed (m/s) at arc length ``s``: no faster than it can brake
+        (``accel``) to any cap ahead, nor than it can have sped up from any cap behind."""
+        at, cap = self.corners
+        v2 = cap ** 2 + 2 * self.accel * np.abs(at - s)
+        return min(self.speed, math.sqrt(float(v2.min())))
 
     def reference(self, s):
         """(point, tangent) of the reference at arc length ``s`` (all laps)."""
@@ -182,8 +199,17 @@ class PathFollower(object):
             self.s = min(self.s + v_ref * dt, self.total_length)
             if self.s >= self.total_length - 1e-9:
                 self.phase, v_ref = 'done', 0.0
-        p_ref, tangent = self.reference(self.s)
-        v = tangent * v_ref + self.kp * (p_ref - pos[:2])
+        p_ref, _ = self.reference(self.s)
+        # the velocity the reference will have ``lag`` s on: the vehicle's velocity loop
+        # lags its command by about that much, so that it moves as the reference does now
+        v_ff = 0.0
+        if self.phase == 'running':
+            s_ahead = min(self.s + v_ref * self.lag, self.total_length)
+            v_ff = self.ref_speed(s_ahead) if s_ahead < self.total_length else 0.0
+        else:
+            s_ahead = self.s
+        _, tangent = self.reference(s_ahead)
+        v = tangent * v_ff + self.kp * (p_ref - pos[:2])
         n = np.linalg.norm(v)
         if n > self.max_speed:
             v *= self.max_speed / n

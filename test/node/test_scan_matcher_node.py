@@ -72,7 +72,7 @@ def test_bad_scans_warn_and_reset_never_crash(matcher):
     deadline = time.time() + 10
     while len(poses) < 12 and time.time() < deadline:
         time.sleep(0.05)
-    assert matcher.poll() is None, 'scan_matcher died'
+    assert matcher.poll() is None, 'scan_matcher died: ' + matcher.communicate(timeout=5)[0][-3000:]
     assert len(poses) == 12                      # the mismatched scan produced nothing
     assert abs(poses[9][1] - 0.09) < 0.005
     assert abs(poses[10][1] - 0.10) < 0.005      # the NaN scan still matched
@@ -80,3 +80,64 @@ def test_bad_scans_warn_and_reset_never_crash(matcher):
     matcher.terminate()
     out = matcher.communicate(timeout=10)[0]
     assert 'NaN ranges' in out and 'scan dropped' in out and 'time went backwards' in out, out
+
+
+@pytest.fixture
+def imu_matcher(master, ros_node):
+    proc = subprocess.Popen(node_cmd('scan_matcher', '__ns:=/sm_imu',
+                                     '_initial_pose:=[0, 0, 1, 0]'),
+                            env=master, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                            text=True)
+    yield proc
+    if proc.poll() is None:
+        proc.terminate()
+        proc.communicate(timeout=10)
+
+
+def test_a_scan_waits_for_the_imu_and_is_levelled_at_its_own_stamp(imu_matcher):
+    """The IMU message after a scan's stamp may come after the scan: the scan waits for
+    it, and its roll is interpolated at its stamp (not the latest sample's)."""
+    import rospy
+    import tf2_ros
+    from geometry_msgs.msg import PoseStamped
+    from sensor_msgs.msg import Imu, LaserScan
+    from vision_tracking import conversions as conv
+    from vision_tracking.geometry import matrix_to_rpy, quat_to_matrix, rpy_to_quat
+    br = tf2_ros.StaticTransformBroadcaster()
+    br.sendTransform(conv.transform_msg('sm_imu/base_link', 'sm_imu/laser0_frame',
+                                        rospy.Time(0), [0, 0, 0], [0, 0, 0, 1]))
+    rolls = []
+    sub = rospy.Subscriber('/sm_imu/slam_out_pose', PoseStamped, lambda m: rolls.append(
+        (m.header.stamp.to_sec(), matrix_to_rpy(quat_to_matrix(
+            [m.pose.orientation.x, m.pose.orientation.y, m.pose.orientation.z,
+             m.pose.orientation.w]))[0])), queue_size=100)
+    scan_pub = rospy.Publisher('/sm_imu/scan', LaserScan, queue_size=100)
+    imu_pub = rospy.Publisher('/sm_imu/raw_imu', Imu, queue_size=100)
+    deadline = time.time() + 30
+    while (scan_pub.get_num_connections() == 0 or imu_pub.get_num_connections() == 0 or
+           sub.get_num_connections() == 0) and time.time() < deadline:
+        time.sleep(0.1)
+
+    def imu(stamp, roll):
+        m = Imu()
+        m.header.stamp = rospy.Time.from_sec(stamp)
+        m.header.frame_id = 'sm_imu/base_link'
+        q = rpy_to_quat(roll, 0.0, 0.0)
+        m.orientation.x, m.orientation.y, m.orientation.z, m.orientation.w = q
+        m.orientation_covariance[0] = 1e-4
+        imu_pub.publish(m)
+
+    ranges = cast((0.0, 0, 0), room())
+    imu(9.99, 0.0)
+    time.sleep(0.3)
+    m = _scan(ranges, 10.0)
+    m.header.frame_id = 'sm_imu/laser0_frame'
+    scan_pub.publish(m)
+    time.sleep(0.5)
+    assert rolls == []                            # waiting: no IMU sample after 10.0 s yet
+    imu(10.01, 0.02)
+    deadline = time.time() + 10
+    while not rolls and time.time() < deadline:
+        time.sleep(0.05)
+    assert len(rolls) == 1 and rolls[0][0] == pytest.approx(10.0)
+    assert rolls[0][1] == pytest.approx(0.01, abs=1e-4)    # halfway: interpolated

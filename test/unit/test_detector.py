@@ -100,15 +100,22 @@ def test_nearest_selection_survives_a_rank_change():
     assert algorithm1(img, rank=2).area == 60 * 640        # rank 2 is now a wall
     d = det.detect(img)
     assert d.found and abs(d.u - 310) < 0.5 and abs(d.v - 205) < 0.5
-    # a jump beyond max_jump is not followed
-    far = det.detect(scene(disc=(600, 300)))
-    assert not far.found
+    # a jump beyond max_jump is not followed...
+    for _ in range(p.reacquire_after):
+        far = det.detect(scene(disc=(600, 300)))
+        assert not far.found
+    # ...until the target has been missing for reacquire_after images: then the area
+    # nearest to where it was last seen is taken, however far
+    back = det.detect(scene(disc=(600, 300)))
+    assert back.found and abs(back.u - 600) < 0.5 and abs(back.v - 300) < 0.5
+    assert det.misses == 0
 
 
 @pytest.mark.parametrize('params, name', [
     ({'level': 1.5}, '~level'), ({'connectivity': 6}, '~connectivity'),
     ({'rank': 0}, '~rank'), ({'rank': 2.5}, '~rank'), ({'min_area': -1}, '~min_area'),
     ({'selection': 'best'}, '~selection'), ({'thresh': 1}, '~thresh'),
+    ({'reacquire_after': 0}, '~reacquire_after'),
 ])
 def test_bad_detector_params_are_named(params, name):
     with pytest.raises(ConfigError) as e:

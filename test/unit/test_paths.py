@@ -39,6 +39,41 @@ def test_follower_walks_the_rectangle_and_stops_at_corners():
     assert np.linalg.norm(pos[:2] - [-1.0, -0.8]) < 0.02
 
 
+def test_the_reference_slows_into_tight_curves():
+    """Gerono's figure eight x = a sin t, y = b sin 2t turns with radius a^2 / (8 b) at the
+    top of each lobe (t = pi/4): there the reference is no faster than sqrt(accel R);
+    on its flat middle it runs at full speed."""
+    a, b, accel = 1.0, 0.8, 0.5
+    f = PathFollower(figure8((0, 0), (2 * a, 2 * b)), speed=0.5, altitude=0.3, accel=accel)
+    top = int(np.argmin(np.linalg.norm(f.path.points - [a / math.sqrt(2), b], axis=1)))
+    radius = a ** 2 / (8 * b)
+    assert f.ref_speed(f.path.s[top]) <= math.sqrt(accel * radius) * 1.05
+    assert f.ref_speed(f.path.s[top]) >= math.sqrt(accel * radius) * 0.8
+    middle = len(f.path.points) // 2               # t = pi: the crossing, straight
+    assert f.path.points[middle] == pytest.approx([0.0, 0.0], abs=1e-9)
+    assert f.ref_speed(f.path.s[middle]) == pytest.approx(0.5)
+
+
+def test_the_lag_feed_forward_keeps_a_lagging_vehicle_on_its_path():
+    """A vehicle whose velocity follows its command with a 1/3 s lag: with the lag fed
+    forward it keeps closer to the rectangle, and does not overshoot the path's speed."""
+    path = rectangle((0, 0), (2.0, 1.6))
+    out = []
+    for lag in (0.0, 1.0 / 3.0):
+        f = PathFollower(path, speed=0.5, altitude=0.3, kp=3.0, lag=lag)
+        pos, vel, dt, t = np.array([-1.0, -0.8, 0.3]), np.zeros(3), 0.01, 0.0
+        speeds, devs = [], []
+        while f.phase != 'done' and t < 60:
+            vel += (f.command(t, pos) - vel) * dt * 3.0
+            pos = pos + vel * dt
+            t += dt
+            speeds.append(np.linalg.norm(vel[:2]))
+            devs.append(point_to_polyline([pos[:2]], path.points)[0])
+        out.append((max(speeds), max(devs)))
+    assert out[1][1] < 0.7 * out[0][1], out
+    assert out[1][0] < out[0][0] and out[1][0] < 0.5 * 1.15, out
+
+
 def test_bad_paths_named():
     with pytest.raises(ConfigError) as e:
         make_path('spiral')

@@ -1,4 +1,4 @@
-"""Helpers shared by the nodes: reading and checking ~params."""
+"""Helpers shared by the nodes: reading and checking ~params, starting, callbacks."""
 import sys
 
 import rospy
@@ -38,3 +38,15 @@ def start(name, factory):
         fail(name, e)
     rospy.spin()
     return node
+
+
+def quiet_at_shutdown(callback):
+    """``callback`` for a Subscriber, made silent about publishing to topics that
+    shutdown has already closed (rospy would log a traceback for a normal end)."""
+    def wrapped(msg):
+        try:
+            callback(msg)
+        except rospy.ROSException:
+            if not rospy.is_shutdown():
+                raise
+    return wrapped

@@ -4,6 +4,8 @@ Runs in the tracker's namespace.
 Subscribes: scan (sensor_msgs/LaserScan), raw_imu (sensor_msgs/Imu: roll and pitch),
             pressure_height (geometry_msgs/PointStamped), sonar_height (sensor_msgs/Range),
             tf: ~base_frame -> the scan's frame (static; taken from tf, not assumed)
+            A scan is matched once the IMU has reached its stamp (roll and pitch are
+            interpolated at the stamp), or when two more scans have come.
 Publishes:  tf ~map_frame -> ~base_frame (x, y, yaw from the scan matcher, z from the
             altitude filter, roll and pitch from the IMU), at the scan's stamp
             slam_out_pose (geometry_msgs/PoseStamped)
@@ -18,6 +20,7 @@ Params: ~initial_pose ([x, y, z, yaw]), ~map_frame (map), ~base_frame (<ns>/base
 Bad scans (NaN ranges, a range count that does not match the angles) give a throttled
 warning; time going backwards (a bag looping) gives a warning and a reset. Never a crash.
 """
+import collections
 import math
 import threading
 
@@ -35,10 +38,11 @@ from vision_tracking.config import non_negative, positive, vector
 from vision_tracking.geometry import (Transform, matrix_to_rpy, quat_to_matrix,
                                       rpy_to_quat)
 from vision_tracking.localization.altitude import AltitudeFilter
+from vision_tracking.localization.attitude import AttitudeHistory
 from vision_tracking.localization.scan_matcher import (DEFAULTS as MATCHER_DEFAULTS,
                                                        MatcherParams, ScanMatcher,
                                                        level_points)
-from vision_tracking.nodes.common import private_params, start
+from vision_tracking.nodes.common import private_params, quiet_at_shutdown, start
 
 NODE_DEFAULTS = {'initial_pose': [-2.3744, -0.6065, 2.68734, 1.5708], 'map_frame': 'map',
                  'base_frame': '', 'baro_noise': 0.1, 'sonar_noise': 0.01,
@@ -64,7 +68,9 @@ class ScanMatcherNode(object):
         self.traj_every = int(positive('~trajectory_every', p['trajectory_every']))
         self.max_traj = int(positive('~max_trajectory', p['max_trajectory']))
         self.lock = threading.Lock()
-        self.rp = None                     # (roll, pitch, var) from the IMU
+        self.rp = None                     # (roll, pitch, var), the latest IMU sample
+        self.attitude = AttitudeHistory(1.0)   # and the last second of them
+        self.pending = collections.deque()     # scans waiting for the IMU to catch up
         self.laser_T = {}
         self.last_stamp = None
         self.count = 0
@@ -81,10 +87,10 @@ class ScanMatcherNode(object):
         self.ok_pub = rospy.Publisher('localization_ok', Bool, queue_size=10, latch=True)
         self.diag_pub = rospy.Publisher('diagnostics', DiagnosticArray, queue_size=5)
         self.subs = [
-            rospy.Subscriber('raw_imu', Imu, self.on_imu, queue_size=20),
+            rospy.Subscriber('raw_imu', Imu, quiet_at_shutdown(self.on_imu), queue_size=20),
             rospy.Subscriber('pressure_height', PointStamped, self.on_baro, queue_size=20),
             rospy.Subscriber('sonar_height', Range, self.on_sonar, queue_size=20),
-            rospy.Subscriber('scan', LaserScan, self.on_scan, queue_size=5),
+            rospy.Subscriber('scan', LaserScan, quiet_at_shutdown(self.on_scan), queue_size=5),
         ]
         self.diag_timer = rospy.Timer(rospy.Duration(1.0), self.diagnostics)
 
@@ -98,7 +104,10 @@ class ScanMatcherNode(object):
             return
         roll, pitch, _ = matrix_to_rpy(quat_to_matrix(q))
         var = m.orientation_covariance[0] if m.orientation_covariance[0] > 0 else 1e-4
-        self.rp = (roll, pitch, var)
+        with self.lock:
+            self.rp = (roll, pitch, var)
+            self.attitude.add(m.header.stamp.to_sec(), roll, pitch, var)
+            self._drain()
 
     def on_baro(self, m):
         with self.lock:
@@ -152,11 +161,28 @@ class ScanMatcherNode(object):
         if T is None:
             return
         with self.lock:
-            self._check_time(m.header.stamp)
+            if self._check_time(m.header.stamp):
+                self.pending.clear()
             self.last_stamp = m.header.stamp
-            roll, pitch, rp_var = self.rp if self.rp else (0.0, 0.0, 1e-2)
+            self.pending.append((m, angles, ranges, T))
+            self._drain()
+
+    def _drain(self):
+        """Match the waiting scans whose stamp the IMU history has reached (so each is
+        levelled with the attitude at its own stamp, interpolated); a scan waits at most
+        until two more have arrived (50 ms at 40 Hz), or not at all while there is no IMU."""
+        while self.pending:
+            m, angles, ranges, T = self.pending[0]
+            t = m.header.stamp.to_sec()
+            if len(self.attitude) and not self.attitude.covers(t) and len(self.pending) < 3:
+                return
+            self.pending.popleft()
+            if len(self.attitude) and not self.attitude.covers(t):
+                rospy.logwarn_throttle(5.0, 'scan_matcher: the IMU is behind the scans; '
+                                       'levelling with its latest attitude')
+            roll, pitch, rp_var = self.attitude.at(t) or (0.0, 0.0, 1e-2)
             pts = level_points(angles, ranges, m.range_min, m.range_max, T.R, T.t, roll, pitch)
-            res = self.matcher.process(m.header.stamp.to_sec(), pts)
+            res = self.matcher.process(t, pts)
             self.last = res
             self.publish(m.header.stamp, res, roll, pitch, rp_var)
 

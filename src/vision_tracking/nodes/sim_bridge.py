@@ -207,6 +207,7 @@ class SimBridge(object):
             # node is one end, so that no message of the start is lost
             mine = {p.resolved_name: p for p in self._pubs.values()}
             mine.update({s.resolved_name: s for s in self._subs})
+            mine['/tf_static'] = self.static_tf.pub_tf
             missing = [(t, n) for t, n in self.wait_for
                        if (mine[t].get_num_connections() if t in mine
                            else len(nodes.get(t, ()))) < n]

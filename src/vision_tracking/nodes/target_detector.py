@@ -14,6 +14,8 @@ Params (config/paper.yaml, section target_detector):
                              [~area_min, ~area_max] px, the one nearest the previous
                              detection within ~max_jump px (survives a moving tracker)
   ~area_min (200), ~area_max (20000), ~max_jump (80.0 px)
+  ~reacquire_after (int, 10) nearest: images without the target after which the
+                             ~max_jump gate is lifted (the area nearest the last sighting)
 A malformed image (other encoding, size not matching the data, empty) is logged
 (throttled) and dropped; no target gives found = false.
 """
@@ -22,7 +24,7 @@ from sensor_msgs.msg import Image
 
 from vision_tracking import conversions as conv
 from vision_tracking.msg import TargetDetection
-from vision_tracking.nodes.common import private_params, start
+from vision_tracking.nodes.common import private_params, quiet_at_shutdown, start
 from vision_tracking.perception.detector import (DEFAULTS, DetectorParams, TargetDetector,
                                                  draw_cross, to_gray, to_rgb)
 
@@ -34,9 +36,11 @@ class DetectorNode(object):
         self.detector = TargetDetector(DetectorParams(params))
         self.dropped = 0
         self.last_stamp = None
+        self.seen = None                 # found in the last image (None: no image yet)
         self.pub = rospy.Publisher('target_detection', TargetDetection, queue_size=10)
         self.debug = rospy.Publisher('~debug_image', Image, queue_size=1)
-        self.sub = rospy.Subscriber('downward_cam/camera/image', Image, self.on_image,
+        self.sub = rospy.Subscriber('downward_cam/camera/image', Image,
+                                    quiet_at_shutdown(self.on_image),
                                     queue_size=1, buff_size=2 ** 24)
 
     def on_image(self, msg):
@@ -52,6 +56,15 @@ class DetectorNode(object):
             self.detector.reset()
         self.last_stamp = msg.header.stamp
         det = self.detector.detect(to_gray(img, enc))
+        if det.found != self.seen:
+            if det.found:
+                rospy.loginfo('target_detector: target %s at (%.0f, %.0f) px, %d px area'
+                              % ('found' if self.seen is None else 'back', det.u, det.v,
+                                 det.area))
+            elif self.seen:
+                rospy.logwarn_throttle(2.0, 'target_detector: target lost (%d dark areas)'
+                                       % det.num_areas)
+            self.seen = det.found
         out = TargetDetection()
         out.header = msg.header
         out.found = det.found

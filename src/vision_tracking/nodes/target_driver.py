@@ -15,6 +15,9 @@ Params (config/target.yaml):
   ~repeats (1)             laps of a closed path
   ~start_delay (2.0 s)     sim time to wait before moving (the tracker settles)
   ~kp (3.0 1/s)            position gain around the moving reference
+  ~vehicle_lag (0.0 s)     the vehicle's velocity time constant: the reference's velocity
+                           is commanded that far ahead (1/3 s for hector's kp 3: the
+                           target keeps closer to its path)
   ~rate (50 Hz)            command rate
 Teleop reads keys from the terminal the node runs in (see vision_tracking.teleop).
 """
@@ -37,7 +40,7 @@ from vision_tracking.teleop import Teleop
 
 DEFAULTS = {'path': 'rectangle', 'center': [-2.4, -0.2], 'size': [2.0, 1.6], 'radius': 0.8,
             'waypoints_file': '', 'speed': 0.3, 'altitude': 0.3, 'repeats': 1,
-            'start_delay': 2.0, 'kp': 3.0, 'rate': 50.0}
+            'start_delay': 2.0, 'kp': 3.0, 'rate': 50.0, 'vehicle_lag': 0.0}
 
 
 class DriverNode(object):
@@ -51,7 +54,8 @@ class DriverNode(object):
             path = make_path(p['path'], p['center'], p['size'], p['radius'],
                              p['waypoints_file'])
             self.follower = PathFollower(path, p['speed'], p['altitude'], p['repeats'],
-                                         kp=positive('~kp', p['kp']))
+                                         kp=positive('~kp', p['kp']),
+                                         lag=p['vehicle_lag'])
         self.altitude = float(p['altitude'])
         self.start_delay = non_negative('~start_delay', p['start_delay'])
         rate = positive('~rate', p['rate'])

@@ -27,8 +27,16 @@ Params (config/paper.yaml and config/live.yaml, section trajectory_follower):
   ~altitude (-1)            m; held constant (< 0: the altitude of the first pose)
   ~kz (1.0 1/s), ~kyaw (1.0 1/s)   altitude and yaw hold
   ~live_kp (1.2), ~live_ki (0.0), ~live_kd (0.05), ~live_max_speed (1.5 m/s),
-  ~feedforward (1.0), ~velocity_filter (0.3), ~target_timeout (0.5 s), ~lead (0.0 s)
-                            live mode
+  ~feedforward (1.0), ~target_timeout (0.5 s), ~lead (0.0 s)
+                            live mode: the position loop over the target's velocity
+  ~target_noise (0.01 m), ~target_accel_psd (1.0 m^2/s^3), ~target_gate (0.5 m)
+                            live: the target's constant-velocity Kalman filter
+  ~velocity_gain (0.0)      live: inner loop on the tracker's own velocity (from its poses),
+                            u = v_ref + gain (v_ref - v); makes up for the vehicle's lag
+  ~pose_filter (0.3)        live: smoothing (0..1) of that velocity, per pose
+  ~approach_accel (0 m/s^2) live: closing speed <= sqrt(2 a |e|), no overshoot (0: off)
+  ~vehicle_lag (0 s)        live: the vehicle's velocity time constant (hector: 1/kp of its
+                            velocity loop), fed forward: cmd += lag * d(v_ref)/dt
 """
 import math
 
@@ -47,8 +55,10 @@ DEFAULTS = {'mode': 'paper', 'rate': 20.0, 'n_frames': 23, 'capture': 'driver',
             'capture_duration': 30.0, 'kp': 0.5, 'ki': 0.002, 'kd': 0.0005,
             'tolerant_radius': 0.1, 'max_speed': 1.0, 'altitude': -1.0, 'kz': 1.0,
             'kyaw': 1.0, 'live_kp': 1.2, 'live_ki': 0.0, 'live_kd': 0.05,
-            'live_max_speed': 1.5, 'feedforward': 1.0, 'velocity_filter': 0.3,
-            'target_timeout': 0.5, 'lead': 0.0, 'max_accel': 1.5}
+            'live_max_speed': 1.5, 'feedforward': 1.0, 'target_noise': 0.01,
+            'target_accel_psd': 1.0, 'target_gate': 0.5,
+            'target_timeout': 0.5, 'lead': 0.0, 'max_accel': 1.5, 'velocity_gain': 0.0,
+            'pose_filter': 0.3, 'approach_accel': 0.0, 'vehicle_lag': 0.0}
 
 
 class FollowerNode(object):
@@ -74,8 +84,9 @@ class FollowerNode(object):
         PointToPoint([[0.0, 0.0]], p['kp'], p['ki'], p['kd'], p['tolerant_radius'],
                      p['max_speed'])
         self.live = LiveFollower(p['live_kp'], p['live_ki'], p['live_kd'], p['live_max_speed'],
-                                 p['feedforward'], p['velocity_filter'], p['target_timeout'],
-                                 p['lead'])
+                                 p['feedforward'], p['target_noise'], p['target_accel_psd'],
+                                 p['target_gate'], p['target_timeout'], p['lead'], p['velocity_gain'], p['pose_filter'],
+                                 p['approach_accel'], self.max_accel, p['vehicle_lag'])
         self.pose = None                 # (t, x, y, z, yaw)
         self.loc_ok = True
         self.path = None
@@ -118,6 +129,7 @@ class FollowerNode(object):
             rospy.logwarn_throttle(5.0, 'trajectory_follower: non-finite pose dropped')
             return
         self.pose = (m.header.stamp.to_sec(), pp.x, pp.y, pp.z, yaw_of_quat(vals[3:]))
+        self.live.pose(self.pose[0], (pp.x, pp.y))
         if self.yaw_hold is None:
             self.yaw_hold = self.pose[4]
         if self.altitude < 0:
@@ -227,8 +239,9 @@ class FollowerNode(object):
             else:
                 self.set_state('live', 'following the target')
                 vxy = v
-        # acceleration limit: a gentle tilt keeps the lidar on the walls
-        if dt > 0:
+        # acceleration limit: a gentle tilt keeps the lidar on the walls (live following
+        # limits its reference velocity itself)
+        if dt > 0 and self.state != 'live':
             dv = vxy - self.v_prev
             n = np.linalg.norm(dv)
             if n > self.max_accel * dt:

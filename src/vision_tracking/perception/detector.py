@@ -10,7 +10,10 @@ paper's MATLAB is 1-based: subtract 1 to compare).
 Beyond the paper: R is only constant while the tracker is static (the paper's
 assumption). ``selection = 'nearest'`` picks, among the areas whose size lies in
 [area_min, area_max], the one nearest the previous detection (within ``max_jump`` px),
-and falls back to rank R when there is no previous detection.
+and falls back to rank R when there is no previous detection. After ``reacquire_after``
+images in a row without the target the ``max_jump`` gate is lifted: the area nearest to
+where the target was last seen is taken, wherever it is (the target moved on while it
+was not seen, or the tracker did).
 """
 import collections
 
@@ -25,7 +28,8 @@ Detection = collections.namedtuple('Detection', 'found u v area num_areas')
 NOT_FOUND = Detection(False, 0.0, 0.0, 0, 0)
 
 DEFAULTS = {'level': 0.5, 'connectivity': 8, 'rank': 2, 'min_area': 1,
-            'selection': 'rank', 'area_min': 200, 'area_max': 20000, 'max_jump': 80.0}
+            'selection': 'rank', 'area_min': 200, 'area_max': 20000, 'max_jump': 80.0,
+            'reacquire_after': 10}
 
 
 class DetectorParams(object):
@@ -51,6 +55,10 @@ class DetectorParams(object):
         if self.area_max < self.area_min:
             raise ConfigError('~area_max must be >= ~area_min')
         self.max_jump = positive('~max_jump', d['max_jump'])
+        n = d['reacquire_after']
+        if not isinstance(n, int) or isinstance(n, bool) or n < 1:
+            raise ConfigError('~reacquire_after must be an integer >= 1, got %r' % (n,))
+        self.reacquire_after = n
 
 
 def to_gray(img, encoding):
@@ -106,15 +114,18 @@ class TargetDetector(object):
     """Algorithm 1 with an optional selection that survives a moving tracker.
 
     ``params`` a DetectorParams. ``detect(gray)`` -> Detection; keeps the previous
-    detection for ``selection = 'nearest'``; ``reset()`` forgets it.
+    detection for ``selection = 'nearest'``; ``reset()`` forgets it. ``misses``: images
+    in a row without the target.
     """
 
     def __init__(self, params):
         self.p = params
         self.previous = None
+        self.misses = 0
 
     def reset(self):
         self.previous = None
+        self.misses = 0
 
     def detect(self, gray):
         p = self.p
@@ -132,12 +143,15 @@ class TargetDetector(object):
                 d = np.hypot(cents[cand, 0] - self.previous[0],
                              cents[cand, 1] - self.previous[1])
                 j = int(np.argmin(d))
-                if d[j] <= p.max_jump:
+                if d[j] <= p.max_jump or self.misses >= p.reacquire_after:
                     i = cand[j]
                     det = Detection(True, float(cents[i, 0]), float(cents[i, 1]),
                                     int(areas[i]), len(keep))
         if det.found:
             self.previous = (det.u, det.v)
+            self.misses = 0
+        else:
+            self.misses += 1
         return det
 
 

@@ -154,20 +154,20 @@ class TargetFilter(object):
 
 
 class LiveFollower(object):
-    """Stay above the target: a position loop on (target - tracker) over the target's
-    velocity, and a velocity loop over the vehicle's own.
+    """Stay above the target: a reference velocity from the target's motion and the
+    position error, and a command that makes up for the vehicle's velocity-loop lag.
 
     The target's position and velocity v_t come from a :class:`TargetFilter` of its
     estimates (``target_noise`` m, ``target_accel_psd`` m^2/s^3, ``target_gate`` m).
-    Outer loop: v_ref = ff v_t + PID(e), e = target - tracker (m, map), the closing part
-    limited to sqrt(2 ``approach_accel`` |e|) so that the tracker brakes in time and does
-    not overshoot a target it approaches (0: no limit).
-    Inner loop: u = v_ref + ``velocity_gain`` (v_ref - v), v the tracker's velocity from
-    its poses (``pose(t, xy)``, filtered by ``pose_filter``): it makes up for the vehicle's
-    own velocity-loop lag (hector's tau = 1/kp_vel: with gain k the lag is tau / (1 + k)).
-    ``max_accel`` (m/s^2, 0: off) limits how fast v_ref changes, and so the tilt.
-    ``lag`` (s): the vehicle's velocity time constant, fed forward: u += lag dv_ref/dt.
-    ``lead`` (s) aims that far ahead of the target along its velocity.
+    Reference: v_ref = ff v_t + PID(e), e = the filter's prediction at t (plus ``lead`` s
+    along v_t) - tracker (m, map); the PID part limited to sqrt(2 ``approach_accel`` |e|)
+    so that the tracker brakes in time and does not overshoot a target it approaches
+    (0: no limit); |v_ref| <= ``max_speed``, and v_ref changes by at most ``max_accel``
+    (m/s^2, 0: off) per s, which bounds the tilt.
+    Command: u = v_ref + ``lag`` dv_ref/dt (``lag``: the vehicle's velocity time constant,
+    hector's 1/kp_vel), optionally + ``velocity_gain`` (v_ref - v) with v the tracker's
+    velocity from its poses (``pose(t, xy)``, smoothed by ``pose_filter``);
+    |u| <= 2 ``max_speed``.
     ``target(t, xy)`` feeds an estimate; ``update(pos, t, dt)`` -> (vx, vy) or None when
     the target is lost (no estimate for ``timeout`` s).
     """
@@ -247,8 +247,8 @@ class LiveFollower(object):
         if n > self.max_speed:
             v *= self.max_speed / n
         if self.max_accel > 0 and dt > 0:
-            # the reference changes at max_accel at most: a gentle tilt, which the inner
-            # loop keeps (the command itself is not rate limited: that would fight it)
+            # the reference changes at max_accel at most: a gentle tilt (the command
+            # itself is not rate limited: that would fight the lag compensation)
             v0 = self.own_velocity if self.v_ref is None and self.own_velocity is not None \
                 else self.v_ref
             if v0 is not None:
@@ -262,10 +262,9 @@ class LiveFollower(object):
             v = v + self.lag * a_ref
         if self.kv > 0 and self.own_velocity is not None:
             v = v + self.kv * (self.v_ref - self.own_velocity)
-            n = np.linalg.norm(v)
-            limit = self.max_speed * (1.0 + self.kv)
-            if n > limit:
-                v *= limit / n
+        n = np.linalg.norm(v)
+        if n > 2.0 * self.max_speed:
+            v *= 2.0 * self.max_speed / n
         return v
 
 

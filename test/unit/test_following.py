@@ -173,3 +173,13 @@ def test_bad_live_params_named(kw, name):
     with pytest.raises(ConfigError) as e:
         LiveFollower(**kw)
     assert name in str(e.value)
+
+
+def test_the_command_never_exceeds_twice_the_speed_limit():
+    """Without a rate limit a step of the reference would make the lag term huge."""
+    f = LiveFollower(kp=3.0, kd=0.0, max_speed=1.0, lag=0.33)
+    f.target(0.0, [0.0, 0.0])
+    assert np.linalg.norm(f.update([0.0, 0.0], 0.0, 0.05)) == pytest.approx(0.0)
+    f.target(0.05, [5.0, 0.0])                     # the estimate jumps 5 m
+    u = f.update([0.0, 0.0], 0.05, 0.05)
+    assert np.linalg.norm(u) == pytest.approx(2.0)

@@ -202,12 +202,10 @@ class PathFollower(object):
         p_ref, _ = self.reference(self.s)
         # the velocity the reference will have ``lag`` s on: the vehicle's velocity loop
         # lags its command by about that much, so that it moves as the reference does now
-        v_ff = 0.0
-        if self.phase == 'running':
+        v_ff, s_ahead = v_ref, self.s
+        if self.phase == 'running' and self.lag > 0:
             s_ahead = min(self.s + v_ref * self.lag, self.total_length)
             v_ff = self.ref_speed(s_ahead) if s_ahead < self.total_length else 0.0
-        else:
-            s_ahead = self.s
         _, tangent = self.reference(s_ahead)
         v = tangent * v_ff + self.kp * (p_ref - pos[:2])
         n = np.linalg.norm(v)

@@ -1,6 +1,7 @@
-"""record:=true writes a bag that rosbag reads, with the camera, scan, cmd_vel, pose and
-ground-truth topics in it; view_bag.launch plays it into rviz under Xvfb, and a
-screenshot shows the red (tracker) and green (target) trajectories."""
+"""view_bag.launch plays a bag that demo.launch record:=true wrote into rviz under Xvfb,
+and a screenshot shows the red (tracker) and green (target) trajectories. (That the bag
+holds the camera, scan, cmd_vel, pose and ground-truth topics is the rostest
+demo_record.test.)"""
 import os
 import shutil
 import subprocess
@@ -11,10 +12,6 @@ import numpy as np
 import pytest
 
 from conftest import ROOT, free_port
-
-TOPICS = ['/tracker/downward_cam/camera/image', '/tracker/downward_cam/camera/camera_info',
-          '/tracker/scan', '/tracker/cmd_vel', '/target/cmd_vel', '/tracker/slam_out_pose',
-          '/tracker/ground_truth/state', '/target/ground_truth/state', '/tf']
 
 
 def _roslaunch(args, env, timeout):
@@ -33,19 +30,6 @@ def bag(tmp_path_factory):
     path = os.path.join(str(out), 'run.bag')
     assert os.path.exists(path), proc.stdout[-3000:]
     return path
-
-
-def test_record_writes_a_readable_bag(bag):
-    import rosbag
-    with rosbag.Bag(bag) as b:
-        info = b.get_type_and_topic_info().topics
-        for t in TOPICS:
-            assert t in info and info[t].message_count > 0, t
-        assert info['/tracker/downward_cam/camera/image'].msg_type == 'sensor_msgs/Image'
-        n = sum(1 for _ in b.read_messages(topics=['/tracker/scan']))
-        assert n == info['/tracker/scan'].message_count > 100
-        _, m, _ = next(b.read_messages(topics=['/tracker/downward_cam/camera/image']))
-        assert (m.width, m.height) == (640, 480)
 
 
 def _colour_pixels(rgb, colour, tol=60):

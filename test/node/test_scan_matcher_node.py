@@ -17,7 +17,8 @@ from scan_helpers import ANGLES, cast, room  # noqa: E402
 
 @pytest.fixture(scope='module')
 def matcher(master, ros_node):
-    proc = subprocess.Popen(node_cmd('scan_matcher', '__ns:=/sm_test', '_initial_pose:=[0, 0, 1, 0]'),
+    proc = subprocess.Popen(node_cmd('scan_matcher', '__ns:=/sm_test',
+                                     '_initial_pose:=[0, 0, 1, 0]'),
                             env=master, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                             text=True)
     yield proc
@@ -72,7 +73,8 @@ def test_bad_scans_warn_and_reset_never_crash(matcher):
     deadline = time.time() + 10
     while len(poses) < 12 and time.time() < deadline:
         time.sleep(0.05)
-    assert matcher.poll() is None, 'scan_matcher died: ' + matcher.communicate(timeout=5)[0][-3000:]
+    if matcher.poll() is not None:
+        pytest.fail('scan_matcher died: ' + matcher.communicate(timeout=5)[0][-3000:])
     assert len(poses) == 12                      # the mismatched scan produced nothing
     assert abs(poses[9][1] - 0.09) < 0.005
     assert abs(poses[10][1] - 0.10) < 0.005      # the NaN scan still matched

@@ -3,8 +3,9 @@ floor: a two-state Kalman filter on (z, baro_bias).
 
 The barometer reads z + bias + noise with a bias of metres possible (hector's Gauss-Markov
 drift); the filter starts with bias = the mean of the first ``init_samples`` readings
-minus the initial z, i.e. it uses the barometer relative to its start value, and the sonar (when within its range and
-consistent with the estimate) pins z and lets the bias be estimated.
+minus the initial z, i.e. it uses the barometer relative to its start value, and the
+sonar (when within its range and consistent with the estimate) pins z and lets the bias
+be estimated.
 """
 import math
 

@@ -41,12 +41,12 @@ def start(name, factory):
 
 
 def quiet_at_shutdown(callback):
-    """``callback`` for a Subscriber, made silent about publishing to topics that
-    shutdown has already closed (rospy would log a traceback for a normal end)."""
-    def wrapped(msg):
+    """``callback`` for a Subscriber or a Timer, made silent about publishing to topics
+    that shutdown has already closed (rospy would print a traceback for a normal end)."""
+    def wrapped(arg):
         try:
-            callback(msg)
-        except rospy.ROSException:
+            callback(arg)
+        except (rospy.ROSException, ValueError):
             if not rospy.is_shutdown():
                 raise
     return wrapped

@@ -8,9 +8,9 @@ The run is over when the follower is done (paper mode) or the target's path is d
 (live mode), plus ~settle s; or after ~max_duration s of sim time. Then it writes to
 ~output_dir: metrics.json, trajectories_3d.png (the paper's Fig. 7),
 trajectories_2d.png (Fig. 8), TUM files (tracker_ground_truth.tum,
-tracker_estimate.tum, target_ground_truth.tum, target_estimate.tum), summary.txt; prints the summary and
-publishes metrics.json on ~metrics (std_msgs/String, latched) and shuts down (it is the
-demo's required node, so the launch ends with it).
+tracker_estimate.tum, target_ground_truth.tum, target_estimate.tum), summary.txt; prints
+the summary and publishes metrics.json on ~metrics (std_msgs/String, latched) and shuts
+down (it is the demo's required node, so the launch ends with it).
 Params: ~mode, ~path, ~transform (labels), ~output_dir, ~settle (1.0 s),
         ~max_duration (400 s), ~tracker_ns (tracker), ~target_ns (target),
         ~acquire_radius (0.25 m): live mode's tracking is judged from the first time,
@@ -29,7 +29,7 @@ from std_msgs.msg import Int32, String
 
 from vision_tracking import evaluation as ev
 from vision_tracking.config import positive
-from vision_tracking.nodes.common import node_params, start
+from vision_tracking.nodes.common import node_params, quiet_at_shutdown, start
 
 DEFAULTS = {'mode': 'paper', 'path': 'rectangle', 'transform': 'scale',
             'output_dir': '/tmp/vision_tracking', 'settle': 1.0, 'max_duration': 400.0,
@@ -76,7 +76,7 @@ class Evaluator(object):
                              queue_size=10),
         ]
         self.metrics_pub = rospy.Publisher('~metrics', String, queue_size=1, latch=True)
-        self.timer = rospy.Timer(rospy.Duration(0.2), self.tick)
+        self.timer = rospy.Timer(rospy.Duration(0.2), quiet_at_shutdown(self.tick))
 
     def on_odom(self, m, who):
         p, q = m.pose.pose.position, m.pose.pose.orientation

@@ -11,7 +11,7 @@ from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Odometry, Path
 
 from vision_tracking.config import positive
-from vision_tracking.nodes.common import node_params, start
+from vision_tracking.nodes.common import node_params, quiet_at_shutdown, start
 
 DEFAULTS = {'rate': 2.0, 'min_distance': 0.02, 'max_poses': 20000}
 
@@ -26,7 +26,8 @@ class GroundTruthPath(object):
         self.last_stamp = None
         self.pub = rospy.Publisher('ground_truth/path', Path, queue_size=1, latch=True)
         self.sub = rospy.Subscriber('ground_truth/state', Odometry, self.on_odom, queue_size=50)
-        self.timer = rospy.Timer(rospy.Duration(1.0 / positive('~rate', p['rate'])), self.tick)
+        self.timer = rospy.Timer(rospy.Duration(1.0 / positive('~rate', p['rate'])),
+                                 quiet_at_shutdown(self.tick))
 
     def on_odom(self, m):
         if self.last_stamp is not None and m.header.stamp < self.last_stamp:

@@ -92,7 +92,7 @@ class ScanMatcherNode(object):
             rospy.Subscriber('sonar_height', Range, self.on_sonar, queue_size=20),
             rospy.Subscriber('scan', LaserScan, quiet_at_shutdown(self.on_scan), queue_size=5),
         ]
-        self.diag_timer = rospy.Timer(rospy.Duration(1.0), self.diagnostics)
+        self.diag_timer = rospy.Timer(rospy.Duration(1.0), quiet_at_shutdown(self.diagnostics))
 
     # -- auxiliary sensors -------------------------------------------------------
     def on_imu(self, m):

@@ -34,7 +34,7 @@ from std_msgs.msg import String
 
 from vision_tracking.config import ConfigError, non_negative, positive
 from vision_tracking.geometry import yaw_of_quat
-from vision_tracking.nodes.common import node_params, start
+from vision_tracking.nodes.common import node_params, quiet_at_shutdown, start
 from vision_tracking.paths import PathFollower, make_path
 from vision_tracking.teleop import Teleop
 
@@ -67,7 +67,7 @@ class DriverNode(object):
         self.sub = rospy.Subscriber('ground_truth/state', Odometry, self.on_odom, queue_size=5)
         if self.teleop:
             threading.Thread(target=self.read_keys, daemon=True).start()
-        self.timer = rospy.Timer(rospy.Duration(1.0 / rate), self.tick)
+        self.timer = rospy.Timer(rospy.Duration(1.0 / rate), quiet_at_shutdown(self.tick))
 
     def set_state(self, s):
         if s != self.state:

@@ -49,7 +49,7 @@ from std_msgs.msg import Bool, Int32, String
 from vision_tracking.config import ConfigError, non_negative, one_of, positive
 from vision_tracking.following import LiveFollower, PointToPoint, pick_frames, world_to_body
 from vision_tracking.geometry import yaw_of_quat
-from vision_tracking.nodes.common import node_params, start
+from vision_tracking.nodes.common import node_params, quiet_at_shutdown, start
 
 DEFAULTS = {'mode': 'paper', 'rate': 20.0, 'n_frames': 23, 'capture': 'driver',
             'capture_duration': 30.0, 'kp': 0.5, 'ki': 0.002, 'kd': 0.0005,
@@ -83,10 +83,13 @@ class FollowerNode(object):
         # build the controllers now so that bad gains stop the node at start
         PointToPoint([[0.0, 0.0]], p['kp'], p['ki'], p['kd'], p['tolerant_radius'],
                      p['max_speed'])
-        self.live = LiveFollower(p['live_kp'], p['live_ki'], p['live_kd'], p['live_max_speed'],
-                                 p['feedforward'], p['target_noise'], p['target_accel_psd'],
-                                 p['target_gate'], p['target_timeout'], p['lead'], p['velocity_gain'], p['pose_filter'],
-                                 p['approach_accel'], self.max_accel, p['vehicle_lag'])
+        self.live = LiveFollower(
+            kp=p['live_kp'], ki=p['live_ki'], kd=p['live_kd'], max_speed=p['live_max_speed'],
+            feedforward=p['feedforward'], target_noise=p['target_noise'],
+            target_accel_psd=p['target_accel_psd'], target_gate=p['target_gate'],
+            timeout=p['target_timeout'], lead=p['lead'], velocity_gain=p['velocity_gain'],
+            pose_filter=p['pose_filter'], approach_accel=p['approach_accel'],
+            max_accel=self.max_accel, lag=p['vehicle_lag'])
         self.pose = None                 # (t, x, y, z, yaw)
         self.loc_ok = True
         self.path = None
@@ -112,7 +115,7 @@ class FollowerNode(object):
         else:
             self.subs.append(rospy.Subscriber('target_position', PointStamped, self.on_target,
                                               queue_size=5))
-        self.timer = rospy.Timer(rospy.Duration(1.0 / rate), self.tick)
+        self.timer = rospy.Timer(rospy.Duration(1.0 / rate), quiet_at_shutdown(self.tick))
 
     def set_state(self, s, why=''):
         if s != self.state:

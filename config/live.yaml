@@ -32,7 +32,7 @@ trajectory_follower:
   live_kd: 0.2
   live_max_speed: 1.5 # m/s
   feedforward: 1.0    # times the target's filtered velocity
-  target_noise: 0.008 # m, sigma of a target estimate (mostly the IMU's attitude noise)
+  target_noise: 0.008 # m, sigma of a target estimate (4-6 mm measured: the IMU attitude noise at 2.4 m, and margin)
   target_accel_psd: 0.1  # m^2/s^3, how hard the target may accelerate
   target_gate: 0.5    # m, an estimate this far from the prediction restarts the filter
   target_timeout: 0.5 # s without an estimate: target lost, hold

@@ -15,7 +15,7 @@ import math
 
 import numpy as np
 
-from vision_tracking.config import ConfigError, non_negative, positive
+from vision_tracking.config import in_range, non_negative, positive
 
 
 class PID(object):
@@ -183,7 +183,7 @@ class LiveFollower(object):
         self.timeout = positive('~target_timeout', timeout)
         self.lead = non_negative('~lead', lead)
         self.kv = non_negative('~velocity_gain', velocity_gain)
-        self.beta = self._fraction('~pose_filter', pose_filter)
+        self.beta = in_range('~pose_filter', pose_filter, 0.0, 1.0)
         self.approach_accel = non_negative('~approach_accel', approach_accel)
         self.max_accel = non_negative('~max_accel', max_accel)
         self.v_ref = None         # the last reference velocity (m/s, map)
@@ -191,13 +191,6 @@ class LiveFollower(object):
         self.last = None          # (t, xy) of the latest target estimate
         self.last_pose = None     # (t, xy) of the latest tracker pose
         self.own_velocity = None  # filtered tracker velocity (m/s, map)
-
-    @staticmethod
-    def _fraction(name, value):
-        v = non_negative(name, value)
-        if v > 1:
-            raise ConfigError('%s must be in [0, 1], got %r' % (name, value))
-        return v
 
     def target(self, t, xy):
         xy = np.asarray(xy, dtype=float)[:2]

@@ -15,9 +15,9 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), '..', 'unit'))
 from scan_helpers import ANGLES, cast, room  # noqa: E402
 
 
-@pytest.fixture(scope='module')
-def matcher(master, ros_node):
-    proc = subprocess.Popen(node_cmd('scan_matcher', '__ns:=/sm_test',
+def _run_matcher(master, ns):
+    """A scan_matcher in namespace ``ns``, started at (0, 0, 1); stopped afterwards."""
+    proc = subprocess.Popen(node_cmd('scan_matcher', '__ns:=' + ns,
                                      '_initial_pose:=[0, 0, 1, 0]'),
                             env=master, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                             text=True)
@@ -25,6 +25,11 @@ def matcher(master, ros_node):
     if proc.poll() is None:
         proc.terminate()
         proc.communicate(timeout=10)
+
+
+@pytest.fixture(scope='module')
+def matcher(master, ros_node):
+    yield from _run_matcher(master, '/sm_test')
 
 
 def _scan(ranges, stamp, n=None):
@@ -86,14 +91,7 @@ def test_bad_scans_warn_and_reset_never_crash(matcher):
 
 @pytest.fixture
 def imu_matcher(master, ros_node):
-    proc = subprocess.Popen(node_cmd('scan_matcher', '__ns:=/sm_imu',
-                                     '_initial_pose:=[0, 0, 1, 0]'),
-                            env=master, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                            text=True)
-    yield proc
-    if proc.poll() is None:
-        proc.terminate()
-        proc.communicate(timeout=10)
+    yield from _run_matcher(master, '/sm_imu')
 
 
 def test_a_scan_waits_for_the_imu_and_is_levelled_at_its_own_stamp(imu_matcher):

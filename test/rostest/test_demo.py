@@ -4,25 +4,18 @@
 Params: ~max (dict metric -> upper bound), ~min (dict metric -> lower bound),
         ~equal (list of [metric, other metric]), ~timeout (wall s)."""
 import json
-import time
 import unittest
 
 import rospy
 import rostest
-from std_msgs.msg import String
+from demo_metrics import wait_for_metrics
 
 
 class Demo(unittest.TestCase):
 
     def test_metrics(self):
-        got = []
-        rospy.Subscriber('/evaluator/metrics', String, lambda m: got.append(m.data),
-                         queue_size=1)
-        deadline = time.time() + rospy.get_param('~timeout', 400.0)
-        while not got and time.time() < deadline and not rospy.is_shutdown():
-            time.sleep(0.2)
-        self.assertTrue(got, 'no metrics from the evaluator')
-        m = json.loads(got[0])
+        m = wait_for_metrics(rospy.get_param('~timeout', 400.0))
+        self.assertIsNotNone(m, 'no metrics from the evaluator')
         rospy.loginfo('demo metric: %s', json.dumps(m, sort_keys=True))
         self.assertTrue(m.get('completed'), 'the run did not finish')
         for k, bound in rospy.get_param('~max', {}).items():

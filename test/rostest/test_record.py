@@ -7,17 +7,13 @@ import os
 import signal
 import time
 import unittest
+from xmlrpc.client import ServerProxy
 
 import rosbag
 import rosgraph
 import rospy
 import rostest
-from std_msgs.msg import String
-
-try:
-    from xmlrpc.client import ServerProxy
-except ImportError:  # Python 2
-    from xmlrpclib import ServerProxy
+from demo_metrics import wait_for_metrics
 
 TOPICS = ['/tracker/downward_cam/camera/image', '/tracker/downward_cam/camera/camera_info',
           '/tracker/scan', '/tracker/cmd_vel', '/target/cmd_vel', '/tracker/slam_out_pose',
@@ -27,13 +23,8 @@ TOPICS = ['/tracker/downward_cam/camera/image', '/tracker/downward_cam/camera/ca
 class Record(unittest.TestCase):
 
     def test_bag(self):
-        got = []
-        rospy.Subscriber('/evaluator/metrics', String, lambda m: got.append(m.data),
-                         queue_size=1)
-        deadline = time.time() + rospy.get_param('~timeout', 400.0)
-        while not got and time.time() < deadline and not rospy.is_shutdown():
-            time.sleep(0.2)
-        self.assertTrue(got, 'no metrics from the evaluator: the run did not end')
+        m = wait_for_metrics(rospy.get_param('~timeout', 400.0))
+        self.assertIsNotNone(m, 'no metrics from the evaluator: the run did not end')
         # stop the recorder as a user would (Ctrl-C): it closes and indexes the bag
         name = rospy.get_param('~recorder', '/record')
         api = rosgraph.Master(rospy.get_name()).lookupNode(name)

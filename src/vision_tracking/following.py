@@ -5,9 +5,9 @@ vel = kp e + ki int(e) + kd de/dt; the tracker moves on to the next desired poin
 |e| < the tolerant radius; constant altitude. Beyond the paper: saturation and
 anti-windup (the integral stops growing while the output saturates, and is clamped).
 
-Live: the setpoint is the latest target estimate, with the target's velocity as a
-feed-forward, so the tracker stays above the moving target; an inner loop on the
-tracker's own velocity makes up for the vehicle's velocity-loop lag.
+Live: the setpoint is the target's filtered position, with its velocity as a
+feed-forward, so the tracker stays above the moving target; the vehicle's velocity-loop
+lag is fed forward too.
 
 All positions in the map frame (m), velocities in m/s, world-frame axes.
 """
@@ -141,7 +141,7 @@ class TargetFilter(object):
         S = P[:2, :2] + self.r * np.eye(2)
         K = P[:, :2] @ np.linalg.inv(S)
         self.x = x + K @ (xy - x[:2])
-        self.P = (np.eye(4) - K[:, :2] @ np.eye(2, 4)) @ P
+        self.P = P - K @ P[:2, :]                      # (I - K H) P, H = [I 0]
         self.t = max(t, self.t)
 
     @property
@@ -242,8 +242,7 @@ class LiveFollower(object):
         if self.max_accel > 0 and dt > 0:
             # the reference changes at max_accel at most: a gentle tilt (the command
             # itself is not rate limited: that would fight the lag compensation)
-            v0 = self.own_velocity if self.v_ref is None and self.own_velocity is not None \
-                else self.v_ref
+            v0 = self.v_ref if self.v_ref is not None else self.own_velocity
             if v0 is not None:
                 dv = v - v0
                 n = np.linalg.norm(dv)

@@ -40,6 +40,17 @@ def start(name, factory):
     return node
 
 
+def mark_window(window, state, start, end='done'):
+    """Note in ``window`` ([start, end], sim s) the first time a node's ``state`` (str)
+    is ``start``, and the first time it is ``end``; True when this call noted the end."""
+    if state == start and window[0] is None:
+        window[0] = rospy.get_time()
+    elif state == end and window[1] is None:
+        window[1] = rospy.get_time()
+        return True
+    return False
+
+
 def quiet_at_shutdown(callback):
     """``callback`` for a Subscriber or a Timer, made silent about publishing to topics
     that shutdown has already closed (rospy would print a traceback for a normal end)."""

@@ -29,7 +29,7 @@ from std_msgs.msg import Int32, String
 
 from vision_tracking import evaluation as ev
 from vision_tracking.config import positive
-from vision_tracking.nodes.common import node_params, quiet_at_shutdown, start
+from vision_tracking.nodes.common import mark_window, node_params, quiet_at_shutdown, start
 
 DEFAULTS = {'mode': 'paper', 'path': 'rectangle', 'transform': 'scale',
             'output_dir': '/tmp/vision_tracking', 'settle': 1.0, 'max_duration': 400.0,
@@ -96,13 +96,8 @@ class Evaluator(object):
             self.tpos.append((m.header.stamp.to_sec(), m.point.x, m.point.y, m.point.z))
 
     def on_follow(self, m):
-        now = rospy.get_time()
-        if m.data == 'following' and self.follow[0] is None:
-            self.follow[0] = now
-        elif m.data == 'done' and self.follow[1] is None:
-            self.follow[1] = now
-            if self.p['mode'] == 'paper':
-                self.end_at = now + self.settle
+        if mark_window(self.follow, m.data, 'following') and self.p['mode'] == 'paper':
+            self.end_at = self.follow[1] + self.settle
 
     def on_wp(self, m):
         self.waypoints = np.array([(q.pose.position.x, q.pose.position.y, q.pose.position.z)
@@ -112,13 +107,8 @@ class Evaluator(object):
         self.reached = max(self.reached, int(m.data))
 
     def on_driver(self, m):
-        now = rospy.get_time()
-        if m.data == 'running' and self.run[0] is None:
-            self.run[0] = now
-        elif m.data == 'done' and self.run[1] is None:
-            self.run[1] = now
-            if self.p['mode'] == 'live':
-                self.end_at = now + self.settle
+        if mark_window(self.run, m.data, 'running') and self.p['mode'] == 'live':
+            self.end_at = self.run[1] + self.settle
 
     def tick(self, event):
         now = rospy.get_time()

@@ -174,10 +174,11 @@ class ScanMatcherNode(object):
         while self.pending:
             m, angles, ranges, T = self.pending[0]
             t = m.header.stamp.to_sec()
-            if len(self.attitude) and not self.attitude.covers(t) and len(self.pending) < 3:
+            behind = len(self.attitude) > 0 and not self.attitude.covers(t)
+            if behind and len(self.pending) < 3:
                 return
             self.pending.popleft()
-            if len(self.attitude) and not self.attitude.covers(t):
+            if behind:
                 rospy.logwarn_throttle(5.0, 'scan_matcher: the IMU is behind the scans; '
                                        'levelling with its latest attitude')
             roll, pitch, rp_var = self.attitude.at(t) or (0.0, 0.0, 1e-2)

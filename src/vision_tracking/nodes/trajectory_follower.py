@@ -49,7 +49,7 @@ from std_msgs.msg import Bool, Int32, String
 from vision_tracking.config import ConfigError, non_negative, one_of, positive
 from vision_tracking.following import LiveFollower, PointToPoint, pick_frames, world_to_body
 from vision_tracking.geometry import yaw_of_quat
-from vision_tracking.nodes.common import node_params, quiet_at_shutdown, start
+from vision_tracking.nodes.common import mark_window, node_params, quiet_at_shutdown, start
 
 DEFAULTS = {'mode': 'paper', 'rate': 20.0, 'n_frames': 23, 'capture': 'driver',
             'capture_duration': 30.0, 'kp': 0.5, 'ki': 0.002, 'kd': 0.0005,
@@ -152,11 +152,7 @@ class FollowerNode(object):
             self.path.append((m.header.stamp.to_sec(), m.point.x, m.point.y))
 
     def on_target_state(self, m):
-        now = rospy.get_time()
-        if m.data == 'running' and self.window[0] is None:
-            self.window[0] = now
-        elif m.data == 'done' and self.window[1] is None:
-            self.window[1] = now
+        mark_window(self.window, m.data, 'running')
 
     def on_target(self, m):
         if not (math.isfinite(m.point.x) and math.isfinite(m.point.y)):

@@ -1,15 +1,14 @@
 cmake_minimum_required(VERSION 3.0.2)
 project(vision_tracking)
 
-find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msgs
-  sensor_msgs nav_msgs)
+find_package(catkin REQUIRED COMPONENTS message_generation std_msgs)
 
 catkin_python_setup()
 
 add_message_files(FILES TargetDetection.msg)
 generate_messages(DEPENDENCIES std_msgs)
 
-catkin_package(CATKIN_DEPENDS message_runtime std_msgs geometry_msgs sensor_msgs nav_msgs)
+catkin_package(CATKIN_DEPENDS message_runtime std_msgs)
 
 catkin_install_python(PROGRAMS
   scripts/sim_bridge
@@ -18,17 +17,28 @@ catkin_install_python(PROGRAMS
   scripts/target_driver
   scripts/offline_algorithm1
   scripts/scan_matcher
-  scripts/static_frames
   scripts/trajectory_follower
   scripts/evaluator
   scripts/ground_truth_path
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
-install(DIRECTORY launch config rviz
+# the data files (parameters, worlds, rviz configs): found through rospkg at run time
+install(DIRECTORY config launch rviz
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
+  find_package(roslaunch REQUIRED)
+  foreach(launch_file sim perception target localization demo view_bag)
+    roslaunch_add_file_check(launch/${launch_file}.launch USE_TEST_DEPENDENCIES)
+  endforeach()
+  # pytest (Debian's catkin has no catkin_add_pytests): unit tests without a master, and
+  # node tests that start their own; results in the catkin test results like the rest
+  foreach(suite unit node)
+    catkin_run_tests_target(pytest ${suite} pytest-${suite}.xml
+      COMMAND "${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/test/${suite} --junitxml=${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pytest-${suite}.xml"
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  endforeach()
   add_rostest(test/rostest/sim_topics.test)
   add_rostest(test/rostest/perception.test)
   add_rostest(test/rostest/localization.test)

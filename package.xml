@@ -13,33 +13,36 @@
 
   <buildtool_depend>catkin</buildtool_depend>
   <build_depend>message_generation</build_depend>
-  <build_depend>std_msgs</build_depend>
-  <build_depend>geometry_msgs</build_depend>
-  <build_depend>sensor_msgs</build_depend>
-  <build_depend>nav_msgs</build_depend>
+  <!-- TargetDetection.msg holds a std_msgs/Header -->
+  <depend>std_msgs</depend>
   <exec_depend>message_runtime</exec_depend>
 
+  <exec_depend>genpy</exec_depend>
+  <exec_depend>rosgraph</exec_depend>
   <exec_depend>rospy</exec_depend>
+  <exec_depend>rospkg</exec_depend>
   <exec_depend>roslaunch</exec_depend>
   <exec_depend>rosbag</exec_depend>
+  <!-- tf2_ros's static_transform_publisher comes with Debian's tf2-tools -->
   <exec_depend>tf2_ros</exec_depend>
-  <exec_depend>std_msgs</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>nav_msgs</exec_depend>
   <exec_depend>rosgraph_msgs</exec_depend>
   <exec_depend>diagnostic_msgs</exec_depend>
-  <exec_depend>visualization_msgs</exec_depend>
   <exec_depend>rviz</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <!-- Pinned in requirements.txt and installed into the venv by `make build`
        (numpy < 2 for Debian's compiled ROS extensions). -->
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-opencv</exec_depend>
-  <exec_depend>python3-pybullet</exec_depend>
+  <exec_depend>python3-pybullet-pip</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-scipy</exec_depend>
 
   <test_depend>rostest</test_depend>
+  <test_depend>roslaunch</test_depend>
   <test_depend>python3-pytest</test_depend>
+  <test_depend>python3-xlib</test_depend>
+  <test_depend>python3-catkin-lint</test_depend>
 </package>

@@ -33,7 +33,7 @@ TARGETS = {'sim_rtf': 2.0, 'scan_median_ms': 3.0, 'demo_rtf': 1.5, 'paper_path_r
 def bench_sim(seconds, renderer):
     """Run the simulator core and the bridge's message building + serialization (what
     rospy.publish does per subscriber) for ``seconds`` of sim time."""
-    from vision_tracking.nodes.sim_bridge import Publishers
+    from vision_tracking.sim.messages import Publishers
     from vision_tracking.sim.simulator import SimConfig, Simulator
     cfg = SimConfig({'renderer': renderer})
     sim = Simulator(cfg)
@@ -123,13 +123,14 @@ def section_sim(args, results):
 
 def sim_frames(n_seconds=10.0):
     """Camera frames of the target flying its rectangle under the tracker (RGB)."""
-    sys.path.insert(0, os.path.join(ROOT, 'test', 'unit'))
-    from sim_helpers import fly_target, make_sim
-    from vision_tracking.paths import PathFollower, rectangle
-    sim = make_sim(tracker={'sensors': ['camera']})
+    from vision_tracking.control.driver import PathDriver
+    from vision_tracking.control.paths import make_path
+    from vision_tracking.sim.recording import fly_target
+    from vision_tracking.sim.simulator import SimConfig, Simulator
+    sim = Simulator(SimConfig({'tracker': {'sensors': ['camera']}}))
     try:
-        return [f[1] for f in fly_target(sim, PathFollower(rectangle((-2.4, -0.2), (2.0, 1.6)),
-                                                           0.5, 0.3), n_seconds)]
+        return [f[1] for f in fly_target(sim, PathDriver(make_path('rectangle'), 0.5, 0.3),
+                                         n_seconds)]
     finally:
         sim.close()
 
@@ -247,10 +248,10 @@ def section_perception(args, results):
 def record_flight():
     """The tracker's scans on a 2 m square at 0.5 m/s and a 90 deg yaw turn (sim core)."""
     import math
-    sys.path.insert(0, os.path.join(ROOT, 'test', 'unit'))
-    from sim_helpers import make_sim
     from vision_tracking.sim.recording import fly_tracker, tracker_square
-    sim = make_sim(tracker={'sensors': ['lidar', 'imu']}, target={'spawn': [-7, 5, 0.3, 0]})
+    from vision_tracking.sim.simulator import SimConfig, Simulator
+    sim = Simulator(SimConfig({'tracker': {'sensors': ['lidar', 'imu']},
+                               'target': {'spawn': [-7, 5, 0.3, 0]}}))
     try:
         rec = fly_tracker(sim, tracker_square(), final_yaw_turn=math.pi / 2)
         lid, mount = sim.cfg.lidar, sim.cfg.lidar_mount
@@ -263,8 +264,8 @@ def record_flight():
 def run_matcher(levelled, spawn):
     import math
     import numpy as np
-    from vision_tracking.localization.scan_matcher import MatcherParams, ScanMatcher
-    m = ScanMatcher(MatcherParams(), (spawn[0], spawn[1], spawn[3]))
+    from vision_tracking.estimation.scan_matcher import ScanMatcher
+    m = ScanMatcher(None, (spawn[0], spawn[1], spawn[3]))
     poses, times = [], []
     for t, pts in levelled:
         t0 = time.perf_counter()
@@ -299,7 +300,7 @@ def run_kiss(levelled, spawn, voxel_size):
 def section_localization(args, results):
     import numpy as np
     from vision_tracking.geometry import matrix_to_rpy, quat_to_matrix
-    from vision_tracking.localization.scan_matcher import level_points
+    from vision_tracking.estimation.scan_matcher import level_points
     rec, lid, mount, spawn = record_flight()
     angles = lid.angle_min + lid.increment * np.arange(lid.beams)
     imu = rec['imu']

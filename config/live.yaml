@@ -13,7 +13,6 @@ target_localizer:
   transform: pinhole
   tf_scale: 32.0
   tf_resolution: 3780.0
-  initial_position: [-2.3744, -0.6065, 2.68734]
   target_height: 0.3
   desired_path: above
   map_frame: map
@@ -24,20 +23,21 @@ trajectory_follower:
   mode: live
   rate: 20.0
   altitude: -1.0
-  max_accel: 1.5      # m/s^2, rate limit of the reference velocity (a gentle tilt)
+  max_accel: 1.5      # m/s^2, rate limit of the command while holding
+  live_max_accel: 1.5 # m/s^2, rate limit of the reference velocity (a gentle tilt)
   kz: 1.0
   kyaw: 1.0
   live_kp: 3.0        # 1/s on the position error
   live_ki: 0.0
   live_kd: 0.2
   live_max_speed: 1.5 # m/s
-  feedforward: 1.0    # times the target's filtered velocity
-  target_noise: 0.008 # m, sigma of a target estimate (4-6 mm measured: the IMU attitude noise at 2.4 m, and margin)
-  target_accel_psd: 0.1  # m^2/s^3, how hard the target may accelerate
-  target_gate: 0.5    # m, an estimate this far from the prediction restarts the filter
-  target_timeout: 0.5 # s without an estimate: target lost, hold
-  lead: 0.0           # s: aim this far ahead along the target's velocity
-  vehicle_lag: 0.33   # s, the vehicle's velocity time constant (1/3 s: hector's kp 3), fed forward
-  velocity_gain: 0.0  # inner loop on the tracker's own velocity from its poses (0: off)
-  pose_filter: 0.3    # smoothing of that velocity, per pose
-  approach_accel: 0.6 # m/s^2: closing speed <= sqrt(2 a |e|), no overshoot
+  live_feedforward: 1.0    # times the target's filtered velocity
+  live_target_noise: 0.008 # m, sigma of a target estimate (4-6 mm measured: the IMU attitude noise at 2.4 m, and margin)
+  live_target_accel_psd: 0.1  # m^2/s^3, how hard the target may accelerate
+  live_target_gate: 0.5    # m, an estimate this far from the prediction restarts the filter
+  live_timeout: 0.5 # s without an estimate: target lost, hold
+  live_lead: 0.0           # s: aim this far ahead along the target's velocity
+  live_vehicle_lag: 0.33   # s, the vehicle's velocity time constant (1/3 s: hector's kp 3), fed forward
+  live_velocity_gain: 0.0  # inner loop on the tracker's own velocity from its poses (0: off)
+  live_pose_filter: 0.3    # smoothing of that velocity, per pose
+  live_approach_accel: 0.6 # m/s^2: closing speed <= sqrt(2 a |e|), no overshoot

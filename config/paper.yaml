@@ -14,7 +14,6 @@ target_localizer:
   transform: scale    # scale: Eq. (1) | pinhole: camera_info + tf
   tf_scale: 32.0      # TF_scale: 2.5 cm in the image for 0.8 m real
   tf_resolution: 3780.0   # TF_resolution, px/m (96 dpi)
-  initial_position: [-2.3744, -0.6065, 2.68734]   # m, the tracker's initial position
   target_height: 0.3  # m, the plane the target flies in (pinhole)
   desired_path: relative   # relative (the paper) | above
   map_frame: map

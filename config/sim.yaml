@@ -13,11 +13,11 @@ tracker_tf: none           # none | ground_truth (publish world -> tracker/base_
 
 tracker:
   ns: tracker
-  spawn: [-2.3744, -0.6065, 2.68734, 1.5708]   # x, y, z (m), yaw (rad): the paper's start
+  # spawn: x, y, z (m), yaw (rad); default the paper's start (launch arg tracker_x ...)
   sensors: [camera, lidar, baro, sonar, imu]
 target:
   ns: target
-  spawn: [-3.4, -1.0, 0.3, 0.0]
+  # spawn: default [-3.4, -1.0, 0.3, 0.0] (launch args target_x ...)
   sensors: []
 
 camera:                    # downward camera, <ns>/downward_cam_optical_frame

@@ -11,10 +11,9 @@
   <arg name="world_to_map" default="true" doc="publish world -> map (identity)"/>
   <arg name="use_sim_time" default="true"/>
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
-  <node if="$(arg world_to_map)" pkg="vision_tracking" type="static_frames"
-        name="world_to_map">
-    <rosparam param="transforms">[[world, map, 0, 0, 0, 0, 0, 0]]</rosparam>
-  </node>
+  <!-- Debian's tf2-tools ships tf2_ros's static_transform_publisher (x y z yaw pitch roll) -->
+  <node if="$(arg world_to_map)" pkg="tf2_ros" type="static_transform_publisher"
+        name="world_to_map" args="0 0 0 0 0 0 world map"/>
   <node pkg="vision_tracking" type="scan_matcher" name="scan_matcher" ns="$(arg ns)"
         output="screen">
     <rosparam command="load" file="$(arg config)"/>

@@ -4,16 +4,16 @@
 The simulator's physics (both vehicles, hector's velocity loop; no rendering, no lidar),
 the target driven along its path by the PathFollower, and synthetic inputs in place of
 the pipeline: target estimates at 20 Hz with ``--noise`` m of noise and ``--latency`` s
-of delay, tracker poses at 40 Hz with 2 mm of noise. The LiveFollower commands the
-tracker at 20 Hz. Prints tracking_rmse_m (from acquisition, as the evaluator) and the
-tracker's largest tilt, per seed.
+of delay, tracker poses at 40 Hz with 2 mm of noise. The tracker's controller, the same
+TrackerController object trajectory_follower runs, commands the tracker at 20 Hz. Prints
+tracking_rmse_m (from acquisition) and the tracker's largest tilt, per seed.
 
   ./env.sh python tools/live_model.py                       # config/live.yaml's follower
-  ./env.sh python tools/live_model.py --set live_kp=2.0 --set vehicle_lag=0
+  ./env.sh python tools/live_model.py --set live_kp=2.0 --set live_vehicle_lag=0
 
 It is a model: with config/live.yaml at 0.5 m/s it gives 0.057-0.059, the real runs
 (demo.launch mode:=live target_speed:=0.5) 0.057-0.067; without the lag feed-forward
-(--set vehicle_lag=0) 0.15.
+(--set live_vehicle_lag=0) 0.15.
 """
 import argparse
 import math
@@ -26,34 +26,29 @@ import yaml
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, 'src'))
 
-from vision_tracking.following import LiveFollower, world_to_body  # noqa: E402
-from vision_tracking.paths import PathFollower, make_path  # noqa: E402
+from vision_tracking.control.driver import PathDriver  # noqa: E402
+from vision_tracking.control.paths import make_path  # noqa: E402
+from vision_tracking.control.tracker import TrackerController  # noqa: E402
 from vision_tracking.sim.simulator import SimConfig, Simulator  # noqa: E402
-
-KEYS = {'live_kp': 'kp', 'live_ki': 'ki', 'live_kd': 'kd', 'live_max_speed': 'max_speed',
-        'feedforward': 'feedforward', 'target_noise': 'target_noise',
-        'target_accel_psd': 'target_accel_psd', 'target_gate': 'target_gate',
-        'target_timeout': 'timeout', 'lead': 'lead', 'velocity_gain': 'velocity_gain',
-        'pose_filter': 'pose_filter', 'approach_accel': 'approach_accel',
-        'max_accel': 'max_accel', 'vehicle_lag': 'lag'}
 
 
 def run(follower_params, path='rectangle', speed=0.5, seed=0, noise=0.008, latency=0.03,
         duration=22.0, acquire_radius=0.25):
-    """(tracking_rmse_m, max tilt in deg) of one run."""
+    """(tracking_rmse_m, max tilt in deg) of one run; ``follower_params`` the
+    trajectory_follower section (its ~rate is the loop's: 20 Hz here)."""
     sim = Simulator(SimConfig({'tracker': {'sensors': []}, 'target': {'sensors': []},
                                'seed': seed}))
     rng = np.random.default_rng(seed)
-    driver = PathFollower(make_path(path), speed, 0.3, kp=3.0)
-    lf = LiveFollower(**follower_params)
+    driver = PathDriver(make_path(path), speed, 0.3, kp=3.0)
+    ctl = TrackerController({k: v for k, v in follower_params.items() if k != 'rate'},
+                            mode='live')
     tracker, target = sim.drones['tracker'], sim.drones['target']
-    z_hold, yaw_hold = tracker.pos[2], math.atan2(tracker.R[1, 0], tracker.R[0, 0])
-    pending, pose = [], tracker.pos[:2].copy()
+    pending = []
     errs, tilts, acquired = [], [], False
     for k in range(int(duration * sim.cfg.physics_rate)):    # 400 Hz
         t = sim.time
         if k % 8 == 0:                                        # the driver, 50 Hz
-            v = driver.command(t, target.pos) if t >= 2.0 else np.zeros(3)
+            v = driver.step(t, target.pos) if t >= 2.0 else np.zeros(3)
             sim.set_command('target', v[0], v[1], v[2], 0.0)
             if driver.phase == 'done':
                 break
@@ -61,22 +56,20 @@ def run(follower_params, path='rectangle', speed=0.5, seed=0, noise=0.008, laten
             pending.append((t + latency, 'target', t,
                             target.pos[:2] + rng.normal(0, noise, 2)))
         if k % 10 == 0:                                       # scan matcher, 40 Hz
-            pending.append((t + 0.005, 'pose', t, tracker.pos[:2] + rng.normal(0, 0.002, 2)))
+            xy = tracker.pos[:2] + rng.normal(0, 0.002, 2)
+            yaw = math.atan2(tracker.R[1, 0], tracker.R[0, 0])
+            pending.append((t + 0.005, 'pose', t, (xy[0], xy[1], tracker.pos[2], yaw)))
         pending.sort(key=lambda e: e[0])
         while pending and pending[0][0] <= t:
-            _, kind, stamp, xy = pending.pop(0)
+            _, kind, stamp, data = pending.pop(0)
             if kind == 'target':
-                lf.target(stamp, xy)
+                ctl.target(stamp, data)
             else:
-                lf.pose(stamp, xy)
-                pose = xy
+                ctl.pose(stamp, data[:3], data[3])
         if k % 20 == 10:                                      # the follower, 20 Hz
-            u = lf.update(pose, t, 0.05)
-            u = np.zeros(2) if u is None else u
-            yaw = math.atan2(tracker.R[1, 0], tracker.R[0, 0])
-            bx, by = world_to_body(u[0], u[1], yaw)
-            dyaw = math.atan2(math.sin(yaw_hold - yaw), math.cos(yaw_hold - yaw))
-            sim.set_command('tracker', bx, by, z_hold - tracker.pos[2], dyaw)
+            cmd = ctl.step(t)
+            if cmd is not None:
+                sim.set_command('tracker', *cmd)
         sim.step()
         if k % 4 == 0:
             e = float(np.linalg.norm(tracker.pos[:2] - target.pos[:2]))
@@ -105,7 +98,7 @@ def main():
     for item in args.set:
         k, _, v = item.partition('=')
         section[k] = yaml.safe_load(v)
-    params = {KEYS[k]: v for k, v in section.items() if k in KEYS}
+    params = section
     for seed in range(args.seeds):
         rmse, tilt = run(params, args.path, args.speed, seed, args.noise, args.latency)
         print('seed %d: tracking_rmse_m %.4f, max tilt %.1f deg' % (seed, rmse, tilt))

@@ -6,7 +6,9 @@ Uses the message classes only; no rospy, no master.
 import math
 
 import numpy as np
-from geometry_msgs.msg import Point, Pose, Quaternion, TransformStamped, Vector3
+from geometry_msgs.msg import (Point, PointStamped, Pose, PoseStamped, Quaternion,
+                               TransformStamped, Twist, Vector3)
+from nav_msgs.msg import Path
 from sensor_msgs.msg import CameraInfo, Image, Imu, LaserScan, Range
 from std_msgs.msg import Header
 
@@ -152,4 +154,76 @@ def transform_msg(parent, child, stamp, t, quat):
     m.child_frame_id = child
     m.transform.translation = Vector3(*[float(x) for x in t])
     m.transform.rotation = Quaternion(*[float(x) for x in quat])
+    return m
+
+
+def _finite(name, values):
+    vals = [float(v) for v in values]
+    if not all(math.isfinite(v) for v in vals):
+        raise ValueError('%s is not finite' % name)
+    return vals
+
+
+def pose_arrays(pose):
+    """(position (3,), quaternion (4,) x, y, z, w) of a geometry_msgs/Pose; ValueError
+    when a value is not finite."""
+    p, q = pose.position, pose.orientation
+    v = _finite('pose', (p.x, p.y, p.z, q.x, q.y, q.z, q.w))
+    return np.array(v[:3]), np.array(v[3:])
+
+
+def odometry_arrays(msg):
+    """(stamp s, position (3,), quaternion (4,)) of a nav_msgs/Odometry (frame as given);
+    ValueError when a value is not finite."""
+    pos, quat = pose_arrays(msg.pose.pose)
+    return msg.header.stamp.to_sec(), pos, quat
+
+
+def pose_stamped_arrays(msg):
+    """(stamp s, position (3,), quaternion (4,)) of a geometry_msgs/PoseStamped."""
+    pos, quat = pose_arrays(msg.pose)
+    return msg.header.stamp.to_sec(), pos, quat
+
+
+def point_arrays(msg):
+    """(stamp s, point (3,)) of a geometry_msgs/PointStamped; ValueError if not finite."""
+    p = msg.point
+    return msg.header.stamp.to_sec(), np.array(_finite('point', (p.x, p.y, p.z)))
+
+
+def transform_arrays(msg):
+    """(translation (3,), quaternion (4,)) of a geometry_msgs/TransformStamped."""
+    t, q = msg.transform.translation, msg.transform.rotation
+    v = _finite('transform', (t.x, t.y, t.z, q.x, q.y, q.z, q.w))
+    return np.array(v[:3]), np.array(v[3:])
+
+
+def point_stamped_msg(frame_id, stamp, xyz):
+    """geometry_msgs/PointStamped at ``xyz`` (3,)."""
+    m = PointStamped()
+    m.header = header(frame_id, stamp)
+    m.point.x, m.point.y, m.point.z = (float(v) for v in xyz)
+    return m
+
+
+def pose_stamped_msg(frame_id, stamp, xyz, quat=(0.0, 0.0, 0.0, 1.0)):
+    """geometry_msgs/PoseStamped at ``xyz`` (3,) with ``quat`` (x, y, z, w)."""
+    m = PoseStamped()
+    m.header = header(frame_id, stamp)
+    m.pose = pose_msg(xyz, quat)
+    return m
+
+
+def path_msg(frame_id, stamp, points, quat=(0.0, 0.0, 0.0, 1.0)):
+    """nav_msgs/Path through ``points`` (N, 3)."""
+    m = Path()
+    m.header = header(frame_id, stamp)
+    m.poses = [pose_stamped_msg(frame_id, stamp, p, quat) for p in points]
+    return m
+
+
+def twist_msg(vx, vy, vz, wz):
+    """geometry_msgs/Twist with linear (vx, vy, vz) m/s and angular z ``wz`` rad/s."""
+    m = Twist()
+    m.linear.x, m.linear.y, m.linear.z, m.angular.z = (float(v) for v in (vx, vy, vz, wz))
     return m

@@ -14,7 +14,8 @@ from nav_msgs.msg import Odometry
 from std_msgs.msg import Bool
 
 from vision_tracking.geometry import yaw_of_quat
-from vision_tracking.paths import Path2D, PathFollower
+from vision_tracking.control.driver import PathDriver
+from vision_tracking.control.paths import Path2D
 from vision_tracking.sim.recording import tracker_square
 
 WALL_TOP = 3.0
@@ -65,12 +66,12 @@ class Localization(unittest.TestCase):
         while not rospy.is_shutdown() and (self.latest() is None or rospy.get_time() < 2.0):
             r.sleep()
         _, x0, y0, z0, yaw0 = self.latest()
-        follower = PathFollower(Path2D(tracker_square(start=(x0, y0)), closed=False),
+        follower = PathDriver(Path2D(tracker_square(start=(x0, y0)), closed=False),
                                 speed=0.5, altitude=z0)
         t_end = rospy.get_time() + 60.0
         while not rospy.is_shutdown() and follower.phase != 'done' and rospy.get_time() < t_end:
             _, x, y, z, yaw = self.latest()
-            v = follower.command(rospy.get_time(), [x, y, z])
+            v = follower.step(rospy.get_time(), [x, y, z])
             self.send(v[0], v[1], v[2], 0.0, yaw)
             r.sleep()
         # settle, then a 90 deg yaw turn

@@ -30,17 +30,4 @@ def run_for(sim, seconds, on_step=None):
             on_step(sim, readings)
 
 
-def fly_target(sim, follower, seconds, every=8):
-    """Step ``sim`` for ``seconds`` while ``follower`` (a PathFollower) drives the target
-    (yaw 0, so world frame = its cmd_vel frame), commanding every ``every`` steps.
-    Returns [(stamp_s, rgb image, target position (3,))] of the tracker's camera frames."""
-    frames = []
-    n = int(round(seconds * sim.cfg.physics_rate))
-    for k in range(n):
-        if k % every == 0:
-            v = follower.command(sim.time, sim.drones['target'].pos)
-            sim.set_command('target', v[0], v[1], v[2], 0.0)
-        for r in sim.step():
-            if r.sensor == 'camera' and r.role == 'tracker':
-                frames.append((r.stamp_ns * 1e-9, r.data, sim.drones['target'].pos.copy()))
-    return frames
+from vision_tracking.sim.recording import fly_target  # noqa: E402,F401

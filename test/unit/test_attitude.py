@@ -3,7 +3,7 @@ import math
 
 import pytest
 
-from vision_tracking.localization.attitude import AttitudeHistory
+from vision_tracking.estimation.attitude import AttitudeHistory
 
 
 def test_interpolates_between_samples_and_clamps_outside():

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from vision_tracking.config import ConfigError
-from vision_tracking.perception.detector import (DetectorParams, TargetDetector, algorithm1,
+from vision_tracking.perception.detector import (detector_params, TargetDetector, algorithm1,
                                                  dark_areas, to_gray)
 
 
@@ -91,7 +91,7 @@ def test_min_area_and_not_found():
 def test_nearest_selection_survives_a_rank_change():
     """When a new large dark area appears (the tracker moved), rank 2 jumps to it;
     'nearest' keeps the target."""
-    p = DetectorParams({'selection': 'nearest', 'area_min': 500, 'area_max': 5000})
+    p = detector_params({'selection': 'nearest', 'area_min': 500, 'area_max': 5000})
     det = TargetDetector(p)
     first = det.detect(scene(disc=(300, 200)))
     assert first.found and abs(first.u - 300) < 0.5
@@ -119,5 +119,5 @@ def test_nearest_selection_survives_a_rank_change():
 ])
 def test_bad_detector_params_are_named(params, name):
     with pytest.raises(ConfigError) as e:
-        DetectorParams(params)
+        detector_params(params)
     assert name in str(e.value)

@@ -51,7 +51,7 @@ def test_matched_error():
     assert ev.matched_error(est, truth) == pytest.approx(0.05, abs=1e-9)
 
 
-def test_tum_and_metrics_files(tmp_path):
+def test_files(tmp_path):
     traj = _traj([[1, 2], [3, 4]], z=2.5)
     ev.write_tum(str(tmp_path / 'a.tum'), traj)
     rows = [l.split() for l in open(tmp_path / 'a.tum')]
@@ -61,3 +61,175 @@ def test_tum_and_metrics_files(tmp_path):
     assert json.load(open(tmp_path / 'm.json')) == {'a': 1.0, 'b': None}
     table = ev.summary_table({'mode': 'paper', 'path_rmse_m': 0.0312})
     assert 'path_rmse_m' in table and '0.0312' in table
+
+
+# -- evaluate(): the metrics of whole runs, on hand-made series with known answers ------
+def _rect_path(n=400, t0=2.0, speed=0.5, center=(0.0, 0.0), size=(2.0, 1.6)):
+    """The target's rectangle (N, 4) walked at ``speed`` from ``t0`` (its lap)."""
+    w, h = size
+    corners = np.array([[-w / 2, -h / 2], [w / 2, -h / 2], [w / 2, h / 2], [-w / 2, h / 2],
+                        [-w / 2, -h / 2]]) + center
+    seg = np.linalg.norm(np.diff(corners, axis=0), axis=1)
+    s = np.linspace(0, seg.sum(), n)
+    cum = np.concatenate([[0], np.cumsum(seg)])
+    xy = np.stack([np.interp(s, cum, corners[:, k]) for k in (0, 1)], axis=1)
+    return np.column_stack([t0 + s / speed, xy, np.full(n, 0.3)])
+
+
+def _paper_series(tracker_xy_of, offset=(0.3, -0.4)):
+    """A paper run: the target flies its lap (t 2..16.4 s) while the tracker holds at the
+    start (its first point + offset); then the tracker follows from t 20 s on, at the
+    positions ``tracker_xy_of(lap_xy)`` gives (M, 2); waypoints are 23 frames of the lap."""
+    lap = _rect_path()
+    run = (lap[0, 0], lap[-1, 0])
+    start = lap[0, 1:3] + offset
+    hold = np.column_stack([np.arange(0, 20, 0.1), np.tile(start, (200, 1)),
+                            np.full(200, 2.7)])
+    fly_xy = np.asarray(tracker_xy_of(lap[:, 1:3] + offset))
+    fly = np.column_stack([20 + 0.05 * np.arange(len(fly_xy)), fly_xy,
+                           np.full(len(fly_xy), 2.7)])
+    tracker = np.vstack([hold, fly])
+    idx = np.round(np.linspace(0, len(lap) - 1, 23)).astype(int)
+    wp = np.column_stack([lap[idx, 1:3] + offset, np.full(23, 2.7)])
+    follow = (20.0, fly[-1, 0])
+    return ev.Series(tracker=tracker, target=np.vstack([lap[:1] * [0, 1, 1, 1], lap]),
+                     estimate=tracker, target_estimates=lap, waypoints=wp, reached=22,
+                     follow=follow, run=run, end=follow[1] + 1.0)
+
+
+def test_paper_a_correct_tracker_passes():
+    m = ev.evaluate(_paper_series(lambda xy: xy + 0.02), mode='paper')
+    assert m['success'], m
+    assert m['path_rmse_m'] == pytest.approx(0.02, abs=0.001)   # 2 cm off each side
+    assert m['path_coverage'] == 1.0
+    assert m['waypoints_reached_truth'] == 22 == m['waypoints_total']
+    assert m['initial_offset_m'] == pytest.approx([0.3, -0.4])
+
+
+def test_paper_a_static_tracker_fails():
+    """It never moves from its start, which lies on the shifted path: the one-way error
+    is 0, the other way and the coverage see it."""
+    m = ev.evaluate(_paper_series(lambda xy: np.tile(xy[0], (len(xy), 1))), mode='paper')
+    assert m['path_rmse_tracker_to_target_m'] == pytest.approx(0.0, abs=1e-9)
+    assert m['path_rmse_target_to_tracker_m'] > 0.8
+    assert m['path_coverage'] < 0.05 and m['waypoints_reached_truth'] == 0
+    assert not m['success']
+
+
+def test_paper_a_tracker_that_flies_one_side_only_fails():
+    m = ev.evaluate(_paper_series(lambda xy: xy[:len(xy) * 2 // 7]), mode='paper')
+    assert m['path_rmse_tracker_to_target_m'] < 1e-6
+    assert m['path_rmse_m'] > 0.4 and m['path_coverage'] < 0.35
+    assert 0 < m['waypoints_reached_truth'] < 22 and not m['success']
+
+
+def test_paper_identical_frames_all_reached_by_the_follower_fail():
+    """A detector locked on a static blob: 23 identical frames the follower "reaches" at
+    once; the run is judged on ground truth and on the target's path."""
+    s = _paper_series(lambda xy: np.tile(xy[0], (40, 1)))
+    s.waypoints = np.tile(s.waypoints[:1], (23, 1))
+    m = ev.evaluate(s, mode='paper')
+    assert m['waypoints_reached'] == 22 and m['waypoints_reached_truth'] == 22
+    assert m['path_coverage'] < 0.05 and not m['success']
+
+
+def _live_series(tracker_of, t_det=0.2):
+    """A live run: the target flies its lap from t 2 s; the tracker's positions at the
+    target's sample times are ``tracker_of(t, target_xy)``; detections from ``t_det``."""
+    lap = _rect_path()
+    t = np.arange(0.0, lap[-1, 0] + 1.0, 0.05)
+    still = np.array([[0.0, lap[0, 1], lap[0, 2], 0.3]])
+    target = np.vstack([still, lap])
+    txy = ev.interpolate(target, t)[:, :2]
+    trk_xy = np.array([tracker_of(ti, p) for ti, p in zip(t, txy)])
+    tracker = np.column_stack([t, trk_xy, np.full(len(t), 2.7)])
+    det = t >= t_det
+    tpos = np.column_stack([t[det], txy[det], np.full(det.sum(), 0.3)])
+    return ev.Series(tracker=tracker, target=target, estimate=tracker,
+                     target_estimates=tpos, run=(lap[0, 0], lap[-1, 0]), end=t[-1])
+
+
+def test_live_a_correct_tracker_passes():
+    start = np.array([-1.0, -1.8])              # 1.1 m from the target's start
+
+    def tracker(t, p):                          # closes in over 1.5 s, then 3 cm behind
+        return start + (p - start) * (t / 1.5) if t < 1.5 else p + [0.03, 0.0]
+    m = ev.evaluate(_live_series(tracker), mode='live')
+    assert m['success'], m
+    assert m['acquisition_delay_s'] == pytest.approx(0.95, abs=0.06)   # |e| < 0.25 at 1.16 s
+    assert m['tracking_rmse_m'] == pytest.approx(0.03, abs=1e-6)
+    assert m['tracked_fraction'] == 1.0 and m['approach_rmse_m'] > 0.2
+
+
+def test_live_a_tracker_that_closes_in_only_at_the_end_fails():
+    """0.5 m behind for the whole lap, on the target only in the last second: it used to
+    score 0.05 from its "acquisition"."""
+    t_end = _rect_path()[-1, 0]
+    m = ev.evaluate(_live_series(lambda t, p: p if t > t_end - 1.0 else p + [0.5, 0.0]),
+                    mode='live')
+    assert m['acquisition_delay_s'] > 10 and not m['acquired']
+    assert m['tracking_rmse_m'] > 0.4 and m['tracked_fraction'] < 0.15
+    assert not m['success']
+
+
+def test_live_a_run_that_never_acquires_fails_with_metrics_that_say_so():
+    m = ev.evaluate(_live_series(lambda t, p: np.array([-1.0, -1.8])), mode='live')
+    assert not m['acquired'] and not m['success']
+    assert m['tracked_fraction'] == 0.0 and m['tracking_rmse_m'] > 0.5
+    assert math.isnan(m['acquisition_delay_s'])
+    none = ev.evaluate(_live_series(lambda t, p: np.array([-1.0, -1.8]), t_det=1e9),
+                       mode='live')                       # not even a detection
+    assert none['target_detections'] == 0 and not none['success']
+    assert none['tracking_rmse_m'] > 0.5 and none['tracked_fraction'] == 0.0
+
+
+def test_live_a_static_tracker_fails():
+    m = ev.evaluate(_live_series(lambda t, p: np.array([0.9, -0.8])), mode='live')
+    assert not m['success'] and m['tracking_rmse_m'] > 0.5 and m['path_coverage'] < 0.2
+
+
+def test_run_windows():
+    w = ev.RunWindows('paper', settle=1.0, max_duration=100.0)
+    w.driver_state('waiting', 0.0)
+    w.driver_state('running', 2.0)
+    w.follower_state('capturing', 0.0)
+    w.driver_state('done', 16.0)
+    assert w.run == [2.0, 16.0] and w.end_at is None and not w.over(50.0)
+    w.follower_state('following', 17.0)
+    w.follower_state('holding', 18.0)
+    w.follower_state('following', 19.0)                    # a second start: the first kept
+    w.follower_state('done', 60.0)
+    assert w.follow == [17.0, 60.0] and w.end_at == 61.0
+    assert not w.over(60.5) and w.over(61.0) and not w.timed_out(61.0)
+    live = ev.RunWindows('live', settle=1.0, max_duration=30.0)
+    live.driver_state('running', 2.0)
+    live.driver_state('done', 20.0)
+    assert live.end_at == 21.0 and live.over(21.0)
+    stuck = ev.RunWindows('live', 1.0, 30.0)
+    assert not stuck.over(29.9) and stuck.over(30.0) and stuck.timed_out(30.0)
+
+
+def test_paper_window_and_offset():
+    """The tracker is judged over the follow window, against the target's path shifted by
+    the tracker's position minus the target's at the start of the target's run."""
+    s = _paper_series(lambda xy: xy)
+    m = ev.evaluate(s, mode='paper')
+    assert m['path_rmse_m'] < 1e-6 and m['success']
+    late = _paper_series(lambda xy: xy)
+    late.follow = (late.follow[0] + 5.0, late.follow[1])    # a window that starts late
+    m2 = ev.evaluate(late, mode='paper')
+    assert m2['path_coverage'] < 0.8 and not m2['success']
+    moved = _paper_series(lambda xy: xy)
+    moved.run = (moved.run[0] + 3.0, moved.run[1])          # the offset taken mid-lap
+    m3 = ev.evaluate(moved, mode='paper')
+    assert m3['initial_offset_m'] != pytest.approx([0.3, -0.4], abs=0.1)
+    assert not m3['success']
+
+
+def test_point_to_polyline_bounded_memory_agrees():
+    rng = np.random.default_rng(0)
+    pts = rng.uniform(-3, 3, (3000, 2))
+    line = np.cumsum(rng.normal(0, 0.05, (5000, 2)), axis=0)
+    a = ev.point_to_polyline(pts, line)
+    b = ev.point_to_polyline(pts, line, chunk=10000)        # many small blocks
+    assert a == pytest.approx(b)

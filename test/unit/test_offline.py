@@ -8,7 +8,8 @@ import pytest
 
 from sim_helpers import fly_target, make_sim
 from vision_tracking.nodes.offline_algorithm1 import main
-from vision_tracking.paths import PathFollower, rectangle
+from vision_tracking.control.driver import PathDriver
+from vision_tracking.control.paths import rectangle
 
 
 @pytest.fixture(scope='module')
@@ -16,7 +17,7 @@ def lap():
     """One rectangular lap of the target under the hovering tracker, camera at 20 Hz."""
     sim = make_sim(tracker={'sensors': ['camera']})
     try:
-        follower = PathFollower(rectangle((-2.4, -0.2), (2.0, 1.6)), speed=0.5, altitude=0.3)
+        follower = PathDriver(rectangle((-2.4, -0.2), (2.0, 1.6)), speed=0.5, altitude=0.3)
         return fly_target(sim, follower, 15.0)
     finally:
         sim.close()

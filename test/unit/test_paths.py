@@ -6,7 +6,8 @@ import pytest
 
 from vision_tracking.config import ConfigError
 from vision_tracking.evaluation import point_to_polyline
-from vision_tracking.paths import PathFollower, circle, figure8, make_path, rectangle
+from vision_tracking.control.driver import PathDriver
+from vision_tracking.control.paths import circle, figure8, make_path, rectangle
 
 
 def test_rectangle_and_circle_geometry():
@@ -23,11 +24,11 @@ def test_rectangle_and_circle_geometry():
 
 def test_follower_walks_the_rectangle_and_stops_at_corners():
     path = rectangle((0, 0), (2.0, 1.6))
-    f = PathFollower(path, speed=0.3, altitude=0.3)
+    f = PathDriver(path, speed=0.3, altitude=0.3)
     pos, dt, t = np.array([-1.0, -0.8, 0.3]), 0.02, 0.0
     speeds, devs = [], []
     while f.phase != 'done' and t < 60:
-        v = f.command(t, pos)
+        v = f.step(t, pos)
         pos = pos + v * dt                     # a perfect velocity-following vehicle
         t += dt
         speeds.append(np.linalg.norm(v[:2]))
@@ -44,7 +45,7 @@ def test_the_reference_slows_into_tight_curves():
     top of each lobe (t = pi/4): there the reference is no faster than sqrt(accel R);
     on its flat middle it runs at full speed."""
     a, b, accel = 1.0, 0.8, 0.5
-    f = PathFollower(figure8((0, 0), (2 * a, 2 * b)), speed=0.5, altitude=0.3, accel=accel)
+    f = PathDriver(figure8((0, 0), (2 * a, 2 * b)), speed=0.5, altitude=0.3, accel=accel)
     top = int(np.argmin(np.linalg.norm(f.path.points - [a / math.sqrt(2), b], axis=1)))
     radius = a ** 2 / (8 * b)
     assert f.ref_speed(f.path.s[top]) <= math.sqrt(accel * radius) * 1.05
@@ -60,11 +61,11 @@ def test_the_lag_feed_forward_keeps_a_lagging_vehicle_on_its_path():
     path = rectangle((0, 0), (2.0, 1.6))
     out = []
     for lag in (0.0, 1.0 / 3.0):
-        f = PathFollower(path, speed=0.5, altitude=0.3, kp=3.0, lag=lag)
+        f = PathDriver(path, speed=0.5, altitude=0.3, kp=3.0, lag=lag)
         pos, vel, dt, t = np.array([-1.0, -0.8, 0.3]), np.zeros(3), 0.01, 0.0
         speeds, devs = [], []
         while f.phase != 'done' and t < 60:
-            vel += (f.command(t, pos) - vel) * dt * 3.0
+            vel += (f.step(t, pos) - vel) * dt * 3.0
             pos = pos + vel * dt
             t += dt
             speeds.append(np.linalg.norm(vel[:2]))
@@ -85,12 +86,12 @@ def test_bad_paths_named():
 
 
 def test_teleop_keys():
-    from vision_tracking.teleop import Teleop
+    from vision_tracking.control.teleop import Teleop
     t = Teleop(speed=0.4, hold=0.5)
-    assert t.key('i', 0.0) and t.command(0.1) == pytest.approx([0.4, 0, 0])
-    assert t.command(0.6) == pytest.approx([0, 0, 0])       # key released
-    assert t.key('l', 1.0) and t.command(1.2) == pytest.approx([0, -0.4, 0])
+    assert t.key('i', 0.0) and t.step(0.1) == pytest.approx([0.4, 0, 0])
+    assert t.step(0.6) == pytest.approx([0, 0, 0])       # key released
+    assert t.key('l', 1.0) and t.step(1.2) == pytest.approx([0, -0.4, 0])
     assert t.key('+', 1.3) and t.key('u', 1.3)
-    assert t.command(1.4) == pytest.approx([0, 0, 0.5])
+    assert t.step(1.4) == pytest.approx([0, 0, 0.5])
     assert not t.key('x', 1.5)
-    assert t.key(' ', 1.5) and t.command(1.6) == pytest.approx([0, 0, 0])
+    assert t.key(' ', 1.5) and t.step(1.6) == pytest.approx([0, 0, 0])

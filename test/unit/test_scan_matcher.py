@@ -6,8 +6,8 @@ import pytest
 
 from scan_helpers import ANGLES, cast, corridor, points, room
 from vision_tracking.config import ConfigError
-from vision_tracking.localization.altitude import AltitudeFilter
-from vision_tracking.localization.scan_matcher import (MatcherParams, ScanMatcher,
+from vision_tracking.estimation.altitude import AltitudeFilter
+from vision_tracking.estimation.scan_matcher import (SCHEMA, ScanMatcher,
                                                        level_points, normals)
 from vision_tracking.geometry import rpy_to_matrix
 
@@ -19,7 +19,7 @@ def test_known_rigid_motion_is_recovered(motion, noise):
     rng = np.random.default_rng(1)
     p0 = np.array([0.3, -0.4, 0.7])
     p1 = p0 + np.array(motion)
-    m = ScanMatcher(MatcherParams(), initial_pose=p0)
+    m = ScanMatcher(None, initial_pose=p0)
     r0 = m.process(0.0, points(cast(p0, room(), noise=noise, rng=rng)))
     assert r0.ok
     r1 = m.process(0.025, points(cast(p1, room(), noise=noise, rng=rng)))
@@ -34,7 +34,7 @@ def test_known_rigid_motion_is_recovered(motion, noise):
 
 def test_a_trajectory_does_not_drift():
     rng = np.random.default_rng(2)
-    m = ScanMatcher(MatcherParams(), initial_pose=(0, 0, 0))
+    m = ScanMatcher(None, initial_pose=(0, 0, 0))
     errs = []
     for k in range(200):               # 5 s at 40 Hz, 0.5 m/s around and a turn
         t = k * 0.025
@@ -47,7 +47,7 @@ def test_a_trajectory_does_not_drift():
 
 
 def test_all_inf_scan_is_a_failure_and_the_pose_is_held():
-    m = ScanMatcher(MatcherParams(), initial_pose=(0.5, 0.5, 0.0))
+    m = ScanMatcher(None, initial_pose=(0.5, 0.5, 0.0))
     assert m.process(0.0, points(cast((0.5, 0.5, 0.0), room()))).ok
     r = m.process(0.025, points(np.full(1081, np.inf)))
     assert not r.ok and 'too few' in r.reason
@@ -58,12 +58,12 @@ def test_all_inf_scan_is_a_failure_and_the_pose_is_held():
 
 
 def test_all_inf_first_scan_is_a_failure():
-    m = ScanMatcher(MatcherParams(), initial_pose=(0, 0, 0))
+    m = ScanMatcher(None, initial_pose=(0, 0, 0))
     assert not m.process(0.0, points(np.full(1081, np.inf))).ok
 
 
 def test_corridor_is_degenerate():
-    m = ScanMatcher(MatcherParams(), initial_pose=(0.0, 0.0, 0.0))
+    m = ScanMatcher(None, initial_pose=(0.0, 0.0, 0.0))
     assert m.process(0.0, points(cast((0.0, 0.0, 0.0), corridor(), r_max=8.0))).ok is False \
         or True    # the first scan only builds the map
     r = m.process(0.025, points(cast((0.3, 0.05, 0.0), corridor(), r_max=8.0)))
@@ -75,7 +75,7 @@ def test_corridor_is_degenerate():
 
 
 def test_room_is_not_degenerate():
-    m = ScanMatcher(MatcherParams(), initial_pose=(0.0, 0.0, 0.0))
+    m = ScanMatcher(None, initial_pose=(0.0, 0.0, 0.0))
     m.process(0.0, points(cast((0.0, 0.0, 0.0), room())))
     r = m.process(0.025, points(cast((0.01, 0.0, 0.0), room())))
     assert r.ok and r.degeneracy > 0.1
@@ -116,12 +116,12 @@ def test_normals_of_a_wall():
 
 def test_bad_params_named():
     with pytest.raises(ConfigError) as e:
-        MatcherParams({'min_points': 0})
+        SCHEMA.resolve({'min_points': 0})
     assert '~min_points' in str(e.value)
     with pytest.raises(ConfigError):
-        MatcherParams({'huber': -1})
+        SCHEMA.resolve({'huber': -1})
     with pytest.raises(ConfigError):
-        MatcherParams({'keyframes': 3})
+        SCHEMA.resolve({'keyframes': 3})
 
 
 def test_altitude_filter_uses_baro_relative_and_sonar():

@@ -1,26 +1,22 @@
-"""Helpers shared by the nodes: reading and checking ~params, starting, callbacks."""
+"""Helpers shared by the nodes: reading and checking ~params, starting, callbacks, logs."""
+import re
 import sys
+import time
 
 import rospy
 
 from vision_tracking.config import ConfigError
 
 
-def private_params(known, name):
-    """The node's ~params as a dict; an unknown key stops the node naming it."""
-    params = rospy.get_param('~', {})
-    for k in params:
-        if k not in known:
-            fail(name, ConfigError('~%s is not a parameter of %s (known: %s)'
-                                   % (k, name, ', '.join(sorted(known)))))
-    return params
+def node_params(schema, name=None):
+    """The node's ~params checked against ``schema`` (a params.Schema): a Params.
 
-
-def node_params(defaults, name):
-    """The node's ~params over ``defaults`` (dict); an unknown key stops the node."""
-    p = dict(defaults)
-    p.update(private_params(defaults, name))
-    return p
+    An unknown key or a bad value stops the node with a message naming the ~param."""
+    name = name or schema.name
+    try:
+        return schema.resolve(rospy.get_param('~', {}))
+    except ConfigError as e:
+        fail(name, e)
 
 
 def fail(name, error):
@@ -40,17 +36,6 @@ def start(name, factory):
     return node
 
 
-def mark_window(window, state, start, end='done'):
-    """Note in ``window`` ([start, end], sim s) the first time a node's ``state`` (str)
-    is ``start``, and the first time it is ``end``; True when this call noted the end."""
-    if state == start and window[0] is None:
-        window[0] = rospy.get_time()
-    elif state == end and window[1] is None:
-        window[1] = rospy.get_time()
-        return True
-    return False
-
-
 def quiet_at_shutdown(callback):
     """``callback`` for a Subscriber or a Timer, made silent about publishing to topics
     that shutdown has already closed (rospy would print a traceback for a normal end)."""
@@ -61,3 +46,23 @@ def quiet_at_shutdown(callback):
             if not rospy.is_shutdown():
                 raise
     return wrapped
+
+
+class Warnings(object):
+    """Throttled warnings of one node: ``warn(text)`` logs a text at most once per
+    ``period`` s (wall time) for each kind of text (the text with its numbers left out),
+    and counts them all (``counts``: kind -> number)."""
+
+    def __init__(self, name, period=5.0):
+        self.name, self.period = name, period
+        self.last = {}
+        self.counts = {}
+
+    def __call__(self, text):
+        kind = re.sub(r'-?[0-9][0-9.e+-]*', '#', text)
+        self.counts[kind] = self.counts.get(kind, 0) + 1
+        now = time.monotonic()
+        if now - self.last.get(kind, -1e9) >= self.period:
+            self.last[kind] = now
+            n = self.counts[kind]
+            rospy.logwarn('%s: %s%s' % (self.name, text, ' (%d so far)' % n if n > 1 else ''))

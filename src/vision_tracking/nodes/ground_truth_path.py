@@ -2,7 +2,7 @@
 
 Subscribes: ground_truth/state (nav_msgs/Odometry)
 Publishes:  ground_truth/path (nav_msgs/Path, frame of the odometry), at ~rate
-Params: ~rate (2 Hz), ~min_distance (0.02 m between kept poses), ~max_poses (20000)
+Params: SCHEMA below (the README's table is made from it).
 """
 import math
 
@@ -10,23 +10,27 @@ import rospy
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Odometry, Path
 
-from vision_tracking.config import positive
+from vision_tracking import params as P
 from vision_tracking.nodes.common import node_params, quiet_at_shutdown, start
 
-DEFAULTS = {'rate': 2.0, 'min_distance': 0.02, 'max_poses': 20000}
+SCHEMA = P.Schema('ground_truth_path', [
+    P.pos('rate', 2.0, 'publishing rate', 'Hz'),
+    P.pos('min_distance', 0.02, 'distance between kept poses (xy + |dz|)', 'm'),
+    P.integer('max_poses', 20000, lo=1, unit='-', doc='poses kept'),
+])
 
 
 class GroundTruthPath(object):
 
     def __init__(self):
-        p = node_params(DEFAULTS, 'ground_truth_path')
-        self.min_d = positive('~min_distance', p['min_distance'])
-        self.max_poses = int(positive('~max_poses', p['max_poses']))
+        p = node_params(SCHEMA)
+        self.min_d = p.min_distance
+        self.max_poses = p.max_poses
         self.path = Path()
         self.last_stamp = None
         self.pub = rospy.Publisher('ground_truth/path', Path, queue_size=1, latch=True)
         self.sub = rospy.Subscriber('ground_truth/state', Odometry, self.on_odom, queue_size=50)
-        self.timer = rospy.Timer(rospy.Duration(1.0 / positive('~rate', p['rate'])),
+        self.timer = rospy.Timer(rospy.Duration(1.0 / p.rate),
                                  quiet_at_shutdown(self.tick))
 
     def on_odom(self, m):

@@ -15,10 +15,10 @@ import yaml
 
 from vision_tracking import offline
 from vision_tracking.config import ConfigError
-from vision_tracking.perception.detector import DetectorParams
+from vision_tracking.perception import localizer
+from vision_tracking.perception.detector import detector_params
 from vision_tracking.perception.transform import ScaleTransform
-
-_PKG = os.path.abspath(os.path.join(os.path.dirname(__file__), '..', '..', '..'))
+from vision_tracking.resources import data_path
 
 
 def main(argv=None):
@@ -31,16 +31,17 @@ def main(argv=None):
     ap.add_argument('--n', type=int, default=23, help='number of frames (paper: 23)')
     ap.add_argument('--start', type=float, help='bag time (s) of the first frame')
     ap.add_argument('--end', type=float, help='bag time (s) of the last frame')
-    ap.add_argument('--config', default=os.path.join(_PKG, 'config', 'paper.yaml'))
+    ap.add_argument('--config', default=None, help='default: config/paper.yaml')
     ap.add_argument('--out', default='offline_out')
     args = ap.parse_args(argv)
     try:
-        with open(args.config) as f:
+        with open(args.config or data_path('config', 'paper.yaml')) as f:
             cfg = yaml.safe_load(f) or {}
-        det = DetectorParams(cfg.get('target_detector', {}))
-        loc = cfg.get('target_localizer', {})
-        tf = ScaleTransform(loc.get('tf_scale', 32.0), loc.get('tf_resolution', 3780.0),
-                            loc.get('initial_position', (-2.3744, -0.6065, 2.68734)))
+        det = detector_params(cfg.get('target_detector', {}))
+        loc = localizer.SCHEMA.resolve({k: v for k, v in cfg.get('target_localizer',
+                                                                  {}).items()
+                                        if k in localizer.SCHEMA})
+        tf = ScaleTransform(loc.tf_scale, loc.tf_resolution, loc.initial_position)
         if args.bag:
             frames = offline.frames_from_bag(args.bag, args.topic, args.n, args.start,
                                              args.end)

@@ -22,119 +22,14 @@ import time
 import genpy
 import rospy
 import tf2_ros
-from geometry_msgs.msg import PointStamped, Twist
-from nav_msgs.msg import Odometry
+from geometry_msgs.msg import Twist
 from rosgraph_msgs.msg import Clock
-from sensor_msgs.msg import CameraInfo, Image, Imu, LaserScan, Range
+from sensor_msgs.msg import Image
 
 from vision_tracking import conversions as conv
 from vision_tracking.config import ConfigError, non_negative, one_of, positive
-from vision_tracking.geometry import Transform
+from vision_tracking.sim.messages import Publishers
 from vision_tracking.sim.simulator import ROLES, SimConfig, Simulator
-
-TOPICS = {
-    'camera': [('downward_cam/camera/image', Image), ('downward_cam/camera/camera_info',
-                                                      CameraInfo)],
-    'lidar': [('scan', LaserScan)],
-    'baro': [('pressure_height', PointStamped)],
-    'sonar': [('sonar_height', Range)],
-    'imu': [('raw_imu', Imu)],
-    'ground_truth': [('ground_truth/state', Odometry)],
-}
-
-
-class Publishers(object):
-    """Turns simulator readings into messages and hands them to ``publish(topic, msg)``.
-
-    ``publish`` is rospy in the node and a serializer in the benchmark.
-    """
-
-    def __init__(self, cfg, publish, tracker_tf, send_tf):
-        self.cfg = cfg
-        self.publish = publish
-        self.tracker_tf = tracker_tf
-        self.send_tf = send_tf
-        self.ns = {role: cfg.roles[role]['ns'] for role in ROLES}
-        self.counts = {}
-
-    def frame(self, role, name):
-        return '%s/%s' % (self.ns[role], name)
-
-    def topic(self, role, name):
-        return '%s/%s' % (self.ns[role], name)
-
-    def topics(self):
-        """[(topic, message class)] that will be published."""
-        out = []
-        for role in ROLES:
-            for s in self.cfg.roles[role]['sensors'] + ['ground_truth']:
-                out.extend((self.topic(role, t), cls) for t, cls in TOPICS[s])
-        return out
-
-    def _pub(self, topic, msg):
-        self.counts[topic] = self.counts.get(topic, 0) + 1
-        self.publish(topic, msg)
-
-    def handle(self, reading):
-        """Publish one Reading."""
-        role, sensor = reading.role, reading.sensor
-        stamp = genpy.Time(*conv.stamp_from_ns(reading.stamp_ns))
-        cfg = self.cfg
-        if sensor == 'camera':
-            hdr = conv.header(self.frame(role, 'downward_cam_optical_frame'), stamp)
-            self._pub(self.topic(role, 'downward_cam/camera/image'),
-                      conv.image_to_msg(reading.data, cfg.camera_encoding, hdr))
-            self._pub(self.topic(role, 'downward_cam/camera/camera_info'),
-                      conv.camera_info_msg(cfg.camera, hdr))
-        elif sensor == 'lidar':
-            hdr = conv.header(self.frame(role, 'laser0_frame'), stamp)
-            self._pub(self.topic(role, 'scan'),
-                      conv.scan_msg(cfg.lidar, reading.data, cfg.lidar_rate, hdr))
-        elif sensor == 'baro':
-            m = PointStamped()
-            m.header = conv.header('world', stamp)
-            m.point.z = float(reading.data)
-            self._pub(self.topic(role, 'pressure_height'), m)
-        elif sensor == 'sonar':
-            hdr = conv.header(self.frame(role, 'sonar_link'), stamp)
-            self._pub(self.topic(role, 'sonar_height'),
-                      conv.range_msg(cfg.sonar, reading.data, hdr))
-        elif sensor == 'imu':
-            hdr = conv.header(self.frame(role, 'base_link'), stamp)
-            self._pub(self.topic(role, 'raw_imu'), conv.imu_msg(reading.data, cfg.imu, hdr))
-        elif sensor == 'ground_truth':
-            gt = reading.data
-            m = Odometry()
-            m.header = conv.header('world', stamp)
-            m.child_frame_id = self.frame(role, 'base_link')
-            m.pose.pose = conv.pose_msg(gt.pos, gt.quat)
-            R = Transform.from_quat(gt.pos, gt.quat).R
-            v, w = R.T @ gt.vel, R.T @ gt.omega      # twist in child_frame_id
-            m.twist.twist.linear.x, m.twist.twist.linear.y, m.twist.twist.linear.z = v
-            m.twist.twist.angular.x, m.twist.twist.angular.y, m.twist.twist.angular.z = w
-            self._pub(self.topic(role, 'ground_truth/state'), m)
-            if role == 'target' or self.tracker_tf == 'ground_truth':
-                self.send_tf(conv.transform_msg('world', self.frame(role, 'base_link'),
-                                                stamp, gt.pos, gt.quat))
-
-    def static_transforms(self):
-        """base_link -> sensor frames of each vehicle (and world -> map if ground truth)."""
-        cfg = self.cfg
-        stamp = genpy.Time(0, 0)
-        mounts = {'camera': ('downward_cam_optical_frame', cfg.camera_mount),
-                  'lidar': ('laser0_frame', cfg.lidar_mount),
-                  'sonar': ('sonar_link', cfg.sonar_mount)}
-        out = []
-        for role in ROLES:
-            for s in cfg.roles[role]['sensors']:
-                if s in mounts:
-                    name, T = mounts[s]
-                    out.append(conv.transform_msg(self.frame(role, 'base_link'),
-                                                  self.frame(role, name), stamp, T.t, T.quat()))
-        if self.tracker_tf == 'ground_truth':
-            out.append(conv.transform_msg('world', 'map', stamp, [0, 0, 0], [0, 0, 0, 1]))
-        return out
-
 
 class SimBridge(object):
     """The node: owns the Simulator, its publishers and the cmd_vel subscribers."""

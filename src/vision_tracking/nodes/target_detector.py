@@ -4,18 +4,8 @@ Subscribes: downward_cam/camera/image (sensor_msgs/Image: rgb8, bgr8 or mono8)
 Publishes:  target_detection (vision_tracking/TargetDetection), the image's stamp and frame
             ~debug_image (sensor_msgs/Image rgb8): the image with a red cross on the
             target (the paper's Fig. 4), rendered only while someone subscribes
-Params (config/paper.yaml, section target_detector):
-  ~level (float, 0.5)        binary threshold, fraction of full scale in [0, 1]
-  ~connectivity (int, 8)     4 or 8
-  ~rank (int, 2)             R: the target is the R-th largest dark area
-  ~min_area (int, 1)         px, smallest area that qualifies (the paper's other
-                             "connectivity")
-  ~selection (str, rank)     rank (the paper) | nearest: among areas in
-                             [~area_min, ~area_max] px, the one nearest the previous
-                             detection within ~max_jump px (survives a moving tracker)
-  ~area_min (200), ~area_max (20000), ~max_jump (80.0 px)
-  ~reacquire_after (int, 10) nearest: images without the target after which the
-                             ~max_jump gate is lifted (the area nearest the last sighting)
+Params: vision_tracking.perception.detector.SCHEMA (the README's table is made from it);
+values in config/paper.yaml and config/live.yaml, section target_detector.
 A malformed image (other encoding, size not matching the data, empty) is logged
 (throttled) and dropped; no target gives found = false.
 """
@@ -24,16 +14,15 @@ from sensor_msgs.msg import Image
 
 from vision_tracking import conversions as conv
 from vision_tracking.msg import TargetDetection
-from vision_tracking.nodes.common import private_params, quiet_at_shutdown, start
-from vision_tracking.perception.detector import (DEFAULTS, DetectorParams, TargetDetector,
-                                                 draw_cross, to_gray, to_rgb)
+from vision_tracking.nodes.common import node_params, quiet_at_shutdown, start
+from vision_tracking.perception.detector import (SCHEMA, TargetDetector, draw_cross, to_gray,
+                                                 to_rgb)
 
 
 class DetectorNode(object):
 
     def __init__(self):
-        params = private_params(DEFAULTS, 'target_detector')
-        self.detector = TargetDetector(DetectorParams(params))
+        self.detector = TargetDetector(node_params(SCHEMA))
         self.dropped = 0
         self.last_stamp = None
         self.seen = None                 # found in the last image (None: no image yet)

@@ -20,45 +20,38 @@ import collections
 import cv2
 import numpy as np
 
-from vision_tracking.config import ConfigError, in_range, non_negative, one_of, positive
+from vision_tracking import params as P
+from vision_tracking.config import ConfigError
+from vision_tracking.params import configure
 
 Detection = collections.namedtuple('Detection', 'found u v area num_areas')
 """found (bool); u, v (px) centroid; area (px); num_areas qualifying areas."""
 
 NOT_FOUND = Detection(False, 0.0, 0.0, 0, 0)
 
-DEFAULTS = {'level': 0.5, 'connectivity': 8, 'rank': 2, 'min_area': 1,
-            'selection': 'rank', 'area_min': 200, 'area_max': 20000, 'max_jump': 80.0,
-            'reacquire_after': 10}
+SCHEMA = P.Schema('target_detector', [
+    P.num('level', 0.5, 'binary threshold, fraction of full scale', '-', 0.0, 1.0),
+    P.integer('connectivity', 8, choices=(4, 8), unit='-', doc='4 or 8'),
+    P.integer('rank', 2, lo=1, unit='-', doc='R: the target is the R-th largest dark area'),
+    P.integer('min_area', 1, lo=1, unit='px', doc="smallest area that counts (the paper's "
+              'text also calls this "connectivity")'),
+    P.choice('selection', 'rank', ('rank', 'nearest'), "rank (the paper) | nearest: among "
+             'areas of area_min..area_max px, the one nearest the previous detection within '
+             'max_jump px (survives a moving tracker, for which R is not constant)'),
+    P.nonneg('area_min', 200, 'smallest area of a candidate (nearest)', 'px'),
+    P.pos('area_max', 20000, 'largest area of a candidate (nearest)', 'px'),
+    P.pos('max_jump', 80.0, 'how far the target may move between images (nearest)', 'px'),
+    P.integer('reacquire_after', 10, lo=1, unit='-', doc='nearest: images without the target '
+              'after which the max_jump gate is lifted (the area nearest the last sighting)'),
+])
 
 
-class DetectorParams(object):
-    """Checked detector parameters; a bad value raises ConfigError naming ``~param``."""
-
-    def __init__(self, params=None):
-        d = dict(DEFAULTS)
-        for k, v in (params or {}).items():
-            if k not in DEFAULTS:
-                raise ConfigError('~%s is not a detector parameter (known: %s)'
-                                  % (k, ', '.join(sorted(DEFAULTS))))
-            d[k] = v
-        self.level = in_range('~level', d['level'], 0.0, 1.0)
-        self.connectivity = int(one_of('~connectivity', d['connectivity'], (4, 8)))
-        rank = d['rank']
-        if not isinstance(rank, int) or isinstance(rank, bool) or rank < 1:
-            raise ConfigError('~rank must be an integer >= 1, got %r' % (rank,))
-        self.rank = rank
-        self.min_area = int(positive('~min_area', d['min_area']))
-        self.selection = one_of('~selection', d['selection'], ('rank', 'nearest'))
-        self.area_min = non_negative('~area_min', d['area_min'])
-        self.area_max = positive('~area_max', d['area_max'])
-        if self.area_max < self.area_min:
-            raise ConfigError('~area_max must be >= ~area_min')
-        self.max_jump = positive('~max_jump', d['max_jump'])
-        n = d['reacquire_after']
-        if not isinstance(n, int) or isinstance(n, bool) or n < 1:
-            raise ConfigError('~reacquire_after must be an integer >= 1, got %r' % (n,))
-        self.reacquire_after = n
+def detector_params(params=None, **overrides):
+    """Checked detector params (:data:`SCHEMA`); area_max < area_min is a ConfigError."""
+    p = configure(SCHEMA, params, overrides)
+    if p.area_max < p.area_min:
+        raise ConfigError('%s must be >= %s' % (p.label('area_max'), p.label('area_min')))
+    return p
 
 
 def to_gray(img, encoding):
@@ -113,13 +106,13 @@ def algorithm1(gray, level=0.5, connectivity=8, rank=2, min_area=1):
 class TargetDetector(object):
     """Algorithm 1 with an optional selection that survives a moving tracker.
 
-    ``params`` a DetectorParams. ``detect(gray)`` -> Detection; keeps the previous
-    detection for ``selection = 'nearest'``; ``reset()`` forgets it. ``misses``: images
-    in a row without the target.
+    Params: :data:`SCHEMA` (dict, Params or keywords). ``detect(gray)`` -> Detection;
+    keeps the previous detection for ``selection = 'nearest'``; ``reset()`` forgets it.
+    ``misses``: images in a row without the target.
     """
 
-    def __init__(self, params):
-        self.p = params
+    def __init__(self, params=None, **overrides):
+        self.p = detector_params(params, **overrides)
         self.previous = None
         self.misses = 0
 

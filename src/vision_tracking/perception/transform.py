@@ -18,6 +18,7 @@ Positions are in the ``map`` frame (REP-105), metres.
 """
 import numpy as np
 
+from vision_tracking import constants
 from vision_tracking.config import ConfigError, finite, positive, vector
 
 
@@ -29,8 +30,9 @@ class ScaleTransform(object):
     (for the target position relative to the tracker).
     """
 
-    def __init__(self, scale=32.0, resolution=3780.0, origin=(-2.3744, -0.6065, 2.68734),
-                 center=(319.5, 239.5), target_height=0.3):
+    def __init__(self, scale=constants.TF_SCALE, resolution=constants.TF_RESOLUTION,
+                 origin=constants.PAPER_START_POSITION, center=(319.5, 239.5),
+                 target_height=constants.TARGET_HEIGHT):
         self.k = positive('~tf_scale', scale) / positive('~tf_resolution', resolution)
         self.origin = np.array(vector('~initial_position', origin, 3))
         self.center = tuple(center)
@@ -97,8 +99,8 @@ class PinholeTransform(object):
     initial altitude (``above``).
     """
 
-    def __init__(self, target_height=0.3, origin=(-2.3744, -0.6065, 2.68734),
-                 desired_path='relative'):
+    def __init__(self, target_height=constants.TARGET_HEIGHT,
+                 origin=constants.PAPER_START_POSITION, desired_path='relative'):
         self.target_height = finite('~target_height', target_height)
         self.origin = np.array(vector('~initial_position', origin, 3))
         if desired_path not in ('relative', 'above'):

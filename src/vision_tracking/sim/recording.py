@@ -3,10 +3,13 @@ import math
 
 import numpy as np
 
-from vision_tracking.paths import Path2D, PathFollower
+from vision_tracking import constants
+from vision_tracking.control.driver import PathDriver
+from vision_tracking.control.paths import Path2D
+from vision_tracking.geometry import wrap_angle
 
 
-def tracker_square(side=2.0, speed=0.5, turn=math.pi / 2, start=(-2.3744, -0.6065),
+def tracker_square(side=2.0, speed=0.5, turn=math.pi / 2, start=constants.PAPER_START[:2],
                    direction=(-1.0, 1.0)):
     """Waypoints (N, 2) of a square of ``side`` m from ``start`` (towards ``direction``'s
     x and y signs), back to the start."""
@@ -27,14 +30,14 @@ def fly_tracker(sim, waypoints, speed=0.5, final_yaw_turn=0.0, yaw_rate=0.5, set
     """
     rec = {'scan': [], 'imu': [], 'gt': [], 'baro': [], 'sonar': [], 'camera': []}
     d = sim.drones['tracker']
-    follower = PathFollower(Path2D(waypoints, closed=False), speed, d.pos[2], kp=1.5)
+    follower = PathDriver(Path2D(waypoints, closed=False), speed, d.pos[2], kp=1.5)
     phase, turned, yaw0, t_phase = 'path', 0.0, None, None
     k = 0
     while True:
         if k % every == 0:
             t = sim.time
             if phase == 'path':
-                v = follower.command(t, d.pos)
+                v = follower.step(t, d.pos)
                 if follower.phase == 'done':
                     phase, t_phase = 'settle', t
                 wz = 0.0
@@ -44,7 +47,7 @@ def fly_tracker(sim, waypoints, speed=0.5, final_yaw_turn=0.0, yaw_rate=0.5, set
                     phase, yaw0 = 'turn', d.yaw
             elif phase == 'turn':
                 v = np.zeros(3)
-                turned = math.atan2(math.sin(d.yaw - yaw0), math.cos(d.yaw - yaw0))
+                turned = wrap_angle(d.yaw - yaw0)
                 left = final_yaw_turn - turned
                 wz = max(-yaw_rate, min(yaw_rate, 2.0 * left))
                 if abs(left) < 0.002:
@@ -77,3 +80,19 @@ def fly_tracker(sim, waypoints, speed=0.5, final_yaw_turn=0.0, yaw_rate=0.5, set
         if sim.time > 300:
             raise RuntimeError('scripted flight did not finish')
     return rec
+
+
+def fly_target(sim, driver, seconds, every=8):
+    """Step ``sim`` for ``seconds`` while ``driver`` (a PathDriver) drives the target
+    (yaw 0, so world frame = its cmd_vel frame), commanding every ``every`` steps.
+    Returns [(stamp_s, rgb image, target position (3,))] of the tracker's camera frames."""
+    frames = []
+    n = int(round(seconds * sim.cfg.physics_rate))
+    for k in range(n):
+        if k % every == 0:
+            v = driver.step(sim.time, sim.drones['target'].pos)
+            sim.set_command('target', v[0], v[1], v[2], 0.0)
+        for r in sim.step():
+            if r.sensor == 'camera' and r.role == 'tracker':
+                frames.append((r.stamp_ns * 1e-9, r.data, sim.drones['target'].pos.copy()))
+    return frames

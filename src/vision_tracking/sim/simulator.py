@@ -8,14 +8,15 @@ integer nanoseconds since the start.
 import collections
 import copy
 import math
-import os
 import time
 
 import numpy as np
 
 from vision_tracking.config import (ConfigError, existing_file, in_range, non_negative,
                                     one_of, positive, vector)
+from vision_tracking import constants
 from vision_tracking.geometry import Transform, matrix_to_quat, rpy_to_matrix
+from vision_tracking.resources import data_path
 from vision_tracking.sim import quadrotor as quad
 from vision_tracking.sim.raster import RasterCamera
 from vision_tracking.sim.sensors import (R_BASE_OPTICAL, BaroModel, CameraModel, ImuModel,
@@ -27,17 +28,16 @@ ROLES = ('tracker', 'target')
 RENDERERS = ('raster', 'tiny', 'egl')
 ENCODINGS = ('rgb8', 'mono8')
 
-_PKG = os.path.abspath(os.path.join(os.path.dirname(__file__), '..', '..', '..'))
 
 DEFAULTS = {
     'physics_rate': 400.0,        # Hz
     'seed': 0,
     'renderer': 'raster',         # raster (fast, exact flat shading) | tiny | egl (PyBullet)
-    'world_file': os.path.join(_PKG, 'config', 'worlds', 'indoor.yaml'),
+    'world_file': '',               # '': the package's config/worlds/indoor.yaml
     'gui': False,
-    'tracker': {'ns': 'tracker', 'spawn': [-2.3744, -0.6065, 2.68734, math.pi / 2],
+    'tracker': {'ns': 'tracker', 'spawn': list(constants.PAPER_START),
                 'sensors': list(SENSORS)},
-    'target': {'ns': 'target', 'spawn': [-3.4, -1.0, 0.3, 0.0], 'sensors': []},
+    'target': {'ns': 'target', 'spawn': list(constants.TARGET_START), 'sensors': []},
     'camera': {'rate': 20.0, 'width': 640, 'height': 480, 'hfov_deg': 100.0,
                'encoding': 'rgb8', 'xyz': [0.4, 0.0, 0.0]},
     'lidar': {'rate': 40.0, 'beams': 1081, 'angle_min_deg': -135.0, 'angle_max_deg': 135.0,
@@ -97,7 +97,8 @@ class SimConfig(object):
         except (TypeError, ValueError):
             raise ConfigError('~seed must be an integer, got %r' % d['seed'])
         self.renderer = one_of('~renderer', d['renderer'], RENDERERS)
-        self.world_file = existing_file('~world_file', d['world_file'])
+        self.world_file = existing_file('~world_file', d['world_file'] or
+                                        data_path('config', 'worlds', 'indoor.yaml'))
         self.gui = bool(d['gui'])
         self.roles = {}
         for role in ROLES:

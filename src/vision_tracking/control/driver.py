@@ -1,105 +1,44 @@
-"""Target paths: closed or open 2D curves walked at constant speed.
+"""What drives the target: along a path at constant speed, or by keyboard; the
+``target_driver`` node's logic.
 
-Every path is a dense polyline re-parameterized by arc length, so ``at(s)`` gives the
-point and unit tangent at distance ``s`` (m) along it. Coordinates are in the world/map
-frame (m).
+World frame (m, m/s), times in s; the command is in the target's yaw-aligned body frame.
 """
 import math
 
 import numpy as np
-import yaml
 
-from vision_tracking.config import ConfigError, existing_file, non_negative, positive, vector
+from vision_tracking import constants
+from vision_tracking import params as P
+from vision_tracking.config import non_negative, positive
+from vision_tracking.control.paths import SHAPES, make_path
+from vision_tracking.control.teleop import Teleop
+from vision_tracking.control.tracker import Command, world_to_body
+from vision_tracking.geometry import wrap_angle
+from vision_tracking.params import configure
 
-SHAPES = ('rectangle', 'circle', 'figure8', 'waypoints')
-
-
-class Path2D(object):
-    """A polyline ``points`` (N, 2) walked by arc length; ``closed`` joins its ends."""
-
-    def __init__(self, points, closed=True, name='path'):
-        pts = np.asarray(points, dtype=float)
-        if pts.ndim != 2 or pts.shape[1] != 2 or len(pts) < 2:
-            raise ConfigError('%s needs at least 2 points (x, y)' % name)
-        if closed and np.linalg.norm(pts[0] - pts[-1]) > 1e-9:
-            pts = np.vstack([pts, pts[:1]])
-        seg = np.linalg.norm(np.diff(pts, axis=0), axis=1)
-        keep = np.concatenate([[True], seg > 1e-12])
-        pts = pts[keep]
-        seg = seg[seg > 1e-12]
-        self.points = pts
-        self.closed = closed
-        self.name = name
-        self.s = np.concatenate([[0.0], np.cumsum(seg)])
-        self.length = float(self.s[-1])
-
-    def at(self, s):
-        """(point (2,), unit tangent (2,)) at arc length ``s``, clamped to [0, length]."""
-        s = min(max(s, 0.0), self.length)
-        i = int(np.searchsorted(self.s, s, side='right')) - 1
-        i = min(max(i, 0), len(self.points) - 2)
-        a, b = self.points[i], self.points[i + 1]
-        L = self.s[i + 1] - self.s[i]
-        f = (s - self.s[i]) / L
-        return a + f * (b - a), (b - a) / L
-
-    @property
-    def start(self):
-        return self.points[0].copy()
+SCHEMA = P.Schema('target_driver', [
+    P.choice('path', 'rectangle', SHAPES + ('teleop',), 'the path (teleop: keys in the '
+             "node's terminal)"),
+    P.vector('center', constants.TARGET_PATH_CENTER, 2,
+             'centre of the rectangle, circle and figure eight', 'm'),
+    P.vector('size', (2.0, 1.6), 2, 'rectangle and figure-eight extents (x, y)', 'm'),
+    P.pos('radius', 0.8, 'circle radius', 'm'),
+    P.text('waypoints_file', '', 'path = waypoints: a YAML file {waypoints: [[x, y], ...], '
+           'closed: bool}'),
+    P.pos('speed', 0.3, 'constant speed along the path', 'm/s'),
+    P.num('altitude', constants.TARGET_HEIGHT, 'flight height', 'm', lo=0.0, above=True),
+    P.integer('repeats', 1, lo=1, unit='-', doc='laps of a closed path'),
+    P.nonneg('start_delay', 2.0, 'sim time to wait before moving (the tracker settles)', 's'),
+    P.pos('kp', 3.0, 'position gain around the moving reference', '1/s'),
+    P.pos('accel', 0.5, 'how hard the reference brakes into corners and tight curves',
+          'm/s²'),
+    P.nonneg('vehicle_lag', 0.0, "the vehicle's velocity time constant: the reference's "
+             'velocity is commanded that far ahead (1/3 s for hector\'s kp 3)', 's'),
+    P.pos('rate', 50.0, 'command rate', 'Hz'),
+])
 
 
-def rectangle(center, size):
-    """Counter-clockwise rectangle from its (min x, min y) corner (the paper's path)."""
-    cx, cy = center
-    w, h = size
-    x0, x1, y0, y1 = cx - w / 2, cx + w / 2, cy - h / 2, cy + h / 2
-    return Path2D([[x0, y0], [x1, y0], [x1, y1], [x0, y1]], closed=True, name='rectangle')
-
-
-def circle(center, radius, n=720):
-    """Counter-clockwise circle starting at its lowest point (min y)."""
-    a = -math.pi / 2 + np.arange(n) * 2 * math.pi / n
-    return Path2D(np.stack([center[0] + radius * np.cos(a),
-                            center[1] + radius * np.sin(a)], 1), True, 'circle')
-
-
-def figure8(center, size, n=1440):
-    """A figure eight (lemniscate of Gerono) of extents ``size`` (w, h), from its centre."""
-    t = np.arange(n) * 2 * math.pi / n
-    return Path2D(np.stack([center[0] + size[0] / 2 * np.sin(t),
-                            center[1] + size[1] / 2 * np.sin(2 * t)], 1), True, 'figure8')
-
-
-def load_waypoints(path):
-    """(points (N, 2), closed) from a YAML file ``{waypoints: [[x, y], ...], closed: bool}``."""
-    existing_file('~waypoints_file', path)
-    with open(path) as f:
-        data = yaml.safe_load(f)
-    if not isinstance(data, dict) or 'waypoints' not in data:
-        raise ConfigError('~waypoints_file %s must hold a mapping with a waypoints list'
-                          % path)
-    pts = [vector('~waypoints_file: waypoints[%d]' % i, p, 2)
-           for i, p in enumerate(data['waypoints'])]
-    return pts, bool(data.get('closed', False))
-
-
-def make_path(shape, center=(-2.4, -0.2), size=(2.0, 1.6), radius=0.8,
-              waypoints_file=None):
-    """The named path; a bad shape or size raises ConfigError naming the param."""
-    center = vector('~center', center, 2)
-    if shape == 'rectangle':
-        return rectangle(center, [positive('~size', s) for s in vector('~size', size, 2)])
-    if shape == 'circle':
-        return circle(center, positive('~radius', radius))
-    if shape == 'figure8':
-        return figure8(center, [positive('~size', s) for s in vector('~size', size, 2)])
-    if shape == 'waypoints':
-        pts, closed = load_waypoints(waypoints_file)
-        return Path2D(pts, closed, 'waypoints')
-    raise ConfigError('~path must be one of %s or teleop, got %r' % (', '.join(SHAPES), shape))
-
-
-class PathFollower(object):
+class PathDriver(object):
     """Velocity commands that walk a path at constant ``speed`` (m/s).
 
     A reference point moves along the path at ``speed``, slowing down with deceleration
@@ -124,10 +63,14 @@ class PathFollower(object):
         self.accel = positive('~accel', accel)
         self.min_speed = min_speed
         self.lag = non_negative('~vehicle_lag', lag)
+        self.corners = self._corners(corner_angle)
+        self.reset()
+
+    def reset(self):
+        """Back to the start: transit to the path's start, then the laps."""
         self.phase = 'transit'
         self.s = 0.0               # arc length travelled by the reference (all laps)
         self.t_prev = None
-        self.corners = self._corners(corner_angle)
 
     def _corners(self, angle):
         """(arc lengths, speed caps) over all laps: sharp vertices (turns above ``angle``)
@@ -136,7 +79,7 @@ class PathFollower(object):
         d = np.diff(pts, axis=0)
         h = np.arctan2(d[:, 1], d[:, 0])
         seg = np.diff(sv)
-        turn = np.abs(np.arctan2(np.sin(np.diff(h)), np.cos(np.diff(h))))
+        turn = np.abs(wrap_angle(np.diff(h)))
         at, cap = list(sv[1:-1]), []
         for k, th in enumerate(turn):
             if th > angle:
@@ -145,7 +88,7 @@ class PathFollower(object):
                 kappa = th / max(0.5 * (seg[k] + seg[k + 1]), 1e-9)
                 cap.append(math.sqrt(self.accel / kappa) if kappa > 0 else float('inf'))
         if self.path.closed and len(d) > 1:
-            t0 = abs(math.atan2(math.sin(h[0] - h[-1]), math.cos(h[0] - h[-1])))
+            t0 = abs(wrap_angle(h[0] - h[-1]))
             at.append(0.0)
             kappa = t0 / max(0.5 * (seg[0] + seg[-1]), 1e-9)
             cap.append(self.min_speed if t0 > angle else
@@ -179,7 +122,7 @@ class PathFollower(object):
             s = s % self.path.length if s < self.total_length else self.path.length
         return self.path.at(s)
 
-    def command(self, t, pos):
+    def step(self, t, pos):
         """World-frame velocity (vx, vy, vz) m/s at time ``t`` (s) for position ``pos`` (3,)."""
         pos = np.asarray(pos, dtype=float)
         vz = self.kp_z * (self.altitude - pos[2])
@@ -212,3 +155,42 @@ class PathFollower(object):
         if n > self.max_speed:
             v *= self.max_speed / n
         return np.array([v[0], v[1], vz])
+
+
+class TargetDriver(object):
+    """The target driver: a :class:`PathDriver` (or :class:`Teleop`) after ``start_delay``,
+    the yaw held at 0. Params: :data:`SCHEMA`.
+
+    ``step(t, pos, yaw)`` -> Command (body frame) or None while it waits; ``state``:
+    waiting | transit | running | done; ``key(ch, t)`` for teleop.
+    """
+
+    def __init__(self, params=None, **overrides):
+        self.p = p = configure(SCHEMA, params, overrides)
+        self.teleop = Teleop(p.speed) if p.path == 'teleop' else None
+        self.path = None if self.teleop else make_path(p.path, p.center, p.size, p.radius,
+                                                       p.waypoints_file)
+        self.reset()
+
+    def reset(self):
+        p = self.p
+        self.state = 'waiting'
+        if self.teleop is None:
+            self.driver = PathDriver(self.path, p.speed, p.altitude, p.repeats, kp=p.kp,
+                                     accel=p.accel, lag=p.vehicle_lag)
+
+    def key(self, ch, t):
+        return self.teleop.key(ch, t) if self.teleop else False
+
+    def step(self, t, pos, yaw):
+        """Command for the target at ``pos`` (3,) m with ``yaw`` (rad) at ``t`` (s)."""
+        if self.teleop:
+            v = self.teleop.step(t)
+            self.state = 'running'
+        else:
+            if t < self.p.start_delay:
+                return None
+            v = self.driver.step(t, pos)
+            self.state = self.driver.phase
+        bx, by = world_to_body(v[0], v[1], yaw)
+        return Command(bx, by, v[2], -wrap_angle(yaw))

@@ -23,55 +23,37 @@ import math
 import numpy as np
 from scipy.spatial import cKDTree
 
-from vision_tracking.config import ConfigError, non_negative, positive
+from vision_tracking import params as P
+from vision_tracking.geometry import wrap_angle
 
-DEFAULTS = {
-    'min_points': 80,             # valid returns needed to match
-    'max_iterations': 4,          # correspondence look-ups per scan
-    'inner_iterations': 3,        # Gauss-Newton steps per look-up
-    'max_correspondence': 0.30,   # m, nearest-neighbour gate (first iteration)
-    'min_correspondence': 0.08,   # m, gate after the first iterations
-    'huber': 0.02,                # m, Huber kernel width on point-to-line residuals
-    'min_inlier_ratio': 0.35,     # of valid points with a correspondence
-    'max_rms': 0.05,              # m, residual RMS above which the match fails
-    'degeneracy_threshold': 0.01,  # min eigenvalue of the translation information / N
-    'map_resolution': 0.03,       # m, new map points closer than this are not added
-    'keyframe_distance': 0.25,    # m
-    'keyframe_angle': 0.25,       # rad
-    'normal_window': 5,           # points each side for normals
-    'normal_max_spread': 0.6,     # m, window extent above which no normal is computed
-    'normal_max_thickness': 0.015,  # m, rms distance from the fitted line
-    'max_jump': 0.3,              # m, a recovery moving the pose more than this is reported
-    'beam_step': 1,               # use every n-th beam
-}
+SCHEMA = P.Schema('scan_matcher', [
+    P.integer('min_points', 80, lo=1, unit='-',
+              doc='valid returns needed to match (fewer: localization lost)'),
+    P.integer('max_iterations', 4, lo=1, unit='-', doc='correspondence look-ups per scan'),
+    P.integer('inner_iterations', 3, lo=1, unit='-', doc='Gauss-Newton steps per look-up'),
+    P.pos('max_correspondence', 0.30, 'nearest-neighbour gate at the first look-up', 'm'),
+    P.pos('min_correspondence', 0.08, 'nearest-neighbour gate afterwards', 'm'),
+    P.pos('huber', 0.02, 'Huber kernel width on point-to-line residuals', 'm'),
+    P.num('min_inlier_ratio', 0.35, 'share of valid points with a correspondence below '
+          'which the match fails', '-', 0.0, 1.0),
+    P.pos('max_rms', 0.05, 'residual RMS above which the match fails', 'm'),
+    P.pos('degeneracy_threshold', 0.01, 'min eigenvalue of the translation information per '
+          'point (below: degenerate, e.g. a corridor)', '-'),
+    P.pos('map_resolution', 0.03, 'new map points closer than this are not added', 'm'),
+    P.pos('keyframe_distance', 0.25, 'map update after moving this far', 'm'),
+    P.pos('keyframe_angle', 0.25, 'or turning this much', 'rad'),
+    P.integer('normal_window', 5, lo=1, unit='-', doc='points each side for normals'),
+    P.pos('normal_max_spread', 0.6, 'window extent above which no normal is computed', 'm'),
+    P.pos('normal_max_thickness', 0.015, 'rms distance from the fitted line, at most', 'm'),
+    P.pos('max_jump', 0.3, 'a recovery moving the pose more than this is reported', 'm'),
+    P.integer('beam_step', 1, lo=1, unit='-', doc='use every n-th beam'),
+])
 
 Result = collections.namedtuple(
     'Result', 'ok pose cov reason n_valid n_matched rms degeneracy keyframe jump')
 """ok (bool); pose (x, y, yaw); cov (3, 3) of (x, y, yaw); reason (str, '' if ok);
 n_valid points; n_matched inliers; rms residual (m); degeneracy (min eigenvalue per
 point); keyframe (bool, map updated); jump (m, pose change on recovery)."""
-
-
-class MatcherParams(object):
-    """Checked scan matcher params; a bad value raises ConfigError naming ``~param``."""
-
-    def __init__(self, params=None):
-        d = dict(DEFAULTS)
-        for k, v in (params or {}).items():
-            if k not in DEFAULTS:
-                raise ConfigError('~%s is not a scan matcher parameter (known: %s)'
-                                  % (k, ', '.join(sorted(DEFAULTS))))
-            d[k] = v
-        for k, v in d.items():
-            if k in ('min_points', 'max_iterations', 'inner_iterations', 'normal_window',
-                     'beam_step'):
-                if not isinstance(v, int) or isinstance(v, bool) or v < 1:
-                    raise ConfigError('~%s must be an integer >= 1, got %r' % (k, v))
-                setattr(self, k, v)
-            elif k == 'min_inlier_ratio':
-                setattr(self, k, non_negative('~' + k, v))
-            else:
-                setattr(self, k, positive('~' + k, v))
 
 
 def rot2(yaw):
@@ -182,8 +164,8 @@ class ScanMatcher(object):
     and returns a :class:`Result`.
     """
 
-    def __init__(self, params, initial_pose=(0.0, 0.0, 0.0)):
-        self.p = params
+    def __init__(self, params=None, initial_pose=(0.0, 0.0, 0.0)):
+        self.p = SCHEMA.resolve(params, getattr(params, 'prefix', ''))
         self.initial_pose = tuple(float(v) for v in initial_pose)
         self.reset()
 
@@ -203,7 +185,7 @@ class ScanMatcher(object):
         dt_prev = self.last_t - self.prev[0]
         k = min(max((t - self.last_t) / dt_prev, 0.0), 2.0)
         d = self.pose - self.prev[1]
-        d[2] = math.atan2(math.sin(d[2]), math.cos(d[2]))
+        d[2] = wrap_angle(d[2])
         return self.pose + k * d
 
     def _insert(self, pts_body, pose, normals_body, good):
@@ -273,7 +255,7 @@ class ScanMatcher(object):
             gate = p.min_correspondence
             if it >= 1 and step[0] < 1e-4 and step[1] < 1e-4 and step[2] < 1e-5:
                 break
-        x[2] = math.atan2(math.sin(x[2]), math.cos(x[2]))
+        x[2] = wrap_angle(x[2])
         degeneracy = self._degeneracy(H, n_in)
         if n_in < p.min_inlier_ratio * n_valid or n_in < 6:
             return self._fail(t, 'poor match (%d of %d points matched)' % (n_in, n_valid),
@@ -298,8 +280,7 @@ class ScanMatcher(object):
         self.ok = True
         key = self.key_pose is None or \
             np.hypot(*(x[:2] - self.key_pose[:2])) > p.keyframe_distance or \
-            abs(math.atan2(math.sin(x[2] - self.key_pose[2]),
-                           math.cos(x[2] - self.key_pose[2]))) > p.keyframe_angle
+            abs(wrap_angle(x[2] - self.key_pose[2])) > p.keyframe_angle
         if key:
             self._insert(pts, self.pose, nb, good)
         return Result(True, tuple(self.pose), cov, '', n_valid, n_in, rms, degeneracy, key,

@@ -17,8 +17,7 @@ class Teleop(object):
     def __init__(self, speed=0.3, hold=0.6):
         self.speed = float(speed)
         self.hold = float(hold)
-        self.velocity = np.zeros(3)
-        self.until = -1.0
+        self.reset()
 
     def key(self, ch, now):
         """Take key ``ch`` at time ``now`` (s); True if it was a known key."""
@@ -34,6 +33,10 @@ class Teleop(object):
         self.until = now + self.hold
         return True
 
-    def command(self, now):
+    def reset(self):
+        self.velocity = np.zeros(3)
+        self.until = -1.0
+
+    def step(self, now):
         """Velocity (3,) m/s at ``now``: zero once the last key is older than ``hold``."""
         return self.velocity.copy() if now <= self.until else np.zeros(3)

@@ -1,0 +1,122 @@
+"""Live tracking: stay above a moving target (beyond the paper).
+
+The setpoint is the target's filtered position, with its velocity as a feed-forward;
+the vehicle's velocity-loop lag is fed forward too. Positions in map (m), velocities m/s,
+world-frame axes, times s.
+"""
+import math
+
+import numpy as np
+
+from vision_tracking import params as P
+from vision_tracking.control.pid import PID, limit_norm, limit_rate
+from vision_tracking.estimation import target_filter
+from vision_tracking.estimation.target_filter import TargetFilter
+from vision_tracking.params import configure
+
+SCHEMA = P.Schema('live', [
+    P.nonneg('kp', 1.2, 'position gain toward the target', '1/s'),
+    P.nonneg('ki', 0.0, 'integral gain', '1/s²'),
+    P.nonneg('kd', 0.05, 'derivative gain', '-'),
+    P.pos('max_speed', 1.5, 'saturation of the reference velocity', 'm/s'),
+    P.nonneg('feedforward', 1.0, "times the target's filtered velocity", '-'),
+    P.pos('timeout', 0.5, 'no estimate for this long: the target is lost', 's'),
+    P.nonneg('lead', 0.0, "aim this far ahead along the target's velocity", 's'),
+    P.nonneg('velocity_gain', 0.0, "inner loop on the tracker's own velocity from its poses, "
+             'u = v_ref + gain (v_ref - v) (0: off)', '-'),
+    P.num('pose_filter', 0.3, 'smoothing of that velocity, per pose', '-', 0.0, 1.0),
+    P.nonneg('approach_accel', 0.0, 'closing speed <= sqrt(2 a |e|): no overshoot (0: off)',
+             'm/s²'),
+    P.nonneg('max_accel', 1.5, 'rate limit of the reference velocity (0: off)', 'm/s²'),
+    P.nonneg('vehicle_lag', 0.0, "the vehicle's velocity time constant (hector: 1/kp of its "
+             'velocity loop), fed forward: u += lag dv_ref/dt', 's'),
+] + target_filter.SCHEMA.prefixed('target_'))
+
+
+class LiveController(object):
+    """A reference velocity from the target's motion and the position error, and a
+    command that makes up for the vehicle's velocity-loop lag.
+
+    The target's position and velocity v_t come from a :class:`TargetFilter` of its
+    estimates (params ``target_*``).
+    Reference: v_ref = ff v_t + PID(e), e = the filter's prediction at t (plus ``lead`` s
+    along v_t) - tracker (m, map); the PID part limited to sqrt(2 ``approach_accel`` |e|)
+    so that the tracker brakes in time and does not overshoot a target it approaches
+    (0: no limit); |v_ref| <= ``max_speed``, and v_ref changes by at most ``max_accel``
+    (m/s^2, 0: off) per s, which bounds the tilt.
+    Command: u = v_ref + ``vehicle_lag`` dv_ref/dt, optionally + ``velocity_gain``
+    (v_ref - v) with v the tracker's velocity from its poses (``pose(t, xy)``, smoothed by
+    ``pose_filter``); |u| <= 2 ``max_speed``.
+    ``target(t, xy)`` feeds an estimate; ``step(t, pos)`` -> (vx, vy) or None when the
+    target is lost (no estimate for ``timeout`` s). Params: :data:`SCHEMA`.
+    """
+
+    def __init__(self, params=None, **overrides):
+        self.p = p = configure(SCHEMA, params, overrides)
+        self.pid = [PID(p.kp, p.ki, p.kd, p.max_speed), PID(p.kp, p.ki, p.kd, p.max_speed)]
+        self.filter = TargetFilter(p.section('target_'))
+        self.last = None          # (t, xy) of the latest target estimate
+        self.last_pose = None     # (t, xy) of the latest tracker pose
+        self.own_velocity = None  # filtered tracker velocity (m/s, map)
+        self.t = None             # time of the last step (s)
+        self.reset()
+
+    def target(self, t, xy):
+        """Take a target estimate ``xy`` (m, map) stamped ``t`` (s)."""
+        xy = np.asarray(xy, dtype=float)[:2]
+        self.filter.update(t, xy)
+        self.last = (t, xy)
+
+    @property
+    def velocity(self):
+        """The target's filtered velocity (m/s, map)."""
+        return self.filter.velocity
+
+    def pose(self, t, xy):
+        """The tracker's pose (map xy, m) at ``t`` (s): its velocity for the inner loop."""
+        xy = np.asarray(xy, dtype=float)[:2]
+        if self.last_pose is not None and t > self.last_pose[0]:
+            v = (xy - self.last_pose[1]) / (t - self.last_pose[0])
+            if np.linalg.norm(v) < 10.0:
+                b = self.p.pose_filter
+                self.own_velocity = v if self.own_velocity is None else \
+                    (1 - b) * self.own_velocity + b * v
+        elif self.last_pose is not None and t < self.last_pose[0]:
+            self.own_velocity = None                   # time went back (a bag looped)
+        self.last_pose = (t, xy)
+
+    def lost(self, t):
+        return self.last is None or t - self.last[0] > self.p.timeout
+
+    def reset(self):
+        """Forget the loop's memory (PIDs, the last reference); the target's filter and
+        estimates, and the time of the last step, are kept."""
+        for c in self.pid:
+            c.reset()
+        self.v_ref = None
+
+    def step(self, t, pos):
+        """Command (2,) m/s at ``t`` (s) for the tracker at ``pos`` (xy, m), or None."""
+        dt = 0.0 if self.t is None else max(0.0, t - self.t)
+        self.t = t
+        if self.lost(t):
+            return None
+        p = self.p
+        # where the target is now (the filter's state moved on to t), and ``lead`` s ahead
+        xy, vt = self.filter.predict(t)
+        e = xy + vt * p.lead - np.asarray(pos, dtype=float)[:2]
+        c = np.array([self.pid[0].update(e[0], dt), self.pid[1].update(e[1], dt)])
+        if p.approach_accel > 0:
+            c = limit_norm(c, math.sqrt(2.0 * p.approach_accel * float(np.linalg.norm(e))))
+        v = limit_norm(c + p.feedforward * vt, p.max_speed)
+        # the reference changes at max_accel at most: a gentle tilt (the command itself is
+        # not rate limited: that would fight the lag compensation)
+        v0 = self.v_ref if self.v_ref is not None else self.own_velocity
+        v = limit_rate(v, v0, p.max_accel, dt)
+        a_ref = (v - self.v_ref) / dt if self.v_ref is not None and dt > 0 else np.zeros(2)
+        self.v_ref = v.copy()
+        if p.vehicle_lag > 0:
+            v = v + p.vehicle_lag * a_ref
+        if p.velocity_gain > 0 and self.own_velocity is not None:
+            v = v + p.velocity_gain * (self.v_ref - self.own_velocity)
+        return limit_norm(v, 2.0 * p.max_speed)

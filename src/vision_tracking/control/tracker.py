@@ -1,0 +1,213 @@
+"""The tracker's controller: what ``trajectory_follower`` runs, in the paper's mode or live.
+
+Paper mode: ``capturing`` (hold the initial position while the target flies its path and
+the desired points come in) -> ``following`` (the N frames of the capture window,
+re-based on the tracker's position, point to point) -> ``done`` (hold). Live mode:
+``live`` (above the target) or ``holding`` (no target yet, or lost). Both: ``holding``
+(brake to zero velocity) while localization is not ok, and back when it is.
+
+Inputs by method (each with its stamp, s): ``pose``, ``localization``,
+``desired_point`` and ``target_state`` (paper), ``target`` (live); ``step(t)`` gives the
+command. Positions in map (m), yaw rad, velocities m/s; the command is in the
+yaw-aligned body frame of cmd_vel.
+"""
+import collections
+import math
+
+import numpy as np
+
+from vision_tracking import params as P
+from vision_tracking.control import live as live_mod
+from vision_tracking.control import waypoints as ptp_mod
+from vision_tracking.control.live import LiveController
+from vision_tracking.control.pid import limit_rate
+from vision_tracking.control.waypoints import PointToPoint, pick_frames, rebase
+from vision_tracking.geometry import wrap_angle
+from vision_tracking.params import configure
+
+OWN = [
+    P.choice('mode', 'paper', ('paper', 'live'), "paper: the paper's capture then point to "
+             'point | live: stay above the moving target'),
+    P.integer('n_frames', 23, lo=2, doc="N: frames of the target's lap that make the desired "
+              'trajectory', unit='-'),
+    P.choice('capture', 'driver', ('driver', 'duration'), "the capture window: the target "
+             "driver's running..done on target_state, or capture_duration s from the first "
+             'desired point'),
+    P.pos('capture_duration', 30.0, 'capture window with capture = duration', 's'),
+    P.integer('max_desired_points', 100000, lo=2, unit='-',
+              doc='desired points kept during the capture'),
+    P.num('altitude', -1.0, 'altitude held (< 0: the altitude of the first pose)', 'm'),
+    P.nonneg('kz', 1.0, 'altitude hold gain', '1/s'),
+    P.nonneg('kyaw', 1.0, 'yaw hold gain', '1/s'),
+    P.pos('max_accel', 1.5, 'rate limit of the horizontal command outside live tracking (a '
+          'gentle tilt keeps the lidar on the walls)', 'm/s²'),
+    P.nonneg('hold_kp', 0.8, 'position gain of a hold', '1/s'),
+    P.pos('hold_max_speed', 0.5, 'per-axis speed limit of a hold', 'm/s'),
+]
+
+SCHEMA = P.Schema('tracker', OWN + ptp_mod.SCHEMA.prefixed('') +
+                  live_mod.SCHEMA.prefixed('live_'))
+
+Command = collections.namedtuple('Command', 'vx vy vz wz')
+"""cmd_vel in the yaw-aligned body frame: vx, vy, vz (m/s), wz (rad/s)."""
+
+
+def world_to_body(vx, vy, yaw):
+    """World-frame (vx, vy) into the yaw-aligned frame of cmd_vel."""
+    c, s = math.cos(yaw), math.sin(yaw)
+    return c * vx + s * vy, -s * vx + c * vy
+
+
+class TrackerController(object):
+    """The capture / follow / hold state machine (see the module). Params: :data:`SCHEMA`.
+
+    Callbacks (all optional): ``on_state(state, why)``; ``on_waypoints(frames (N, 2),
+    altitude)`` once the desired trajectory is made; ``on_reached(i, n)`` per waypoint;
+    ``warn(text)`` for what a user should see.
+    """
+
+    def __init__(self, params=None, on_state=None, on_waypoints=None, on_reached=None,
+                 warn=None, **overrides):
+        self.p = p = configure(SCHEMA, params, overrides)
+        self.mode = p.mode
+        self.on_state = on_state or (lambda s, why: None)
+        self.on_waypoints = on_waypoints or (lambda frames, z: None)
+        self.on_reached = on_reached or (lambda i, n: None)
+        self.warn = warn or (lambda text: None)
+        self.ptp_params = ptp_mod.SCHEMA.resolve({k: p[k] for k in ptp_mod.SCHEMA.defaults()},
+                                                 p.prefix)
+        self.reset()
+
+    def reset(self):
+        """Back to the start: no pose, no desired points, the first state."""
+        self.pose_ = None                # (t, x, y, z, yaw)
+        self.loc_ok = True
+        self.altitude = self.p.altitude
+        self.yaw_hold = None
+        self.path = None                 # desired points (t, x, y) of the capture
+        self.window = [None, None]       # capture window (s): target running .. done
+        self.first_path_t = None
+        self.ptp = None
+        self.frames = None
+        self.hold_xy = None
+        self.v_prev = np.zeros(2)
+        self.state = None
+        self.t = None
+        self.live = LiveController(self.p.section('live_'))
+        self._set_state('capturing' if self.mode == 'paper' else 'live')
+
+    def _set_state(self, s, why=''):
+        if s != self.state:
+            self.state = s
+            self.hold_xy = None          # a hold starts where the vehicle is now
+            self.on_state(s, why)
+
+    # -- inputs ------------------------------------------------------------------
+    def pose(self, t, xyz, yaw):
+        """The tracker's pose: ``xyz`` (m, map) and ``yaw`` (rad) at ``t`` (s)."""
+        x, y, z = (float(v) for v in xyz)
+        self.pose_ = (t, x, y, z, float(yaw))
+        self.live.pose(t, (x, y))
+        if self.yaw_hold is None:
+            self.yaw_hold = float(yaw)
+        if self.altitude < 0:
+            self.altitude = z
+
+    def localization(self, ok):
+        self.loc_ok = bool(ok)
+
+    def desired_point(self, t, xy, now):
+        """A desired point ``xy`` (m) stamped ``t``, received at ``now`` (s)."""
+        if self.path is None:
+            self.path = []
+            self.first_path_t = now
+        if len(self.path) < self.p.max_desired_points:
+            self.path.append((t, float(xy[0]), float(xy[1])))
+
+    def target_state(self, state, now):
+        """The target driver's state at ``now`` (s): the capture window."""
+        if state == 'running' and self.window[0] is None:
+            self.window[0] = now
+        elif state == 'done' and self.window[1] is None:
+            self.window[1] = now
+
+    def target(self, t, xy):
+        """A target estimate ``xy`` (m, map) stamped ``t`` (s), live mode."""
+        self.live.target(t, xy)
+
+    # -- paper mode: capture, then point to point --------------------------------
+    def capture_done(self, now):
+        if self.path is None:
+            return False
+        if self.p.capture == 'driver':
+            return self.window[1] is not None
+        return now - self.first_path_t >= self.p.capture_duration
+
+    def start_following(self):
+        _, x0, y0, _, _ = self.pose_
+        t0, t1 = self.window if self.p.capture == 'driver' else (None, None)
+        pts = [(x, y) for t, x, y in self.path
+               if (t0 is None or t >= t0 - 1e-6) and (t1 is None or t <= t1 + 1e-6)]
+        if len(pts) < 2:
+            self.warn('only %d desired points in the capture window; waiting' % len(pts))
+            return
+        self.frames = rebase(pick_frames(pts, self.p.n_frames), (x0, y0))
+        waypoints = self.frames[1:]      # frame 1 is the initial position: N-1 targets
+        self.ptp = PointToPoint(waypoints, self.ptp_params, on_reached=self.on_reached)
+        self.on_waypoints(self.frames, self.altitude)
+        self._set_state('following', '%d frames, %d waypoints'
+                        % (len(self.frames), len(waypoints)))
+
+    def hold(self, xy):
+        """Velocity (2,) back to where the hold started."""
+        if self.hold_xy is None:
+            self.hold_xy = np.array(xy)
+        e = self.hold_xy - np.asarray(xy)
+        return np.clip(self.p.hold_kp * e, -self.p.hold_max_speed, self.p.hold_max_speed)
+
+    # -- the loop ----------------------------------------------------------------
+    def step(self, t):
+        """The Command at ``t`` (s), or None while there is no pose yet."""
+        dt = 0.0 if self.t is None else t - self.t
+        self.t = t
+        if self.pose_ is None:
+            return None
+        _, x, y, z, yaw = self.pose_
+        if not self.loc_ok:
+            # no trustworthy pose: brake (zero velocity) and say so
+            if self.mode == 'live' or self.state == 'following':
+                self._set_state('holding', 'localization lost')
+            self.v_prev = np.zeros(2)
+            return Command(0.0, 0.0, 0.0, 0.0)
+        if self.mode == 'paper':
+            vxy = np.zeros(2)
+            if self.state == 'capturing' and self.capture_done(t):
+                self.start_following()
+            if self.state == 'holding':
+                self._set_state('following', 'localization back')
+            if self.state == 'following':
+                vxy = self.ptp.step(t, (x, y))
+                if self.ptp.done:
+                    self._set_state('done', 'all %d waypoints reached'
+                                    % len(self.ptp.waypoints))
+            if self.state in ('capturing', 'done'):
+                vxy = self.hold((x, y))
+        else:
+            v = self.live.step(t, (x, y))
+            if v is None:
+                if self.state != 'holding':
+                    self.live.reset()
+                self._set_state('holding', 'target lost' if self.live.last else
+                                'no target yet')
+                vxy = self.hold((x, y))
+            else:
+                self._set_state('live', 'following the target')
+                vxy = v
+        # acceleration limit: a gentle tilt keeps the lidar on the walls (live tracking
+        # limits its reference velocity itself)
+        if self.state != 'live':
+            vxy = limit_rate(vxy, self.v_prev, self.p.max_accel, dt)
+        self.v_prev = np.asarray(vxy, dtype=float)
+        vz = self.p.kz * (self.altitude - z)
+        bx, by = world_to_body(vxy[0], vxy[1], yaw)
+        return Command(bx, by, vz, self.p.kyaw * wrap_angle(self.yaw_hold - yaw))

@@ -1,0 +1,128 @@
+"""The tracker's pose: scan matcher, altitude filter and IMU attitude together.
+
+What ``scan_matcher`` runs. A scan is matched once the IMU has reached its stamp (roll
+and pitch are interpolated there), or when ``sync_depth - 1`` more scans have come (the
+IMU is behind; the latest attitude is used), or at once while there is no IMU. Time
+going back (a bag looping) resets everything. Poses in ``map`` (m, rad), times in s.
+"""
+import collections
+import math
+
+from vision_tracking import constants
+from vision_tracking import params as P
+from vision_tracking.estimation import scan_matcher as sm
+from vision_tracking.estimation.altitude import AltitudeFilter
+from vision_tracking.estimation.attitude import AttitudeHistory
+from vision_tracking.geometry import matrix_to_rpy, quat_to_matrix
+from vision_tracking.params import configure
+
+SCHEMA = P.Schema('localizer', [
+    P.vector('initial_pose', constants.PAPER_START, 4,
+             'x, y, z, yaw of the tracker at the start (the first scan is placed there)',
+             'm, rad'),
+    P.pos('baro_noise', 0.1, 'barometer white noise sigma', 'm'),
+    P.pos('sonar_noise', 0.01, 'sonar sigma (fused when within range and gate)', 'm'),
+    P.pos('altitude_q', 0.001, 'random walk of the altitude in the filter', 'm²/s'),
+    P.integer('sync_depth', 3, lo=1, unit='-', doc='scans waiting for the IMU at most '
+              '(1: none waits)'),
+    P.pos('time_jump_back', 0.5, 'a stamp this much older than the last scan resets '
+          'localization (a bag looped)', 's'),
+] + sm.SCHEMA.prefixed(''))
+
+Estimate = collections.namedtuple('Estimate', 'stamp result xyz rpy rp_var z_var')
+"""One matched scan: ``stamp`` as the scan had it; ``result`` the scan matcher's Result;
+xyz (m) and rpy (rad) in map; rp_var (rad^2) of roll and pitch; z_var (m^2)."""
+
+
+class Localizer(object):
+    """Scans, IMU, barometer and sonar in; :class:`Estimate` s out. Params: :data:`SCHEMA`.
+
+    ``warn(text)`` is told what a user should see (``on_reset()`` when time went back).
+    """
+
+    def __init__(self, params=None, warn=None, on_reset=None, **overrides):
+        self.p = p = configure(SCHEMA, params, overrides)
+        self.warn = warn or (lambda text: None)
+        self.on_reset = on_reset or (lambda: None)
+        x, y, z, yaw = p.initial_pose
+        self.matcher = sm.ScanMatcher({k: p[k] for k in sm.SCHEMA.defaults()}, (x, y, yaw))
+        self.alt = AltitudeFilter(z, p.baro_noise, p.sonar_noise, q_z=p.altitude_q)
+        self.attitude = AttitudeHistory(1.0)
+        self.pending = collections.deque()
+        self.rp = None                   # (roll, pitch, var), the latest IMU sample
+        self.last_t = None               # stamp of the last scan (s)
+        self.last = None                 # the last scan matcher Result
+
+    def reset(self):
+        self.matcher.reset()
+        self.alt.reset()
+        self.attitude.clear()
+        self.pending.clear()
+        self.rp = None
+        self.last_t = None
+
+    def _check_time(self, t):
+        """Reset when ``t`` is older than the last scan by more than time_jump_back."""
+        if self.last_t is not None and t < self.last_t - self.p.time_jump_back:
+            self.warn('time went backwards (%.3f -> %.3f s): reset' % (self.last_t, t))
+            self.reset()
+            self.on_reset()
+            return True
+        return False
+
+    # -- inputs --------------------------------------------------------------------
+    def imu(self, t, quat, var):
+        """An IMU orientation ``quat`` (x, y, z, w) with variance ``var`` (rad^2) at ``t``:
+        the scans it releases, as Estimates (a list). A non-unit quaternion is dropped."""
+        n = math.sqrt(sum(v * v for v in quat)) if all(math.isfinite(v) for v in quat) \
+            else 0.0
+        if abs(n - 1.0) > 0.1:
+            self.warn('IMU orientation is not a unit quaternion, dropped')
+            return []
+        roll, pitch, _ = matrix_to_rpy(quat_to_matrix(quat))
+        var = var if math.isfinite(var) and var > 0 else 1e-4
+        self.rp = (roll, pitch, var)
+        self.attitude.add(t, roll, pitch, var)
+        return self._drain()
+
+    def baro(self, t, z):
+        """A barometer altitude ``z`` (m) at ``t``; False when it was dropped."""
+        self._check_time(t)
+        if not self.alt.baro(t, z):
+            self.warn('non-finite pressure_height dropped')
+            return False
+        return True
+
+    def sonar(self, t, r, r_min, r_max):
+        """A sonar range ``r`` (m; valid in (r_min, r_max)) at ``t``; True when fused."""
+        tilt = math.cos(self.rp[0]) * math.cos(self.rp[1]) if self.rp else 1.0
+        return self.alt.sonar(t, r, tilt, r_min, r_max)
+
+    def scan(self, t, angles, ranges, range_min, range_max, laser, stamp=None):
+        """A scan at ``t`` (s): beam ``angles`` and ``ranges`` (N,), the lidar's range
+        limits (m), ``laser`` the Transform base_link -> laser frame; ``stamp`` is handed
+        back in its Estimate. Returns the Estimates of the scans matched now (a list)."""
+        if self._check_time(t):
+            self.pending.clear()
+        self.last_t = t
+        self.pending.append((t, stamp, angles, ranges, range_min, range_max, laser))
+        return self._drain()
+
+    def _drain(self):
+        out = []
+        while self.pending:
+            t = self.pending[0][0]
+            behind = len(self.attitude) > 0 and not self.attitude.covers(t)
+            if behind and len(self.pending) < self.p.sync_depth:
+                break
+            t, stamp, angles, ranges, rmin, rmax, T = self.pending.popleft()
+            if behind:
+                self.warn('the IMU is behind the scans; levelling with its latest attitude')
+            roll, pitch, rp_var = self.attitude.at(t) or (0.0, 0.0, 1e-2)
+            pts = sm.level_points(angles, ranges, rmin, rmax, T.R, T.t, roll, pitch)
+            res = self.matcher.process(t, pts)
+            self.last = res
+            x, y, yaw = res.pose
+            out.append(Estimate(stamp, res, (x, y, self.alt.z), (roll, pitch, yaw), rp_var,
+                                self.alt.variance))
+        return out

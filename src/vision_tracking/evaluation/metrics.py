@@ -1,0 +1,327 @@
+"""A run's metrics, as a pure function of its recorded series (no ROS).
+
+Trajectories are arrays (N, 4) of (t, x, y, z): t in s, positions in the world/map frame
+(m; map = world in this package's launch files). Path distances are geometric (to the
+nearest point of the other path's polyline), tracking errors are time-aligned.
+
+Metrics that see failure: a path error both ways (a tracker that stays still, or flies
+one side only, is far from most of the target's path), the share of the target's path
+the tracker covered, live tracking over the whole time the target moves (a late
+acquisition counts against it), waypoints judged on ground truth, and ``success``.
+"""
+import math
+
+import numpy as np
+
+from vision_tracking import params as P
+from vision_tracking.params import configure
+
+SCHEMA = P.Schema('evaluation', [
+    P.choice('mode', 'paper', ('paper', 'live'), 'what the run was (a label, and which '
+             'metrics apply)'),
+    P.text('path', 'rectangle', "the target's path (a label)"),
+    P.text('transform', 'scale', 'the transform (a label)'),
+    P.pos('acquire_radius', 0.25, 'live: the tracker has the target when this close to it; '
+          'tracked_fraction counts the time within it', 'm'),
+    P.pos('max_acquisition_delay', 8.0, 'live: acquisition this long after the first '
+          'detection at most (later, the approach counts in tracking_rmse_m)', 's'),
+    P.pos('coverage_radius', 0.1, "paper: the target's path is covered where the tracker's "
+          'path passes within this (the tolerant radius)', 'm'),
+    P.pos('waypoint_radius', 0.15, 'paper: a waypoint is reached on ground truth when the '
+          'tracker passes within this (tolerant radius + margin for the next point)', 'm'),
+    P.pos('success_path_rmse', 0.10, 'paper: success needs path_rmse_m at most this', 'm'),
+    P.num('success_coverage', 0.8, 'paper: success needs path_coverage at least this', '-',
+          0.0, 1.0),
+    P.pos('success_tracking_rmse', 0.15, 'live: success needs tracking_rmse_m at most this',
+          'm'),
+    P.num('success_tracked_fraction', 0.8, 'live: success needs tracked_fraction at least '
+          'this', '-', 0.0, 1.0),
+])
+
+EMPTY = np.zeros((0, 4))
+
+
+class Series(object):
+    """What a run recorded; every trajectory (N, 4) of (t, x, y, z), world/map, m.
+
+    tracker, target: ground truth; estimate: the tracker's pose estimate;
+    target_estimates: the target positions the pipeline gave; waypoints (W, 3): the
+    follower's N frames (paper; the first is the start); reached: the follower's own
+    count; follow: (start, done) of the follower's ``following`` (s, None if never);
+    run: (running, done) of the target driver (s); end: the time the run ended (s).
+    """
+
+    def __init__(self, tracker=EMPTY, target=EMPTY, estimate=EMPTY, target_estimates=EMPTY,
+                 waypoints=None, reached=0, follow=(None, None), run=(None, None), end=0.0):
+        def arr(a):
+            a = np.asarray(a, dtype=float)
+            return a.reshape(-1, 4) if a.size else EMPTY
+        self.tracker, self.target = arr(tracker), arr(target)
+        self.estimate, self.target_estimates = arr(estimate), arr(target_estimates)
+        self.waypoints = None if waypoints is None else np.asarray(waypoints, dtype=float)
+        self.reached = int(reached)
+        self.follow = tuple(follow)
+        self.run = tuple(run)
+        self.end = float(end)
+
+
+class RunWindows(object):
+    """When a run's phases began and ended, from the follower's and the driver's states.
+
+    ``follow``: (first ``following``, first ``done``) of the follower; ``run``: (first
+    ``running``, first ``done``) of the target driver (s). The run is over ``settle`` s
+    after the follower is done (paper) or the target is (live): ``over(t)``; or at
+    ``max_duration`` (``timed_out(t)``).
+    """
+
+    def __init__(self, mode, settle, max_duration):
+        self.mode, self.settle, self.max_duration = mode, float(settle), float(max_duration)
+        self.follow = [None, None]
+        self.run = [None, None]
+        self.end_at = None
+
+    @staticmethod
+    def _mark(window, state, t, start, end='done'):
+        if state == start and window[0] is None:
+            window[0] = t
+        elif state == end and window[1] is None:
+            window[1] = t
+            return True
+        return False
+
+    def follower_state(self, state, t):
+        if self._mark(self.follow, state, t, 'following') and self.mode == 'paper':
+            self.end_at = t + self.settle
+
+    def driver_state(self, state, t):
+        if self._mark(self.run, state, t, 'running') and self.mode == 'live':
+            self.end_at = t + self.settle
+
+    def timed_out(self, t):
+        return t >= self.max_duration
+
+    def over(self, t):
+        return (self.end_at is not None and t >= self.end_at) or self.timed_out(t)
+
+
+def point_to_polyline(points, polyline, chunk=1 << 21):
+    """Distance (N,) from each 2D point (N, 2) to the polyline (M, 2); memory bounded
+    (blocks of at most ``chunk`` point-segment pairs)."""
+    Pts = np.asarray(points, dtype=float).reshape(-1, 2)[:, :2] if np.size(points) else \
+        np.zeros((0, 2))
+    L = np.asarray(polyline, dtype=float)[:, :2]
+    if len(L) == 1:
+        return np.linalg.norm(Pts - L[0], axis=1)
+    A, B = L[:-1], L[1:]
+    AB = B - A
+    den = np.maximum(np.sum(AB * AB, axis=1), 1e-18)
+    best = np.full(len(Pts), np.inf)
+    seg_block = max(1, min(len(A), chunk // 64))
+    pt_block = max(1, chunk // seg_block)
+    for j in range(0, len(A), seg_block):
+        a, ab, dn = A[j:j + seg_block], AB[j:j + seg_block], den[j:j + seg_block]
+        for k in range(0, len(Pts), pt_block):
+            p = Pts[k:k + pt_block, None, :]
+            t = np.clip(np.sum((p - a) * ab, axis=2) / dn, 0.0, 1.0)
+            d = np.linalg.norm(p - (a + t[..., None] * ab), axis=2)
+            best[k:k + pt_block] = np.minimum(best[k:k + pt_block], d.min(axis=1))
+    return best
+
+
+def rms(values):
+    v = np.asarray(values, dtype=float)
+    return float(np.sqrt(np.mean(v * v))) if len(v) else float('nan')
+
+
+def path_rmse(tracker_xy, target_xy, offset=(0.0, 0.0)):
+    """RMS distance from the tracker's path to the target's path shifted by ``offset``
+    (one way: a tracker on any part of the target's path scores 0)."""
+    return rms(point_to_polyline(tracker_xy, np.asarray(target_xy)[:, :2] + offset))
+
+
+def path_errors(tracker_xy, target_xy, offset=(0.0, 0.0), radius=0.1):
+    """Both ways between two paths: (tracker -> target RMS, target -> tracker RMS,
+    symmetric RMS, coverage: the share of the target's path points within ``radius``
+    of the tracker's path). NaNs when either path is empty."""
+    trk = np.asarray(tracker_xy, dtype=float).reshape(-1, 2)
+    tgt = np.asarray(target_xy, dtype=float).reshape(-1, 2) + np.asarray(offset)
+    if not len(trk) or not len(tgt):
+        return float('nan'), float('nan'), float('nan'), 0.0
+    d_ab = point_to_polyline(trk, tgt)
+    d_ba = point_to_polyline(tgt, trk)
+    sym = math.sqrt(0.5 * (rms(d_ab) ** 2 + rms(d_ba) ** 2))
+    return rms(d_ab), rms(d_ba), sym, float(np.mean(d_ba <= radius))
+
+
+def interpolate(traj, times):
+    """Positions (len(times), 3) of ``traj`` (N, 4) at ``times`` (linear)."""
+    traj = np.asarray(traj, dtype=float)
+    return np.stack([np.interp(times, traj[:, 0], traj[:, k]) for k in (1, 2, 3)], axis=1)
+
+
+def distances(tracker, target, t0=-np.inf, t1=np.inf):
+    """(times, xy distance) tracker -> target, time-aligned at the tracker's samples in
+    [t0, t1]."""
+    tracker = np.asarray(tracker, dtype=float)
+    if not len(tracker) or len(target) < 1:
+        return np.zeros(0), np.zeros(0)
+    sel = (tracker[:, 0] >= t0) & (tracker[:, 0] <= t1)
+    tt = interpolate(target, tracker[sel, 0])
+    return tracker[sel, 0], np.linalg.norm(tracker[sel, 1:3] - tt[:, :2], axis=1)
+
+
+def tracking_rmse(tracker, target, t_from, t_to=np.inf):
+    """Time-aligned xy distance tracker-target from ``t_from`` to ``t_to`` (s), RMS."""
+    return rms(distances(tracker, target, t_from, t_to)[1])
+
+
+def matched_error(estimate, truth):
+    """RMS xy error of ``estimate`` (N, 4) against ``truth`` interpolated at its times
+    (estimates outside the truth's time span are skipped)."""
+    est = np.asarray(estimate, dtype=float)
+    tru = np.asarray(truth, dtype=float)
+    if len(est) == 0 or len(tru) < 2:
+        return float('nan')
+    sel = (est[:, 0] >= tru[0, 0]) & (est[:, 0] <= tru[-1, 0])
+    if not sel.any():
+        return float('nan')
+    p = interpolate(tru, est[sel, 0])
+    return rms(np.linalg.norm(est[sel, 1:3] - p[:, :2], axis=1))
+
+
+def waypoints_reached(tracker_xy, waypoints_xy, radius):
+    """How many of ``waypoints_xy`` (W, 2) the tracker's path (N, 2) passed within
+    ``radius`` (m) of, in order: a waypoint counts only if the tracker passes it after the
+    one before it; the count stops at the first one it missed."""
+    trk = np.asarray(tracker_xy, dtype=float).reshape(-1, 2)
+    i, n = 0, 0
+    for w in np.asarray(waypoints_xy, dtype=float).reshape(-1, 2):
+        d = np.linalg.norm(trk[i:] - w, axis=1)
+        hit = np.nonzero(d <= radius)[0]
+        if not len(hit):
+            return n
+        i += int(hit[0])
+        n += 1
+    return n
+
+
+def window(traj, t0, t1):
+    """The samples of ``traj`` (N, 4) with t0 <= t <= t1 (None: unbounded)."""
+    if not len(traj):
+        return traj
+    sel = np.ones(len(traj), bool)
+    if t0 is not None:
+        sel &= traj[:, 0] >= t0
+    if t1 is not None:
+        sel &= traj[:, 0] <= t1
+    return traj[sel]
+
+
+def evaluate(series, params=None, **overrides):
+    """The metrics dict of a run (:class:`Series`); params :data:`SCHEMA`. NaN where a
+    metric cannot be computed (saved as null); ``success`` says whether the run did what
+    it was for."""
+    p = configure(SCHEMA, params, overrides)
+    s = series
+    end = s.end
+    m = {'mode': p.mode, 'path': p.path, 'transform': p.transform,
+         'sim_duration_s': float(end)}
+    run0 = s.run[0] if s.run[0] is not None else 0.0
+    run1 = s.run[1] if s.run[1] is not None else end
+    tgt_run = window(s.target, run0, run1)
+    if p.mode == 'paper':
+        m.update(_paper(s, p, run0, run1, tgt_run))
+    else:
+        m.update(_live(s, p, run0, run1, tgt_run))
+    m['slam_ate_m'] = matched_error(s.estimate, s.tracker) if len(s.tracker) > 1 else \
+        float('nan')
+    # Eq. (1) knows nothing of the tracker's motion: in paper mode the estimate is
+    # judged while the tracker is static (the target's lap)
+    tp = window(s.target_estimates, run0, run1) if p.mode == 'paper' else s.target_estimates
+    m['target_estimate_rmse_m'] = matched_error(tp, s.target) if len(s.target) > 1 else \
+        float('nan')
+    m['target_detections'] = int(len(s.target_estimates))
+    return m
+
+
+def _paper(s, p, run0, run1, tgt_run):
+    m = {}
+    f0 = s.follow[0]
+    f1 = s.follow[1] if s.follow[1] is not None else s.end
+    trk = window(s.tracker, f0, f1) if f0 is not None else EMPTY
+    offset = np.zeros(2)
+    if len(s.tracker) and len(s.target):
+        offset = interpolate(s.tracker, [run0])[0][:2] - interpolate(s.target, [run0])[0][:2]
+    m['initial_offset_m'] = [float(offset[0]), float(offset[1])]
+    a, b, sym, cov = path_errors(trk[:, 1:3], tgt_run[:, 1:3], offset, p.coverage_radius)
+    if not len(trk) and len(s.tracker) and len(tgt_run):
+        # never followed: judge where the tracker was during the run
+        a, b, sym, cov = path_errors(window(s.tracker, run0, s.end)[:, 1:3],
+                                     tgt_run[:, 1:3], offset, p.coverage_radius)
+    m['path_rmse_tracker_to_target_m'] = a
+    m['path_rmse_target_to_tracker_m'] = b
+    m['path_rmse_m'] = sym
+    m['path_coverage'] = cov
+    m['tracking_rmse_m'] = float('nan')
+    wp = s.waypoints
+    m['following_rmse_m'] = rms(point_to_polyline(trk[:, 1:3], wp[:, :2])) \
+        if len(trk) and wp is not None and len(wp) else float('nan')
+    total = int(len(wp) - 1) if wp is not None and len(wp) else 0
+    m['waypoints_total'] = total
+    m['waypoints_reached'] = int(s.reached)
+    m['waypoints_reached_truth'] = waypoints_reached(trk[:, 1:3], wp[1:, :2],
+                                                     p.waypoint_radius) if total else 0
+    m['success'] = bool(total > 0 and m['waypoints_reached_truth'] == total and
+                        s.reached == total and math.isfinite(sym) and
+                        sym <= p.success_path_rmse and cov >= p.success_coverage)
+    return m
+
+
+def _live(s, p, run0, run1, tgt_run):
+    m = {}
+    tpos = s.target_estimates
+    t_det = float(tpos[0, 0]) if len(tpos) else float('nan')
+    # acquisition: after the first detection, the first time the tracker is within
+    # acquire_radius of the target
+    t_acq = float('nan')
+    if len(tpos):
+        t, d = distances(s.tracker, s.target, t_det, run1)
+        close = np.nonzero(d < p.acquire_radius)[0]
+        if len(close):
+            t_acq = float(t[close[0]])
+    acquired = math.isfinite(t_acq)
+    delay = t_acq - t_det if acquired else float('inf')
+    m['first_detection_s'] = t_det
+    m['acquisition_s'] = t_acq
+    m['acquisition_delay_s'] = delay if acquired else float('nan')
+    m['acquired'] = bool(acquired and delay <= p.max_acquisition_delay)
+    # tracking: the whole time the target moves; only an approach within the bound is
+    # left out (reported apart)
+    t_from = run0
+    if m['acquired']:
+        t_from = max(run0, t_acq)
+    elif len(tpos):
+        t_from = max(run0, t_det + p.max_acquisition_delay)
+    m['tracking_rmse_m'] = tracking_rmse(s.tracker, s.target, t_from, run1) \
+        if len(s.target) else float('nan')
+    if not math.isfinite(m['tracking_rmse_m']) and len(s.target):
+        m['tracking_rmse_m'] = tracking_rmse(s.tracker, s.target, run0, run1)
+    m['approach_rmse_m'] = tracking_rmse(s.tracker, s.target, t_det, t_acq) \
+        if acquired else float('nan')
+    _, d_run = distances(s.tracker, s.target, run0, run1)
+    m['tracked_fraction'] = float(np.mean(d_run < p.acquire_radius)) if len(d_run) else 0.0
+    trk = window(s.tracker, t_from, run1)
+    a, b, sym, cov = path_errors(trk[:, 1:3], tgt_run[:, 1:3], radius=p.acquire_radius)
+    m['path_rmse_tracker_to_target_m'] = a
+    m['path_rmse_target_to_tracker_m'] = b
+    m['path_rmse_m'] = sym
+    m['path_coverage'] = cov
+    # the desired path of live mode is the target estimate itself
+    m['following_rmse_m'] = tracking_rmse(trk, tpos, t_from, run1) if len(tpos) > 1 else \
+        float('nan')
+    m['waypoints_total'] = 0
+    m['waypoints_reached'] = 0
+    m['success'] = bool(m['acquired'] and math.isfinite(m['tracking_rmse_m']) and
+                        m['tracking_rmse_m'] <= p.success_tracking_rmse and
+                        m['tracked_fraction'] >= p.success_tracked_fraction)
+    return m

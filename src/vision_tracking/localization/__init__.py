@@ -1,1 +1,0 @@
-"""Localization: a 2D lidar scan matcher and an altitude filter."""

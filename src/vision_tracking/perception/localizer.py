@@ -1,0 +1,101 @@
+"""Detections to target positions in map and the desired trajectory: what
+``target_localizer`` runs (the transforms themselves are in :mod:`.transform`).
+
+Pixel coordinates (u, v) px; positions in map (m); times in s.
+"""
+import math
+
+import numpy as np
+
+from vision_tracking import constants
+from vision_tracking import params as P
+from vision_tracking.params import configure
+from vision_tracking.perception.transform import PinholeTransform, ScaleTransform
+
+SCHEMA = P.Schema('target_localizer', [
+    P.choice('transform', 'scale', ('scale', 'pinhole'), "scale: the paper's Eq. (1) | "
+             'pinhole: camera_info + tf, right at any altitude and tilt'),
+    P.pos('tf_scale', constants.TF_SCALE, "Eq. (1)'s TF_scale", '-'),
+    P.pos('tf_resolution', constants.TF_RESOLUTION, "Eq. (1)'s TF_resolution", 'px/m'),
+    P.vector('initial_position', constants.PAPER_START_POSITION, 3,
+             "the tracker's initial position (Eq. (1)'s origin)", 'm'),
+    P.num('target_height', constants.TARGET_HEIGHT, 'height of the plane the target flies in',
+          'm'),
+    P.choice('desired_path', 'relative', ('relative', 'above'), 'pinhole: relative (initial '
+             "position + the target's displacement, the paper's sense) | above (over the "
+             'target)'),
+])
+
+
+class LocateError(ValueError):
+    """A detection that gives no position (the reason is the message)."""
+
+
+def check_intrinsics(K):
+    """K (3, 3) of a camera_info's 9 numbers, or LocateError when it is not finite with
+    positive focal lengths."""
+    K = np.asarray(K, dtype=float)
+    if K.size != 9:
+        raise LocateError('camera_info K has %d numbers, not 9' % K.size)
+    K = K.reshape(3, 3)
+    if not np.all(np.isfinite(K)) or K[0, 0] <= 0 or K[1, 1] <= 0:
+        raise LocateError('camera_info K is not finite with positive focal lengths')
+    return K
+
+
+class TargetLocalizer(object):
+    """Eq. (1) or the pinhole transform on detections. Params: :data:`SCHEMA`.
+
+    ``intrinsics(K)`` takes camera_info's K; ``locate(t, u, v, camera)`` -> (target (3,),
+    desired (3,)) with ``camera`` the Transform map -> optical frame at ``t`` (pinhole; in
+    scale mode, any camera pose anchors Eq. (1) at the point under the image centre the
+    first time it is given). Time going back resets the desired trajectory.
+    """
+
+    def __init__(self, params=None, on_reset=None, **overrides):
+        self.p = p = configure(SCHEMA, params, overrides)
+        self.on_reset = on_reset or (lambda: None)
+        self.scale = ScaleTransform(p.tf_scale, p.tf_resolution, p.initial_position,
+                                    target_height=p.target_height)
+        self.pinhole = PinholeTransform(p.target_height, p.initial_position, p.desired_path)
+        self.K = None
+        self.last_t = None
+
+    @property
+    def needs_camera(self):
+        """True when ``locate`` needs the camera's pose: pinhole, or scale not anchored."""
+        return self.p.transform == 'pinhole' or self.scale.center_xy is None
+
+    def intrinsics(self, K):
+        self.K = check_intrinsics(K)
+        self.scale.center = (self.K[0, 2], self.K[1, 2])
+
+    def reset(self):
+        self.scale.reset()
+        self.pinhole.reset()
+        self.last_t = None
+
+    def locate(self, t, u, v, camera=None):
+        """(target, desired) for a detection at (u, v) px stamped ``t`` (s)."""
+        if not (math.isfinite(u) and math.isfinite(v)):
+            raise LocateError('detection with a non-finite pixel')
+        reset = self.last_t is not None and t < self.last_t
+        if reset:
+            self.reset()
+            self.on_reset()
+        self.last_t = t
+        if self.p.transform == 'scale':
+            if self.scale.center_xy is None and camera is not None:
+                # Eq. (1) places the target relative to the point under the image centre
+                # (the camera is not at the base); the tracker is static while it is used
+                self.scale.center_xy = (float(camera.t[0]), float(camera.t[1]))
+            return self.scale.target(u, v), self.scale.desired(u, v)
+        if self.K is None:
+            raise LocateError('no camera_info yet')
+        if camera is None:
+            raise LocateError('no camera pose at the detection\'s stamp')
+        try:
+            target = self.pinhole.target(self.K, camera.R, camera.t, u, v)
+        except ValueError as e:
+            raise LocateError(str(e))
+        return target, self.pinhole.desired(target)

@@ -1,0 +1,324 @@
+"""The PID, the paper's point-to-point law, the live controller and the tracker's state
+machine (no ROS master)."""
+import numpy as np
+import pytest
+
+from vision_tracking.config import ConfigError
+from vision_tracking.control.live import LiveController
+from vision_tracking.control.pid import PID
+from vision_tracking.control.tracker import TrackerController, world_to_body
+from vision_tracking.control.waypoints import PointToPoint, pick_frames
+from vision_tracking.estimation.target_filter import TargetFilter
+
+
+def test_pid_gains():
+    p = PID(0.5, 0.002, 0.0005, limit=10.0)
+    assert p.update(1.0, 0.05) == pytest.approx(0.5 + 0.002 * 0.05)      # no D on step 1
+    # second step: e 0.8 -> P 0.4, I 0.002 * (0.05 + 0.04), D 0.0005 * (-0.2 / 0.05)
+    assert p.update(0.8, 0.05) == pytest.approx(0.4 + 0.002 * 0.09 - 0.0005 * 4.0)
+
+
+def test_pid_saturation_and_anti_windup():
+    p = PID(1.0, 1.0, 0.0, limit=0.5)
+    for _ in range(200):                       # a large error held for 10 s
+        u = p.update(5.0, 0.05)
+        assert u == pytest.approx(0.5)
+    assert p.integral < 1e-9 + 0.05 * 5.0      # frozen while saturated: one step at most
+    # the error flips: the output follows at once, no wound-up integral to unwind
+    assert p.update(-0.2, 0.05) < 0
+    q = PID(0.0, 2.0, 0.0, limit=1.0)          # pure I: clamped at limit / ki
+    for _ in range(1000):
+        q.update(0.1, 0.05)
+    assert abs(q.integral) <= 0.5 + 1e-9
+
+
+def test_point_to_point_tolerant_radius_switch():
+    wp = [[1.0, 0.0], [1.0, 1.0]]
+    reached = []
+    f = PointToPoint(wp, kp=0.5, ki=0.0, kd=0.0, tolerant_radius=0.1,
+                     on_reached=lambda i, n: reached.append((i, n)))
+    pos, dt = np.zeros(2), 0.05
+    v = f.step(0.0, pos)
+    assert v == pytest.approx([0.5, 0.0])
+    # integrate a perfect velocity-following vehicle
+    for k in range(1, 2000):
+        pos = pos + f.step(k * dt, pos) * dt
+        if f.done:
+            break
+    assert f.done and reached == [(1, 2), (2, 2)]
+    assert np.linalg.norm(pos - wp[-1]) < 0.1
+    # inside the radius of the first point at once: it moves on immediately
+    g = PointToPoint(wp, tolerant_radius=0.1)
+    g.step(0.0, [0.95, 0.0])
+    assert g.index == 1
+
+
+def test_point_to_point_saturates():
+    f = PointToPoint([[100.0, 100.0]], kp=0.5, max_speed=1.0)
+    assert np.linalg.norm(f.step(0.0, [0, 0])) == pytest.approx(1.0)
+
+
+def test_live_follower_keeps_up_with_a_moving_target():
+    f = LiveController(kp=1.2, kd=0.0, timeout=0.5, max_accel=0.0)
+    pos, dt = np.array([0.0, 0.0]), 0.05
+    errs = []
+    for k in range(400):
+        t = k * dt
+        target = np.array([0.5 * t, 0.0])
+        if k % 1 == 0:
+            f.target(t, target)
+        pos = pos + f.step(t, pos) * dt
+        if t > 5:
+            errs.append(np.linalg.norm(pos - target))
+    assert max(errs) < 0.03                       # the feed-forward removes the lag
+    assert f.step(400 * dt + 1.0, pos) is None and f.lost(400 * dt + 1.0)
+
+
+def test_pick_frames_and_frames():
+    pts = np.arange(100).reshape(50, 2)
+    sel = pick_frames(pts, 23)
+    assert len(sel) == 23 and (sel[0] == pts[0]).all() and (sel[-1] == pts[-1]).all()
+    assert world_to_body(1.0, 0.0, np.pi / 2) == pytest.approx((0.0, -1.0))
+
+
+def test_bad_gains_named():
+    with pytest.raises(ConfigError) as e:
+        PointToPoint([[0, 0]], kp=-1)
+    assert '~kp' in str(e.value)
+    with pytest.raises(ConfigError):
+        PointToPoint([[0, 0]], tolerant_radius=0)
+    # composed into the tracker's schema, a bad live gain is named as the node knows it
+    with pytest.raises(ConfigError) as e:
+        TrackerController(live_kp=-1)
+    assert '~live_kp' in str(e.value) and "'~kp'" not in str(e.value)
+
+
+def test_target_filter_finds_the_velocity_and_restarts_on_a_jump():
+    rng = np.random.default_rng(3)
+    f = TargetFilter(noise=0.008, accel_psd=0.1, gate=0.5)
+    vs = []
+    for k in range(80):                            # 4 s at 20 Hz, 0.5 m/s along x
+        t = 0.05 * k
+        f.update(t, [0.5 * t + rng.normal(0, 0.008), 1.0 + rng.normal(0, 0.008)])
+        if t >= 2.0:
+            vs.append(f.velocity)
+    assert np.mean(vs, axis=0) == pytest.approx([0.5, 0.0], abs=0.03)
+    assert np.std(vs, axis=0).max() < 0.12         # m/s: the price of 8 mm estimates
+    xy, v = f.predict(4.0)
+    assert xy == pytest.approx([2.0, 1.0], abs=0.03)   # predicted on to 4.0 s
+    f.update(4.0, [5.0, 5.0])                      # 3 m off: a wrong blob or a new sighting
+    xy, v = f.predict(4.0)
+    assert xy == pytest.approx([5.0, 5.0]) and v == pytest.approx([0.0, 0.0])
+
+
+def _fly(follower, target_at, seconds, lag=1.0 / 3.0, dt=0.05, pos=(0.0, 0.0)):
+    """A vehicle with a first-order velocity loop (time constant ``lag`` s) under
+    ``follower``; returns the positions (N, 2), the commands (N, 2) and the reference
+    velocities (N, 2), every ``dt``."""
+    pos, vel = np.array(pos, dtype=float), np.zeros(2)
+    out, cmds, refs = [], [], []
+    for k in range(int(seconds / dt)):
+        t = k * dt
+        follower.target(t, target_at(t))
+        follower.pose(t, pos)
+        u = follower.step(t, pos)
+        cmds.append(u)
+        refs.append(follower.v_ref.copy())
+        for _ in range(10):                        # integrate the vehicle finer than dt
+            vel += (u - vel) * (dt / 10) / lag
+            pos = pos + vel * dt / 10
+        out.append(pos.copy())
+    return np.array(out), np.array(cmds), np.array(refs)
+
+
+def test_approach_brakes_in_time_and_the_reference_obeys_max_accel():
+    """From 1.1 m off a still target: no overshoot with approach_accel (and the lag fed
+    forward), and v_ref changes by at most max_accel dt per command."""
+    target = np.array([1.1, 0.0])
+    f = LiveController(kp=3.0, kd=0.0, max_speed=1.5, approach_accel=0.6, max_accel=1.5,
+                       vehicle_lag=1.0 / 3.0)
+    path, _, refs = _fly(f, lambda t: target, 6.0)
+    assert path[-1] == pytest.approx(target, abs=0.01)
+    assert path[:, 0].max() < 1.1 + 0.01                    # no overshoot to speak of
+    assert np.linalg.norm(np.diff(refs, axis=0), axis=1).max() <= 1.5 * 0.05 + 1e-9
+    g = LiveController(kp=3.0, kd=0.0, max_speed=1.5, max_accel=0.0)   # no braking: overshoots
+    path, _, _ = _fly(g, lambda t: target, 6.0)
+    assert path[:, 0].max() > 1.1 + 0.05
+
+
+def test_the_vehicle_lag_feed_forward_cuts_the_tracking_error_at_a_turn():
+    """A target at 0.5 m/s that turns by 90 degrees: the follower that knows the vehicle's
+    lag stays closer (RMS over the run) than the one that does not."""
+    def target(t):
+        return np.array([0.5 * t, 0.0]) if t < 4 else np.array([2.0, 0.5 * (t - 4)])
+
+    errs = []
+    for lag in (0.0, 1.0 / 3.0):
+        f = LiveController(kp=3.0, kd=0.0, max_speed=1.5, feedforward=1.0,
+                           target_noise=0.005, target_accel_psd=0.1, max_accel=1.5,
+                           vehicle_lag=lag)
+        path, _, _ = _fly(f, target, 8.0)
+        ts = np.arange(len(path)) * 0.05 + 0.05
+        e = np.linalg.norm(path - np.array([target(t) for t in ts]), axis=1)[20:]
+        errs.append(float(np.sqrt(np.mean(e ** 2))))
+    assert errs[1] < 0.7 * errs[0], errs
+
+
+def test_the_inner_velocity_loop_uses_the_measured_velocity():
+    f = LiveController(kp=1.0, kd=0.0, feedforward=0.0, velocity_gain=1.0, pose_filter=1.0,
+                       max_accel=0.0)
+    f.target(0.0, [1.0, 0.0])
+    f.pose(0.0, [0.0, 0.0])
+    f.pose(0.1, [0.02, 0.0])                       # moving at 0.2 m/s
+    u = f.step(0.1, [0.0, 0.0])
+    assert u == pytest.approx([1.0 + 1.0 * (1.0 - 0.2), 0.0])   # v_ref + kv (v_ref - v)
+
+
+@pytest.mark.parametrize('kw, name', [
+    ({'target_noise': 0}, '~target_noise'), ({'target_accel_psd': -1}, '~target_accel_psd'),
+    ({'pose_filter': 1.5}, '~pose_filter'), ({'vehicle_lag': -0.1}, '~vehicle_lag'),
+    ({'approach_accel': -1}, '~approach_accel'), ({'velocity_gain': -1}, '~velocity_gain'),
+])
+def test_bad_live_params_named(kw, name):
+    with pytest.raises(ConfigError) as e:
+        LiveController(**kw)
+    assert name in str(e.value)
+
+
+def test_the_command_never_exceeds_twice_the_speed_limit():
+    """Without a rate limit a step of the reference would make the lag term huge."""
+    f = LiveController(kp=3.0, kd=0.0, max_speed=1.0, vehicle_lag=0.33, max_accel=0.0)
+    f.target(0.0, [0.0, 0.0])
+    assert np.linalg.norm(f.step(0.0, [0.0, 0.0])) == pytest.approx(0.0)
+    f.target(0.05, [5.0, 0.0])                     # the estimate jumps 5 m
+    u = f.step(0.05, [0.0, 0.0])
+    assert np.linalg.norm(u) == pytest.approx(2.0)
+
+
+# -- the tracker's state machine (what trajectory_follower runs) -----------------------
+class Log(object):
+    """Collects a TrackerController's callbacks."""
+
+    def __init__(self):
+        self.states, self.frames, self.reached = [], None, []
+
+    def kw(self):
+        return dict(on_state=lambda s, why: self.states.append(s),
+                    on_waypoints=lambda f, z: setattr(self, 'frames', f),
+                    on_reached=lambda i, n: self.reached.append(i))
+
+
+def _body_to_world(cmd, yaw):
+    c, s = np.cos(yaw), np.sin(yaw)
+    return np.array([c * cmd.vx - s * cmd.vy, s * cmd.vx + c * cmd.vy])
+
+
+def _paper_run(points, start=(1.0, 2.0), yaw=0.3):
+    """A paper-mode controller fed a capture of ``points`` (the target's desired points)
+    inside the driver's running..done window, then flown by a perfect vehicle: the
+    controller, its log and the flown path."""
+    log = Log()
+    c = TrackerController(mode='paper', n_frames=5, **log.kw())
+    pos = np.array(start, dtype=float)
+    c.pose(0.0, (pos[0], pos[1], 2.5), yaw)
+    assert c.step(0.0) is not None and c.state == 'capturing'
+    c.desired_point(0.5, (9.0, 9.0), 0.5)           # before the window: left out
+    c.target_state('running', 1.0)
+    for k, p in enumerate(points):
+        c.desired_point(1.0 + 0.1 * k, p, 1.0 + 0.1 * k)
+    c.target_state('done', 1.0 + 0.1 * len(points))
+    flown, t = [pos.copy()], 1.0 + 0.1 * len(points)
+    for k in range(4000):
+        t += 0.05
+        cmd = c.step(t)
+        pos = pos + _body_to_world(cmd, yaw) * 0.05
+        c.pose(t, (pos[0], pos[1], 2.5), yaw)
+        flown.append(pos.copy())
+        if c.state == 'done':
+            break
+    return c, log, np.array(flown)
+
+
+def test_paper_mode_captures_rebases_and_follows_every_waypoint():
+    pts = [(0.0, 0.0), (0.5, 0.0), (1.0, 0.0), (1.0, 0.5), (1.0, 1.0)]
+    c, log, flown = _paper_run(pts)
+    assert log.states == ['capturing', 'following', 'done']
+    # the frames are the capture (the point before the window left out), re-based on the
+    # tracker's start (1, 2): displacements from the first frame
+    assert log.frames == pytest.approx(np.array(pts) + [1.0, 2.0])
+    assert log.reached == [1, 2, 3, 4]
+    for w in log.frames[1:]:                        # the vehicle passed every waypoint
+        assert np.linalg.norm(flown - w, axis=1).min() < 0.1
+
+
+def test_paper_mode_waits_while_the_capture_window_is_open():
+    log = Log()
+    c = TrackerController(mode='paper', **log.kw())
+    c.pose(0.0, (0.0, 0.0, 2.5), 0.0)
+    c.target_state('running', 1.0)
+    for k in range(50):
+        c.desired_point(1.0 + 0.1 * k, (0.1 * k, 0.0), 1.0 + 0.1 * k)
+        cmd = c.step(1.0 + 0.1 * k)
+        assert abs(cmd.vx) < 1e-9 and abs(cmd.vy) < 1e-9        # holds its position
+    assert c.state == 'capturing' and log.frames is None
+
+
+def test_brakes_when_localization_is_lost_and_resumes():
+    pts = [(0.0, 0.0), (2.0, 0.0), (4.0, 0.0)]
+    log = Log()
+    c = TrackerController(mode='paper', n_frames=3, **log.kw())
+    c.pose(0.0, (0.0, 0.0, 2.5), 0.0)
+    c.target_state('running', 0.0)
+    for k, p in enumerate(pts):
+        c.desired_point(0.1 * k, p, 0.1 * k)
+    c.target_state('done', 0.3)
+    for k in range(20):                             # following: moving toward (2, 0)
+        cmd = c.step(0.3 + 0.05 * k)
+    assert c.state == 'following' and cmd.vx > 0.1
+    c.localization(False)
+    cmd = c.step(1.35)
+    assert c.state == 'holding' and cmd == (0.0, 0.0, 0.0, 0.0)
+    c.localization(True)
+    cmd = c.step(1.4)
+    assert c.state == 'following' and cmd.vx > 0.0
+    # the command after a brake ramps up again at max_accel
+    assert cmd.vx <= c.p.max_accel * 0.05 + 1e-9
+    assert log.states == ['capturing', 'following', 'holding', 'following']
+
+
+def test_live_mode_holds_without_a_target_follows_and_holds_when_it_is_lost():
+    log = Log()
+    c = TrackerController(mode='live', live_timeout=0.5, **log.kw())
+    pos = np.zeros(2)
+    c.pose(0.0, (0.0, 0.0, 2.5), 0.0)
+    cmd = c.step(0.0)
+    assert c.state == 'holding' and abs(cmd.vx) < 1e-9        # no target yet
+    for k in range(1, 40):                          # a target 1 m ahead, still
+        t = 0.05 * k
+        c.target(t, (1.0, 0.0))
+        cmd = c.step(t)
+        pos = pos + _body_to_world(cmd, 0.0) * 0.05
+        c.pose(t, (pos[0], pos[1], 2.5), 0.0)
+    assert c.state == 'live' and pos[0] > 0.5
+    held = pos.copy()
+    for k in range(40, 100):                        # no estimate for 3 s: lost, hold
+        t = 0.05 * k
+        cmd = c.step(t)
+        pos = pos + _body_to_world(cmd, 0.0) * 0.05
+        c.pose(t, (pos[0], pos[1], 2.5), 0.0)
+    assert c.state == 'holding'
+    assert np.linalg.norm(pos - held) < 0.3         # it brakes and stays near
+    assert log.states == ['live', 'holding', 'live', 'holding']
+
+
+def test_altitude_and_yaw_hold():
+    c = TrackerController(mode='live', kz=1.0, kyaw=2.0)
+    c.pose(0.0, (0.0, 0.0, 2.5), 0.2)               # holds z 2.5 and yaw 0.2 from here
+    c.pose(0.05, (0.0, 0.0, 2.3), 0.1)
+    cmd = c.step(0.05)
+    assert cmd.vz == pytest.approx(0.2) and cmd.wz == pytest.approx(2.0 * 0.1)
+    c2 = TrackerController(mode='live', altitude=3.0)
+    c2.pose(0.0, (0.0, 0.0, 2.5), 3.1)
+    c2.pose(0.05, (0.0, 0.0, 2.5), -3.1)            # yaw wraps: the short way round
+    cmd = c2.step(0.05)
+    assert cmd.vz == pytest.approx(0.5) and cmd.wz == pytest.approx(6.2 - 2 * np.pi, abs=1e-9)

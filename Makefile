@@ -3,7 +3,7 @@
 SHELL := /bin/bash
 OUTPUT_DIR ?= $(CURDIR)/output/demo
 
-.PHONY: all setup build demo test unit rostest bench clean
+.PHONY: all setup build demo test unit lint install bench clean
 
 all: build
 
@@ -17,7 +17,17 @@ demo: build
 	tools/demo.sh "$(OUTPUT_DIR)"
 
 test: build
+	tools/setup.sh test-deps
 	tools/run_tests.sh
+
+lint: build
+	tools/setup.sh test-deps
+	tools/lint.sh
+
+# a catkin install space: make install PREFIX=DIR, then source DIR/setup.bash
+install:
+	tools/setup.sh apt venv
+	PREFIX="$(PREFIX)" tools/setup.sh install
 
 unit: build
 	./env.sh python -m pytest -q test/unit

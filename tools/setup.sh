@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Idempotent set-up: Debian packages, the venv, the catkin workspace build.
-#   tools/setup.sh [apt|venv|build|bench-deps]...   (default: apt venv build)
+#   tools/setup.sh [apt|venv|build|bench-deps|test-deps|install]...   (default: apt venv build)
+#   PREFIX=DIR tools/setup.sh install    a catkin install space in DIR
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
@@ -70,6 +71,40 @@ step_build() {
     || { tail -40 "$ROOT/.build/catkin_make.log"; echo "setup: catkin_make failed"; exit 1; }
 }
 
+step_test_deps() {
+  step_venv
+  "$VENV/bin/python" -c "import catkin_lint" 2>/dev/null || \
+    "$VENV/bin/python" -m pip install -q --disable-pip-version-check -r requirements-test.txt
+}
+
+step_install() {
+  # A catkin install space in $PREFIX, built apart from the devel workspace (its own build
+  # and devel folders). The nodes run with Debian's python3 (their shebang), so the pinned
+  # PyPI packages they need (pybullet is no Debian package) go into the install space's
+  # own dist-packages, which its setup.bash puts on PYTHONPATH: nothing of this checkout
+  # is needed once installed.
+  local prefix="${PREFIX:?install needs PREFIX=DIR}"
+  prefix="$(realpath -m "$prefix")"
+  step_build
+  (cd "$WS" && catkin_make --build "$ROOT/.build/install_build" \
+     -DCATKIN_DEVEL_PREFIX="$ROOT/.build/install_devel" \
+     -DPYTHON_EXECUTABLE="$SYS_PY" -DCATKIN_ENABLE_TESTING=OFF \
+     -DCMAKE_BUILD_TYPE=Release -DCMAKE_INSTALL_PREFIX="$prefix" install \
+     > "$ROOT/.build/catkin_install.log" 2>&1) \
+    || { tail -40 "$ROOT/.build/catkin_install.log"; echo "setup: install failed"; exit 1; }
+  local site="$prefix/lib/python3/dist-packages" want have=""
+  want=$(grep -v '^pytest' requirements.txt | sha1sum | cut -c1-40)
+  [ -f "$site/.requirements.sha1" ] && have=$(cat "$site/.requirements.sha1")
+  if [ "$want" != "$have" ]; then
+    echo "setup: the pinned PyPI packages into $site"
+    grep -v '^pytest' requirements.txt > "$ROOT/.build/requirements-run.txt"
+    "$VENV/bin/python" -m pip install -q --disable-pip-version-check --upgrade \
+      --target "$site" -r "$ROOT/.build/requirements-run.txt"
+    echo "$want" > "$site/.requirements.sha1"
+  fi
+  echo "setup: installed in $prefix (source $prefix/setup.bash)"
+}
+
 steps=("$@")
 [ ${#steps[@]} -gt 0 ] || steps=(apt venv build)
 mkdir -p "$ROOT/.build"
@@ -79,6 +114,8 @@ for s in "${steps[@]}"; do
     venv) step_venv ;;
     build) step_build ;;
     bench-deps) step_bench_deps ;;
+    test-deps) step_test_deps ;;
+    install) step_install ;;
     *) echo "setup: unknown step $s"; exit 2 ;;
   esac
 done

@@ -193,8 +193,10 @@ class Schema(object):
                 return given
             given = {k: v for k, v in given.items() if k in self.by_name}
         flat = flatten(given or {})
-        for k in flat:
-            if k not in self.by_name:
+        for k, v in list(flat.items()):
+            if v == {} and any(n.startswith(k + '/') for n in self.by_name):
+                del flat[k]                 # an empty section (quadrotor: {}): nothing given
+            elif k not in self.by_name:
                 raise ConfigError('~%s%s is not a parameter of %s (known: %s)'
                                   % (prefix, k, self.name, ', '.join(sorted(self.by_name))))
         out = {}

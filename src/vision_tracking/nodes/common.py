@@ -43,7 +43,8 @@ def quiet_at_shutdown(callback):
         try:
             callback(arg)
         except (rospy.ROSException, ValueError):
-            if not rospy.is_shutdown():
+            # is_shutdown() turns true only after the shutdown hooks closed the topics
+            if not (rospy.is_shutdown() or rospy.core.is_shutdown_requested()):
                 raise
     return wrapped
 

@@ -13,7 +13,7 @@ Publishes (relative to each vehicle's namespace ``<ns>``; see the README for the
        (and world -> map, identity, with ~tracker_tf = ground_truth).
 Subscribes: <ns>/cmd_vel (geometry_msgs/Twist, yaw-aligned frame).
 
-Params: see config/sim.yaml (every one documented there) and the README.
+Params: SCHEMA below (the README's table is made from it); values in config/sim.yaml.
 """
 import sys
 import threading
@@ -27,21 +27,34 @@ from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import Image
 
 from vision_tracking import conversions as conv
-from vision_tracking.config import ConfigError, non_negative, one_of, positive
+from vision_tracking import params as P
+from vision_tracking.config import ConfigError
+from vision_tracking.sim import simulator
 from vision_tracking.sim.messages import Publishers
 from vision_tracking.sim.simulator import ROLES, SimConfig, Simulator
+
+SCHEMA = P.Schema('sim_bridge', [
+    P.nonneg('max_rtf', 0.0, 'cap on the real-time factor (0: as fast as possible)', '-'),
+    P.nonneg('duration', 0.0, 'sim time after which the node exits (0: never)', 's'),
+    P.pos('clock_rate', 50.0, 'rate of /clock (each message is a write to every node)', 'Hz'),
+    P.items('wait_for', [], "topics ('topic' or 'topic:n') whose nodes must be up before the "
+            "clock starts (n live connections for the sim's own topics, /tf_static included)"),
+    P.nonneg('wait_timeout', 60.0, 'wall time to wait for them at most', 's'),
+    P.choice('tracker_tf', 'none', ('none', 'ground_truth'), 'ground_truth: publish world -> '
+             '<tracker>/base_link from ground truth, and world -> map'),
+] + simulator.SCHEMA.prefixed(''))
 
 class SimBridge(object):
     """The node: owns the Simulator, its publishers and the cmd_vel subscribers."""
 
     def __init__(self, params):
-        self.max_rtf = non_negative('~max_rtf', params.get('max_rtf', 0.0))
-        self.duration = non_negative('~duration', params.get('duration', 0.0))
-        self.clock_rate = positive('~clock_rate', params.get('clock_rate', 50.0))
-        self.wait_for = self._parse_wait_for(params.get('wait_for', []))
-        self.wait_timeout = non_negative('~wait_timeout', params.get('wait_timeout', 60.0))
-        tracker_tf = one_of('~tracker_tf', params.get('tracker_tf', 'none'),
-                            ('none', 'ground_truth'))
+        params = SCHEMA.resolve(params)
+        self.max_rtf = params.max_rtf
+        self.duration = params.duration
+        self.clock_rate = params.clock_rate
+        self.wait_for = self._parse_wait_for(params.wait_for)
+        self.wait_timeout = params.wait_timeout
+        tracker_tf = params.tracker_tf
         self.cfg = SimConfig(params)
         self.sim = Simulator(self.cfg, warn=lambda text: rospy.logwarn_throttle(
             1.0, 'sim_bridge: ' + text))

@@ -15,61 +15,55 @@ import math
 
 import numpy as np
 
-from vision_tracking.config import ConfigError, positive, non_negative
+from vision_tracking import params as P
 from vision_tracking.geometry import quat_to_matrix, rpy_to_quat
 from vision_tracking.sim.raster import box_mesh, merge_meshes, prism_mesh
 
 GRAVITY = 9.81
 
-DEFAULT_PARAMS = {
-    'mass': 1.477,                   # kg
-    'inertia': [0.01152, 0.01152, 0.0218],   # kg m^2
-    'arm_length': 0.275,             # m, centre to rotor axis
-    'rotor_radius': 0.12,            # m (0.8 m tip to tip with the arms)
-    'collision_size': [0.79, 0.79, 0.16],    # m
-    'drag_xy': 0.12,                 # N / (m/s)^2
-    'drag_z': 0.1,                   # N / (m/s)^2
-    'max_vel_xy': 10.0,              # m/s, |v_xy| limit of cmd_vel (hector)
-    'max_vel_z': 5.0,                # m/s
-    'max_yaw_rate': 3.0,             # rad/s
-    'absurd_vel': 100.0,             # m/s or rad/s; a command beyond it is rejected
-    'max_tilt': 0.7854,              # rad (45 deg)
-    'max_thrust': 30.0,              # N
-    'vel_kp_xy': 3.0,                # 1/s
-    'vel_ki_xy': 0.3,                # 1/s^2
-    'vel_kp_z': 5.0,                 # 1/s
-    'vel_ki_z': 2.0,                 # 1/s^2
-    'hold_kp': 1.5,                  # 1/s, position hold gain (after a timeout)
-    'hold_max_vel': 1.0,             # m/s
-    'yaw_kp': 4.0,                   # 1/s
-    'att_wn': 22.0,                  # rad/s, attitude loop natural frequency
-    'att_zeta': 0.9,
-    'cmd_timeout': 0.5,              # s
-    'body_color': [0.12, 0.12, 0.14],
-    'rotor_color': [0.22, 0.22, 0.25],
-}
+def _pos_vector(name, default, doc, unit, lo=0.0, above=True):
+    return P.Param(name, 'vector', list(default), doc, unit, lo=lo, above=above,
+                   length=len(default))
+
+
+SCHEMA = P.Schema('quadrotor', [
+    P.pos('mass', 1.477, 'mass', 'kg'),
+    _pos_vector('inertia', [0.01152, 0.01152, 0.0218], 'principal moments of inertia',
+                'kg m²'),
+    P.pos('arm_length', 0.275, 'centre to rotor axis', 'm'),
+    P.pos('rotor_radius', 0.12, 'rotor radius (0.8 m tip to tip with the arms)', 'm'),
+    _pos_vector('collision_size', [0.79, 0.79, 0.16], 'collision box', 'm'),
+    P.pos('drag_xy', 0.12, 'horizontal quadratic drag', 'N/(m/s)²'),
+    P.pos('drag_z', 0.1, 'vertical quadratic drag', 'N/(m/s)²'),
+    P.pos('max_vel_xy', 10.0, "|v_xy| limit of cmd_vel (hector's)", 'm/s'),
+    P.pos('max_vel_z', 5.0, 'vertical limit of cmd_vel', 'm/s'),
+    P.pos('max_yaw_rate', 3.0, 'yaw rate limit of cmd_vel', 'rad/s'),
+    P.pos('absurd_vel', 100.0, 'a command beyond this is rejected (m/s or rad/s)', '-'),
+    P.pos('max_tilt', 0.7854, 'tilt limit (45 deg)', 'rad'),
+    P.pos('max_thrust', 30.0, 'thrust limit', 'N'),
+    P.pos('vel_kp_xy', 3.0, 'horizontal velocity loop, proportional', '1/s'),
+    P.nonneg('vel_ki_xy', 0.3, 'horizontal velocity loop, integral', '1/s²'),
+    P.pos('vel_kp_z', 5.0, 'vertical velocity loop, proportional', '1/s'),
+    P.nonneg('vel_ki_z', 2.0, 'vertical velocity loop, integral', '1/s²'),
+    P.pos('hold_kp', 1.5, 'position hold gain (after a cmd_vel timeout)', '1/s'),
+    P.pos('hold_max_vel', 1.0, 'position hold speed limit', 'm/s'),
+    P.pos('yaw_kp', 4.0, 'yaw hold gain', '1/s'),
+    P.pos('att_wn', 22.0, 'attitude loop natural frequency', 'rad/s'),
+    P.pos('att_zeta', 0.9, 'attitude loop damping', '-'),
+    P.pos('cmd_timeout', 0.5, 'no cmd_vel for this long: hold the position', 's'),
+    _pos_vector('body_color', [0.12, 0.12, 0.14], 'RGB of the body', '-', above=False),
+    _pos_vector('rotor_color', [0.22, 0.22, 0.25], 'RGB of the rotors', '-', above=False),
+])
+
+DEFAULT_PARAMS = SCHEMA.defaults()
 
 
 def validate_params(params, prefix='~quadrotor/'):
-    """Merged, checked quadrotor params (dict); a bad value raises ConfigError naming it."""
-    out = dict(DEFAULT_PARAMS)
-    for k, v in (params or {}).items():
-        if k not in DEFAULT_PARAMS:
-            raise ConfigError('%s%s is not a quadrotor parameter (known: %s)'
-                              % (prefix, k, ', '.join(sorted(DEFAULT_PARAMS))))
-        out[k] = v
-    for k, v in out.items():
-        if isinstance(DEFAULT_PARAMS[k], list):
-            if not isinstance(v, (list, tuple)) or len(v) != len(DEFAULT_PARAMS[k]):
-                raise ConfigError('%s%s must be a list of %d numbers, got %r'
-                                  % (prefix, k, len(DEFAULT_PARAMS[k]), v))
-            out[k] = [positive(prefix + k, x) if 'color' not in k
-                      else non_negative(prefix + k, x) for x in v]
-        elif k in ('vel_ki_xy', 'vel_ki_z'):
-            out[k] = non_negative(prefix + k, v)
-        else:
-            out[k] = positive(prefix + k, v)
-    return out
+    """Merged, checked quadrotor params (a Params, lists for the vectors); a bad value
+    raises ConfigError naming it."""
+    p = SCHEMA.resolve(params, prefix[1:] if prefix.startswith('~') else prefix)
+    return P.Params({k: list(v) if isinstance(v, tuple) else v for k, v in p.items()},
+                    p.prefix)
 
 
 def _cross(a, b):

@@ -6,15 +6,14 @@ ROS bridge node turns them into hector_quadrotor's topics. Time is simulated tim
 integer nanoseconds since the start.
 """
 import collections
-import copy
 import math
 import time
 
 import numpy as np
 
-from vision_tracking.config import (ConfigError, existing_file, in_range, non_negative,
-                                    one_of, positive, vector)
 from vision_tracking import constants
+from vision_tracking import params as P
+from vision_tracking.config import ConfigError, existing_file
 from vision_tracking.geometry import Transform, matrix_to_quat, rpy_to_matrix
 from vision_tracking.resources import data_path
 from vision_tracking.sim import quadrotor as quad
@@ -29,29 +28,64 @@ RENDERERS = ('raster', 'tiny', 'egl')
 ENCODINGS = ('rgb8', 'mono8')
 
 
-DEFAULTS = {
-    'physics_rate': 400.0,        # Hz
-    'seed': 0,
-    'renderer': 'raster',         # raster (fast, exact flat shading) | tiny | egl (PyBullet)
-    'world_file': '',               # '': the package's config/worlds/indoor.yaml
-    'gui': False,
-    'tracker': {'ns': 'tracker', 'spawn': list(constants.PAPER_START),
-                'sensors': list(SENSORS)},
-    'target': {'ns': 'target', 'spawn': list(constants.TARGET_START), 'sensors': []},
-    'camera': {'rate': 20.0, 'width': 640, 'height': 480, 'hfov_deg': 100.0,
-               'encoding': 'rgb8', 'xyz': [0.4, 0.0, 0.0]},
-    'lidar': {'rate': 40.0, 'beams': 1081, 'angle_min_deg': -135.0, 'angle_max_deg': 135.0,
-              'range_min': 0.1, 'range_max': 30.0, 'noise': 0.005,
-              'xyz': [0.0, 0.0, -0.097], 'rpy': [math.pi, 0.0, 0.0], 'threads': 2},
-    'baro': {'rate': 10.0, 'noise': 0.1, 'bias_sigma': 1.0, 'drift_sigma': 0.05,
-             'drift_tau': 300.0},
-    'sonar': {'rate': 10.0, 'range_min': 0.03, 'range_max': 3.0, 'noise': 0.005,
-              'fov': 0.35, 'xyz': [-0.1, 0.0, -0.07]},
-    'imu': {'rate': 100.0, 'accel_noise': [0.35, 0.35, 0.3], 'gyro_noise': [0.05, 0.05, 0.015],
-            'orientation_noise': 0.002},
-    'ground_truth': {'rate': 100.0},
-    'quadrotor': {},
-}
+def _vec(name, default, doc, unit='', lo=None, above=False):
+    return P.Param(name, 'vector', list(default), doc, unit, lo=lo, above=above,
+                   length=len(default))
+
+
+SCHEMA = P.Schema('simulator', [
+    P.num('physics_rate', 400.0, 'fixed physics step; 400 divides every sensor rate', 'Hz',
+          lo=240.0),
+    P.integer('seed', 0, unit='-', doc='seeds every simulated noise source'),
+    P.choice('renderer', 'raster', RENDERERS, "the camera: raster (our flat-shaded "
+             "rasterizer, ~4 ms a frame) | tiny | egl (PyBullet's)"),
+    P.text('world_file', '', "the world ('': the package's config/worlds/indoor.yaml)"),
+    P.flag('gui', False, "PyBullet's window"),
+    P.text('tracker/ns', 'tracker', "the tracker's namespace"),
+    P.vector('tracker/spawn', constants.PAPER_START, 4, "x, y, z, yaw at the start (the "
+             "paper's)", 'm, rad'),
+    P.items('tracker/sensors', SENSORS, 'its sensors: a subset of ' + ', '.join(SENSORS)),
+    P.text('target/ns', 'target', "the target's namespace"),
+    P.vector('target/spawn', constants.TARGET_START, 4, 'x, y, z, yaw at the start', 'm, rad'),
+    P.items('target/sensors', [], 'its sensors'),
+    P.pos('camera/rate', 20.0, 'downward camera rate', 'Hz'),
+    P.integer('camera/width', 640, lo=1, unit='px', doc='image width'),
+    P.integer('camera/height', 480, lo=1, unit='px', doc='image height'),
+    P.num('camera/hfov_deg', 100.0, 'horizontal field of view; fx = (width/2) / tan(hfov/2)',
+          'deg', 1.0, 170.0),
+    P.choice('camera/encoding', 'rgb8', ENCODINGS, 'image encoding'),
+    P.vector('camera/xyz', [0.4, 0.0, 0.0], 3, "mount in base_link (hector's); looks "
+             'straight down', 'm'),
+    P.pos('lidar/rate', 40.0, 'lidar rate (Hokuyo UTM-30LX)', 'Hz'),
+    P.integer('lidar/beams', 1081, lo=2, unit='-', doc='beams per scan'),
+    P.num('lidar/angle_min_deg', -135.0, 'first beam', 'deg', -180.0, 180.0),
+    P.num('lidar/angle_max_deg', 135.0, 'last beam', 'deg', -180.0, 180.0),
+    P.pos('lidar/range_min', 0.1, 'closer returns are -inf (REP-117)', 'm'),
+    P.pos('lidar/range_max', 30.0, 'no return is +inf', 'm'),
+    P.nonneg('lidar/noise', 0.005, 'Gaussian range noise sigma', 'm'),
+    P.vector('lidar/xyz', [0.0, 0.0, -0.097], 3, 'mount in base_link', 'm'),
+    P.vector('lidar/rpy', [math.pi, 0.0, 0.0], 3, "mount rotation (upside down, as in "
+             "hector's model)", 'rad'),
+    P.integer('lidar/threads', 2, lo=0, unit='-', doc='Bullet ray-test threads (0: Bullet '
+              'decides)'),
+    P.pos('baro/rate', 10.0, 'pressure_height rate (z + bias + drift + noise)', 'Hz'),
+    P.nonneg('baro/noise', 0.1, 'white noise sigma', 'm'),
+    P.nonneg('baro/bias_sigma', 1.0, 'sigma of the per-run bias', 'm'),
+    P.nonneg('baro/drift_sigma', 0.05, 'Gauss-Markov drift sigma', 'm'),
+    P.pos('baro/drift_tau', 300.0, 'drift correlation time', 's'),
+    P.pos('sonar/rate', 10.0, 'sonar_height rate', 'Hz'),
+    P.pos('sonar/range_min', 0.03, 'shortest range', 'm'),
+    P.pos('sonar/range_max', 3.0, 'longest range', 'm'),
+    P.nonneg('sonar/noise', 0.005, 'range noise sigma', 'm'),
+    P.pos('sonar/fov', 0.35, 'field of view (reported only)', 'rad'),
+    P.vector('sonar/xyz', [-0.1, 0.0, -0.07], 3, 'mount in base_link (x axis down)', 'm'),
+    P.pos('imu/rate', 100.0, 'raw_imu rate', 'Hz'),
+    _vec('imu/accel_noise', [0.35, 0.35, 0.3], 'accelerometer sigma per axis', 'm/s²', 0.0),
+    _vec('imu/gyro_noise', [0.05, 0.05, 0.015], 'gyro sigma per axis', 'rad/s', 0.0),
+    P.nonneg('imu/orientation_noise', 0.002, 'orientation sigma per axis', 'rad'),
+    P.pos('ground_truth/rate', 100.0, 'ground_truth/state and ground-truth tf rate', 'Hz'),
+] + quad.SCHEMA.prefixed('quadrotor/'))
+
 
 Reading = collections.namedtuple('Reading', 'role sensor stamp_ns data')
 """One sensor reading: role ('tracker'|'target'), sensor name, sim time (ns), data."""
@@ -63,107 +97,60 @@ ImuReading = collections.namedtuple('ImuReading', 'quat gyro accel')
 """IMU: quat (x, y, z, w) world->body, gyro (3,) rad/s and accel (3,) m/s^2 in body."""
 
 
-def _merge(base, over, path=''):
-    out = copy.deepcopy(base)
-    for k, v in (over or {}).items():
-        if isinstance(out.get(k), dict) and isinstance(v, dict) and k != 'quadrotor':
-            out[k] = _merge(out[k], v, path + k + '/')
-        else:
-            out[k] = v
-    return out
-
-
 class SimConfig(object):
-    """Checked simulator parameters; see DEFAULTS. ``params`` (dict) overrides them.
-
-    A bad value raises ConfigError naming the ``~param``.
+    """Checked simulator parameters (:data:`SCHEMA`); ``params`` (dict, nested or flat, or
+    a Params) overrides the defaults. A bad value raises ConfigError naming the ``~param``.
     """
 
     def __init__(self, params=None):
-        known = set(DEFAULTS) | {'max_rtf', 'duration', 'tracker_tf', 'clock_rate', 'wait_for',
-                                 'wait_timeout'}
-        for k in (params or {}):
-            if k not in known:
-                raise ConfigError('~%s is not a simulator parameter (known: %s)'
-                                  % (k, ', '.join(sorted(known))))
-        d = _merge(DEFAULTS, {k: v for k, v in (params or {}).items()
-                              if k in DEFAULTS})
+        d = SCHEMA.resolve(params)
         self.raw = d
-        self.physics_rate = positive('~physics_rate', d['physics_rate'])
-        if self.physics_rate < 240.0:
-            raise ConfigError('~physics_rate must be >= 240 Hz, got %r' % d['physics_rate'])
-        try:
-            self.seed = int(d['seed'])
-        except (TypeError, ValueError):
-            raise ConfigError('~seed must be an integer, got %r' % d['seed'])
-        self.renderer = one_of('~renderer', d['renderer'], RENDERERS)
+        self.physics_rate = d['physics_rate']
+        self.seed = d['seed']
+        self.renderer = d['renderer']
         self.world_file = existing_file('~world_file', d['world_file'] or
                                         data_path('config', 'worlds', 'indoor.yaml'))
-        self.gui = bool(d['gui'])
+        self.gui = d['gui']
         self.roles = {}
         for role in ROLES:
-            r = d[role]
-            ns = r.get('ns', role)
-            if not isinstance(ns, str) or not ns.strip('/'):
+            ns = d[role + '/ns']
+            if not ns.strip('/'):
                 raise ConfigError('~%s/ns must be a non-empty name, got %r' % (role, ns))
-            spawn = vector('~%s/spawn' % role, r.get('spawn'), 4)
-            sensors = r.get('sensors', [])
-            if not isinstance(sensors, (list, tuple)):
-                raise ConfigError('~%s/sensors must be a list, got %r' % (role, sensors))
-            for s in sensors:
-                if s not in SENSORS:
+            sensors = d[role + '/sensors']
+            for x in sensors:
+                if x not in SENSORS:
                     raise ConfigError('~%s/sensors: unknown sensor %r (known: %s)'
-                                      % (role, s, ', '.join(SENSORS)))
-            self.roles[role] = {'ns': ns.strip('/'), 'spawn': spawn, 'sensors': list(sensors)}
-        c = d['camera']
-        self.camera_rate = positive('~camera/rate', c['rate'])
-        w = int(positive('~camera/width', c['width']))
-        h = int(positive('~camera/height', c['height']))
-        hfov = math.radians(in_range('~camera/hfov_deg', c['hfov_deg'], 1.0, 170.0))
-        self.camera = CameraModel(w, h, hfov)
-        self.camera_encoding = one_of('~camera/encoding', c['encoding'], ENCODINGS)
-        self.camera_mount = Transform(R_BASE_OPTICAL, vector('~camera/xyz', c['xyz'], 3))
-        lc = d['lidar']
-        self.lidar_rate = positive('~lidar/rate', lc['rate'])
-        beams = int(positive('~lidar/beams', lc['beams']))
-        if beams < 2:
-            raise ConfigError('~lidar/beams must be >= 2, got %r' % lc['beams'])
-        amin = in_range('~lidar/angle_min_deg', lc['angle_min_deg'], -180, 180)
-        amax = in_range('~lidar/angle_max_deg', lc['angle_max_deg'], -180, 180)
+                                      % (role, x, ', '.join(SENSORS)))
+            self.roles[role] = {'ns': ns.strip('/'), 'spawn': d[role + '/spawn'],
+                                'sensors': list(sensors)}
+        self.camera_rate = d['camera/rate']
+        self.camera = CameraModel(d['camera/width'], d['camera/height'],
+                                  math.radians(d['camera/hfov_deg']))
+        self.camera_encoding = d['camera/encoding']
+        self.camera_mount = Transform(R_BASE_OPTICAL, d['camera/xyz'])
+        self.lidar_rate = d['lidar/rate']
+        amin, amax = d['lidar/angle_min_deg'], d['lidar/angle_max_deg']
         if amax <= amin:
             raise ConfigError('~lidar/angle_max_deg must be > ~lidar/angle_min_deg')
-        rmin = positive('~lidar/range_min', lc['range_min'])
-        rmax = positive('~lidar/range_max', lc['range_max'])
+        rmin, rmax = d['lidar/range_min'], d['lidar/range_max']
         if rmax <= rmin:
             raise ConfigError('~lidar/range_max must be > ~lidar/range_min')
-        self.lidar = LidarModel(beams, math.radians(amin), math.radians(amax), rmin, rmax,
-                                non_negative('~lidar/noise', lc['noise']),
-                                int(non_negative('~lidar/threads', lc['threads'])))
-        self.lidar_mount = Transform(rpy_to_matrix(*vector('~lidar/rpy', lc['rpy'], 3)),
-                                     vector('~lidar/xyz', lc['xyz'], 3))
-        b = d['baro']
-        self.baro_rate = positive('~baro/rate', b['rate'])
-        self.baro = {k: non_negative('~baro/' + k, b[k])
-                     for k in ('noise', 'bias_sigma', 'drift_sigma')}
-        self.baro['drift_tau'] = positive('~baro/drift_tau', b['drift_tau'])
-        s = d['sonar']
-        self.sonar_rate = positive('~sonar/rate', s['rate'])
-        self.sonar = SonarModel(positive('~sonar/range_min', s['range_min']),
-                                positive('~sonar/range_max', s['range_max']),
-                                non_negative('~sonar/noise', s['noise']),
-                                positive('~sonar/fov', s['fov']))
+        self.lidar = LidarModel(d['lidar/beams'], math.radians(amin), math.radians(amax),
+                                rmin, rmax, d['lidar/noise'], d['lidar/threads'])
+        self.lidar_mount = Transform(rpy_to_matrix(*d['lidar/rpy']), d['lidar/xyz'])
+        self.baro_rate = d['baro/rate']
+        self.baro = {k: d['baro/' + k] for k in ('noise', 'bias_sigma', 'drift_sigma',
+                                                  'drift_tau')}
+        self.sonar_rate = d['sonar/rate']
+        self.sonar = SonarModel(d['sonar/range_min'], d['sonar/range_max'], d['sonar/noise'],
+                                d['sonar/fov'])
         # sonar frame: x axis pointing down
-        self.sonar_mount = Transform(rpy_to_matrix(0, math.pi / 2, 0),
-                                     vector('~sonar/xyz', s['xyz'], 3))
-        im = d['imu']
-        self.imu_rate = positive('~imu/rate', im['rate'])
-        self.imu = ImuModel([non_negative('~imu/accel_noise', x)
-                             for x in vector('~imu/accel_noise', im['accel_noise'], 3)],
-                            [non_negative('~imu/gyro_noise', x)
-                             for x in vector('~imu/gyro_noise', im['gyro_noise'], 3)],
-                            non_negative('~imu/orientation_noise', im['orientation_noise']))
-        self.gt_rate = positive('~ground_truth/rate', d['ground_truth']['rate'])
-        self.quad_params = quad.validate_params(d['quadrotor'])
+        self.sonar_mount = Transform(rpy_to_matrix(0, math.pi / 2, 0), d['sonar/xyz'])
+        self.imu_rate = d['imu/rate']
+        self.imu = ImuModel(list(d['imu/accel_noise']), list(d['imu/gyro_noise']),
+                            d['imu/orientation_noise'])
+        self.gt_rate = d['ground_truth/rate']
+        self.quad_params = quad.validate_params(d.section('quadrotor/'))
         self.world = load_world(self.world_file, param='~world_file')
 
     def rate(self, sensor):

@@ -1,0 +1,33 @@
+"""Every node's parameter schema, by node name, and where its values live in config/.
+
+The README's parameter tables are made from these (``tools/readme_params.py``); a test
+checks that the README and config/*.yaml agree with them.
+"""
+from vision_tracking.control import driver
+from vision_tracking.nodes import (evaluator, ground_truth_path, scan_matcher, sim_bridge,
+                                   target_localizer, trajectory_follower)
+from vision_tracking.perception import detector
+
+NODES = {
+    'sim_bridge': sim_bridge.SCHEMA,
+    'target_detector': detector.SCHEMA,
+    'target_localizer': target_localizer.SCHEMA,
+    'target_driver': driver.SCHEMA,
+    'scan_matcher': scan_matcher.SCHEMA,
+    'trajectory_follower': trajectory_follower.SCHEMA,
+    'evaluator': evaluator.SCHEMA,
+    'ground_truth_path': ground_truth_path.SCHEMA,
+}
+
+CONFIGS = {
+    # file in config/: None = the whole file is one node's ~params, else {section: node}
+    'sim.yaml': 'sim_bridge',
+    'localization.yaml': 'scan_matcher',
+    'target.yaml': 'target_driver',
+    'paper.yaml': {'target_detector': 'target_detector',
+                   'target_localizer': 'target_localizer',
+                   'trajectory_follower': 'trajectory_follower'},
+    'live.yaml': {'target_detector': 'target_detector',
+                  'target_localizer': 'target_localizer',
+                  'trajectory_follower': 'trajectory_follower'},
+}

@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# catkin_lint -W2 --strict on a copy of the package's files (git's view of this checkout)
+# in a folder named vision_tracking (the checkout's folder name need not be the package's).
+# Exits 1 on any problem. Ignored, and why (README, Tests):
+#   uninstalled_script  env.sh, tools/*.sh and .ci/run are the checkout's development
+#                       tools, not programs of the installed package
+set -euo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$ROOT"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+mkdir "$tmp/vision_tracking"
+git ls-files -co --exclude-standard -z | xargs -0 cp --parents -t "$tmp/vision_tracking"
+out=$(./env.sh catkin_lint -W2 --strict --ignore uninstalled_script \
+      "$tmp/vision_tracking" 2>&1) || { echo "$out"; echo "lint: catkin_lint failed"; exit 1; }
+echo "$out" | grep -v 'rosdep' || true
+echo "lint: catkin_lint -W2 clean"

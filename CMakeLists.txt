@@ -29,9 +29,10 @@ install(DIRECTORY config launch rviz
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   find_package(roslaunch REQUIRED)
-  foreach(launch_file sim perception target localization demo view_bag)
+  foreach(launch_file sim perception target localization demo)
     roslaunch_add_file_check(launch/${launch_file}.launch USE_TEST_DEPENDENCIES)
   endforeach()
+  roslaunch_add_file_check(launch/view_bag.launch USE_TEST_DEPENDENCIES bag:=run.bag)
   # pytest (Debian's catkin has no catkin_add_pytests): unit tests without a master, and
   # node tests that start their own; results in the catkin test results like the rest
   foreach(suite unit node)

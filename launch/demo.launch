@@ -19,6 +19,8 @@
   <arg name="max_duration" default="400" doc="s of sim time after which the run is cut"/>
   <arg name="repeats" default="1" doc="laps of the target's path"/>
   <arg name="evaluator_required" default="true" doc="end the launch when the run is evaluated"/>
+  <arg name="ground_truth_listeners" default="0"
+       doc="more subscribers of both ground truths (a test) that the clock waits for"/>
   <arg name="config" default="$(eval find('vision_tracking') + ('/config/paper.yaml' if arg('mode') == 'paper' else '/config/live.yaml'))"/>
 
   <include file="$(find vision_tracking)/launch/sim.launch">
@@ -33,7 +35,7 @@
     <!-- every node up before the clock starts: none misses the target's start, and the
          scan matcher has its IMU (levelling) and barometer from the first scan, and the
          tf listeners (scan matcher, target localizer) have the sensor frames -->
-    <arg name="wait_for" value="$(eval '[tracker/cmd_vel, target/cmd_vel, tracker/scan:%d, tracker/downward_cam/camera/image:%d, tracker/downward_cam/camera/camera_info:%d, target/ground_truth/state:%d, tracker/ground_truth/state:%d, tracker/raw_imu:%d, tracker/pressure_height:%d, /tf_static:%d]' % ((2, 2, 2, 4, 3, 2, 2, 3) if arg('record') else (1, 1, 1, 3, 2, 1, 1, 2)))"/>
+    <arg name="wait_for" value="$(eval '[tracker/cmd_vel, target/cmd_vel, tracker/scan:%d, tracker/downward_cam/camera/image:%d, tracker/downward_cam/camera/camera_info:%d, target/ground_truth/state:%d, tracker/ground_truth/state:%d, tracker/raw_imu:%d, tracker/pressure_height:%d, /tf_static:%d]' % ((2, 2, 2, 4 + int(arg('ground_truth_listeners')), 3 + int(arg('ground_truth_listeners')), 2, 2, 3) if arg('record') else (1, 1, 1, 3 + int(arg('ground_truth_listeners')), 2 + int(arg('ground_truth_listeners')), 1, 1, 2)))"/>
   </include>
   <include file="$(find vision_tracking)/launch/localization.launch">
     <arg name="x" value="$(arg tracker_x)"/>

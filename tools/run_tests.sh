@@ -1,21 +1,50 @@
 #!/usr/bin/env bash
-# Every test: pytest (unit tests without a master, node tests with a private master),
-# then each rostest. Ends with one line "tests: N passed, N failed".
+# Every test: the package lint and launch-file checks, pytest (unit tests without a master,
+# node tests with a private master), then each rostest. Ends with one line
+# "tests: N passed, N failed, N skipped". A skipped test fails the run (nothing here is
+# optional on a machine that `make build` set up) unless VT_ALLOW_SKIPS=1.
 set -uo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
-passed=0; failed=0; status=0
+passed=0; failed=0; skipped=0; status=0
 log=$(mktemp -d)
+trap 'rm -rf "$log"' EXIT
+
+check() {   # check NAME CMD...: one test that passes when CMD exits 0
+  local name=$1; shift
+  if "$@" > "$log/check.txt" 2>&1; then
+    passed=$((passed + 1)); echo "  ok    $name"
+  else
+    failed=$((failed + 1)); status=1; echo "  FAIL  $name"; tail -20 "$log/check.txt"
+  fi
+}
+
+echo "== lint and launch files"
+check "catkin_lint -W2" tools/lint.sh
+for f in launch/*.launch; do
+  args=(); [ "$(basename "$f")" = view_bag.launch ] && args=(bag:=run.bag)
+  check "roslaunch-check $f" ./env.sh python /usr/share/roslaunch/scripts/roslaunch-check \
+    -o "$log/check_$(basename "$f").xml" "$f" "${args[@]}"
+done
 
 echo "== pytest"
-./env.sh python -m pytest -q -rfE 2>&1 | tee "$log/pytest.txt"
+./env.sh python -m pytest -q -rfEs --junitxml="$log/pytest.xml" 2>&1 | tee "$log/pytest.txt"
 rc=${PIPESTATUS[0]}
-line=$(grep -E '[0-9]+ (passed|failed)' "$log/pytest.txt" | tail -1)
-p=$(sed -nE 's/.* ([0-9]+) passed.*/\1/p; s/^([0-9]+) passed.*/\1/p' <<<"$line" | head -1)
-f=$(sed -nE 's/.* ([0-9]+) failed.*/\1/p; s/^([0-9]+) failed.*/\1/p' <<<"$line" | head -1)
-e=$(sed -nE 's/.* ([0-9]+) errors?.*/\1/p' <<<"$line" | head -1)
-passed=$((passed + ${p:-0})); failed=$((failed + ${f:-0} + ${e:-0}))
-if [ "$rc" -ne 0 ]; then status=1; [ -z "$line" ] && failed=$((failed + 1)); fi
+if [ -f "$log/pytest.xml" ]; then
+  read -r n f e s < <(/usr/bin/python3 - "$log/pytest.xml" <<'PY'
+import sys, xml.etree.ElementTree as ET
+r = ET.parse(sys.argv[1]).getroot()
+suites = [r] if r.tag == 'testsuite' else list(r)
+tot = [sum(int(x.get(k, 0)) for x in suites) for k in ('tests', 'failures', 'errors', 'skipped')]
+print(*tot)
+PY
+)
+  passed=$((passed + n - f - e - s)); failed=$((failed + f + e)); skipped=$((skipped + s))
+  [ "$n" -eq 0 ] && { failed=$((failed + 1)); echo "pytest ran no test"; }
+else
+  failed=$((failed + 1)); echo "pytest wrote no results"
+fi
+[ "$rc" -ne 0 ] && status=1
 
 for t in test/rostest/*.test; do
   name=$(basename "$t")
@@ -34,6 +63,9 @@ for t in test/rostest/*.test; do
   fi
   passed=$((passed + n - (n < bad ? n : bad))); failed=$((failed + bad))
 done
-rm -rf "$log"
-echo "tests: $passed passed, $failed failed"
+if [ "$skipped" -gt 0 ] && [ "${VT_ALLOW_SKIPS:-0}" != 1 ]; then
+  echo "tests: $skipped skipped (listed above): a skip is a failure here (VT_ALLOW_SKIPS=1 allows it)"
+  status=1
+fi
+echo "tests: $passed passed, $failed failed, $skipped skipped"
 exit $status

@@ -11,26 +11,55 @@ ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), '..', '..'))
 
 
 def free_port():
+    """A port that was free a moment ago: whoever binds it must retry if it is taken."""
     with socket.socket() as s:
         s.bind(('127.0.0.1', 0))
         return s.getsockname()[1]
 
 
+def wait_for(condition, timeout, step=0.05):
+    """Poll ``condition()`` until it is true or ``timeout`` s (wall) pass; its last value."""
+    deadline = time.time() + timeout
+    value = condition()
+    while not value and time.time() < deadline:
+        time.sleep(step)
+        value = condition()
+    return value
+
+
+def _start_master(env, port):
+    """rosmaster on ``port``: the process once it answers, or None (port taken, died)."""
+    proc = subprocess.Popen(['rosmaster', '--core', '-p', str(port)], env=env,
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    from xmlrpc.client import ServerProxy
+
+    def up():
+        if proc.poll() is not None:
+            return 'died'
+        try:
+            ServerProxy('http://127.0.0.1:%d' % port).getPid('/probe')
+            return 'up'
+        except OSError:
+            return None
+    if wait_for(up, 20, 0.1) == 'up':
+        return proc
+    proc.kill()
+    return None
+
+
 @pytest.fixture(scope='session')
 def master():
     """Environment (dict) whose ROS_MASTER_URI points at a fresh rosmaster (one per test
-    session: rospy can join only one master, once, per process)."""
-    port = free_port()
-    env = dict(os.environ, ROS_MASTER_URI='http://127.0.0.1:%d' % port)
-    proc = subprocess.Popen(['rosmaster', '--core', '-p', str(port)], env=env,
-                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    deadline = time.time() + 20
-    while time.time() < deadline:
-        try:
-            socket.create_connection(('127.0.0.1', port), timeout=0.5).close()
+    session: rospy can join only one master, once, per process). The master binds its
+    port itself; a port taken meanwhile is retried with another."""
+    for _ in range(5):
+        port = free_port()
+        env = dict(os.environ, ROS_MASTER_URI='http://127.0.0.1:%d' % port)
+        proc = _start_master(env, port)
+        if proc is not None:
             break
-        except OSError:
-            time.sleep(0.1)
+    else:
+        pytest.fail('no rosmaster could be started')
     old = os.environ.get('ROS_MASTER_URI')
     os.environ['ROS_MASTER_URI'] = env['ROS_MASTER_URI']
     yield env

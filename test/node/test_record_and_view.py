@@ -15,11 +15,29 @@ from conftest import ROOT, free_port
 
 
 def _roslaunch(args, env, timeout):
-    port = free_port()
-    e = dict(env, ROS_MASTER_URI='http://127.0.0.1:%d' % port)
-    return subprocess.run(['roslaunch', '-p', str(port), 'vision_tracking'] + args, env=e,
-                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                          timeout=timeout)
+    """roslaunch on a free port (its master binds it: retried when it was taken)."""
+    for _ in range(3):
+        port = free_port()
+        e = dict(env, ROS_MASTER_URI='http://127.0.0.1:%d' % port)
+        proc = subprocess.run(['roslaunch', '-p', str(port), 'vision_tracking'] + args, env=e,
+                              stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                              timeout=timeout)
+        if 'Address already in use' not in proc.stdout:
+            return proc
+    return proc
+
+
+def _xvfb():
+    """(process, ':N') of an Xvfb that picked a free display itself (-displayfd)."""
+    r, w = os.pipe()
+    proc = subprocess.Popen(['Xvfb', '-displayfd', str(w), '-screen', '0', '1280x900x24',
+                             '+extension', 'GLX', '-nolisten', 'tcp'], pass_fds=(w,),
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    os.close(w)
+    with os.fdopen(r) as f:
+        number = f.readline().strip()
+    assert number, 'Xvfb did not start'
+    return proc, ':' + number
 
 
 @pytest.fixture(scope='module')
@@ -37,19 +55,16 @@ def _colour_pixels(rgb, colour, tol=60):
     return d < tol
 
 
-@pytest.mark.skipif(shutil.which('Xvfb') is None, reason='needs Xvfb')
 def test_view_bag_shows_red_and_green_trajectories(bag, tmp_path):
+    # Xvfb comes with `make build` (tools/setup.sh): a missing one fails, not skips
+    assert shutil.which('Xvfb'), 'Xvfb is missing: run make build'
     sys.path.insert(0, os.path.join(ROOT, 'tools'))
     from screenshot import grab
-    disp = ':%d' % (100 + free_port() % 500)
-    xvfb = subprocess.Popen(['Xvfb', disp, '-screen', '0', '1280x900x24', '+extension', 'GLX',
-                             '-nolisten', 'tcp'], stdout=subprocess.DEVNULL,
-                            stderr=subprocess.DEVNULL)
+    xvfb, disp = _xvfb()
     port = free_port()
     env = dict(os.environ, DISPLAY=disp, ROS_MASTER_URI='http://127.0.0.1:%d' % port)
     view = None
     try:
-        time.sleep(2)
         view = subprocess.Popen(['roslaunch', '-p', str(port), 'vision_tracking',
                                  'view_bag.launch', 'bag:=%s' % bag, 'rate:=3'], env=env,
                                 stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)

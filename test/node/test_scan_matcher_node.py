@@ -1,15 +1,15 @@
 """scan_matcher never crashes on bad scans: NaN ranges, a range count that does not match
-the angles, time going backwards (a bag looping) give a warning (and a reset)."""
-import math
+the angles, time going backwards (a bag looping) give a warning (and a reset). Scans are
+sent in lockstep with the node's poses (no counting after sleeps); each test runs its own
+node."""
 import os
 import subprocess
 import sys
-import time
 
 import numpy as np
 import pytest
 
-from conftest import node_cmd
+from conftest import node_cmd, wait_for
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), '..', 'unit'))
 from scan_helpers import ANGLES, cast, room  # noqa: E402
@@ -27,7 +27,7 @@ def _run_matcher(master, ns):
         proc.communicate(timeout=10)
 
 
-@pytest.fixture(scope='module')
+@pytest.fixture
 def matcher(master, ros_node):
     yield from _run_matcher(master, '/sm_test')
 
@@ -59,31 +59,32 @@ def test_bad_scans_warn_and_reset_never_crash(matcher):
                            lambda m: poses.append((m.header.stamp.to_sec(), m.pose.position.x)),
                            queue_size=100)
     pub = rospy.Publisher('/sm_test/scan', LaserScan, queue_size=100)
-    deadline = time.time() + 30
-    while (pub.get_num_connections() == 0 or sub.get_num_connections() == 0) \
-            and time.time() < deadline:
-        time.sleep(0.1)
+    assert wait_for(lambda: pub.get_num_connections() > 0 and sub.get_num_connections() > 0,
+                    30)
+
+    def answered(stamp):
+        return [p for p in poses if abs(p[0] - stamp) < 1e-6]
+
+    def send(ranges, stamp, answer=True):
+        pub.publish(_scan(ranges, stamp))
+        if answer:
+            assert wait_for(lambda: answered(stamp), 10), 'no pose for the scan at %s' % stamp
+    # the scan matcher needs the laser's tf first: resend the first scan until it answers
     t = 100.0
-    for k in range(10):                          # moving +x at 0.4 m/s
-        pub.publish(_scan(cast((0.01 * k, 0, 0), room()), t + 0.025 * k))
-        time.sleep(0.05)
+    assert wait_for(lambda: poses or pub.publish(_scan(cast((0, 0, 0), room()), t)), 15, 0.3)
+    for k in range(1, 10):                       # moving +x at 0.4 m/s
+        send(cast((0.01 * k, 0, 0), room()), t + 0.025 * k)
     r = cast((0.1, 0, 0), room())
     r[::5] = np.nan                              # NaN ranges: ignored with a warning
-    pub.publish(_scan(r, t + 0.25))
-    time.sleep(0.05)
-    pub.publish(_scan(r[:900], t + 0.275))      # 900 ranges for 1081 angles: dropped
-    time.sleep(0.05)
-    pub.publish(_scan(cast((0.0, 0, 0), room()), t - 50.0))   # time went backwards: reset
-    time.sleep(0.3)
-    deadline = time.time() + 10
-    while len(poses) < 12 and time.time() < deadline:
-        time.sleep(0.05)
+    send(r, t + 0.25)
+    send(r[:900], t + 0.275, answer=False)       # 900 ranges for 1081 angles: dropped
+    send(cast((0.0, 0, 0), room()), t - 50.0)    # time went backwards: reset
     if matcher.poll() is not None:
         pytest.fail('scan_matcher died: ' + matcher.communicate(timeout=5)[0][-3000:])
-    assert len(poses) == 12                      # the mismatched scan produced nothing
-    assert abs(poses[9][1] - 0.09) < 0.005
-    assert abs(poses[10][1] - 0.10) < 0.005      # the NaN scan still matched
-    assert poses[11][0] == pytest.approx(t - 50.0) and abs(poses[11][1]) < 1e-6
+    assert not answered(t + 0.275)               # the mismatched scan produced nothing
+    assert abs(answered(t + 0.225)[0][1] - 0.09) < 0.005
+    assert abs(answered(t + 0.25)[0][1] - 0.10) < 0.005      # the NaN scan still matched
+    assert abs(answered(t - 50.0)[0][1]) < 1e-6  # reset: back at the initial pose
     matcher.terminate()
     out = matcher.communicate(timeout=10)[0]
     assert 'NaN ranges' in out and 'scan dropped' in out and 'time went backwards' in out, out
@@ -113,10 +114,8 @@ def test_a_scan_waits_for_the_imu_and_is_levelled_at_its_own_stamp(imu_matcher):
              m.pose.orientation.w]))[0])), queue_size=100)
     scan_pub = rospy.Publisher('/sm_imu/scan', LaserScan, queue_size=100)
     imu_pub = rospy.Publisher('/sm_imu/raw_imu', Imu, queue_size=100)
-    deadline = time.time() + 30
-    while (scan_pub.get_num_connections() == 0 or imu_pub.get_num_connections() == 0 or
-           sub.get_num_connections() == 0) and time.time() < deadline:
-        time.sleep(0.1)
+    assert wait_for(lambda: scan_pub.get_num_connections() > 0 and sub.get_num_connections() > 0
+                    and imu_pub.get_num_connections() > 0, 30)
 
     def imu(stamp, roll):
         m = Imu()
@@ -128,16 +127,21 @@ def test_a_scan_waits_for_the_imu_and_is_levelled_at_its_own_stamp(imu_matcher):
         imu_pub.publish(m)
 
     ranges = cast((0.0, 0, 0), room())
+
+    def scan(stamp):
+        m = _scan(ranges, stamp)
+        m.header.frame_id = 'sm_imu/laser0_frame'
+        scan_pub.publish(m)
+    # first a scan the IMU covers, resent until the node (its tf, its IMU) answers
+    assert wait_for(lambda: rolls or (imu(9.0, 0.0), imu(9.1, 0.0), scan(9.05)), 15, 0.3)
+
+    def at_10():
+        return [r for r in rolls if abs(r[0] - 10.0) < 1e-6]
     imu(9.99, 0.0)
-    time.sleep(0.3)
-    m = _scan(ranges, 10.0)
-    m.header.frame_id = 'sm_imu/laser0_frame'
-    scan_pub.publish(m)
-    time.sleep(0.5)
-    assert rolls == []                            # waiting: no IMU sample after 10.0 s yet
+    scan(10.0)
+    # waiting: no IMU sample after 10.0 s yet (half a second: what a wait looks like)
+    assert not wait_for(at_10, 0.5)
     imu(10.01, 0.02)
-    deadline = time.time() + 10
-    while not rolls and time.time() < deadline:
-        time.sleep(0.05)
-    assert len(rolls) == 1 and rolls[0][0] == pytest.approx(10.0)
-    assert rolls[0][1] == pytest.approx(0.01, abs=1e-4)    # halfway: interpolated
+    assert wait_for(at_10, 10)
+    assert len(at_10()) == 1
+    assert at_10()[0][1] == pytest.approx(0.01, abs=1e-4)  # halfway: interpolated

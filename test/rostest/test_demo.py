@@ -1,23 +1,102 @@
 #!/usr/bin/env python3
-"""rostest: a whole demo run (demo.launch) and its metrics against thresholds.
+"""rostest: a whole demo run (demo.launch), scored twice: by the evaluator's metrics, and
+by this test itself from the two ground truths (not trusting the evaluator).
 
 Params: ~max (dict metric -> upper bound), ~min (dict metric -> lower bound),
-        ~equal (list of [metric, other metric]), ~timeout (wall s)."""
+        ~equal (list of [metric, other metric]), ~timeout (wall s),
+        ~own_max, ~own_min (dicts of this test's own figures -> bounds):
+          live:  tracking_rmse (m, time-aligned tracker-target xy distance from
+                 ~grace s after the target starts to when it is done), tracked (share of
+                 that time within 0.25 m)
+          paper: coverage (share of the target's path, shifted by the start offset,
+                 within 0.1 m of the tracker's following path), far (m, RMS distance
+                 from the target's shifted path to the tracker's)
+        ~agree (m): the evaluator's tracking_rmse_m (live) or path_rmse_target_to_tracker_m
+                 (paper) within this of this test's own figure."""
+import bisect
 import json
+import threading
 import unittest
 
+import numpy as np
 import rospy
 import rostest
+from nav_msgs.msg import Odometry
+from std_msgs.msg import String
+
 from demo_metrics import wait_for_metrics
 
 
 class Demo(unittest.TestCase):
+
+    def setUp(self):
+        self.lock = threading.Lock()
+        self.gt = {'tracker': [], 'target': []}
+        self.windows = {'running': None, 'done': None, 'following': None, 'fdone': None}
+        self.subs = [
+            rospy.Subscriber('/tracker/ground_truth/state', Odometry, self.on_gt,
+                             callback_args='tracker', queue_size=1000),
+            rospy.Subscriber('/target/ground_truth/state', Odometry, self.on_gt,
+                             callback_args='target', queue_size=1000),
+            rospy.Subscriber('/target/target_driver/state', String, self.on_driver,
+                             queue_size=10),
+            rospy.Subscriber('/tracker/trajectory_follower/state', String, self.on_follower,
+                             queue_size=10)]
+
+    def on_gt(self, m, who):
+        p = m.pose.pose.position
+        with self.lock:
+            self.gt[who].append((m.header.stamp.to_sec(), p.x, p.y))
+
+    def _mark(self, key, value):
+        with self.lock:
+            if self.windows[key] is None:
+                self.windows[key] = value
+
+    def on_driver(self, m):
+        if m.data in ('running', 'done'):
+            self._mark(m.data, rospy.get_time())
+
+    def on_follower(self, m):
+        if m.data == 'following':
+            self._mark('following', rospy.get_time())
+        elif m.data == 'done':
+            self._mark('fdone', rospy.get_time())
+
+    def own_figures(self, mode):
+        with self.lock:
+            trk = np.array(self.gt['tracker'])
+            tgt = np.array(self.gt['target'])
+            w = dict(self.windows)
+        self.assertGreater(len(trk), 500, 'no ground truth heard')
+        self.assertIsNotNone(w['running'], 'the target never ran')
+        t_run, t_done = w['running'], w['done'] or tgt[-1, 0]
+        if mode == 'live':
+            t0 = t_run + rospy.get_param('~grace', 0.0)
+            sel = (trk[:, 0] >= t0) & (trk[:, 0] <= t_done)
+            ix = np.interp(trk[sel, 0], tgt[:, 0], tgt[:, 1])
+            iy = np.interp(trk[sel, 0], tgt[:, 0], tgt[:, 2])
+            d = np.hypot(trk[sel, 1] - ix, trk[sel, 2] - iy)
+            return {'tracking_rmse': float(np.sqrt(np.mean(d ** 2))),
+                    'tracked': float(np.mean(d < 0.25))}
+        # paper: the target's lap shifted by the start offset, against the tracker's path
+        # while it followed; nearest points (both paths are sampled at 100 Hz)
+        self.assertIsNotNone(w['following'], 'the tracker never followed')
+        i = bisect.bisect_left(list(tgt[:, 0]), t_run)
+        j = bisect.bisect_left(list(trk[:, 0]), t_run)
+        offset = trk[j, 1:3] - tgt[i, 1:3]
+        lap = tgt[(tgt[:, 0] >= t_run) & (tgt[:, 0] <= t_done), 1:3] + offset
+        flown = trk[(trk[:, 0] >= w['following']) &
+                    (trk[:, 0] <= (w['fdone'] or trk[-1, 0])), 1:3]
+        d = np.array([np.min(np.hypot(*(flown - p).T)) for p in lap[::5]])
+        return {'coverage': float(np.mean(d <= 0.1)), 'far': float(np.sqrt(np.mean(d ** 2)))}
 
     def test_metrics(self):
         m = wait_for_metrics(rospy.get_param('~timeout', 400.0))
         self.assertIsNotNone(m, 'no metrics from the evaluator')
         rospy.loginfo('demo metric: %s', json.dumps(m, sort_keys=True))
         self.assertTrue(m.get('completed'), 'the run did not finish')
+        self.assertTrue(m.get('success'), 'the evaluator says the run failed')
         for k, bound in rospy.get_param('~max', {}).items():
             self.assertIsNotNone(m.get(k), k)
             self.assertLessEqual(m[k], bound, '%s = %s > %s' % (k, m[k], bound))
@@ -26,6 +105,20 @@ class Demo(unittest.TestCase):
             self.assertGreaterEqual(m[k], bound, '%s = %s < %s' % (k, m[k], bound))
         for a, b in rospy.get_param('~equal', []):
             self.assertEqual(m[a], m[b], '%s != %s' % (a, b))
+        own = self.own_figures(m['mode'])
+        rospy.loginfo('demo own figures (from ground truth, by the test): %s',
+                      json.dumps(own, sort_keys=True))
+        for k, bound in rospy.get_param('~own_max', {}).items():
+            self.assertLessEqual(own[k], bound, 'own %s = %s > %s' % (k, own[k], bound))
+        for k, bound in rospy.get_param('~own_min', {}).items():
+            self.assertGreaterEqual(own[k], bound, 'own %s = %s < %s' % (k, own[k], bound))
+        agree = rospy.get_param('~agree', None)
+        if agree is not None:
+            key, mine = (('tracking_rmse_m', own['tracking_rmse']) if m['mode'] == 'live'
+                         else ('path_rmse_target_to_tracker_m', own['far']))
+            self.assertLess(abs(m[key] - mine), agree,
+                            'the evaluator (%s %.4f) and this test (%.4f) disagree'
+                            % (key, m[key], mine))
 
 
 if __name__ == '__main__':

@@ -106,11 +106,15 @@ class Localization(unittest.TestCase):
             yaw_err.append(math.degrees(math.atan2(math.sin(yaw - gt[i][4]),
                                                    math.cos(yaw - gt[i][4]))))
         ate = float(np.sqrt(np.mean(np.square(err))))
-        rospy.loginfo('localization metric: %d poses, ATE %.4f m, max %.4f m, final yaw '
-                      'error %.3f deg', len(err), ate, max(err), yaw_err[-1])
+        yaw_rms = float(np.sqrt(np.mean(np.square(yaw_err))))
+        rospy.loginfo('localization metric: %d poses, ATE %.4f m, max %.4f m, yaw RMS %.4f '
+                      'deg, final yaw error %.4f deg', len(err), ate, max(err), yaw_rms,
+                      yaw_err[-1])
         self.assertGreater(len(err), 200)
-        self.assertLessEqual(ate, rospy.get_param('~max_ate', 0.02))
-        self.assertLessEqual(abs(yaw_err[-1]), rospy.get_param('~max_yaw_error_deg', 1.0))
+        self.assertLessEqual(ate, rospy.get_param('~max_ate'))
+        self.assertLessEqual(max(err), rospy.get_param('~max_error'))
+        self.assertLessEqual(yaw_rms, rospy.get_param('~max_yaw_error_deg'))
+        self.assertLessEqual(abs(yaw_err[-1]), rospy.get_param('~max_yaw_error_deg'))
         with self.lock:
             self.assertTrue(all(ok for t, ok in self.ok if t <= t_flight_end))
         # climb above the wall tops: localization_ok must go false within 1 s
@@ -131,7 +135,7 @@ class Localization(unittest.TestCase):
         delay = false_at[0] - t_above
         rospy.loginfo('localization metric: localization_ok false %.3f s after the laser '
                       'passed the wall tops', delay)
-        self.assertLessEqual(delay, rospy.get_param('~max_fail_delay', 1.0))
+        self.assertLessEqual(delay, rospy.get_param('~max_fail_delay'))
 
 
 if __name__ == '__main__':

@@ -68,9 +68,10 @@ class Perception(unittest.TestCase):
                       'RMSE %.4f m, max %.4f m', len(dets), found, len(err), rmse,
                       max(err) if err else float('nan'))
         self.assertGreater(len(dets), 300)
-        self.assertGreaterEqual(found, rospy.get_param('~min_found', 0.95))
+        self.assertGreaterEqual(found, rospy.get_param('~min_found'))
         self.assertGreater(len(err), 0.9 * len(dets) * found)
-        self.assertLessEqual(rmse, rospy.get_param('~max_rmse', 0.05))
+        self.assertLessEqual(rmse, rospy.get_param('~max_rmse'))
+        self.assertLessEqual(max(err), rospy.get_param('~max_error'))
 
 
 if __name__ == '__main__':

@@ -23,6 +23,7 @@ TOPICS = ['/tracker/downward_cam/camera/image', '/tracker/downward_cam/camera/ca
 class Record(unittest.TestCase):
 
     def test_bag(self):
+        started = time.time()
         m = wait_for_metrics(rospy.get_param('~timeout', 400.0))
         self.assertIsNotNone(m, 'no metrics from the evaluator: the run did not end')
         # stop the recorder as a user would (Ctrl-C): it closes and indexes the bag
@@ -36,6 +37,8 @@ class Record(unittest.TestCase):
                 time.time() < deadline:
             time.sleep(0.2)
         self.assertTrue(os.path.exists(path), 'no bag at %s' % path)
+        # this run's bag, not one an earlier run left in the same place
+        self.assertGreater(os.path.getmtime(path), started, 'a stale bag at %s' % path)
         with rosbag.Bag(path) as b:
             info = b.get_type_and_topic_info().topics
             for t in TOPICS:

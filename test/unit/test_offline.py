@@ -60,7 +60,7 @@ def test_offline_from_a_folder(lap, tmp_path):
 
 
 def test_offline_from_a_bag(lap, tmp_path):
-    rosbag = pytest.importorskip('rosbag')
+    import rosbag           # Debian's python3-rosbag comes with make build: no skip
     import genpy
     from vision_tracking import conversions as conv
     path = str(tmp_path / 'run.bag')

@@ -123,8 +123,10 @@ def test_the_readme_layout_is_the_tree():
             continue
         shown = entry + '/' if os.path.isdir(os.path.join(src, entry)) else entry
         assert shown in named, '%s is not in the README layout' % shown
+    import glob
+    files = {os.path.basename(f) for top in ('src', 'tools', 'bench', 'scripts', 'test')
+             for f in glob.glob(os.path.join(ROOT, top, '**', '*'), recursive=True)}
+    files |= set(os.listdir(ROOT))
     for word in named:
         if word.endswith('.py') and '*' not in word:
-            hits = [d for d, _, fs in os.walk(ROOT) if word in fs and '.venv' not in d
-                    and '.build' not in d]
-            assert hits, '%s in the README layout does not exist' % word
+            assert word in files, '%s in the README layout does not exist' % word

@@ -14,12 +14,21 @@ def sim():
     s.close()
 
 
-def test_hover_holds_altitude_within_5cm_over_10s(sim):
-    z0 = sim.drones['tracker'].pos[2]
-    zs = []
-    run_for(sim, 10.0, lambda s, r: zs.append(s.drones['tracker'].pos[2]))
-    err = np.max(np.abs(np.array(zs) - z0))
-    assert err < 0.05, 'altitude wandered %.3f m' % err
+def test_hover_holds_its_position_after_a_kick(sim):
+    """Kicked at 0.5 m/s up and 0.3 m/s sideways with no command, the vehicle comes back
+    to where it was: within 2 cm from 3 s on (measured 1.0 cm in z, 0.6 cm in xy; with the
+    hold gain at 1e-6 it is 3.2 and 7.4 cm), and never more than 10 cm off (measured 7)."""
+    d = sim.drones['tracker']
+    p0 = d.pos.copy()
+    sim._p.resetBaseVelocity(d.body, [0.3, 0.0, 0.5], [0, 0, 0], physicsClientId=d.client)
+    rec = []
+    run_for(sim, 10.0, lambda s, r: rec.append((s.time, *(s.drones['tracker'].pos - p0))))
+    rec = np.array(rec)
+    late = rec[rec[:, 0] >= 3.0]
+    assert np.abs(rec[:, 1:]).max() > 0.03, 'the kick did not move it'
+    assert np.abs(late[:, 3]).max() < 0.02, 'altitude off by %.3f m' % np.abs(late[:, 3]).max()
+    assert np.hypot(late[:, 1], late[:, 2]).max() < 0.02
+    assert np.linalg.norm(rec[:, 1:], axis=1).max() < 0.10
 
 
 @pytest.mark.parametrize('cmd, axis', [((1.0, 0.0, 0.0), 0), ((0.0, -0.8, 0.0), 1),

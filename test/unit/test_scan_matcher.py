@@ -64,8 +64,9 @@ def test_all_inf_first_scan_is_a_failure():
 
 def test_corridor_is_degenerate():
     m = ScanMatcher(None, initial_pose=(0.0, 0.0, 0.0))
-    assert m.process(0.0, points(cast((0.0, 0.0, 0.0), corridor(), r_max=8.0))).ok is False \
-        or True    # the first scan only builds the map
+    # the first scan builds the map at the given pose: nothing to match yet, so it is ok
+    first = m.process(0.0, points(cast((0.0, 0.0, 0.0), corridor(), r_max=8.0)))
+    assert first.ok and first.keyframe and len(m.map) > 100
     r = m.process(0.025, points(cast((0.3, 0.05, 0.0), corridor(), r_max=8.0)))
     assert not r.ok and 'degenerate' in r.reason
     # the observable direction (across the corridor) is still tracked

@@ -5,12 +5,11 @@ checks that the README and config/*.yaml agree with them.
 """
 from vision_tracking.control import driver
 from vision_tracking.nodes import (evaluator, ground_truth_path, scan_matcher, sim_bridge,
-                                   target_localizer, trajectory_follower)
-from vision_tracking.perception import detector
+                                   target_detector, target_localizer, trajectory_follower)
 
 NODES = {
     'sim_bridge': sim_bridge.SCHEMA,
-    'target_detector': detector.SCHEMA,
+    'target_detector': target_detector.SCHEMA,
     'target_localizer': target_localizer.SCHEMA,
     'target_driver': driver.SCHEMA,
     'scan_matcher': scan_matcher.SCHEMA,

@@ -4,7 +4,7 @@ Subscribes: downward_cam/camera/image (sensor_msgs/Image: rgb8, bgr8 or mono8)
 Publishes:  target_detection (vision_tracking/TargetDetection), the image's stamp and frame
             ~debug_image (sensor_msgs/Image rgb8): the image with a red cross on the
             target (the paper's Fig. 4), rendered only while someone subscribes
-Params: vision_tracking.perception.detector.SCHEMA (the README's table is made from it);
+Params: SCHEMA below (the README's table is made from it);
 values in config/paper.yaml and config/live.yaml, section target_detector.
 A malformed image (other encoding, size not matching the data, empty) is logged
 (throttled) and dropped; no target gives found = false.
@@ -13,16 +13,25 @@ import rospy
 from sensor_msgs.msg import Image
 
 from vision_tracking import conversions as conv
+from vision_tracking import params as P
 from vision_tracking.msg import TargetDetection
-from vision_tracking.nodes.common import node_params, quiet_at_shutdown, start
-from vision_tracking.perception.detector import (SCHEMA, TargetDetector, draw_cross, to_gray,
-                                                 to_rgb)
+from vision_tracking.nodes.common import Warnings, node_params, quiet_at_shutdown, start
+from vision_tracking.perception import detector
+from vision_tracking.perception.detector import TargetDetector, draw_cross, to_gray, to_rgb
+
+SCHEMA = P.Schema('target_detector', detector.SCHEMA.prefixed('') + [
+    P.integer('image_queue_size', 1, lo=1, unit='-', doc='images waiting for the detector '
+              '(1: a late image is dropped for the newest; more for a bag replay that must '
+              'not drop frames)'),
+])
 
 
 class DetectorNode(object):
 
     def __init__(self):
-        self.detector = TargetDetector(node_params(SCHEMA))
+        p = node_params(SCHEMA)
+        self.warn = Warnings('target_detector')
+        self.detector = TargetDetector(p)
         self.dropped = 0
         self.last_stamp = None
         self.seen = None                 # found in the last image (None: no image yet)
@@ -30,15 +39,14 @@ class DetectorNode(object):
         self.debug = rospy.Publisher('~debug_image', Image, queue_size=1)
         self.sub = rospy.Subscriber('downward_cam/camera/image', Image,
                                     quiet_at_shutdown(self.on_image),
-                                    queue_size=1, buff_size=2 ** 24)
+                                    queue_size=p.image_queue_size, buff_size=2 ** 24)
 
     def on_image(self, msg):
         try:
             img, enc = conv.msg_to_image(msg)
         except conv.ImageError as e:
             self.dropped += 1
-            rospy.logwarn_throttle(5.0, 'target_detector: image dropped (%s); %d so far'
-                                   % (e, self.dropped))
+            self.warn('image dropped (%s)' % e)
             return
         if self.last_stamp is not None and msg.header.stamp < self.last_stamp:
             rospy.logwarn('target_detector: time went backwards, detector reset')

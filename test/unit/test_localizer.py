@@ -1,0 +1,82 @@
+"""The localizer: scans synchronised with the IMU, the matcher and the altitude filter
+together (what scan_matcher runs), on synthetic inputs (no master)."""
+import math
+
+import numpy as np
+import pytest
+
+from scan_helpers import ANGLES, cast, room
+from vision_tracking.estimation.localizer import Localizer
+from vision_tracking.geometry import Transform, rpy_to_quat
+
+LEVEL = Transform()                       # laser frame = base frame
+
+
+def _loc(**kw):
+    warnings, resets = [], []
+    loc = Localizer(initial_pose=(0.0, 0.0, 2.5, 0.0), warn=warnings.append,
+                    on_reset=lambda: resets.append(1), **kw)
+    return loc, warnings, resets
+
+
+def _scan(loc, t, pose=(0.0, 0.0, 0.0)):
+    return loc.scan(t, ANGLES, cast(pose, room()), 0.1, 30.0, LEVEL, stamp=('stamp', t))
+
+
+def test_a_scan_waits_for_the_imu_and_is_levelled_at_its_stamp():
+    loc, _, _ = _loc()
+    assert loc.imu(0.00, rpy_to_quat(0.0, 0.0, 0.0), 1e-4) == []
+    assert _scan(loc, 0.05) == []                  # the IMU has not reached 0.05 yet
+    out = loc.imu(0.10, rpy_to_quat(0.02, -0.04, 0.0), 1e-4)
+    assert len(out) == 1 and out[0].stamp == ('stamp', 0.05)
+    roll, pitch, _ = out[0].rpy
+    assert roll == pytest.approx(0.01, abs=1e-6) and pitch == pytest.approx(-0.02, abs=1e-6)
+
+
+def test_a_scan_waits_at_most_sync_depth_scans():
+    loc, warnings, _ = _loc(sync_depth=3)
+    loc.imu(0.0, rpy_to_quat(0, 0, 0), 1e-4)       # and then the IMU stalls
+    assert _scan(loc, 0.025) == [] and _scan(loc, 0.05) == []
+    out = _scan(loc, 0.075)                        # the third releases the first
+    assert [e.stamp[1] for e in out] == [0.025]
+    assert any('IMU is behind' in w for w in warnings)
+    now, _, _ = _loc(sync_depth=1)
+    now.imu(0.0, rpy_to_quat(0, 0, 0), 1e-4)
+    assert len(_scan(now, 0.025)) == 1             # depth 1: nothing waits
+
+
+def test_without_an_imu_scans_are_matched_at_once():
+    loc, _, _ = _loc()
+    assert len(_scan(loc, 0.0)) == 1
+
+
+def test_the_pose_follows_a_motion_and_z_comes_from_the_altitude_filter():
+    rng = np.random.default_rng(1)
+    loc, _, _ = _loc()
+    for k in range(20):                            # the barometer: 2.5 m + a 1.3 m bias
+        loc.baro(0.1 * k, 2.5 + 1.3 + rng.normal(0, 0.05))
+    est = []
+    for k in range(40):                            # 1 s at 40 Hz, 0.3 m/s along x
+        t = 2.0 + 0.025 * k
+        est += _scan(loc, t, (0.3 * (t - 2.0), 0.0, 0.0))
+    x, y, z = est[-1].xyz
+    assert est[-1].result.ok
+    assert x == pytest.approx(0.3 * 0.975, abs=0.005) and abs(y) < 0.005
+    assert z == pytest.approx(2.5, abs=0.05)
+
+
+def test_a_bad_imu_sample_is_dropped():
+    loc, warnings, _ = _loc()
+    assert loc.imu(0.0, (0.0, 0.0, 0.0, 0.5), 1e-4) == []
+    assert loc.imu(0.0, (float('nan'), 0.0, 0.0, 1.0), 1e-4) == []
+    assert len(loc.attitude) == 0 and len(warnings) == 2
+
+
+def test_time_going_back_resets():
+    loc, warnings, resets = _loc()
+    _scan(loc, 10.0, (0.0, 0.0, 0.0))
+    _scan(loc, 10.025, (0.2, 0.0, 0.0))
+    out = _scan(loc, 1.0, (0.0, 0.0, 0.0))         # a bag looped
+    assert resets == [1] and any('backwards' in w for w in warnings)
+    assert out[0].xyz[0] == pytest.approx(0.0, abs=0.005)     # back at the initial pose
+    assert math.isfinite(out[0].z_var)

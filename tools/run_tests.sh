@@ -8,7 +8,19 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
 passed=0; failed=0; skipped=0; status=0
 log=$(mktemp -d)
-trap 'rm -rf "$log"' EXIT
+# every run in a fresh ROS_HOME: rostest output folders ($ROS_HOME/demo_*) hold no stale
+# bag or metrics of an earlier run; kept (and named) when something failed
+export ROS_HOME="$log/ros_home"
+mkdir -p "$ROS_HOME"
+trap '[ "$status" -eq 0 ] && rm -rf "$log" || echo "tests: logs kept in $log"' EXIT
+
+# VT_FAIL_FAST=1: stop at the first failing stage (tools/mutants.py)
+stop_if_failed() {
+  if [ "${VT_FAIL_FAST:-0}" = 1 ] && [ "$status" -ne 0 ]; then
+    echo "tests: $passed passed, $failed failed, $skipped skipped (stopped at the first failure)"
+    exit 1
+  fi
+}
 
 check() {   # check NAME CMD...: one test that passes when CMD exits 0
   local name=$1; shift
@@ -27,8 +39,10 @@ for f in launch/*.launch; do
     -o "$log/check_$(basename "$f").xml" "$f" "${args[@]}"
 done
 
+stop_if_failed
 echo "== pytest"
-./env.sh python -m pytest -q -rfEs --junitxml="$log/pytest.xml" 2>&1 | tee "$log/pytest.txt"
+xflag=(); [ "${VT_FAIL_FAST:-0}" = 1 ] && xflag=(-x)
+./env.sh python -m pytest -q -rfEs "${xflag[@]}" --junitxml="$log/pytest.xml" 2>&1 | tee "$log/pytest.txt"
 rc=${PIPESTATUS[0]}
 if [ -f "$log/pytest.xml" ]; then
   read -r n f e s < <(/usr/bin/python3 - "$log/pytest.xml" <<'PY'
@@ -45,6 +59,7 @@ else
   failed=$((failed + 1)); echo "pytest wrote no results"
 fi
 [ "$rc" -ne 0 ] && status=1
+stop_if_failed
 
 for t in test/rostest/*.test; do
   name=$(basename "$t")
@@ -62,6 +77,7 @@ for t in test/rostest/*.test; do
     echo "rostest $name failed (exit $rc); its output:"; tail -60 "$log/$name.txt"
   fi
   passed=$((passed + n - (n < bad ? n : bad))); failed=$((failed + bad))
+  stop_if_failed
 done
 if [ "$skipped" -gt 0 ] && [ "${VT_ALLOW_SKIPS:-0}" != 1 ]; then
   echo "tests: $skipped skipped (listed above): a skip is a failure here (VT_ALLOW_SKIPS=1 allows it)"

@@ -9,8 +9,10 @@ Sections:
         image to its target_position (p95, wall time) in the running system.
   localization  time per 1081-beam scan (median, p95) and ATE of our scan matcher against
         kiss-icp (fed the same levelled scans as z = 0 points) on one recorded flight.
-  demo  the whole demo: wall time against sim time of the paper-mode run and its
-        path_rmse_m; live mode at a target speed of 0.5 m/s and its tracking_rmse_m.
+  demo  the whole demo, --demo-runs seeds each: wall time against sim time of the paper-mode
+        run and its path errors; live mode at a target speed of 0.5 m/s and its
+        tracking_rmse_m; min-max over the runs beside the baseline of main before the
+        structure change.
   sim   real-time factor of the headless simulator with the tracker's sensors at their
         default rates, and what each part costs per simulated second; ours (raster
         camera) against PyBullet's plain TinyRenderer camera (and EGL when it loads).
@@ -350,26 +352,56 @@ def run_demo(args, name, *launch_args):
     return m
 
 
+# The figures of main before the structure change (session 7: five paper runs, nine live
+# runs), printed beside this run's: paper path_rmse (one way, tracker -> target path; the
+# old path_rmse_m), live tracking_rmse_m, the paper demo's real-time factor.
+BASELINE = {'path_rmse_tracker_to_target_m': (0.047, 0.048), 'tracking_rmse_m': (0.057, 0.067),
+            'real_time_factor': (1.6, 1.9)}
+
+
 def section_demo(args, results):
-    paper = run_demo(args, 'demo_paper', 'mode:=paper', 'path:=rectangle')
-    live = run_demo(args, 'demo_live', 'mode:=live', 'path:=rectangle', 'target_speed:=0.5')
-    print('\n== demo (headless, this machine)')
-    print('  %-44s%14s%14s' % ('', 'paper, rect.', 'live, 0.5 m/s'))
-    for k in ('sim_duration_s', 'wall_duration_s', 'real_time_factor', 'path_rmse_m',
-              'tracking_rmse_m', 'following_rmse_m', 'slam_ate_m', 'target_estimate_rmse_m'):
-        f = lambda v: '%14s' % ('n/a' if v is None else '%.4f' % v)
-        print('  %-44s%s%s' % (k, f(paper.get(k)), f(live.get(k))))
-    print('  %-44s%14.1f%14.1f' % ('roslaunch wall time incl. start-up [s]',
-                                   paper['launch_wall_s'], live['launch_wall_s']))
-    checks = [('paper path_rmse_m <= %.2f' % TARGETS['paper_path_rmse'],
-               paper['path_rmse_m'] <= TARGETS['paper_path_rmse'], paper['path_rmse_m']),
+    seeds = range(args.demo_runs)
+    paper = [run_demo(args, 'demo_paper_%d' % k, 'mode:=paper', 'path:=rectangle',
+                      'seed:=%d' % k) for k in seeds]
+    live = [run_demo(args, 'demo_live_%d' % k, 'mode:=live', 'path:=rectangle',
+                     'target_speed:=0.5', 'seed:=%d' % k) for k in seeds]
+    print('\n== demo (headless, this machine; seeds %s: min-max over the runs)'
+          % ', '.join(map(str, seeds)))
+    print('  %-34s%20s%20s%16s' % ('', 'paper, rect.', 'live, 0.5 m/s', 'baseline'))
+
+    def spread(runs, k):
+        v = [r.get(k) for r in runs if isinstance(r.get(k), (int, float))]
+        if not v:
+            return 'n/a'
+        return '%.4f' % v[0] if len(v) == 1 or min(v) == max(v) else \
+            '%.4f-%.4f' % (min(v), max(v))
+    for k in ('success', 'sim_duration_s', 'wall_duration_s', 'real_time_factor',
+              'path_rmse_tracker_to_target_m', 'path_rmse_m', 'path_coverage',
+              'tracking_rmse_m', 'tracked_fraction', 'acquisition_delay_s', 'following_rmse_m',
+              'slam_ate_m', 'target_estimate_rmse_m'):
+        base = '%.3f-%.3f' % BASELINE[k] if k in BASELINE else ''
+        if k == 'success':
+            row = ['%d/%d' % (sum(bool(r.get(k)) for r in runs), len(runs))
+                   for runs in (paper, live)]
+        else:
+            row = [spread(paper, k), spread(live, k)]
+        print('  %-34s%20s%20s%16s' % (k, row[0], row[1], base))
+    print('  %-34s%20s%20s' % ('roslaunch wall time incl. start-up [s]',
+                               spread(paper, 'launch_wall_s'), spread(live, 'launch_wall_s')))
+    worst = lambda runs, k, f: f(r[k] for r in runs)
+    checks = [('paper path_rmse (tracker -> target path) <= %.2f' % TARGETS['paper_path_rmse'],
+               worst(paper, 'path_rmse_tracker_to_target_m', max) <= TARGETS['paper_path_rmse'],
+               worst(paper, 'path_rmse_tracker_to_target_m', max)),
               ('live tracking_rmse_m <= %.2f at 0.5 m/s' % TARGETS['live_tracking_rmse'],
-               live['tracking_rmse_m'] <= TARGETS['live_tracking_rmse'],
-               live['tracking_rmse_m']),
+               worst(live, 'tracking_rmse_m', max) <= TARGETS['live_tracking_rmse'],
+               worst(live, 'tracking_rmse_m', max)),
               ('paper demo >= %.1fx real time' % TARGETS['demo_rtf'],
-               paper['real_time_factor'] >= TARGETS['demo_rtf'], paper['real_time_factor'])]
+               worst(paper, 'real_time_factor', min) >= TARGETS['demo_rtf'],
+               worst(paper, 'real_time_factor', min)),
+              ('every run a success', all(r['success'] for r in paper + live),
+               sum(bool(r['success']) for r in paper + live))]
     for name, ok, v in checks:
-        print('  target: %s: %s (%.4f)' % (name, 'MET' if ok else 'NOT MET', v))
+        print('  target: %s: %s (worst run %.4f)' % (name, 'MET' if ok else 'NOT MET', v))
     results['demo'] = {'paper': paper, 'live': live}
 
 
@@ -382,6 +414,7 @@ def main():
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument('--only', default=','.join(SECTIONS), help='comma-separated sections')
     ap.add_argument('--sim-seconds', type=float, default=20.0)
+    ap.add_argument('--demo-runs', type=int, default=3, help='seeds per demo mode')
     ap.add_argument('--out', default=os.path.join(ROOT, 'output', 'bench'))
     args = ap.parse_args()
     results = {}

@@ -10,7 +10,12 @@ cd "$ROOT"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 mkdir "$tmp/vision_tracking"
-git ls-files -co --exclude-standard -z | xargs -0 cp --parents -t "$tmp/vision_tracking"
+if git rev-parse --is-inside-work-tree >/dev/null 2>&1; then
+  git ls-files -co --exclude-standard -z | xargs -0 cp --parents -t "$tmp/vision_tracking"
+else    # a copy of a checkout (tools/mutants.py): everything but what is built
+  tar -C "$ROOT" --exclude=./.build --exclude=./.venv --exclude=./output -cf - . \
+    | tar -C "$tmp/vision_tracking" -xf -
+fi
 out=$(./env.sh catkin_lint -W2 --strict --ignore uninstalled_script \
       "$tmp/vision_tracking" 2>&1) || { echo "$out"; echo "lint: catkin_lint failed"; exit 1; }
 echo "$out" | grep -v 'rosdep' || true

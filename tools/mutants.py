@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Mutation check: each deliberate breakage must make `make test` fail.
 
-  python3 tools/mutants.py [--only NAME,...] [--keep]
+  python3 tools/mutants.py [--only NAME,...] [--keep] [--readme]
 
 For each mutant: a copy of this checkout's files (git's view: tracked and untracked, not
 ignored) in a temporary folder, the one change applied (the text to replace must be found
@@ -80,7 +80,7 @@ def apply(pkg, path, old, new):
 
 
 def first_failure(log):
-    for pat in (r'^FAILED (\S+)', r'^  FAIL  (.+)$', r'rostest (\S+) failed'):
+    for pat in (r'^FAILED (\S+::\S+)', r'^rostest (\S+) failed', r'^  FAIL  (.+)$'):
         m = re.search(pat, log, re.M)
         if m:
             return m.group(1)
@@ -92,6 +92,8 @@ def main():
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument('--only', help='comma-separated mutant names')
     ap.add_argument('--keep', action='store_true', help='keep the copies')
+    ap.add_argument('--readme', action='store_true',
+                    help="write the table into README.md's mutants block")
     args = ap.parse_args()
     chosen = [m for m in MUTANTS if not args.only or m[0] in args.only.split(',')]
     rows, missed = [], []
@@ -104,7 +106,10 @@ def main():
         r = subprocess.run(['make', 'test'], cwd=pkg, env=env, stdout=subprocess.PIPE,
                            stderr=subprocess.STDOUT, text=True)
         dt = time.time() - t0
-        caught = r.returncode != 0
+        # caught only by a test of the code: a failing lint or launch check would mean the
+        # copy itself is broken, not that the tests saw the breakage
+        setup_broken = re.search(r'^  FAIL  ', r.stdout, re.M) is not None
+        caught = r.returncode != 0 and not setup_broken
         with open(os.path.join(tmp, 'make_test.log'), 'w') as f:
             f.write(r.stdout)
         row = (name, what, 'yes' if caught else 'NO', first_failure(r.stdout) if caught
@@ -123,6 +128,14 @@ def main():
     with open(os.path.join(ROOT, 'output', 'mutants.md'), 'w') as f:
         f.write('\n'.join(table) + '\n')
     print('\n'.join(table))
+    if args.readme:
+        path = os.path.join(ROOT, 'README.md')
+        text = open(path).read()
+        text = re.sub(r'(<!-- mutants -->\n).*?(<!-- /mutants -->)',
+                      lambda m: m.group(1) + '\n'.join(table) + '\n' + m.group(2), text,
+                      flags=re.S)
+        with open(path, 'w') as f:
+            f.write(text)
     if missed:
         print('mutants not caught: %s' % ', '.join(missed))
         return 1

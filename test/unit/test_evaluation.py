@@ -233,3 +233,17 @@ def test_point_to_polyline_bounded_memory_agrees():
     a = ev.point_to_polyline(pts, line)
     b = ev.point_to_polyline(pts, line, chunk=10000)        # many small blocks
     assert a == pytest.approx(b)
+
+
+def test_live_a_tracker_that_loses_the_target_mid_run_fails():
+    """On the target but 0.4 m off for 4 s in the middle of the lap: the whole run counts,
+    not just its end."""
+    start = np.array([-1.0, -1.8])
+
+    def tracker(t, p):
+        if t < 1.5:
+            return start + (p - start) * (t / 1.5)
+        return p + [0.4, 0.0] if 6.0 <= t <= 10.0 else p + [0.03, 0.0]
+    m = ev.evaluate(_live_series(tracker), mode='live')
+    assert m['acquired'] and m['tracking_rmse_m'] > 0.2
+    assert 0.6 < m['tracked_fraction'] < 0.8 and not m['success']

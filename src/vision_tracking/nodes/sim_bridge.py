@@ -29,7 +29,7 @@ from sensor_msgs.msg import Image
 from vision_tracking import conversions as conv
 from vision_tracking import params as P
 from vision_tracking.config import ConfigError
-from vision_tracking.sim import simulator
+from vision_tracking.sim import pacing, simulator
 from vision_tracking.sim.messages import Publishers
 from vision_tracking.sim.simulator import ROLES, SimConfig, Simulator
 
@@ -52,7 +52,7 @@ class SimBridge(object):
         self.max_rtf = params.max_rtf
         self.duration = params.duration
         self.clock_rate = params.clock_rate
-        self.wait_for = self._parse_wait_for(params.wait_for)
+        self.wait_for = pacing.parse_wait_for(params.wait_for, rospy.resolve_name)
         self.wait_timeout = params.wait_timeout
         tracker_tf = params.tracker_tf
         self.cfg = SimConfig(params)
@@ -73,22 +73,6 @@ class SimBridge(object):
         self._subs = [rospy.Subscriber('%s/cmd_vel' % self.cfg.roles[r]['ns'], Twist,
                                        self._on_cmd, callback_args=r, queue_size=5)
                       for r in ROLES]
-
-    @staticmethod
-    def _parse_wait_for(items):
-        """[(resolved topic, n)] from ['topic' | 'topic:n', ...]."""
-        if not isinstance(items, list):
-            raise ConfigError('~wait_for must be a list of "topic" or "topic:n", got %r'
-                              % (items,))
-        out = []
-        for it in items:
-            name, _, n = str(it).partition(':')
-            try:
-                n = int(n) if n else 1
-            except ValueError:
-                raise ConfigError('~wait_for: bad entry %r (want "topic" or "topic:n")' % it)
-            out.append((rospy.resolve_name(name), n))
-        return out
 
     def wait_for_nodes(self):
         """Hold the clock at 0 until the ~wait_for topics have their nodes (other nodes
@@ -116,9 +100,8 @@ class SimBridge(object):
             mine = {p.resolved_name: p for p in self._pubs.values()}
             mine.update({s.resolved_name: s for s in self._subs})
             mine['/tf_static'] = self.static_tf.pub_tf
-            missing = [(t, n) for t, n in self.wait_for
-                       if (mine[t].get_num_connections() if t in mine
-                           else len(nodes.get(t, ()))) < n]
+            missing = pacing.missing(self.wait_for, {t: x.get_num_connections()
+                                                     for t, x in mine.items()}, nodes)
             if not missing:
                 rospy.loginfo('sim_bridge: all nodes are up, starting the clock')
                 return
@@ -146,8 +129,7 @@ class SimBridge(object):
         wall0 = time.perf_counter()
         clock = Clock()
         next_log = 10.0
-        clock_period_ns = int(1e9 / self.clock_rate)
-        last_clock_ns = -clock_period_ns
+        pacer = pacing.Pacer(self.clock_rate, self.max_rtf)
         while not rospy.is_shutdown():
             with self._lock:
                 pending, self._pending = self._pending, {}
@@ -158,20 +140,18 @@ class SimBridge(object):
             now_ns = self.sim.time_ns
             # /clock at ~clock_rate: every node subscribes to it, so each message costs a
             # write per node (at 120 Hz to a dozen nodes it was the bridge's largest cost)
-            if now_ns - last_clock_ns >= clock_period_ns:
+            if pacer.clock_due(now_ns):
                 clock.clock = genpy.Time(*conv.stamp_from_ns(now_ns))
                 self.clock.publish(clock)
                 self.clock_count += 1
-                last_clock_ns = now_ns
             for r in readings:
                 self.out.handle(r)
             self.sim.profile.add('publishing', time.perf_counter() - t0)
             t = self.sim.time
-            if self.max_rtf > 0:
-                ahead = t / self.max_rtf - (time.perf_counter() - wall0)
-                if ahead > 0.002:
-                    # the simulator is the clock source: only wall time can pace it
-                    rospy.rostime.wallsleep(ahead)
+            ahead = pacer.sleep_for(t, time.perf_counter() - wall0)
+            if ahead > 0:
+                # the simulator is the clock source: only wall time can pace it
+                rospy.rostime.wallsleep(ahead)
             if t >= next_log:
                 next_log += 10.0
                 rospy.loginfo('sim_bridge: t = %.0f s sim, real-time factor %.2f'

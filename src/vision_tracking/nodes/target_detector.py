@@ -33,7 +33,6 @@ class DetectorNode(object):
         self.warn = Warnings('target_detector')
         self.detector = TargetDetector(p)
         self.dropped = 0
-        self.last_stamp = None
         self.seen = None                 # found in the last image (None: no image yet)
         self.pub = rospy.Publisher('target_detection', TargetDetection, queue_size=10)
         self.debug = rospy.Publisher('~debug_image', Image, queue_size=1)
@@ -48,11 +47,9 @@ class DetectorNode(object):
             self.dropped += 1
             self.warn('image dropped (%s)' % e)
             return
-        if self.last_stamp is not None and msg.header.stamp < self.last_stamp:
+        det, back = self.detector.step(msg.header.stamp.to_sec(), to_gray(img, enc))
+        if back:
             rospy.logwarn('target_detector: time went backwards, detector reset')
-            self.detector.reset()
-        self.last_stamp = msg.header.stamp
-        det = self.detector.detect(to_gray(img, enc))
         if det.found != self.seen:
             if det.found:
                 rospy.loginfo('target_detector: target %s at (%.0f, %.0f) px, %d px area'

@@ -113,12 +113,21 @@ class TargetDetector(object):
 
     def __init__(self, params=None, **overrides):
         self.p = detector_params(params, **overrides)
-        self.previous = None
-        self.misses = 0
+        self.reset()
 
     def reset(self):
         self.previous = None
         self.misses = 0
+        self.t = None
+
+    def step(self, t, gray):
+        """``detect`` of an image stamped ``t`` (s); time going back (a bag looped) resets
+        the detector first. Returns (Detection, True if it was reset)."""
+        back = self.t is not None and t < self.t
+        if back:
+            self.reset()
+        self.t = t
+        return self.detect(gray), back
 
     def detect(self, gray):
         p = self.p

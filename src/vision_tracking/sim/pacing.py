@@ -1,0 +1,57 @@
+"""The simulator's start-up and pacing, ROS-free: which of the nodes it waits for are
+still missing, when /clock is due, and how long to wait to keep a real-time factor.
+
+Times: sim time in integer ns or s, wall time in s.
+"""
+from vision_tracking.config import ConfigError
+
+
+def parse_wait_for(items, resolve=lambda name: name):
+    """[(resolved topic, n)] from ``items`` ['topic' | 'topic:n', ...] (n >= 1, default 1);
+    ``resolve`` turns a relative name into a global one (rospy.resolve_name)."""
+    if not isinstance(items, (list, tuple)):
+        raise ConfigError('~wait_for must be a list of "topic" or "topic:n", got %r' % (items,))
+    out = []
+    for it in items:
+        name, _, n = str(it).partition(':')
+        try:
+            n = int(n) if n else 1
+        except ValueError:
+            raise ConfigError('~wait_for: bad entry %r (want "topic" or "topic:n")' % it)
+        if not name or n < 1:
+            raise ConfigError('~wait_for: bad entry %r (want "topic" or "topic:n")' % it)
+        out.append((resolve(name), n))
+    return out
+
+
+def missing(wait_for, connections, registered):
+    """The (topic, n) of ``wait_for`` that do not have their n yet: for the simulator's own
+    topics ``connections`` (topic -> live connections where it is one end), for the others
+    ``registered`` (topic -> set of other nodes publishing or subscribing)."""
+    return [(t, n) for t, n in wait_for
+            if (connections[t] if t in connections else len(registered.get(t, ()))) < n]
+
+
+class Pacer(object):
+    """/clock every 1/``clock_rate`` s of sim time, and the wall time to sleep so that the
+    real-time factor stays at most ``max_rtf`` (0: as fast as possible)."""
+
+    def __init__(self, clock_rate, max_rtf=0.0, min_sleep=0.002):
+        self.period_ns = int(1e9 / clock_rate)
+        self.max_rtf = float(max_rtf)
+        self.min_sleep = min_sleep
+        self.last_ns = -self.period_ns
+
+    def clock_due(self, now_ns):
+        """True (and noted) when a /clock message is due at ``now_ns``."""
+        if now_ns - self.last_ns >= self.period_ns:
+            self.last_ns = now_ns
+            return True
+        return False
+
+    def sleep_for(self, sim_s, wall_elapsed_s):
+        """Wall seconds to sleep now (0: none) at ``sim_s`` after ``wall_elapsed_s``."""
+        if self.max_rtf <= 0:
+            return 0.0
+        ahead = sim_s / self.max_rtf - wall_elapsed_s
+        return ahead if ahead > self.min_sleep else 0.0

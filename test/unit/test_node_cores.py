@@ -1,0 +1,99 @@
+"""The small pieces of logic the nodes hand over to the core: the simulator's start-up and
+pacing, the display trail, the target localizer, the detector's time check, the
+scan matcher's covariance (no master)."""
+import numpy as np
+import pytest
+
+from vision_tracking.config import ConfigError
+from vision_tracking.evaluation.trail import Trail
+from vision_tracking.geometry import Transform, rpy_to_matrix
+from vision_tracking.perception.detector import TargetDetector
+from vision_tracking.perception.localizer import LocateError, TargetLocalizer
+from vision_tracking.sim import pacing
+
+K = [268.5, 0, 319.5, 0, 268.5, 239.5, 0, 0, 1]
+
+
+def test_parse_wait_for():
+    assert pacing.parse_wait_for(['a', 'b:3'], lambda n: '/ns/' + n) == \
+        [('/ns/a', 1), ('/ns/b', 3)]
+    for bad in ('a', ['a:x'], ['a:0'], [':2']):
+        with pytest.raises(ConfigError) as e:
+            pacing.parse_wait_for(bad)
+        assert '~wait_for' in str(e.value)
+
+
+def test_missing_counts_connections_for_own_topics_and_nodes_for_others():
+    wait = [('/scan', 2), ('/pose', 2), ('/cmd', 1)]
+    assert pacing.missing(wait, {'/scan': 2, '/cmd': 0}, {'/pose': {'a', 'b'}}) == \
+        [('/cmd', 1)]
+    assert pacing.missing(wait, {'/scan': 1, '/cmd': 1}, {'/pose': {'a'}}) == \
+        [('/scan', 2), ('/pose', 2)]
+
+
+def test_pacer_clock_and_real_time_factor():
+    p = pacing.Pacer(clock_rate=50.0, max_rtf=2.0)
+    due = [k for k in range(0, 100) if p.clock_due(k * 2500000)]     # 400 Hz steps
+    assert due == list(range(0, 100, 8))                              # every 20 ms
+    assert p.sleep_for(1.0, 0.2) == pytest.approx(0.3)               # 2x: 0.5 s wall
+    assert p.sleep_for(1.0, 0.499) == 0.0                             # under min_sleep
+    assert pacing.Pacer(50.0, 0.0).sleep_for(10.0, 0.0) == 0.0        # uncapped
+
+
+def test_trail_decimates_caps_and_restarts():
+    tr = Trail(min_distance=0.1, max_poses=3)
+    kept = [tr.add(0.1 * k, (0.04 * k, 0.0, 1.0), k) for k in range(12)]
+    assert tr.items == [3, 6, 9]                    # 0, 3, 6, 9 kept; the oldest dropped
+    assert kept[0] and not kept[1] and kept[3]
+    assert tr.add(0.0, (0.0, 0.0, 1.0), 'new') and tr.items == ['new']   # time went back
+
+
+def test_target_localizer_scale_anchors_once_and_resets_when_time_goes_back():
+    resets = []
+    loc = TargetLocalizer(on_reset=lambda: resets.append(1))
+    loc.intrinsics(K)
+    cam = Transform(np.eye(3), [1.0, 2.0, 2.5])
+    assert loc.needs_camera
+    target, desired = loc.locate(1.0, 319.5, 239.5, cam)
+    assert target[:2] == pytest.approx([1.0, 2.0]) and not loc.needs_camera
+    t2, d2 = loc.locate(1.05, 319.5 + 10, 239.5, Transform(np.eye(3), [5.0, 5.0, 2.5]))
+    assert t2[:2] == pytest.approx([1.0 + 10 * 32 / 3780, 2.0])      # still the first anchor
+    assert d2[0] - desired[0] == pytest.approx(10 * 32 / 3780)        # Eq. (1) displacement
+    loc.locate(0.5, 319.5, 239.5)
+    assert resets == [1]
+
+
+def test_target_localizer_pinhole_needs_intrinsics_and_a_camera_pose():
+    loc = TargetLocalizer(transform='pinhole', desired_path='above')
+    R = rpy_to_matrix(np.pi, 0.0, 0.0)              # optical z down
+    cam = Transform(R, [0.0, 0.0, 2.3])
+    with pytest.raises(LocateError):
+        loc.locate(1.0, 319.5, 239.5, cam)           # no camera_info yet
+    loc.intrinsics(K)
+    with pytest.raises(LocateError):
+        loc.locate(1.0, 319.5, 239.5, None)          # no camera pose
+    target, desired = loc.locate(1.0, 319.5, 239.5, cam)
+    assert target == pytest.approx([0.0, 0.0, 0.3], abs=1e-9)
+    assert desired[:2] == pytest.approx([0.0, 0.0])
+    for bad in ([float('nan')] + K[1:], [-1.0] + K[1:], K[:8]):
+        with pytest.raises(LocateError):
+            loc.intrinsics(bad)
+    with pytest.raises(LocateError):
+        loc.locate(1.1, float('inf'), 0.0, cam)
+
+
+def test_detector_resets_when_time_goes_back():
+    img = np.full((48, 64), 220, np.uint8)
+    img[40:, :] = 10
+    img[10:20, 20:30] = 10
+    d = TargetDetector(selection='nearest', area_min=50, area_max=1000)
+    det, back = d.step(1.0, img)
+    assert det.found and not back and d.previous is not None
+    det, back = d.step(0.5, np.full((48, 64), 220, np.uint8))
+    assert back and not det.found and d.misses == 1
+
+
+def test_pose_covariance_layout():
+    from vision_tracking.nodes.scan_matcher import pose_covariance
+    c = np.array(pose_covariance(np.diag([1.0, 2.0, 3.0]), 4.0, 5.0)).reshape(6, 6)
+    assert np.diag(c) == pytest.approx([1.0, 2.0, 4.0, 5.0, 5.0, 3.0])

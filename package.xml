@@ -30,6 +30,7 @@
   <exec_depend>nav_msgs</exec_depend>
   <exec_depend>rosgraph_msgs</exec_depend>
   <exec_depend>diagnostic_msgs</exec_depend>
+  <exec_depend>std_srvs</exec_depend>
   <exec_depend>rviz</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <!-- Pinned in requirements.txt and installed into the venv by `make build`

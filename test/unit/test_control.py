@@ -273,12 +273,15 @@ def test_brakes_when_localization_is_lost_and_resumes():
         c.desired_point(0.1 * k, p, 0.1 * k)
     c.target_state('done', 0.3)
     for k in range(20):                             # following: moving toward (2, 0)
+        c.pose(0.3 + 0.05 * k, (0.0, 0.0, 2.5), 0.0)
         cmd = c.step(0.3 + 0.05 * k)
     assert c.state == 'following' and cmd.vx > 0.1
     c.localization(False)
+    c.pose(1.35, (0.0, 0.0, 2.5), 0.0)
     cmd = c.step(1.35)
     assert c.state == 'holding' and cmd == (0.0, 0.0, 0.0, 0.0)
     c.localization(True)
+    c.pose(1.4, (0.0, 0.0, 2.5), 0.0)
     cmd = c.step(1.4)
     assert c.state == 'following' and cmd.vx > 0.0
     # the command after a brake ramps up again at max_accel
@@ -317,8 +320,97 @@ def test_altitude_and_yaw_hold():
     c.pose(0.05, (0.0, 0.0, 2.3), 0.1)
     cmd = c.step(0.05)
     assert cmd.vz == pytest.approx(0.2) and cmd.wz == pytest.approx(2.0 * 0.1)
-    c2 = TrackerController(mode='live', altitude=3.0)
+    c2 = TrackerController(mode='live', altitude=2.8)
     c2.pose(0.0, (0.0, 0.0, 2.5), 3.1)
     c2.pose(0.05, (0.0, 0.0, 2.5), -3.1)            # yaw wraps: the short way round
     cmd = c2.step(0.05)
-    assert cmd.vz == pytest.approx(0.5) and cmd.wz == pytest.approx(6.2 - 2 * np.pi, abs=1e-9)
+    assert cmd.vz == pytest.approx(0.3) and cmd.wz == pytest.approx(6.2 - 2 * np.pi, abs=1e-9)
+
+
+# -- the watchdogs and the safety envelope -------------------------------------------
+def _live_at(c, t, xy, z=2.5):
+    c.pose(t, (xy[0], xy[1], z), 0.0)
+    return c.step(t)
+
+
+def test_a_stale_pose_brakes_and_tracking_resumes_when_it_is_fresh():
+    """The scan matcher dies: no pose for longer than pose_timeout -> holding, zero
+    command; poses back -> live again."""
+    c = TrackerController(mode='live', pose_timeout=0.5)
+    for k in range(20):
+        c.target(0.05 * k, (1.0, 0.0))
+        cmd = _live_at(c, 0.05 * k, (0.0, 0.0))
+    assert c.state == 'live' and cmd.vx > 0.2
+    for k in range(20, 40):                         # poses stop at t = 0.95 s
+        c.target(0.05 * k, (1.0, 0.0))
+        cmd = c.step(0.05 * k)
+    assert c.state == 'holding' and cmd == (0.0, 0.0, 0.0, 0.0)
+    c.target(2.0, (1.0, 0.0))
+    assert _live_at(c, 2.0, (0.0, 0.0)).vx > 0.0 and c.state == 'live'
+
+
+def test_a_latched_localization_ok_that_is_not_refreshed_brakes():
+    c = TrackerController(mode='paper', localization_timeout=0.5)
+    c.pose(0.0, (0.0, 0.0, 2.5), 0.0)
+    c.localization(True, 0.0)
+    assert c.step(0.3) is not None and c.state == 'capturing'
+    c.pose(0.9, (0.0, 0.0, 2.5), 0.0)
+    assert c.step(0.9) == (0.0, 0.0, 0.0, 0.0)     # ok heard 0.9 s ago: not trusted
+
+
+def test_the_geofence_stops_the_tracker_at_the_fence():
+    """A target that leaves the fence is followed to the fence and no further."""
+    c = TrackerController(mode='live', geofence=(-1.0, -1.0, 1.0, 1.0), fence_accel=1.0)
+    pos = np.array([0.0, 0.0])
+    for k in range(200):                            # the target walks out at 0.5 m/s
+        t = 0.05 * k
+        c.target(t, (min(0.5 * t, 1.8), 0.0))       # 1.8 m: within the margin, believed
+        cmd = _live_at(c, t, pos)
+        pos = pos + _body_to_world(cmd, 0.0) * 0.05
+        assert pos[0] <= 1.0 + 0.005                # the braking profile, 20 Hz steps
+    assert pos[0] > 0.9                             # at the fence
+    assert not c.target(10.0, (5.0, 0.0)) and c.rejected['target'] == 1   # far outside
+    assert not c.target(10.0, (float('nan'), 0.0))
+
+
+def test_the_altitude_band_and_vertical_limit():
+    c = TrackerController(mode='live', altitude=5.0, max_altitude=2.9, max_vz=0.3)
+    c.pose(0.0, (0.0, 0.0, 2.0), 0.0)
+    assert c.step(0.0).vz == pytest.approx(0.3)     # climbs at max_vz toward 2.9 only
+    c.pose(0.1, (0.0, 0.0, 2.88), 0.0)
+    assert 0.0 < c.step(0.1).vz <= np.sqrt(2 * 1.0 * 0.02) + 1e-9   # brakes before 2.9
+    c.pose(0.2, (0.0, 0.0, 3.2), 0.0)
+    assert c.step(0.2).vz < 0                       # above the band: back down
+    with pytest.raises(ConfigError) as e:
+        TrackerController(min_altitude=3.0, max_altitude=2.0)
+    assert '~max_altitude' in str(e.value)
+    with pytest.raises(ConfigError):
+        TrackerController(geofence=(1.0, 0.0, -1.0, 2.0))
+
+
+def test_stop_holds_start_resumes_and_restart_captures_again():
+    log = Log()
+    c = TrackerController(mode='paper', n_frames=3, **log.kw())
+    pos = np.zeros(2)
+    c.pose(0.0, (0.0, 0.0, 2.5), 0.0)
+    c.target_state('running', 0.0)
+    for k, p in enumerate([(0.0, 0.0), (2.0, 0.0), (4.0, 0.0)]):
+        c.desired_point(0.1 * k, p, 0.1 * k)
+    c.target_state('done', 0.3)
+    for k in range(20):
+        t = 0.3 + 0.05 * k
+        cmd = _live_at(c, t, pos)
+        pos = pos + _body_to_world(cmd, 0.0) * 0.05
+    assert c.state == 'following'
+    c.stop()
+    held = pos.copy()
+    for k in range(20, 80):                         # it brakes and comes back to a hold
+        t = 0.3 + 0.05 * k
+        cmd = _live_at(c, t, pos)
+        pos = pos + _body_to_world(cmd, 0.0) * 0.05
+    assert c.state == 'stopped' and abs(cmd.vx) < 0.02 and np.linalg.norm(pos - held) < 0.1
+    c.start()
+    assert c.state == 'following' and _live_at(c, 4.4, pos).vx > 0.0
+    c.restart()
+    assert c.state == 'capturing' and c.ptp is None and c.pose_ is not None
+    assert log.states[-4:] == ['following', 'stopped', 'following', 'capturing']

@@ -80,3 +80,12 @@ def test_time_going_back_resets():
     assert resets == [1] and any('backwards' in w for w in warnings)
     assert out[0].xyz[0] == pytest.approx(0.0, abs=0.005)     # back at the initial pose
     assert math.isfinite(out[0].z_var)
+
+
+def test_set_pose_starts_again_there():
+    loc, _, _ = _loc()
+    _scan(loc, 0.0, (0.0, 0.0, 0.0))
+    loc.set_pose(0.5, 0.2, 0.1)                     # rviz's 2D Pose Estimate
+    out = _scan(loc, 0.025, (0.5, 0.2, 0.1))
+    assert out[0].xyz[:2] == pytest.approx((0.5, 0.2), abs=1e-6)
+    assert out[0].rpy[2] == pytest.approx(0.1, abs=1e-6)

@@ -80,6 +80,11 @@ def test_target_localizer_pinhole_needs_intrinsics_and_a_camera_pose():
             loc.intrinsics(bad)
     with pytest.raises(LocateError):
         loc.locate(1.1, float('inf'), 0.0, cam)
+    loc.intrinsics(K, 640, 480)
+    with pytest.raises(LocateError):
+        loc.locate(1.2, 700.0, 100.0, cam)           # outside the image camera_info gives
+    with pytest.raises(LocateError):
+        loc.intrinsics(K, 200, 200)                  # principal point outside that size
 
 
 def test_detector_resets_when_time_goes_back():

@@ -143,3 +143,37 @@ def test_altitude_filter_uses_baro_relative_and_sonar():
         z = min(2.88 + 0.006 * (k - 200), 3.48)
         f.baro(k * 0.1, z + bias + rng.normal(0, 0.1))
     assert abs(f.z - 3.48) < 0.1
+
+
+def _hover(f, rng, bias=1.7, n=100):
+    for k in range(n):
+        f.baro(k * 0.1, 2.68 + bias + rng.normal(0, 0.1))
+
+
+def test_altitude_filter_drops_what_cannot_be_true():
+    """One absurd reading (-1e9 m) among others used to drive the altitude to -2.4e8 m for
+    good: now it never enters the state."""
+    rng = np.random.default_rng(1)
+    f = AltitudeFilter(z0=2.68, sonar_offset=0.0)
+    _hover(f, rng)
+    for bad in (-1e9, 1e9, float('nan'), float('inf'), 2.68 + 1.7 + 3.0):
+        assert not f.baro(10.0, bad)
+        assert abs(f.z - 2.68) < 0.05
+    assert f.rejected == 5
+    assert f.baro(10.1, 2.68 + 1.7)                  # and the next good one is taken
+
+
+def test_altitude_filter_follows_a_fast_climb_and_reanchors_a_jumped_barometer():
+    rng = np.random.default_rng(2)
+    f = AltitudeFilter(z0=2.68, sonar_offset=0.0)
+    _hover(f, rng)
+    for k in range(100, 130):                        # 1.5 m at 0.5 m/s (the max is 5)
+        z = 2.68 + 0.05 * (k - 100)
+        assert f.baro(k * 0.1, z + 1.7 + rng.normal(0, 0.1)), 'a real climb was gated'
+    for k in range(130, 230):                        # hover at the top
+        assert f.baro(k * 0.1, 4.13 + 1.7 + rng.normal(0, 0.1))
+    assert abs(f.z - 4.13) < 0.1 and f.rejected == 0
+    for k in range(230, 260):                        # the barometer jumps by 4 m for good
+        f.baro(k * 0.1, 4.13 + 1.7 + 4.0 + rng.normal(0, 0.1))
+    assert f.rejected == 20 and abs(f.z - 4.13) < 0.15          # z kept, bias re-anchored
+    assert f.baro(26.1, 4.13 + 1.7 + 4.0)

@@ -4,7 +4,10 @@ Paper mode: ``capturing`` (hold the initial position while the target flies its 
 the desired points come in) -> ``following`` (the N frames of the capture window,
 re-based on the tracker's position, point to point) -> ``done`` (hold). Live mode:
 ``live`` (above the target) or ``holding`` (no target yet, or lost). Both: ``holding``
-(brake to zero velocity) while localization is not ok, and back when it is.
+(brake to zero velocity) while localization is not ok, or the pose or localization_ok is
+stale (the watchdogs of :mod:`.safety`), and back when they are fresh and ok. The command
+never leaves the safety envelope (geofence, altitude band, speed limits) and is never
+non-finite.
 
 Inputs by method (each with its stamp, s): ``pose``, ``localization``,
 ``desired_point`` and ``target_state`` (paper), ``target`` (live); ``step(t)`` gives the
@@ -20,7 +23,9 @@ from vision_tracking import params as P
 from vision_tracking.control import live as live_mod
 from vision_tracking.control import waypoints as ptp_mod
 from vision_tracking.control.live import LiveController
+from vision_tracking.control import safety
 from vision_tracking.control.pid import limit_rate
+from vision_tracking.control.safety import Envelope
 from vision_tracking.control.waypoints import PointToPoint, pick_frames, rebase
 from vision_tracking.geometry import wrap_angle
 from vision_tracking.params import configure
@@ -45,7 +50,7 @@ OWN = [
     P.pos('hold_max_speed', 0.5, 'per-axis speed limit of a hold', 'm/s'),
 ]
 
-SCHEMA = P.Schema('tracker', OWN + ptp_mod.SCHEMA.prefixed('') +
+SCHEMA = P.Schema('tracker', OWN + safety.SCHEMA.prefixed('') + ptp_mod.SCHEMA.prefixed('') +
                   live_mod.SCHEMA.prefixed('live_'))
 
 Command = collections.namedtuple('Command', 'vx vy vz wz')
@@ -74,14 +79,18 @@ class TrackerController(object):
         self.on_waypoints = on_waypoints or (lambda frames, z: None)
         self.on_reached = on_reached or (lambda i, n: None)
         self.warn = warn or (lambda text: None)
+        self.envelope = Envelope(p)
+        self.rejected = {}               # kind -> estimates dropped as impossible
         self.ptp_params = ptp_mod.SCHEMA.resolve({k: p[k] for k in ptp_mod.SCHEMA.defaults()},
                                                  p.prefix)
         self.reset()
 
     def reset(self):
         """Back to the start: no pose, no desired points, the first state."""
+        self.stopped = False
         self.pose_ = None                # (t, x, y, z, yaw)
         self.loc_ok = True
+        self.loc_t = None                # when localization_ok was last heard (s)
         self.altitude = self.p.altitude
         self.yaw_hold = None
         self.path = None                 # desired points (t, x, y) of the capture
@@ -91,13 +100,36 @@ class TrackerController(object):
         self.frames = None
         self.hold_xy = None
         self.v_prev = np.zeros(2)
-        self.state = None
         self.t = None
         self.live = LiveController(self.p.section('live_'))
-        self._set_state('capturing' if self.mode == 'paper' else 'live')
+        self.state = None
+        self.resume_state = 'capturing' if self.mode == 'paper' else 'live'
+        self._set_state(self.resume_state)
+
+    def stop(self):
+        """Hover and hold where the tracker is until ``start()`` (a user's stop)."""
+        self.stopped = True
+        self._set_state('stopped', 'stop requested')
+
+    def start(self):
+        """Go on after ``stop()``: live tracking again, or paper mode where it was."""
+        if self.stopped:
+            self.stopped = False
+            self._set_state(self.resume_state, 'start requested')
+
+    def restart(self):
+        """Paper mode: capture the target's lap again (live: forget the target), keeping
+        the pose and the altitude and yaw being held."""
+        pose, loc, alt, yaw = self.pose_, (self.loc_ok, self.loc_t), self.altitude, \
+            self.yaw_hold
+        self.reset()
+        self.pose_, (self.loc_ok, self.loc_t), self.altitude, self.yaw_hold = \
+            pose, loc, alt, yaw
 
     def _set_state(self, s, why=''):
         if s != self.state:
+            if self.state not in (None, 'stopped', 'holding'):
+                self.resume_state = self.state   # where start() goes back to
             self.state = s
             self.hold_xy = None          # a hold starts where the vehicle is now
             self.on_state(s, why)
@@ -113,8 +145,10 @@ class TrackerController(object):
         if self.altitude < 0:
             self.altitude = z
 
-    def localization(self, ok):
+    def localization(self, ok, t=None):
+        """localization_ok heard at ``t`` (s; None: no watchdog on it)."""
         self.loc_ok = bool(ok)
+        self.loc_t = t
 
     def desired_point(self, t, xy, now):
         """A desired point ``xy`` (m) stamped ``t``, received at ``now`` (s)."""
@@ -132,8 +166,15 @@ class TrackerController(object):
             self.window[1] = now
 
     def target(self, t, xy):
-        """A target estimate ``xy`` (m, map) stamped ``t`` (s), live mode."""
+        """A target estimate ``xy`` (m, map) stamped ``t`` (s), live mode; one that cannot
+        be true (not finite, far outside the geofence) is dropped: False."""
+        if not self.envelope.plausible_target(xy):
+            self.rejected['target'] = self.rejected.get('target', 0) + 1
+            self.warn('target estimate (%s) dropped: outside the geofence or not finite'
+                      % ', '.join('%.2f' % v for v in xy[:2]))
+            return False
         self.live.target(t, xy)
+        return True
 
     # -- paper mode: capture, then point to point --------------------------------
     def capture_done(self, now):
@@ -172,11 +213,15 @@ class TrackerController(object):
         self.t = t
         if self.pose_ is None:
             return None
-        _, x, y, z, yaw = self.pose_
-        if not self.loc_ok:
+        pose_t, x, y, z, yaw = self.pose_
+        why = 'localization lost' if not self.loc_ok else \
+            self.envelope.stale(t, pose_t, self.loc_t)
+        if self.stopped:
+            return self._command(self.hold((x, y)), x, y, z, yaw)
+        if why:
             # no trustworthy pose: brake (zero velocity) and say so
             if self.mode == 'live' or self.state == 'following':
-                self._set_state('holding', 'localization lost')
+                self._set_state('holding', why)
             self.v_prev = np.zeros(2)
             return Command(0.0, 0.0, 0.0, 0.0)
         if self.mode == 'paper':
@@ -207,7 +252,18 @@ class TrackerController(object):
         # limits its reference velocity itself)
         if self.state != 'live':
             vxy = limit_rate(vxy, self.v_prev, self.p.max_accel, dt)
+        return self._command(vxy, x, y, z, yaw)
+
+    def _command(self, vxy, x, y, z, yaw):
+        """The Command for the world-frame ``vxy``, inside the envelope, altitude and yaw
+        held; zero if anything in it is not finite."""
+        vxy = self.envelope.limit_xy(vxy, (x, y))
         self.v_prev = np.asarray(vxy, dtype=float)
-        vz = self.p.kz * (self.altitude - z)
+        vz = self.envelope.limit_vz(self.p.kz * (self.envelope.altitude(self.altitude) - z), z)
         bx, by = world_to_body(vxy[0], vxy[1], yaw)
-        return Command(bx, by, vz, self.p.kyaw * wrap_angle(self.yaw_hold - yaw))
+        cmd = Command(bx, by, vz, self.p.kyaw * wrap_angle(self.yaw_hold - yaw))
+        if not all(math.isfinite(c) for c in cmd):
+            self.warn('a non-finite command was computed; zero sent instead')
+            self.v_prev = np.zeros(2)
+            return Command(0.0, 0.0, 0.0, 0.0)
+        return cmd

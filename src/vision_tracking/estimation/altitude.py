@@ -6,6 +6,11 @@ drift); the filter starts with bias = the mean of the first ``init_samples`` rea
 minus the initial z, i.e. it uses the barometer relative to its start value, and the
 sonar (when within its range and consistent with the estimate) pins z and lets the bias
 be estimated.
+
+Gates: a barometer reading outside [``z_min``, ``z_max``] cannot be true, and one whose
+innovation exceeds ``baro_gate`` + 5 sigma (a vehicle cannot climb that fast between two
+readings) is dropped; ``reanchor_after`` such readings in a row mean the barometer itself
+jumped (weather, a door): the bias is re-anchored there, z is kept.
 """
 import math
 
@@ -17,8 +22,12 @@ class AltitudeFilter(object):
     walk of z, ``q_bias`` (m^2/s) of the bias; ``gate`` (m) sonar consistency gate."""
 
     def __init__(self, z0, baro_noise=0.1, sonar_noise=0.01, q_z=0.001, q_bias=1e-5,
-                 gate=0.2, sonar_offset=0.07, init_samples=10):
+                 gate=0.2, sonar_offset=0.07, init_samples=10, baro_gate=1.0, z_min=-100.0,
+                 z_max=1000.0, reanchor_after=20):
         self.z0 = float(z0)
+        self.baro_gate, self.z_min, self.z_max = baro_gate, z_min, z_max
+        self.reanchor_after = int(reanchor_after)
+        self.rejected = 0          # barometer readings dropped as impossible
         self.init_samples = int(init_samples)
         self.rb, self.rs = baro_noise ** 2, sonar_noise ** 2
         self.q_z, self.q_b = q_z, q_bias
@@ -31,6 +40,7 @@ class AltitudeFilter(object):
         self.P = None
         self.t = None
         self._init = []             # first readings, averaged into the start bias
+        self._outliers = 0          # gated barometer readings in a row
 
     @property
     def z(self):
@@ -53,8 +63,10 @@ class AltitudeFilter(object):
         self.P = (np.eye(2) - np.outer(K, H)) @ self.P
 
     def baro(self, t, z_baro):
-        """Take a barometer reading (m) at time ``t`` (s)."""
-        if not math.isfinite(z_baro):
+        """Take a barometer reading (m) at time ``t`` (s); False when it was dropped (not
+        finite, out of the plausible range, or beyond the innovation gate)."""
+        if not math.isfinite(z_baro) or not self.z_min <= z_baro <= self.z_max:
+            self.rejected += 1
             return False
         if self.x is None:
             # the vehicle is at z0 when it starts: the bias is the mean start reading - z0
@@ -66,7 +78,17 @@ class AltitudeFilter(object):
                 self.t = t
             return True
         self._predict(t)
-        self._update(np.array([1.0, 1.0]), z_baro - (self.x[0] + self.x[1]), self.rb)
+        H = np.array([1.0, 1.0])
+        y = z_baro - (self.x[0] + self.x[1])
+        if abs(y) > self.baro_gate + 5.0 * math.sqrt(H @ self.P @ H + self.rb):
+            self._outliers += 1
+            self.rejected += 1
+            if self._outliers >= self.reanchor_after:
+                self.x[1] = z_baro - self.x[0]        # the barometer jumped: new bias
+                self._outliers = 0
+            return False
+        self._outliers = 0
+        self._update(H, y, self.rb)
         return True
 
     def sonar(self, t, r, tilt_cos=1.0, r_min=0.03, r_max=3.0):

@@ -23,6 +23,11 @@ SCHEMA = P.Schema('localizer', [
     P.pos('baro_noise', 0.1, 'barometer white noise sigma', 'm'),
     P.pos('sonar_noise', 0.01, 'sonar sigma (fused when within range and gate)', 'm'),
     P.pos('altitude_q', 0.001, 'random walk of the altitude in the filter', 'm²/s'),
+    P.pos('baro_gate', 1.0, 'a barometer innovation beyond this + 5 sigma is dropped', 'm'),
+    P.num('baro_min', -100.0, 'a barometer reading below this cannot be true', 'm'),
+    P.num('baro_max', 1000.0, 'nor above this', 'm'),
+    P.integer('baro_reanchor_after', 20, lo=1, unit='-', doc='gated barometer readings in a '
+              'row after which its bias is re-anchored (the barometer jumped)'),
     P.integer('sync_depth', 3, lo=1, unit='-', doc='scans waiting for the IMU at most '
               '(1: none waits)'),
     P.pos('time_jump_back', 0.5, 'a stamp this much older than the last scan resets '
@@ -46,12 +51,20 @@ class Localizer(object):
         self.on_reset = on_reset or (lambda: None)
         x, y, z, yaw = p.initial_pose
         self.matcher = sm.ScanMatcher({k: p[k] for k in sm.SCHEMA.defaults()}, (x, y, yaw))
-        self.alt = AltitudeFilter(z, p.baro_noise, p.sonar_noise, q_z=p.altitude_q)
+        self.alt = AltitudeFilter(z, p.baro_noise, p.sonar_noise, q_z=p.altitude_q,
+                                  baro_gate=p.baro_gate, z_min=p.baro_min, z_max=p.baro_max,
+                                  reanchor_after=p.baro_reanchor_after)
         self.attitude = AttitudeHistory(1.0)
         self.pending = collections.deque()
         self.rp = None                   # (roll, pitch, var), the latest IMU sample
         self.last_t = None               # stamp of the last scan (s)
         self.last = None                 # the last scan matcher Result
+
+    def set_pose(self, x, y, yaw):
+        """Start again at (x, y, yaw) in map (rviz's 2D Pose Estimate): a new map there;
+        the altitude filter is kept."""
+        self.matcher.reset((float(x), float(y), float(yaw)))
+        self.pending.clear()
 
     def reset(self):
         self.matcher.reset()
@@ -89,7 +102,8 @@ class Localizer(object):
         """A barometer altitude ``z`` (m) at ``t``; False when it was dropped."""
         self._check_time(t)
         if not self.alt.baro(t, z):
-            self.warn('non-finite pressure_height dropped')
+            self.warn('pressure_height %r dropped: not finite, implausible or beyond the gate '
+                      '(%d so far)' % (z, self.alt.rejected))
             return False
         return True
 

@@ -13,6 +13,9 @@ Publishes:  tf ~map_frame -> ~base_frame (x, y, yaw from the scan matcher, z fro
             trajectory (nav_msgs/Path), every ~trajectory_every scans
             localization_ok (std_msgs/Bool), every scan
             diagnostics (diagnostic_msgs/DiagnosticArray, 1 Hz; remap to /diagnostics)
+Also subscribes: initialpose (geometry_msgs/PoseWithCovarianceStamped in ~map_frame, as
+            rviz's 2D Pose Estimate sends): start again there; syscommand (std_msgs/String,
+            hector_mapping's): "reset" starts again at ~initial_pose
 Params: SCHEMA below (the README's table is made from it); values in
 config/localization.yaml.
 Bad scans (NaN ranges, a range count that does not match the angles) give a throttled
@@ -27,13 +30,13 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import PointStamped, PoseStamped, PoseWithCovarianceStamped
 from nav_msgs.msg import Path
 from sensor_msgs.msg import Imu, LaserScan, Range
-from std_msgs.msg import Bool
+from std_msgs.msg import Bool, String
 
 from vision_tracking import conversions as conv
 from vision_tracking import params as P
 from vision_tracking.estimation import localizer
 from vision_tracking.estimation.localizer import Localizer
-from vision_tracking.geometry import Transform, rpy_to_quat
+from vision_tracking.geometry import Transform, rpy_to_quat, yaw_of_quat
 from vision_tracking.nodes.common import Warnings, node_params, quiet_at_shutdown, start
 
 SCHEMA = P.Schema('scan_matcher', [
@@ -83,6 +86,9 @@ class ScanMatcherNode(object):
             rospy.Subscriber('pressure_height', PointStamped, self.on_baro, queue_size=20),
             rospy.Subscriber('sonar_height', Range, self.on_sonar, queue_size=20),
             rospy.Subscriber('scan', LaserScan, quiet_at_shutdown(self.on_scan), queue_size=5),
+            rospy.Subscriber('initialpose', PoseWithCovarianceStamped, self.on_initialpose,
+                             queue_size=2),
+            rospy.Subscriber('syscommand', String, self.on_syscommand, queue_size=2),
         ]
         self.diag_timer = rospy.Timer(rospy.Duration(1.0), quiet_at_shutdown(self.diagnostics))
 
@@ -100,6 +106,27 @@ class ScanMatcherNode(object):
     def on_baro(self, m):
         with self.lock:
             self.loc.baro(m.header.stamp.to_sec(), m.point.z)
+
+    def on_initialpose(self, m):
+        if m.header.frame_id and m.header.frame_id.strip('/') != self.map_frame:
+            return self.warn('initialpose in %s dropped (want %s)'
+                             % (m.header.frame_id, self.map_frame))
+        try:
+            pos, quat = conv.pose_arrays(m.pose.pose)
+        except ValueError as e:
+            return self.warn('initialpose dropped: %s' % e)
+        with self.lock:
+            self.loc.set_pose(pos[0], pos[1], yaw_of_quat(quat))
+            self.path.poses = []
+        rospy.loginfo('scan_matcher: started again at (%.2f, %.2f), yaw %.2f (initialpose)'
+                      % (pos[0], pos[1], yaw_of_quat(quat)))
+
+    def on_syscommand(self, m):
+        if m.data == 'reset':
+            with self.lock:
+                self.loc.reset()
+                self.path.poses = []
+            rospy.loginfo('scan_matcher: reset (syscommand)')
 
     def on_sonar(self, m):
         with self.lock:

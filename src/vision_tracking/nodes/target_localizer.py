@@ -68,7 +68,7 @@ class LocalizerNode(object):
 
     def on_info(self, msg):
         try:
-            self.loc.intrinsics(msg.K)
+            self.loc.intrinsics(msg.K, msg.width, msg.height)
         except LocateError as e:
             self.warn('camera_info dropped: %s' % e)
 

@@ -12,13 +12,20 @@ Publishes:  cmd_vel (geometry_msgs/Twist, yaw-aligned frame) at ~rate
             holding
             ~waypoints (nav_msgs/Path, latched): the desired points of paper mode
             ~reached (std_msgs/Int32, latched): waypoints reached so far
+Services:   ~stop (std_srvs/Trigger): hover and hold where it is; ~start: go on;
+            ~reset: paper mode captures the target's lap again (live: forgets the target)
+Watchdogs:  a pose older than ~pose_timeout, or a localization_ok not refreshed within
+            ~localization_timeout (once heard): brake and hover (state holding)
 Params: SCHEMA below (the README's table is made from it); values in config/paper.yaml
 and config/live.yaml, section trajectory_follower.
 """
+import threading
+
 import rospy
 from geometry_msgs.msg import PointStamped, PoseStamped, Twist
 from nav_msgs.msg import Path
 from std_msgs.msg import Bool, Int32, String
+from std_srvs.srv import Trigger, TriggerResponse
 
 from vision_tracking import conversions as conv
 from vision_tracking import params as P
@@ -55,7 +62,17 @@ class FollowerNode(object):
         else:
             self.subs.append(rospy.Subscriber('target_position', PointStamped, self.on_target,
                                               queue_size=5))
+        self.lock = threading.Lock()
+        self.services = [rospy.Service('~' + name, Trigger, self.service(name))
+                         for name in ('start', 'stop', 'reset')]
         self.timer = rospy.Timer(rospy.Duration(1.0 / p.rate), quiet_at_shutdown(self.tick))
+
+    def service(self, name):
+        def call(req):
+            with self.lock:
+                {'start': self.ctl.start, 'stop': self.ctl.stop, 'reset': self.ctl.restart}[name]()
+                return TriggerResponse(True, 'state: %s' % self.ctl.state)
+        return call
 
     # -- what the controller says ---------------------------------------------
     def on_state(self, state, why):
@@ -80,7 +97,7 @@ class FollowerNode(object):
         self.ctl.pose(t, pos, yaw_of_quat(quat))
 
     def on_ok(self, m):
-        self.ctl.localization(m.data)
+        self.ctl.localization(m.data, rospy.get_time())
 
     def on_point(self, m):
         try:
@@ -102,7 +119,8 @@ class FollowerNode(object):
         self.ctl.target(t, xyz[:2])
 
     def tick(self, event):
-        cmd = self.ctl.step(rospy.get_time())
+        with self.lock:
+            cmd = self.ctl.step(rospy.get_time())
         if cmd is not None:
             self.cmd_pub.publish(conv.twist_msg(*cmd))
 

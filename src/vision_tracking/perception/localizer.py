@@ -59,6 +59,7 @@ class TargetLocalizer(object):
                                     target_height=p.target_height)
         self.pinhole = PinholeTransform(p.target_height, p.initial_position, p.desired_path)
         self.K = None
+        self.size = None
         self.last_t = None
 
     @property
@@ -66,9 +67,15 @@ class TargetLocalizer(object):
         """True when ``locate`` needs the camera's pose: pinhole, or scale not anchored."""
         return self.p.transform == 'pinhole' or self.scale.center_xy is None
 
-    def intrinsics(self, K):
-        self.K = check_intrinsics(K)
-        self.scale.center = (self.K[0, 2], self.K[1, 2])
+    def intrinsics(self, K, width=None, height=None):
+        """camera_info's K (9 numbers) and image size (px; None or 0: unknown)."""
+        K = check_intrinsics(K)
+        if width and height and not (0 <= K[0, 2] <= width and 0 <= K[1, 2] <= height):
+            raise LocateError('camera_info principal point (%.1f, %.1f) is outside its '
+                              '%dx%d image' % (K[0, 2], K[1, 2], width, height))
+        self.K = K
+        self.size = (int(width), int(height)) if width and height else None
+        self.scale.center = (K[0, 2], K[1, 2])
 
     def reset(self):
         self.scale.reset()
@@ -79,6 +86,10 @@ class TargetLocalizer(object):
         """(target, desired) for a detection at (u, v) px stamped ``t`` (s)."""
         if not (math.isfinite(u) and math.isfinite(v)):
             raise LocateError('detection with a non-finite pixel')
+        if self.size is not None and not (-0.5 <= u <= self.size[0] - 0.5 and
+                                          -0.5 <= v <= self.size[1] - 0.5):
+            raise LocateError('detection at (%.1f, %.1f) px is outside the %dx%d image'
+                              % (u, v, self.size[0], self.size[1]))
         reset = self.last_t is not None and t < self.last_t
         if reset:
             self.reset()

@@ -1,0 +1,69 @@
+"""trajectory_follower as a node: its watchdog brakes when the poses stop, and its
+services stop, start and reset it (std_srvs/Trigger). Wall clock here (no /clock)."""
+import subprocess
+
+import pytest
+
+from conftest import node_cmd, wait_for
+
+
+@pytest.fixture
+def follower(master, ros_node):
+    proc = subprocess.Popen(node_cmd('trajectory_follower', '__ns:=/fw_test', '_mode:=live',
+                                     '_pose_timeout:=0.3'),
+                            env=master, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                            text=True)
+    yield proc
+    if proc.poll() is None:
+        proc.terminate()
+        proc.communicate(timeout=10)
+
+
+def test_watchdog_and_services(follower):
+    import rospy
+    from geometry_msgs.msg import PointStamped, PoseStamped, Twist
+    from std_msgs.msg import String
+    from std_srvs.srv import Trigger
+    states, cmds = [], []
+    subs = [rospy.Subscriber('/fw_test/trajectory_follower/state', String,
+                             lambda m: states.append(m.data), queue_size=20),
+            rospy.Subscriber('/fw_test/cmd_vel', Twist, lambda m: cmds.append(m.linear.x),
+                             queue_size=100)]
+    pose = rospy.Publisher('/fw_test/slam_out_pose', PoseStamped, queue_size=10)
+    target = rospy.Publisher('/fw_test/target_position', PointStamped, queue_size=10)
+
+    def feed(poses=True):
+        now = rospy.Time.now()
+        if poses:
+            p = PoseStamped()
+            p.header.stamp, p.header.frame_id = now, 'map'
+            p.pose.position.z, p.pose.orientation.w = 2.5, 1.0
+            pose.publish(p)
+        t = PointStamped()
+        t.header.stamp, t.header.frame_id = now, 'map'
+        t.point.x, t.point.z = 1.0, 0.3
+        target.publish(t)
+        return False
+    assert wait_for(lambda: pose.get_num_connections() and target.get_num_connections() and
+                    all(s.get_num_connections() for s in subs), 30)
+    # a target 1 m ahead: the follower flies toward it
+    assert wait_for(lambda: feed() or (cmds and cmds[-1] > 0.2 and states[-1] == 'live'), 15,
+                    0.05), (states, cmds[-5:])
+    # the poses stop (the scan matcher died): holding, zero command
+    assert wait_for(lambda: feed(poses=False) or (states[-1] == 'holding' and cmds[-1] == 0.0),
+                    5, 0.05), (states, cmds[-5:])
+    # back: live again; then the services
+    assert wait_for(lambda: feed() or states[-1] == 'live', 5, 0.05)
+    call = {n: rospy.ServiceProxy('/fw_test/trajectory_follower/' + n, Trigger)
+            for n in ('stop', 'start', 'reset')}
+    for n in call.values():
+        n.wait_for_service(10)
+    r = call['stop']()
+    assert r.success and 'stopped' in r.message
+    assert wait_for(lambda: feed() or states[-1] == 'stopped', 5, 0.05)
+    assert call['start']().success
+    assert wait_for(lambda: feed() or states[-1] == 'live', 5, 0.05)
+    assert call['reset']().success and follower.poll() is None
+    follower.terminate()
+    out = follower.communicate(timeout=10)[0]
+    assert 'holding (pose' in out, out

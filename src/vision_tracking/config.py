@@ -12,7 +12,9 @@ class ConfigError(ValueError):
 
 
 def _number(name, value):
-    """``value`` as a finite float, or ConfigError naming ``name``."""
+    """``value`` as a finite float, or ConfigError naming ``name`` (a bool is no number)."""
+    if isinstance(value, bool):
+        raise ConfigError('%s must be a number, got %r' % (name, value))
     try:
         v = float(value)
     except (TypeError, ValueError):

@@ -9,9 +9,8 @@ names ``~live_kp``, not ``~kp``). The README's parameter tables are made from th
 Nested names (``camera/rate``) stand for ROS's nested private params (``~camera/rate``);
 :meth:`Schema.resolve` accepts them nested or flat.
 """
-import math
-
 from vision_tracking.config import ConfigError
+from vision_tracking.config import finite as _number
 
 KINDS = ('float', 'int', 'bool', 'str', 'vector', 'list')
 
@@ -117,18 +116,6 @@ class Param(object):
             return '[%s]' % ', '.join('%g' % x if isinstance(x, (int, float)) else str(x)
                                       for x in d)
         return '%g' % d
-
-
-def _number(label, value):
-    if isinstance(value, bool):
-        raise ConfigError('%s must be a number, got %r' % (label, value))
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise ConfigError('%s must be a number, got %r' % (label, value))
-    if not math.isfinite(v):
-        raise ConfigError('%s must be finite, got %r' % (label, value))
-    return v
 
 
 class Params(dict):

@@ -76,6 +76,17 @@ def node_cmd(script, *args):
     return [sys.executable, os.path.join(ROOT, 'scripts', script)] + list(args)
 
 
+def node_process(env, script, *args):
+    """A fixture body: the node scripts/<script> with ``args`` running against the master
+    of ``env`` (yielded: its Popen, stdout captured), stopped afterwards."""
+    proc = subprocess.Popen(node_cmd(script, *args), env=env, stdout=subprocess.PIPE,
+                            stderr=subprocess.STDOUT, text=True)
+    yield proc
+    if proc.poll() is None:
+        proc.terminate()
+        proc.communicate(timeout=10)
+
+
 @pytest.fixture(scope='session')
 def ros_node(master):
     """This test process as a rospy node (init_node once per process)."""

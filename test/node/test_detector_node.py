@@ -2,12 +2,11 @@
 test runs its own detector; messages are sent in lockstep with the detector's answers
 (no counting after sleeps)."""
 import itertools
-import subprocess
 
 import numpy as np
 import pytest
 
-from conftest import node_cmd, wait_for
+from conftest import node_process, wait_for
 
 _ns = itertools.count()
 
@@ -16,14 +15,9 @@ _ns = itertools.count()
 def detector(master, ros_node):
     """(namespace, process) of a fresh target_detector (queue of 10 images: none dropped)."""
     ns = '/cam_test_%d' % next(_ns)
-    proc = subprocess.Popen(node_cmd('target_detector', '__ns:=' + ns,
-                                     '_image_queue_size:=10'),
-                            env=master, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                            text=True)
-    yield ns, proc
-    if proc.poll() is None:
-        proc.terminate()
-        proc.communicate(timeout=10)
+    for proc in node_process(master, 'target_detector', '__ns:=' + ns,
+                             '_image_queue_size:=10'):
+        yield ns, proc
 
 
 def _image(enc, h, w, data, seq, step=None):

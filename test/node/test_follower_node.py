@@ -1,22 +1,14 @@
 """trajectory_follower as a node: its watchdog brakes when the poses stop, and its
 services stop, start and reset it (std_srvs/Trigger). Wall clock here (no /clock)."""
-import subprocess
-
 import pytest
 
-from conftest import node_cmd, wait_for
+from conftest import node_process, wait_for
 
 
 @pytest.fixture
 def follower(master, ros_node):
-    proc = subprocess.Popen(node_cmd('trajectory_follower', '__ns:=/fw_test', '_mode:=live',
-                                     '_pose_timeout:=0.3'),
-                            env=master, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                            text=True)
-    yield proc
-    if proc.poll() is None:
-        proc.terminate()
-        proc.communicate(timeout=10)
+    yield from node_process(master, 'trajectory_follower', '__ns:=/fw_test', '_mode:=live',
+                            '_pose_timeout:=0.3')
 
 
 def test_watchdog_and_services(follower):

@@ -3,13 +3,12 @@ the angles, time going backwards (a bag looping) give a warning (and a reset). S
 sent in lockstep with the node's poses (no counting after sleeps); each test runs its own
 node."""
 import os
-import subprocess
 import sys
 
 import numpy as np
 import pytest
 
-from conftest import node_cmd, wait_for
+from conftest import node_process, wait_for
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), '..', 'unit'))
 from scan_helpers import ANGLES, cast, room  # noqa: E402
@@ -17,14 +16,8 @@ from scan_helpers import ANGLES, cast, room  # noqa: E402
 
 def _run_matcher(master, ns):
     """A scan_matcher in namespace ``ns``, started at (0, 0, 1); stopped afterwards."""
-    proc = subprocess.Popen(node_cmd('scan_matcher', '__ns:=' + ns,
-                                     '_initial_pose:=[0, 0, 1, 0]'),
-                            env=master, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                            text=True)
-    yield proc
-    if proc.poll() is None:
-        proc.terminate()
-        proc.communicate(timeout=10)
+    yield from node_process(master, 'scan_matcher', '__ns:=' + ns,
+                            '_initial_pose:=[0, 0, 1, 0]')
 
 
 @pytest.fixture

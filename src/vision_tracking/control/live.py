@@ -9,16 +9,13 @@ import math
 import numpy as np
 
 from vision_tracking import params as P
+from vision_tracking.control import pid
 from vision_tracking.control.pid import PID, limit_norm, limit_rate
 from vision_tracking.estimation import target_filter
 from vision_tracking.estimation.target_filter import TargetFilter
 from vision_tracking.params import configure
 
-SCHEMA = P.Schema('live', [
-    P.nonneg('kp', 1.2, 'position gain toward the target', '1/s'),
-    P.nonneg('ki', 0.0, 'integral gain', '1/s²'),
-    P.nonneg('kd', 0.05, 'derivative gain', '-'),
-    P.pos('max_speed', 1.5, 'saturation of the reference velocity', 'm/s'),
+SCHEMA = P.Schema('live', pid.gains(1.2, 0.0, 0.05, 1.5, 'the reference velocity') + [
     P.nonneg('feedforward', 1.0, "times the target's filtered velocity", '-'),
     P.pos('timeout', 0.5, 'no estimate for this long: the target is lost', 's'),
     P.nonneg('lead', 0.0, "aim this far ahead along the target's velocity", 's'),

@@ -4,6 +4,17 @@ Positions in m, velocities in m/s, times in s.
 """
 import numpy as np
 
+from vision_tracking import params as P
+
+
+def gains(kp, ki, kd, max_speed, what):
+    """The schema entries of a per-axis PID with these defaults; ``what`` says what
+    ``max_speed`` saturates."""
+    return [P.nonneg('kp', kp, 'proportional gain, per axis', '1/s'),
+            P.nonneg('ki', ki, 'integral gain', '1/s²'),
+            P.nonneg('kd', kd, 'derivative gain', '-'),
+            P.pos('max_speed', max_speed, 'saturation of ' + what, 'm/s')]
+
 
 class PID(object):
     """One axis: vel = kp e + ki int(e) dt + kd de/dt, |vel| <= ``limit``.

@@ -8,14 +8,12 @@ import numpy as np
 
 from vision_tracking import params as P
 from vision_tracking.params import configure
+from vision_tracking.control import pid
 from vision_tracking.control.pid import PID, limit_norm
 
-SCHEMA = P.Schema('point_to_point', [
-    P.nonneg('kp', 0.5, "the paper's proportional gain, per axis", '1/s'),
-    P.nonneg('ki', 0.002, "the paper's integral gain", '1/s²'),
-    P.nonneg('kd', 0.0005, "the paper's derivative gain", '-'),
+SCHEMA = P.Schema('point_to_point', pid.gains(0.5, 0.002, 0.0005, 1.0, 'the horizontal '
+                                              "command (the paper's gains)") + [
     P.pos('tolerant_radius', 0.1, 'move on to the next point when |e| is below this', 'm'),
-    P.pos('max_speed', 1.0, 'saturation of the horizontal command', 'm/s'),
 ])
 
 

@@ -13,7 +13,7 @@ from geometry_msgs.msg import PoseStamped, Twist
 from nav_msgs.msg import Odometry
 from std_msgs.msg import Bool
 
-from vision_tracking.geometry import yaw_of_quat
+from vision_tracking.geometry import wrap_angle, yaw_of_quat
 from vision_tracking.control.driver import PathDriver
 from vision_tracking.control.paths import Path2D
 from vision_tracking.sim.recording import tracker_square
@@ -83,7 +83,7 @@ class Localization(unittest.TestCase):
         t_end = rospy.get_time() + 20.0
         while not rospy.is_shutdown() and rospy.get_time() < t_end:
             _, x, y, z, yaw = self.latest()
-            left = math.pi / 2 - math.atan2(math.sin(yaw - yaw_start), math.cos(yaw - yaw_start))
+            left = math.pi / 2 - wrap_angle(yaw - yaw_start)
             if abs(left) < 0.003:
                 break
             self.send(0, 0, 0, max(-0.5, min(0.5, 2.0 * left)), yaw)
@@ -103,8 +103,7 @@ class Localization(unittest.TestCase):
             if i >= len(gt) or abs(gt[i][0] - t) > 1e-3:
                 continue
             err.append(math.hypot(x - gt[i][1], y - gt[i][2]))
-            yaw_err.append(math.degrees(math.atan2(math.sin(yaw - gt[i][4]),
-                                                   math.cos(yaw - gt[i][4]))))
+            yaw_err.append(math.degrees(wrap_angle(yaw - gt[i][4])))
         ate = float(np.sqrt(np.mean(np.square(err))))
         yaw_rms = float(np.sqrt(np.mean(np.square(yaw_err))))
         rospy.loginfo('localization metric: %d poses, ATE %.4f m, max %.4f m, yaw RMS %.4f '

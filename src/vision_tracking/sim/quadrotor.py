@@ -16,7 +16,7 @@ import math
 import numpy as np
 
 from vision_tracking import params as P
-from vision_tracking.geometry import quat_to_matrix, rpy_to_quat
+from vision_tracking.geometry import quat_to_matrix, rpy_to_quat, wrap_angle
 from vision_tracking.sim.raster import box_mesh, merge_meshes, prism_mesh
 
 GRAVITY = 9.81
@@ -233,8 +233,7 @@ class Quadrotor(object):
         zb_des = f / np.linalg.norm(f)
         # desired yaw: track the commanded rate around the measured yaw
         if self.holding:
-            yaw_err = math.atan2(math.sin(self.yaw_des - self.yaw),
-                                 math.cos(self.yaw_des - self.yaw))
+            yaw_err = wrap_angle(self.yaw_des - self.yaw)
             yaw_rate = prm['yaw_kp'] * yaw_err
         psi = self.yaw
         xc = np.array([math.cos(psi), math.sin(psi), 0.0])

@@ -20,6 +20,7 @@ catkin_install_python(PROGRAMS
   scripts/trajectory_follower
   scripts/evaluator
   scripts/ground_truth_path
+  scripts/sweep
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # the data files (parameters, worlds, rviz configs): found through rospkg at run time

@@ -3,7 +3,7 @@
 SHELL := /bin/bash
 OUTPUT_DIR ?= $(CURDIR)/output/demo
 
-.PHONY: all setup build demo test unit lint install bench clean
+.PHONY: all setup build demo test unit lint install bench sweep clean
 
 all: build
 
@@ -35,6 +35,12 @@ unit: build
 bench: build
 	tools/setup.sh bench-deps
 	./env.sh python bench/bench.py
+
+# a sweep of demo.launch over a grid: make sweep SPEC=config/sweeps/smoke.yaml OUT=output/sweep
+SPEC ?= config/sweeps/smoke.yaml
+OUT ?= $(CURDIR)/output/sweep
+sweep: build
+	./env.sh rosrun vision_tracking sweep "$(SPEC)" --out "$(OUT)" $(if $(WORKERS),--workers $(WORKERS)) $(if $(SCHEDULER),--scheduler $(SCHEDULER))
 
 clean:
 	rm -rf .build

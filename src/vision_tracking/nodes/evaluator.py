@@ -105,8 +105,16 @@ class Evaluator(object):
         except ValueError as e:
             self._drop('target position', e)
 
+    def _now(self, who):
+        """Sim time of an event: the latest ``who`` ground-truth stamp when it is later
+        than this node's clock (its /clock connection may come after the run's start)."""
+        with self.lock:
+            rows = self.rows[who]
+            last = rows[-1][0] if rows else 0.0
+        return max(rospy.get_time(), last)
+
     def on_follow(self, m):
-        self.windows.follower_state(m.data, rospy.get_time())
+        self.windows.follower_state(m.data, self._now('tracker'))
 
     def on_wp(self, m):
         self.waypoints = np.array([(q.pose.position.x, q.pose.position.y, q.pose.position.z)
@@ -116,7 +124,7 @@ class Evaluator(object):
         self.reached = max(self.reached, int(m.data))
 
     def on_driver(self, m):
-        self.windows.driver_state(m.data, rospy.get_time())
+        self.windows.driver_state(m.data, self._now('target'))
 
     def tick(self, event):
         now = rospy.get_time()

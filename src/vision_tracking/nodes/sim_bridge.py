@@ -100,6 +100,7 @@ class SimBridge(object):
             mine = {p.resolved_name: p for p in self._pubs.values()}
             mine.update({s.resolved_name: s for s in self._subs})
             mine['/tf_static'] = self.static_tf.pub_tf
+            mine['/clock'] = self.clock
             missing = pacing.missing(self.wait_for, {t: x.get_num_connections()
                                                      for t, x in mine.items()}, nodes)
             if not missing:

@@ -106,10 +106,16 @@ class FollowerNode(object):
             return self.warn('desired point dropped: %s' % e)
         if self.ctl.path is None:
             self.frame_id = m.header.frame_id or 'map'
-        self.ctl.desired_point(t, xyz[:2], rospy.get_time())
+        self.ctl.desired_point(t, xyz[:2], self.now())
+
+    def now(self):
+        """Sim time: this node's clock, or the latest pose's stamp when that is later (the
+        /clock connection may come after the run's start)."""
+        pose = self.ctl.pose_
+        return max(rospy.get_time(), pose[0] if pose else 0.0)
 
     def on_target_state(self, m):
-        self.ctl.target_state(m.data, rospy.get_time())
+        self.ctl.target_state(m.data, self.now())
 
     def on_target(self, m):
         try:

@@ -1,0 +1,415 @@
+"""Sweeps: demo.launch over a grid of conditions and seeds, in parallel on Dask distributed.
+
+  sweep SPEC.yaml --out DIR [--workers N] [--scheduler ADDR] [--timeout S]
+
+SPEC (YAML)::
+
+    base: {mode: live, path: rectangle}     # demo.launch args of every run
+    grid: {tracker_z: [1.6, 2.2, 2.7], target_speed: [0.2, 0.4]}   # cartesian product
+    seeds: [0, 1]
+    timeout: 600                            # wall s per run (optional)
+
+Each run is ``roslaunch vision_tracking demo.launch`` with its own master port and
+ROS_HOME, in its own folder ``DIR/runs/<id>/`` (metrics.json, figures, launch.log). The
+runs go to a Dask LocalCluster (``--workers``, default the machine's cores; one run per
+worker, each worker one thread: a run is a subprocess) or to an existing Dask cluster
+(``--scheduler tcp://HOST:8786``). A run that fails or hangs (the per-run timeout) is
+recorded with its reason and does not stop the sweep; a rerun skips the runs whose
+metrics.json exists. Outputs: ``DIR/runs.csv`` (one row per run: every spec arg,
+``seed``, every metric, ``status`` ok | failed, ``reason``, ``run_dir``), ``DIR/summary.md``
+(per grid cell: runs, success rate, tracking and path RMSE median and p90) and plots.
+
+ROS-free but for the roslaunch subprocess it starts; the Dask part is in :func:`run_all`.
+"""
+import argparse
+import csv
+import hashlib
+import itertools
+import json
+import math
+import os
+import signal
+import socket
+import subprocess
+import sys
+import time
+
+import yaml
+
+from vision_tracking.config import ConfigError
+
+DEFAULT_TIMEOUT = 900.0
+METRICS = ('success', 'tracking_rmse_m', 'path_rmse_m', 'path_coverage', 'tracked_fraction',
+           'acquisition_delay_s', 'waypoints_reached', 'waypoints_total', 'slam_ate_m',
+           'target_estimate_rmse_m', 'real_time_factor', 'sim_duration_s', 'completed')
+
+
+# -- the spec -------------------------------------------------------------------------
+def load_spec(path_or_dict):
+    """The checked spec: {'base': {arg: value}, 'grid': {arg: [values]}, 'seeds': [int],
+    'timeout': s}. A bad spec raises ConfigError naming what is wrong."""
+    if isinstance(path_or_dict, dict):
+        spec = path_or_dict
+    else:
+        try:
+            with open(path_or_dict) as f:
+                spec = yaml.safe_load(f)
+        except OSError as e:
+            raise ConfigError('sweep spec: %s' % e)
+    if not isinstance(spec, dict):
+        raise ConfigError('sweep spec must be a mapping with base, grid, seeds')
+    unknown = set(spec) - {'base', 'grid', 'seeds', 'timeout'}
+    if unknown:
+        raise ConfigError('sweep spec: unknown keys %s (known: base, grid, seeds, timeout)'
+                          % ', '.join(sorted(unknown)))
+    base = spec.get('base') or {}
+    grid = spec.get('grid') or {}
+    seeds = spec.get('seeds', [0])
+    if not isinstance(base, dict) or not isinstance(grid, dict):
+        raise ConfigError('sweep spec: base and grid must be mappings of demo.launch args')
+    for k, v in grid.items():
+        if not isinstance(v, list) or not v:
+            raise ConfigError('sweep spec: grid.%s must be a non-empty list' % k)
+        if k in base:
+            raise ConfigError('sweep spec: %s is in both base and grid' % k)
+    if 'seed' in base or 'seed' in grid:
+        raise ConfigError('sweep spec: give seeds as "seeds", not as an arg')
+    if not isinstance(seeds, list) or not seeds or \
+            not all(isinstance(s, int) and not isinstance(s, bool) for s in seeds):
+        raise ConfigError('sweep spec: seeds must be a non-empty list of integers')
+    timeout = spec.get('timeout', DEFAULT_TIMEOUT)
+    if not isinstance(timeout, (int, float)) or not timeout > 0:
+        raise ConfigError('sweep spec: timeout must be a number of seconds > 0')
+    for k in list(base) + list(grid):
+        if not isinstance(k, str) or not k or ':' in k or k in ('output_dir',):
+            raise ConfigError('sweep spec: %r is not an arg a run may set' % (k,))
+    return {'base': dict(base), 'grid': {k: list(v) for k, v in grid.items()},
+            'seeds': list(seeds), 'timeout': float(timeout)}
+
+
+def _text(v):
+    if isinstance(v, bool):
+        return 'true' if v else 'false'
+    return str(v)
+
+
+def run_id(args):
+    """A run's folder name from its args (stable: a rerun finds it again)."""
+    parts = ['%s=%s' % (k, _text(args[k])) for k in sorted(args)]
+    readable = '_'.join(p.replace('/', '-') for p in parts)
+    digest = hashlib.sha1('\n'.join(parts).encode()).hexdigest()[:8]
+    return (readable[:80] + '_' + digest) if readable else digest
+
+
+def expand(spec):
+    """The runs of a spec: a list of {'id', 'args' (demo.launch args, seed included),
+    'cell' (the grid values), 'seed'}, the grid's cartesian product times the seeds."""
+    keys = sorted(spec['grid'])
+    runs = []
+    for values in itertools.product(*(spec['grid'][k] for k in keys)):
+        cell = dict(zip(keys, values))
+        for seed in spec['seeds']:
+            args = dict(spec['base'], **cell)
+            args['seed'] = seed
+            runs.append({'id': run_id(args), 'args': args, 'cell': cell, 'seed': seed})
+    return runs
+
+
+# -- one run --------------------------------------------------------------------------
+def free_port():
+    with socket.socket() as s:
+        s.bind(('127.0.0.1', 0))
+        return s.getsockname()[1]
+
+
+def launch_command(args, run_dir, port):
+    return (['roslaunch', '-p', str(port), 'vision_tracking', 'demo.launch',
+             'output_dir:=%s' % run_dir] + ['%s:=%s' % (k, _text(v)) for k, v in
+                                            sorted(args.items())])
+
+
+def run_one(run, out, timeout, command=launch_command, env=None):
+    """Run ``run`` in ``out/runs/<id>/`` unless its metrics.json is there already: a result
+    dict {'id', 'status' ok | failed, 'reason', 'run_dir', 'metrics', 'wall_s',
+    'skipped'}. Never raises for a failed run."""
+    run_dir = os.path.join(out, 'runs', run['id'])
+    metrics_path = os.path.join(run_dir, 'metrics.json')
+    result = {'id': run['id'], 'run_dir': run_dir, 'status': 'failed', 'reason': '',
+              'metrics': {}, 'wall_s': 0.0, 'skipped': False}
+    if os.path.exists(metrics_path):
+        result.update(skipped=True, **_read_metrics(metrics_path))
+        return result
+    os.makedirs(run_dir, exist_ok=True)
+    t0 = time.time()
+    reason = ''
+    for attempt in range(3):                 # a port taken meanwhile: another one
+        port = free_port()
+        e = dict(env if env is not None else os.environ,
+                 ROS_MASTER_URI='http://127.0.0.1:%d' % port,
+                 ROS_HOME=os.path.join(run_dir, 'ros_home'))
+        with open(os.path.join(run_dir, 'launch.log'), 'w') as log:
+            proc = subprocess.Popen(command(run['args'], run_dir, port), env=e, stdout=log,
+                                    stderr=subprocess.STDOUT, start_new_session=True)
+            try:
+                rc = proc.wait(timeout=timeout)
+                reason = '' if rc == 0 else 'exit status %d' % rc
+            except subprocess.TimeoutExpired:
+                _stop(proc)
+                reason = 'timed out after %.0f s' % timeout
+        with open(os.path.join(run_dir, 'launch.log')) as f:
+            if 'Address already in use' not in f.read():
+                break
+    result['wall_s'] = time.time() - t0
+    if os.path.exists(metrics_path):
+        result.update(_read_metrics(metrics_path))
+    else:
+        result['reason'] = reason or 'no metrics.json'
+    return result
+
+
+def _stop(proc):
+    """SIGINT the run's process group (roslaunch shuts its nodes down), then kill."""
+    for sig, wait in ((signal.SIGINT, 20), (signal.SIGKILL, 10)):
+        try:
+            os.killpg(proc.pid, sig)
+            proc.wait(timeout=wait)
+            return
+        except (subprocess.TimeoutExpired, ProcessLookupError):
+            continue
+
+
+def _read_metrics(path):
+    try:
+        with open(path) as f:
+            m = json.load(f)
+    except (OSError, ValueError) as e:
+        return {'status': 'failed', 'reason': 'unreadable metrics.json (%s)' % e,
+                'metrics': {}}
+    return {'status': 'ok', 'reason': '', 'metrics': m}
+
+
+# -- many runs on Dask ----------------------------------------------------------------
+def run_all(runs, out, timeout, workers=None, scheduler=None, runner=run_one,
+            progress=print):
+    """Every run through Dask distributed: an existing cluster at ``scheduler``, or a
+    LocalCluster of ``workers`` single-thread workers (default: the machine's cores).
+    Returns the results in the runs' order; prints progress (done, failed, ETA)."""
+    from dask.distributed import Client, LocalCluster, as_completed
+    cluster = None
+    if scheduler:
+        client = Client(scheduler)
+    else:
+        n = workers or os.cpu_count() or 1
+        cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=False,
+                               dashboard_address=None)
+        client = Client(cluster)
+    try:
+        futures = {client.submit(runner, r, out, timeout, key='run-%s' % r['id'],
+                                 pure=False): i for i, r in enumerate(runs)}
+        results = [None] * len(runs)
+        t0, done, failed = time.time(), 0, 0
+        for fut in as_completed(futures):
+            i = futures[fut]
+            try:
+                res = fut.result()
+            except Exception as e:   # the runner itself broke: recorded, the sweep goes on
+                res = {'id': runs[i]['id'], 'status': 'failed', 'reason': 'error: %s' % e,
+                       'run_dir': os.path.join(out, 'runs', runs[i]['id']), 'metrics': {},
+                       'wall_s': 0.0, 'skipped': False}
+            results[i] = res
+            done += 1
+            failed += res['status'] != 'ok'
+            rate = (time.time() - t0) / done
+            progress('sweep: %d/%d done, %d failed, ETA %.0f s  (%s: %s%s)'
+                     % (done, len(runs), failed, rate * (len(runs) - done), res['id'],
+                        res['status'], ', skipped: had metrics' if res['skipped'] else
+                        (' (%s)' % res['reason'] if res['reason'] else '')))
+        return results
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+
+
+# -- outputs --------------------------------------------------------------------------
+def rows(spec, runs, results):
+    """One dict per run for runs.csv: the spec's args, seed, the metrics, status."""
+    arg_keys = sorted(set(spec['base']) | set(spec['grid']))
+    out = []
+    for run, res in zip(runs, results):
+        row = {k: run['args'].get(k) for k in arg_keys}
+        row['seed'] = run['seed']
+        m = res['metrics']
+        for k in sorted(set(METRICS) | set(k for k in m if not isinstance(m[k], (list, dict)))):
+            row[k] = m.get(k)
+        row.update(status=res['status'], reason=res['reason'], run_dir=res['run_dir'])
+        out.append(row)
+    return out
+
+
+def write_csv(path, table):
+    keys = []
+    for r in table:
+        keys += [k for k in r if k not in keys]
+    with open(path, 'w', newline='') as f:
+        w = csv.DictWriter(f, fieldnames=keys)
+        w.writeheader()
+        for r in table:
+            w.writerow({k: '' if r.get(k) is None else r.get(k) for k in keys})
+
+
+def _quantile(values, q):
+    v = sorted(x for x in values if isinstance(x, (int, float)) and math.isfinite(x))
+    if not v:
+        return float('nan')
+    pos = q * (len(v) - 1)
+    lo, hi = int(math.floor(pos)), int(math.ceil(pos))
+    return v[lo] + (v[hi] - v[lo]) * (pos - lo)
+
+
+def cells(spec, table):
+    """Per grid cell (in the grid's order): (cell dict, runs, ok, success rate,
+    tracking median, p90, path median, p90)."""
+    keys = sorted(spec['grid'])
+    groups = {}
+    for r in table:
+        groups.setdefault(tuple(r[k] for k in keys), []).append(r)
+    out = []
+    for values in itertools.product(*(spec['grid'][k] for k in keys)):
+        rs = groups.get(tuple(values), [])
+        ok = [r for r in rs if r['status'] == 'ok']
+        succ = sum(1 for r in ok if r.get('success') in (True, 'True', 'true'))
+        track = [r.get('tracking_rmse_m') for r in ok]
+        path = [r.get('path_rmse_m') for r in ok]
+        out.append((dict(zip(keys, values)), len(rs), len(ok),
+                    succ / len(rs) if rs else float('nan'),
+                    _quantile(track, 0.5), _quantile(track, 0.9),
+                    _quantile(path, 0.5), _quantile(path, 0.9)))
+    return out
+
+
+def summary_markdown(spec, table, wall_s=None, workers=None):
+    """summary.md: the whole sweep, then one row per grid cell."""
+    def f(x):
+        return 'n/a' if not isinstance(x, (int, float)) or not math.isfinite(x) else \
+            '%.3f' % x
+    ok = [r for r in table if r['status'] == 'ok']
+    succ = sum(1 for r in ok if r.get('success') in (True, 'True', 'true'))
+    track = [r.get('tracking_rmse_m') for r in ok]
+    path = [r.get('path_rmse_m') for r in ok]
+    lines = ['# Sweep summary', '',
+             'base: `%s`; seeds: %s' % (json.dumps(spec['base'], sort_keys=True),
+                                         spec['seeds']), '',
+             '%d runs, %d ok, %d failed; success %d/%d (%.0f %%); tracking_rmse_m median %s, '
+             'p90 %s; path_rmse_m median %s, p90 %s'
+             % (len(table), len(ok), len(table) - len(ok), succ, len(table),
+                100.0 * succ / max(len(table), 1), f(_quantile(track, 0.5)),
+                f(_quantile(track, 0.9)), f(_quantile(path, 0.5)), f(_quantile(path, 0.9)))]
+    if wall_s is not None:
+        lines.append('')
+        lines.append('wall time %.0f s with %s workers' % (wall_s, workers or '?'))
+    keys = sorted(spec['grid'])
+    lines += ['', '| %s | runs | ok | success | tracking median | tracking p90 | path median '
+              '| path p90 |' % ' | '.join(keys) if keys else
+              '| runs | ok | success | tracking median | tracking p90 | path median | '
+              'path p90 |']
+    lines.append('|' + ' --- |' * (len(keys) + 7))
+    for cell, n, n_ok, rate, tm, t90, pm, p90 in cells(spec, table):
+        lines.append('| %s |' % ' | '.join([_text(cell[k]) for k in keys] +
+                                           [str(n), str(n_ok), f(rate), f(tm), f(t90), f(pm),
+                                            f(p90)]))
+    return '\n'.join(lines) + '\n'
+
+
+def plots(spec, table, out):
+    """tracking_rmse_m against target_speed (one line per tracker_z), and a success map
+    over the first two grid args; the files written (a list)."""
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    written = []
+    keys = sorted(spec['grid'])
+    cs = cells(spec, table)
+    if 'target_speed' in keys:
+        fig, ax = plt.subplots(figsize=(6, 4))
+        others = [k for k in keys if k != 'target_speed']
+        lines = {}
+        for cell, _, _, _, tm, _, _, _ in cs:
+            label = ', '.join('%s %s' % (k, _text(cell[k])) for k in others) or 'all'
+            lines.setdefault(label, []).append((float(cell['target_speed']), tm))
+        for label, pts in sorted(lines.items()):
+            pts.sort()
+            ax.plot([p[0] for p in pts], [p[1] for p in pts], marker='o', label=label)
+        ax.set_xlabel('target_speed [m/s]')
+        ax.set_ylabel('tracking_rmse_m (median) [m]')
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        path = os.path.join(out, 'tracking_vs_speed.png')
+        fig.savefig(path, dpi=100)
+        plt.close(fig)
+        written.append(path)
+    if len(keys) >= 2:
+        a, b = keys[0], keys[1]
+        va, vb = spec['grid'][a], spec['grid'][b]
+        grid = [[float('nan')] * len(va) for _ in vb]
+        for cell, n, _, rate, _, _, _, _ in cs:
+            i, j = vb.index(cell[b]), va.index(cell[a])
+            acc = grid[i][j]
+            grid[i][j] = rate if math.isnan(acc) else min(acc, rate)
+        fig, ax = plt.subplots(figsize=(6, 4))
+        im = ax.imshow(grid, vmin=0, vmax=1, cmap='RdYlGn', origin='lower', aspect='auto')
+        ax.set_xticks(range(len(va)), [_text(v) for v in va])
+        ax.set_yticks(range(len(vb)), [_text(v) for v in vb])
+        ax.set_xlabel(a)
+        ax.set_ylabel(b)
+        ax.set_title('success rate (worst over the other args)')
+        fig.colorbar(im)
+        fig.tight_layout()
+        path = os.path.join(out, 'success_map.png')
+        fig.savefig(path, dpi=100)
+        plt.close(fig)
+        written.append(path)
+    return written
+
+
+def sweep(spec, out, workers=None, scheduler=None, timeout=None, runner=run_one,
+          progress=print):
+    """Expand, run, and write runs.csv, summary.md and the plots; the table (a list)."""
+    spec = load_spec(spec)
+    os.makedirs(out, exist_ok=True)
+    runs = expand(spec)
+    t0 = time.time()
+    results = run_all(runs, out, timeout or spec['timeout'], workers, scheduler, runner,
+                      progress)
+    table = rows(spec, runs, results)
+    write_csv(os.path.join(out, 'runs.csv'), table)
+    with open(os.path.join(out, 'summary.md'), 'w') as f:
+        f.write(summary_markdown(spec, table, time.time() - t0,
+                                 scheduler or workers or os.cpu_count()))
+    plots(spec, table, out)
+    return table
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(prog='sweep', description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument('spec', help='the sweep spec (YAML)')
+    ap.add_argument('--out', required=True, help='the sweep folder')
+    ap.add_argument('--workers', type=int, help='local workers (default: the cores)')
+    ap.add_argument('--scheduler', help='an existing Dask scheduler, e.g. tcp://host:8786')
+    ap.add_argument('--timeout', type=float, help='wall s per run (default: the spec\'s)')
+    args = ap.parse_args(argv)
+    if args.workers is not None and args.workers < 1:
+        ap.error('--workers must be >= 1')
+    try:
+        table = sweep(args.spec, os.path.abspath(args.out), args.workers, args.scheduler,
+                      args.timeout)
+    except ConfigError as e:
+        print('sweep: %s' % e, file=sys.stderr)
+        return 2
+    failed = sum(1 for r in table if r['status'] != 'ok')
+    print('sweep: %d runs, %d failed; %s' % (len(table), failed,
+                                            os.path.join(os.path.abspath(args.out),
+                                                         'summary.md')))
+    return 0

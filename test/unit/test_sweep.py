@@ -1,0 +1,107 @@
+"""The sweep tool without roslaunch: the spec, the grid's expansion, resume, failures and
+hangs recorded, the outputs, on a Dask LocalCluster with a stand-in for demo.launch."""
+import csv
+import json
+import os
+import sys
+
+import pytest
+
+from vision_tracking import sweep as sw
+from vision_tracking.config import ConfigError
+
+SPEC = {'base': {'mode': 'live', 'path': 'rectangle'},
+        'grid': {'tracker_z': [1.6, 2.2], 'target_speed': [0.2, 0.4, 0.6]}, 'seeds': [0, 1]}
+
+
+def test_the_grid_is_the_cartesian_product_times_the_seeds():
+    runs = sw.expand(sw.load_spec(SPEC))
+    assert len(runs) == 2 * 3 * 2
+    assert len({r['id'] for r in runs}) == 12                 # distinct folders
+    first = runs[0]
+    assert first['args'] == {'mode': 'live', 'path': 'rectangle', 'target_speed': 0.2,
+                             'tracker_z': 1.6, 'seed': 0}
+    again = sw.expand(sw.load_spec(SPEC))
+    assert [r['id'] for r in again] == [r['id'] for r in runs]   # stable: resume finds them
+    assert sw.expand(sw.load_spec({'base': {'mode': 'paper'}}))[0]['args'] == \
+        {'mode': 'paper', 'seed': 0}
+
+
+@pytest.mark.parametrize('spec, words', [
+    ({'grid': {'tracker_z': []}}, 'grid.tracker_z'),
+    ({'grid': {'tracker_z': 2.2}}, 'grid.tracker_z'),
+    ({'base': {'seed': 3}}, 'seeds'),
+    ({'seeds': [0.5]}, 'seeds'),
+    ({'base': {'a': 1}, 'grid': {'a': [1]}}, 'both'),
+    ({'runs': 3}, 'unknown'),
+    ({'base': {'output_dir': '/x'}}, 'output_dir'),
+    ({'timeout': 0}, 'timeout'),
+])
+def test_a_bad_spec_is_named(spec, words):
+    with pytest.raises(ConfigError) as e:
+        sw.load_spec(spec)
+    assert words in str(e.value)
+
+
+FAKE = r'''
+import json, os, sys, time
+args = dict(a.split(':=', 1) for a in sys.argv[1:] if ':=' in a)
+out = args['output_dir']
+with open(os.environ['FAKE_CALLS'], 'a') as f:
+    f.write(os.path.basename(out) + '\n')
+speed = float(args['target_speed'])
+if speed == 0.6:
+    sys.exit(3)                                  # a run that fails
+if speed == 0.4 and args['tracker_z'] == '2.2' and args['seed'] == '1':
+    time.sleep(60)                               # a run that hangs
+json.dump({'success': speed < 0.4, 'tracking_rmse_m': 0.05 + 0.1 * speed,
+           'path_rmse_m': 0.02, 'mode': 'live'}, open(os.path.join(out, 'metrics.json'), 'w'))
+'''
+
+
+def _fake_command(script):
+    def command(args, run_dir, port):
+        return [sys.executable, script, 'output_dir:=%s' % run_dir] + \
+            ['%s:=%s' % (k, sw._text(v)) for k, v in sorted(args.items())]
+    return command
+
+
+def test_a_sweep_records_failures_and_hangs_and_a_rerun_skips_what_is_done(tmp_path):
+    script = tmp_path / 'fake_demo.py'
+    script.write_text(FAKE)
+    calls = tmp_path / 'calls.log'
+    os.environ['FAKE_CALLS'] = str(calls)
+    command = _fake_command(str(script))
+
+    def runner(run, out, timeout):          # runs on a Dask worker (a copy of this)
+        return sw.run_one(run, out, timeout, command=command)
+    out = str(tmp_path / 'sweep')
+    spec = dict(SPEC, timeout=3)
+    table = sw.sweep(spec, out, workers=2, runner=runner, progress=lambda s: None)
+    assert len(table) == 12 and len(calls.read_text().split()) == 12
+    by = {(r['tracker_z'], r['target_speed'], r['seed']): r for r in table}
+    assert by[(1.6, 0.2, 0)]['status'] == 'ok' and by[(1.6, 0.2, 0)]['success'] is True
+    assert by[(1.6, 0.6, 1)]['status'] == 'failed' and 'exit status 3' in \
+        by[(1.6, 0.6, 1)]['reason']
+    assert 'timed out' in by[(2.2, 0.4, 1)]['reason']
+    assert sum(r['status'] == 'ok' for r in table) == 12 - 4 - 1
+    rows = list(csv.DictReader(open(os.path.join(out, 'runs.csv'))))
+    assert len(rows) == 12 and {'tracker_z', 'target_speed', 'seed', 'status', 'reason',
+                                'run_dir', 'tracking_rmse_m'} <= set(rows[0])
+    summary = open(os.path.join(out, 'summary.md')).read()
+    assert '12 runs, 7 ok, 5 failed' in summary
+    assert '| 0.2 | 1.6 | 2 | 2 | 1.000 |' in summary      # target_speed, tracker_z, ...
+    assert '| 0.6 | 1.6 | 2 | 0 | 0.000 |' in summary
+    assert os.path.exists(os.path.join(out, 'tracking_vs_speed.png'))
+    assert os.path.exists(os.path.join(out, 'success_map.png'))
+    # a rerun: the 7 runs with metrics are skipped, the 5 failed ones run again
+    said = []
+    table2 = sw.sweep(spec, out, workers=2, runner=runner, progress=said.append)
+    assert len(table2) == 12 and len(calls.read_text().split()) == 12 + 5
+    assert sum('skipped' in s for s in said) == 7
+
+
+def test_quantiles_and_cells():
+    assert sw._quantile([1, 2, 3, 4, 5], 0.5) == 3 and sw._quantile([1, 2], 0.9) == \
+        pytest.approx(1.9)
+    assert sw._quantile([float('nan'), None], 0.5) != sw._quantile([float('nan')], 0.5)

@@ -48,20 +48,23 @@ class Demo(unittest.TestCase):
         with self.lock:
             self.gt[who].append((m.header.stamp.to_sec(), p.x, p.y))
 
-    def _mark(self, key, value):
+    def _mark(self, key, who):
+        """Note when ``key`` happened: this node's clock, or the latest ground-truth stamp
+        of ``who`` when that is later (this node's /clock connection may come late)."""
         with self.lock:
             if self.windows[key] is None:
-                self.windows[key] = value
+                last = self.gt[who][-1][0] if self.gt[who] else 0.0
+                self.windows[key] = max(rospy.get_time(), last)
 
     def on_driver(self, m):
         if m.data in ('running', 'done'):
-            self._mark(m.data, rospy.get_time())
+            self._mark(m.data, 'target')
 
     def on_follower(self, m):
         if m.data == 'following':
-            self._mark('following', rospy.get_time())
+            self._mark('following', 'tracker')
         elif m.data == 'done':
-            self._mark('fdone', rospy.get_time())
+            self._mark('fdone', 'tracker')
 
     def own_figures(self, mode):
         with self.lock:

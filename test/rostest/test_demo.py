@@ -5,9 +5,10 @@ by this test itself from the two ground truths (not trusting the evaluator).
 Params: ~max (dict metric -> upper bound), ~min (dict metric -> lower bound),
         ~equal (list of [metric, other metric]), ~timeout (wall s),
         ~own_max, ~own_min (dicts of this test's own figures -> bounds):
-          live:  tracking_rmse (m, time-aligned tracker-target xy distance from
-                 ~grace s after the target starts to when it is done), tracked (share of
-                 that time within 0.25 m)
+          live:  tracking_rmse (m, time-aligned tracker-target xy distance from the
+                 target's start, or the first time the tracker is within 0.25 m if later,
+                 to when it is done), tracked (share of the target's run within 0.25 m),
+                 acquisition_s (that first time, sim s)
           paper: coverage (share of the target's path, shifted by the start offset,
                  within 0.1 m of the tracker's following path), far (m, RMS distance
                  from the target's shifted path to the tracker's)
@@ -75,13 +76,18 @@ class Demo(unittest.TestCase):
         self.assertIsNotNone(w['running'], 'the target never ran')
         t_run, t_done = w['running'], w['done'] or tgt[-1, 0]
         if mode == 'live':
-            t0 = t_run + rospy.get_param('~grace', 0.0)
+            ix = np.interp(trk[:, 0], tgt[:, 0], tgt[:, 1])
+            iy = np.interp(trk[:, 0], tgt[:, 0], tgt[:, 2])
+            d_all = np.hypot(trk[:, 1] - ix, trk[:, 2] - iy)
+            # the approach ends the first time the tracker is within 0.25 m of the target
+            close = np.nonzero(d_all < 0.25)[0]
+            t_acq = float(trk[close[0], 0]) if len(close) else float('inf')
+            t0 = max(t_run, t_acq)
             sel = (trk[:, 0] >= t0) & (trk[:, 0] <= t_done)
-            ix = np.interp(trk[sel, 0], tgt[:, 0], tgt[:, 1])
-            iy = np.interp(trk[sel, 0], tgt[:, 0], tgt[:, 2])
-            d = np.hypot(trk[sel, 1] - ix, trk[sel, 2] - iy)
-            return {'tracking_rmse': float(np.sqrt(np.mean(d ** 2))),
-                    'tracked': float(np.mean(d < 0.25))}
+            run = (trk[:, 0] >= t_run) & (trk[:, 0] <= t_done)
+            d = d_all[sel]
+            return {'tracking_rmse': float(np.sqrt(np.mean(d ** 2))) if len(d) else 1e9,
+                    'tracked': float(np.mean(d_all[run] < 0.25)), 'acquisition_s': t_acq}
         # paper: the target's lap shifted by the start offset, against the tracker's path
         # while it followed; nearest points (both paths are sampled at 100 Hz)
         self.assertIsNotNone(w['following'], 'the tracker never followed')

@@ -399,9 +399,11 @@ def section_demo(args, results):
                worst(paper, 'real_time_factor', min) >= TARGETS['demo_rtf'],
                worst(paper, 'real_time_factor', min)),
               ('every run a success', all(r['success'] for r in paper + live),
-               sum(bool(r['success']) for r in paper + live))]
+               '%d/%d' % (sum(bool(r['success']) for r in paper + live),
+                          len(paper + live)))]
     for name, ok, v in checks:
-        print('  target: %s: %s (worst run %.4f)' % (name, 'MET' if ok else 'NOT MET', v))
+        print('  target: %s: %s (%s)' % (name, 'MET' if ok else 'NOT MET',
+                                         v if isinstance(v, str) else 'worst run %.4f' % v))
     results['demo'] = {'paper': paper, 'live': live}
 
 

@@ -50,7 +50,7 @@ MUTANTS = [
      '        t_from = max(run0, t_acq)\n', '        t_from = max(run0, run1 - 1.0)\n'),
     ('follower_no_brake', 'the follower flies on when localization is lost',
      PKG + 'control/tracker.py',
-     '        if not self.loc_ok:\n', '        if False:\n'),
+     '        if why:\n            # no trustworthy pose', '        if False:\n            # no trustworthy pose'),
 ]
 
 

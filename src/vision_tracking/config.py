@@ -45,14 +45,6 @@ def finite(name, value):
     return _number(name, value)
 
 
-def in_range(name, value, lo, hi):
-    """Return ``value`` as a float if lo <= value <= hi, else raise ConfigError."""
-    v = finite(name, value)
-    if not lo <= v <= hi:
-        raise ConfigError('%s must be in [%g, %g], got %r' % (name, lo, hi, value))
-    return v
-
-
 def vector(name, value, length):
     """Return ``value`` as a tuple of ``length`` finite floats, else raise ConfigError."""
     try:
@@ -62,14 +54,6 @@ def vector(name, value, length):
     if len(items) != length:
         raise ConfigError('%s must be a list of %d numbers, got %r' % (name, length, value))
     return tuple(finite('%s[%d]' % (name, i), x) for i, x in enumerate(items))
-
-
-def one_of(name, value, choices):
-    """Return ``value`` if it is one of ``choices``, else raise ConfigError."""
-    if value not in choices:
-        raise ConfigError('%s must be one of %s, got %r'
-                          % (name, ', '.join(map(str, choices)), value))
-    return value
 
 
 def existing_file(name, path):

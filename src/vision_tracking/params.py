@@ -164,9 +164,6 @@ class Schema(object):
         """This schema's params named ``prefix + name`` (for composing a node's schema)."""
         return [p.renamed(prefix + p.name) for p in self.params if p.name not in exclude]
 
-    def without(self, *names):
-        return [p for p in self.params if p.name not in names]
-
     def resolve(self, given=None, prefix=''):
         """Checked :class:`Params`: ``given`` (dict, nested or flat) over the defaults.
 
@@ -211,18 +208,6 @@ def flatten(d, prefix=''):
             out.update(flatten(v, key + '/'))
         else:
             out[key] = v
-    return out
-
-
-def unflatten(d):
-    """{'camera/rate': 20} -> {'camera': {'rate': 20}}."""
-    out = {}
-    for k, v in d.items():
-        parts = k.split('/')
-        node = out
-        for part in parts[:-1]:
-            node = node.setdefault(part, {})
-        node[parts[-1]] = v
     return out
 
 

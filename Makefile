@@ -3,7 +3,7 @@
 SHELL := /bin/bash
 OUTPUT_DIR ?= $(CURDIR)/output/demo
 
-.PHONY: all setup build demo test unit lint install bench sweep clean
+.PHONY: all setup build demo test unit lint install bench soak sweep clean
 
 all: build
 
@@ -35,6 +35,11 @@ unit: build
 bench: build
 	tools/setup.sh bench-deps
 	./env.sh python bench/bench.py
+
+# the live demo for 30 simulated minutes: memory of every node, evaluation cost, error per lap
+soak: build
+	tools/setup.sh bench-deps
+	./env.sh python bench/soak.py $(if $(SIM_MINUTES),--sim-minutes $(SIM_MINUTES))
 
 # a sweep of demo.launch over a grid: make sweep SPEC=config/sweeps/smoke.yaml OUT=output/sweep
 SPEC ?= config/sweeps/smoke.yaml

@@ -11,7 +11,13 @@ if [ ! -f "$_vt_root/.build/ws/devel/setup.bash" ]; then
 fi
 # shellcheck disable=SC1091
 source "$_vt_root/.build/ws/devel/setup.bash"
-export ROS_MASTER_URI="${_vt_master:-${ROS_MASTER_URI:-http://localhost:11311}}"
+export ROS_MASTER_URI="${_vt_master:-${ROS_MASTER_URI:-http://127.0.0.1:11311}}"
+# ROS 1 has no authentication: by default the master and every node bind to loopback only
+# (rosgraph binds to 127.0.0.1 when ROS_IP or ROS_HOSTNAME is a loopback address). A caller
+# who set either keeps it: that is how to open the system to a trusted network (README).
+if [ -z "${ROS_IP:-}" ] && [ -z "${ROS_HOSTNAME:-}" ]; then
+  export ROS_IP=127.0.0.1
+fi
 export VIRTUAL_ENV="$_vt_root/.venv"
 export PATH="$VIRTUAL_ENV/bin:$PATH"
 export ROS_HOME="${ROS_HOME:-$_vt_root/.build/ros_home}"

@@ -30,6 +30,7 @@
   <exec_depend>nav_msgs</exec_depend>
   <exec_depend>rosgraph_msgs</exec_depend>
   <exec_depend>diagnostic_msgs</exec_depend>
+  <exec_depend>diagnostic_updater</exec_depend>
   <exec_depend>std_srvs</exec_depend>
   <exec_depend>rviz</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
@@ -46,4 +47,6 @@
   <test_depend>python3-pytest</test_depend>
   <test_depend>python3-xlib</test_depend>
   <test_depend>python3-catkin-lint</test_depend>
+  <test_depend>rosnode</test_depend>
+  <test_depend>python3-psutil</test_depend>
 </package>

@@ -19,6 +19,9 @@
   <arg name="max_duration" default="400" doc="s of sim time after which the run is cut"/>
   <arg name="repeats" default="1" doc="laps of the target's path"/>
   <arg name="evaluator_required" default="true" doc="end the launch when the run is evaluated"/>
+  <arg name="respawn" default="true"
+       doc="restart target_detector, target_localizer and (live mode) trajectory_follower if they die"/>
+  <arg name="respawn_delay" default="2.0" doc="s (wall) before such a restart"/>
   <arg name="ground_truth_listeners" default="0"
        doc="more subscribers of both ground truths (a test) that the clock waits for"/>
   <arg name="config" default="$(eval find('vision_tracking') + ('/config/paper.yaml' if arg('mode') == 'paper' else '/config/live.yaml'))"/>
@@ -47,6 +50,8 @@
     <arg name="transform" value="$(arg transform)"/>
     <arg name="config" value="$(arg config)"/>
     <arg name="initial_position" value="[$(arg tracker_x), $(arg tracker_y), $(arg tracker_z)]"/>
+    <arg name="respawn" value="$(arg respawn)"/>
+    <arg name="respawn_delay" value="$(arg respawn_delay)"/>
   </include>
   <include file="$(find vision_tracking)/launch/target.launch">
     <arg name="path" value="$(arg path)"/>
@@ -54,8 +59,11 @@
     <arg name="repeats" value="$(arg repeats)"/>
   </include>
   <group ns="tracker">
+    <!-- live mode can restart it (it finds the target again); paper mode cannot: its
+         capture window is over -->
     <node pkg="vision_tracking" type="trajectory_follower" name="trajectory_follower"
-          output="screen">
+          output="screen" respawn="$(eval arg('respawn') in (True, 'true', 'True', '1') and arg('mode') == 'live')"
+          respawn_delay="$(arg respawn_delay)">
       <param name="mode" value="$(arg mode)"/>
       <remap from="target_state" to="/target/target_driver/state"/>
     </node>

@@ -18,6 +18,5 @@
         output="screen">
     <rosparam command="load" file="$(arg config)"/>
     <rosparam param="initial_pose" subst_value="true">[$(arg x), $(arg y), $(arg z), $(arg yaw)]</rosparam>
-    <remap from="diagnostics" to="/diagnostics"/>
   </node>
 </launch>

@@ -6,12 +6,17 @@
        doc="parameters, one section per node"/>
   <arg name="initial_position" default="[-2.3744, -0.6065, 2.68734]"
        doc="the tracker's initial position (m, map) for Eq. (1)"/>
+  <arg name="respawn" default="true" doc="restart the detector and the localizer if they die"/>
+  <arg name="respawn_delay" default="2.0" doc="s (wall) before a restart"/>
   <arg name="use_sim_time" default="true"/>
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
   <group ns="$(arg ns)">
     <rosparam command="load" file="$(arg config)"/>
-    <node pkg="vision_tracking" type="target_detector" name="target_detector" output="screen"/>
-    <node pkg="vision_tracking" type="target_localizer" name="target_localizer" output="screen">
+    <!-- both hold no state a restart would need: respawned, they pick up the next image -->
+    <node pkg="vision_tracking" type="target_detector" name="target_detector" output="screen"
+          respawn="$(arg respawn)" respawn_delay="$(arg respawn_delay)"/>
+    <node pkg="vision_tracking" type="target_localizer" name="target_localizer" output="screen"
+          respawn="$(arg respawn)" respawn_delay="$(arg respawn_delay)">
       <param name="transform" value="$(arg transform)"/>
       <rosparam param="initial_position" subst_value="true">$(arg initial_position)</rosparam>
     </node>

@@ -5,3 +5,5 @@ float64 u            # px, centroid column (0 = centre of the left pixel column)
 float64 v            # px, centroid row (0 = centre of the top pixel row)
 uint32 area          # px, size of the selected area
 uint32 num_areas     # number of qualifying dark areas (size >= min_area)
+uint32 width         # px, the image's size (0: not known)
+uint32 height

@@ -9,7 +9,7 @@ shift || true
 mkdir -p "$OUT"
 cd "$ROOT"
 port=$(/usr/bin/python3 -c 'import socket; s=socket.socket(); s.bind(("",0)); print(s.getsockname()[1])')
-export ROS_MASTER_URI="http://localhost:$port"
+export ROS_MASTER_URI="http://127.0.0.1:$port"
 echo "demo: demo.launch mode:=paper path:=rectangle (headless), results in $OUT"
 ./env.sh roslaunch -p "$port" vision_tracking demo.launch mode:=paper path:=rectangle \
   output_dir:="$OUT" "$@" > "$OUT/demo.log" 2>&1 || true

@@ -13,7 +13,8 @@ APT_PKGS=(
   ros-core-dev catkin python3-catkin-pkg python3-rospy python3-rostest python3-rosbag
   python3-roslaunch python3-rosmaster python3-rostopic python3-tf2-ros python3-tf2-msgs tf2-tools
   python3-std-msgs python3-geometry-msgs python3-sensor-msgs python3-nav-msgs
-  python3-diagnostic-msgs python3-rosgraph-msgs python3-std-srvs
+  python3-diagnostic-msgs python3-diagnostic-updater rosdiagnostic python3-rosgraph-msgs
+  python3-std-srvs
   rosbash python3-yaml python3-venv python3-pip rviz xvfb xauth python3-xlib libegl1
   libgl1-mesa-dri
   cmake g++ make

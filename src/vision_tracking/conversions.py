@@ -164,12 +164,23 @@ def _finite(name, values):
     return vals
 
 
+#: |x² + y² + z² + w² - 1| beyond this is not a rotation (tf2's own tolerance)
+QUATERNION_TOLERANCE = 1e-2
+
+
+def _unit(name, q):
+    n2 = sum(v * v for v in q)
+    if abs(n2 - 1.0) > QUATERNION_TOLERANCE:
+        raise ValueError('%s quaternion is not unit (norm %.3g)' % (name, math.sqrt(n2)))
+    return q
+
+
 def pose_arrays(pose):
     """(position (3,), quaternion (4,) x, y, z, w) of a geometry_msgs/Pose; ValueError
-    when a value is not finite."""
+    when a value is not finite or the quaternion is not unit."""
     p, q = pose.position, pose.orientation
     v = _finite('pose', (p.x, p.y, p.z, q.x, q.y, q.z, q.w))
-    return np.array(v[:3]), np.array(v[3:])
+    return np.array(v[:3]), np.array(_unit('pose', v[3:]))
 
 
 def odometry_arrays(msg):
@@ -195,7 +206,7 @@ def transform_arrays(msg):
     """(translation (3,), quaternion (4,)) of a geometry_msgs/TransformStamped."""
     t, q = msg.transform.translation, msg.transform.rotation
     v = _finite('transform', (t.x, t.y, t.z, q.x, q.y, q.z, q.w))
-    return np.array(v[:3]), np.array(v[3:])
+    return np.array(v[:3]), np.array(_unit('transform', v[3:]))
 
 
 def point_stamped_msg(frame_id, stamp, xyz):

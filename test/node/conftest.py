@@ -10,6 +10,11 @@ import pytest
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), '..', '..'))
 
 
+#: node args that open the stamp gate (~max_stamp_age, ~max_stamp_lead): for tests that
+#: stamp their messages freely, as recorded data is (the gate has its own tests)
+OPEN_GATE = ('_max_stamp_age:=1e12', '_max_stamp_lead:=1e12')
+
+
 def free_port():
     """A port that was free a moment ago: whoever binds it must retry if it is taken."""
     with socket.socket() as s:

@@ -6,7 +6,7 @@ import itertools
 import numpy as np
 import pytest
 
-from conftest import node_process, wait_for
+from conftest import OPEN_GATE, node_process, wait_for
 
 _ns = itertools.count()
 
@@ -16,7 +16,7 @@ def detector(master, ros_node):
     """(namespace, process) of a fresh target_detector (queue of 10 images: none dropped)."""
     ns = '/cam_test_%d' % next(_ns)
     for proc in node_process(master, 'target_detector', '__ns:=' + ns,
-                             '_image_queue_size:=10'):
+                             '_image_queue_size:=10', *OPEN_GATE):
         yield ns, proc
 
 

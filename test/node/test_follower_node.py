@@ -1,5 +1,6 @@
-"""trajectory_follower as a node: its watchdog brakes when the poses stop, and its
-services stop, start and reset it (std_srvs/Trigger). Wall clock here (no /clock)."""
+"""trajectory_follower as a node: its watchdog brakes when the poses stop, /diagnostics
+says so and counts a dropped pose, and its services stop, start and reset it
+(std_srvs/Trigger). Wall clock here (no /clock)."""
 import pytest
 
 from conftest import node_process, wait_for
@@ -8,7 +9,7 @@ from conftest import node_process, wait_for
 @pytest.fixture
 def follower(master, ros_node):
     yield from node_process(master, 'trajectory_follower', '__ns:=/fw_test', '_mode:=live',
-                            '_pose_timeout:=0.3')
+                            '_pose_timeout:=0.3', '_diagnostic_period:=0.2')
 
 
 def test_watchdog_and_services(follower):
@@ -16,9 +17,16 @@ def test_watchdog_and_services(follower):
     from geometry_msgs.msg import PointStamped, PoseStamped, Twist
     from std_msgs.msg import String
     from std_srvs.srv import Trigger
-    states, cmds = [], []
+    from diagnostic_msgs.msg import DiagnosticArray
+    states, cmds, diags = [], [], []
+
+    def on_diag(m):
+        for st in m.status:
+            if st.name == 'fw_test/trajectory_follower: inputs':
+                diags.append((st.level, st.message, {v.key: v.value for v in st.values}))
     subs = [rospy.Subscriber('/fw_test/trajectory_follower/state', String,
                              lambda m: states.append(m.data), queue_size=20),
+            rospy.Subscriber('/diagnostics', DiagnosticArray, on_diag, queue_size=20),
             rospy.Subscriber('/fw_test/cmd_vel', Twist, lambda m: cmds.append(m.linear.x),
                              queue_size=100)]
     pose = rospy.Publisher('/fw_test/slam_out_pose', PoseStamped, queue_size=10)
@@ -41,11 +49,23 @@ def test_watchdog_and_services(follower):
     # a target 1 m ahead: the follower flies toward it
     assert wait_for(lambda: feed() or (cmds and cmds[-1] > 0.2 and states[-1] == 'live'), 15,
                     0.05), (states, cmds[-5:])
-    # the poses stop (the scan matcher died): holding, zero command
+    assert wait_for(lambda: feed() or (diags and diags[-1][0] == 0), 5, 0.05), diags[-3:]
+    # the poses stop (the scan matcher died): holding, zero command; /diagnostics names it
     assert wait_for(lambda: feed(poses=False) or (states[-1] == 'holding' and cmds[-1] == 0.0),
                     5, 0.05), (states, cmds[-5:])
+    assert wait_for(lambda: feed(poses=False) or (diags and diags[-1][0] == 1 and
+                                                   diags[-1][1] == 'stale: slam_out_pose'),
+                    5, 0.05), diags[-3:]
+    # a pose that cannot be true is dropped and counted
+    bad = PoseStamped()
+    bad.header.stamp, bad.header.frame_id = rospy.Time.now(), 'map'
+    bad.pose.position.z, bad.pose.orientation.w = float('nan'), 1.0
+    pose.publish(bad)
     # back: live again; then the services
     assert wait_for(lambda: feed() or states[-1] == 'live', 5, 0.05)
+    assert wait_for(lambda: feed() or (diags and diags[-1][0] == 0 and
+                                       int(diags[-1][2]['rejected messages']) >= 1), 5,
+                    0.05), diags[-3:]
     call = {n: rospy.ServiceProxy('/fw_test/trajectory_follower/' + n, Trigger)
             for n in ('stop', 'start', 'reset')}
     for n in call.values():

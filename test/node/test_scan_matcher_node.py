@@ -8,7 +8,7 @@ import sys
 import numpy as np
 import pytest
 
-from conftest import node_process, wait_for
+from conftest import OPEN_GATE, node_process, wait_for
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), '..', 'unit'))
 from scan_helpers import ANGLES, cast, room  # noqa: E402
@@ -17,7 +17,7 @@ from scan_helpers import ANGLES, cast, room  # noqa: E402
 def _run_matcher(master, ns):
     """A scan_matcher in namespace ``ns``, started at (0, 0, 1); stopped afterwards."""
     yield from node_process(master, 'scan_matcher', '__ns:=' + ns,
-                            '_initial_pose:=[0, 0, 1, 0]')
+                            '_initial_pose:=[0, 0, 1, 0]', *OPEN_GATE)
 
 
 @pytest.fixture

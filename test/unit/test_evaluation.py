@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 
 from vision_tracking import evaluation as ev
+from vision_tracking.evaluation import metrics
 
 
 def _traj(xy, t0=0.0, dt=0.1, z=0.0):
@@ -226,13 +227,14 @@ def test_paper_window_and_offset():
     assert not m3['success']
 
 
-def test_point_to_polyline_bounded_memory_agrees():
+def test_point_to_polyline_in_blocks_agrees():
     rng = np.random.default_rng(0)
     pts = rng.uniform(-3, 3, (3000, 2))
     line = np.cumsum(rng.normal(0, 0.05, (5000, 2)), axis=0)
     a = ev.point_to_polyline(pts, line)
-    b = ev.point_to_polyline(pts, line, chunk=10000)        # many small blocks
-    assert a == pytest.approx(b)
+    b = ev.point_to_polyline(pts, line, block=100)          # many small blocks
+    c = ev.point_to_polyline(pts, line, k=2)                # most points measured by brute
+    assert a == pytest.approx(b) and a == pytest.approx(c)
 
 
 def test_live_a_tracker_that_loses_the_target_mid_run_fails():
@@ -247,3 +249,22 @@ def test_live_a_tracker_that_loses_the_target_mid_run_fails():
     m = ev.evaluate(_live_series(tracker), mode='live')
     assert m['acquired'] and m['tracking_rmse_m'] > 0.2
     assert 0.6 < m['tracked_fraction'] < 0.8 and not m['success']
+
+
+@pytest.mark.parametrize('seed', [0, 1, 2])
+def test_the_indexed_path_distance_is_the_exact_one(seed):
+    """point_to_polyline (a k-d tree) against every point-segment pair: random walks at
+    100 Hz with a few long jumps and stops (repeated points), and points near and far."""
+    rng = np.random.default_rng(seed)
+    steps = rng.normal(0, 0.005, (3000, 2))
+    steps[rng.integers(0, 3000, 5)] *= 400            # a few segments of about 2 m
+    steps[1000:1300] = 0.0                           # hovering: zero-length segments
+    line = np.cumsum(steps, axis=0)
+    pts = np.concatenate([line[::7] + rng.normal(0, 0.05, (len(line[::7]), 2)),
+                          rng.uniform(line.min(0) - 3, line.max(0) + 3, (300, 2))])
+    fast = ev.point_to_polyline(pts, line)
+    A, B = line[:-1], line[1:]
+    AB = B - A
+    brute = metrics._brute_point_to_polyline(pts, A, AB, np.maximum((AB * AB).sum(1), 1e-18))
+    assert np.allclose(fast, brute, atol=1e-12)
+

@@ -90,18 +90,22 @@ def test_timeout_brakes_to_a_hold(sim):
 @pytest.mark.parametrize('bad', [(float('nan'), 0, 0, 0), (0, float('inf'), 0, 0),
                                  (0, 0, -float('inf'), 0), (0, 0, 0, float('nan')),
                                  (1e6, 0, 0, 0), (0, 0, 0, -500.0)])
-def test_bad_cmd_vel_rejected_logged_and_zero(bad):
+def test_bad_cmd_vel_rejected_logged_and_dropped(bad):
+    """A bad command changes nothing: the one in force stays (and times out as usual)."""
     logged = []
     s = make_sim(warn=logged.append, tracker={'sensors': []})
     try:
         run_for(s, 1.0, lambda sim_, r: sim_.set_command('tracker', 1.0, 0.0, 0.0, 0.0))
+        d = s.drones['tracker']
+        t_good = d.last_cmd_t
         reason = s.set_command('tracker', *bad)
         assert reason
         assert logged and 'rejected' in logged[-1]
-        d = s.drones['tracker']
-        assert np.all(d.cmd == 0.0)
-        assert not d.holding            # a zero command, not a timeout
+        assert np.allclose(d.cmd, [1.0, 0.0, 0.0, 0.0])
+        assert d.last_cmd_t == t_good   # the bad one does not refresh the timeout
+        assert not d.holding
         run_for(s, 3.0, lambda sim_, r: None)
+        assert d.holding                # no good command since: the timeout holds it
         assert np.all(np.isfinite(d.pos))
     finally:
         s.close()

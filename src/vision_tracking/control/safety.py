@@ -25,6 +25,8 @@ SCHEMA = P.Schema('safety', [
           'allow for', 'm/s²'),
     P.pos('target_margin', 1.0, 'a target estimate farther than this outside the geofence '
           'cannot be true: dropped', 'm'),
+    P.pos('pose_margin', 2.0, 'a pose farther than this outside the geofence or the altitude '
+          'band cannot be true: dropped', 'm'),
     P.pos('pose_timeout', 0.5, 'a pose older than this (sim time): brake and hover', 's'),
     P.pos('localization_timeout', 0.5, 'localization_ok not refreshed for this long, once '
           'heard: brake and hover', 's'),
@@ -54,6 +56,14 @@ class Envelope(object):
         """False for an estimate that cannot be true: not finite, or far outside the fence."""
         xy = np.asarray(xy, dtype=float)[:2]
         return bool(np.all(np.isfinite(xy))) and self.inside(xy, self.p.target_margin)
+
+    def plausible_pose(self, xyz):
+        """False for a pose that cannot be true: not finite, or farther than pose_margin
+        outside the geofence or the altitude band."""
+        xyz = np.asarray(xyz, dtype=float)[:3]
+        m = self.p.pose_margin
+        return bool(np.all(np.isfinite(xyz))) and self.inside(xyz[:2], m) and \
+            self.p.min_altitude - m <= xyz[2] <= self.p.max_altitude + m
 
     def _brake_limit(self, d):
         return math.sqrt(2.0 * self.p.fence_accel * max(d, 0.0))

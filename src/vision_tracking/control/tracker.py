@@ -136,7 +136,14 @@ class TrackerController(object):
 
     # -- inputs ------------------------------------------------------------------
     def pose(self, t, xyz, yaw):
-        """The tracker's pose: ``xyz`` (m, map) and ``yaw`` (rad) at ``t`` (s)."""
+        """The tracker's pose: ``xyz`` (m, map) and ``yaw`` (rad) at ``t`` (s); one that
+        cannot be true (not finite, far outside the envelope) is dropped: False."""
+        if not (self.envelope.plausible_pose(xyz) and math.isfinite(yaw) and
+                math.isfinite(t)):
+            self.rejected['pose'] = self.rejected.get('pose', 0) + 1
+            self.warn('pose (%s) dropped: outside the envelope or not finite'
+                      % ', '.join('%.2f' % v for v in xyz[:3]))
+            return False
         x, y, z = (float(v) for v in xyz)
         self.pose_ = (t, x, y, z, float(yaw))
         self.live.pose(t, (x, y))
@@ -144,6 +151,7 @@ class TrackerController(object):
             self.yaw_hold = float(yaw)
         if self.altitude < 0:
             self.altitude = z
+        return True
 
     def localization(self, ok, t=None):
         """localization_ok heard at ``t`` (s; None: no watchdog on it)."""

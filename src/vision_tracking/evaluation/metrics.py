@@ -104,27 +104,67 @@ class RunWindows(object):
         return (self.end_at is not None and t >= self.end_at) or self.timed_out(t)
 
 
-def point_to_polyline(points, polyline, chunk=1 << 21):
-    """Distance (N,) from each 2D point (N, 2) to the polyline (M, 2); memory bounded
-    (blocks of at most ``chunk`` point-segment pairs)."""
-    Pts = np.asarray(points, dtype=float).reshape(-1, 2)[:, :2] if np.size(points) else \
-        np.zeros((0, 2))
-    L = np.asarray(polyline, dtype=float)[:, :2]
-    if len(L) == 1:
-        return np.linalg.norm(Pts - L[0], axis=1)
-    A, B = L[:-1], L[1:]
-    AB = B - A
-    den = np.maximum(np.sum(AB * AB, axis=1), 1e-18)
-    best = np.full(len(Pts), np.inf)
+def _brute_point_to_polyline(P, A, AB, den, chunk=1 << 21):
+    """Distance (N,) from each point (N, 2) to the segments A -> A + AB, every pair
+    (memory bounded: blocks of at most ``chunk`` point-segment pairs)."""
+    best = np.full(len(P), np.inf)
     seg_block = max(1, min(len(A), chunk // 64))
     pt_block = max(1, chunk // seg_block)
     for j in range(0, len(A), seg_block):
         a, ab, dn = A[j:j + seg_block], AB[j:j + seg_block], den[j:j + seg_block]
-        for k in range(0, len(Pts), pt_block):
-            p = Pts[k:k + pt_block, None, :]
+        for k in range(0, len(P), pt_block):
+            p = P[k:k + pt_block, None, :]
             t = np.clip(np.sum((p - a) * ab, axis=2) / dn, 0.0, 1.0)
             d = np.linalg.norm(p - (a + t[..., None] * ab), axis=2)
             best[k:k + pt_block] = np.minimum(best[k:k + pt_block], d.min(axis=1))
+    return best
+
+
+def point_to_polyline(points, polyline, k=16, block=50000):
+    """Distance (N,) from each 2D point (N, 2) to the polyline (M, 2), exact, in about
+    O((N + M) log M) time and O(N + M) memory: the segments (split so that none is much
+    longer than the typical one) go into a k-d tree by their midpoints; each point is
+    measured against the ``k`` nearest, which is exact whenever the k-th midpoint is
+    farther than the best distance plus the longest half-segment; the points where it is
+    not are measured against every segment."""
+    from scipy.spatial import cKDTree
+    P = np.asarray(points, dtype=float).reshape(-1, 2)[:, :2] if np.size(points) else \
+        np.zeros((0, 2))
+    L = np.asarray(polyline, dtype=float)[:, :2]
+    if len(L) == 1:
+        return np.linalg.norm(P - L[0], axis=1)
+    A, B = L[:-1], L[1:]
+    seg = np.linalg.norm(B - A, axis=1)
+    moving = seg[seg > 0]
+    # pieces of at most h: about the typical segment, and never more than 5 M in all
+    h = max(4.0 * float(np.median(moving)) if len(moving) else 1.0,
+            float(seg.sum()) / (4 * len(seg)), 1e-9)
+    n = np.maximum(1, np.ceil(seg / h)).astype(int)
+    if n.max() > 1:                      # split the long segments into n pieces each
+        idx = np.repeat(np.arange(len(A)), n)
+        sub = np.arange(len(idx)) - np.repeat(np.cumsum(n) - n, n)
+        d = (B - A)[idx]
+        A, B = A[idx] + d * (sub / n[idx])[:, None], A[idx] + d * ((sub + 1) / n[idx])[:, None]
+    AB = B - A
+    den = np.maximum(np.sum(AB * AB, axis=1), 1e-18)
+    if not len(P):
+        return np.zeros(0)
+    kk = min(k, len(A))
+    tree = cKDTree(0.5 * (A + B))
+    half = 0.5 * float(np.sqrt(den.max()))
+    best = np.empty(len(P))
+    for s in range(0, len(P), block):
+        p = P[s:s + block]
+        dk, ik = tree.query(p, k=kk)
+        dk, ik = dk.reshape(len(p), kk), ik.reshape(len(p), kk)
+        a, ab = A[ik], AB[ik]
+        t = np.clip(np.sum((p[:, None, :] - a) * ab, axis=2) / den[ik], 0.0, 1.0)
+        d = np.linalg.norm(p[:, None, :] - (a + t[..., None] * ab), axis=2).min(axis=1)
+        if kk < len(A):
+            unsure = d > dk[:, -1] - half
+            if unsure.any():
+                d[unsure] = _brute_point_to_polyline(p[unsure], A, AB, den)
+        best[s:s + block] = d
     return best
 
 

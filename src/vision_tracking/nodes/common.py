@@ -5,7 +5,21 @@ import time
 
 import rospy
 
+from vision_tracking import health
+from vision_tracking import params as P
 from vision_tracking.config import ConfigError
+
+#: ~params of every node's health report (composed into each node's SCHEMA)
+HEALTH = [
+    P.pos('diagnostic_period', 1.0, 'period of the /diagnostics report (diagnostic_updater)',
+          's'),
+]
+#: ~params of the nodes that judge their inputs' stamps
+STAMPS = [
+    P.pos('max_stamp_age', 1.0, 'an input stamped longer ago than this is dropped', 's'),
+    P.pos('max_stamp_lead', 0.5, 'an input stamped further ahead of the clock is dropped',
+          's'),
+]
 
 
 def node_params(schema, name=None):
@@ -67,3 +81,80 @@ class Warnings(object):
             self.last[kind] = now
             n = self.counts[kind]
             rospy.logwarn('%s: %s%s' % (self.name, text, ' (%d so far)' % n if n > 1 else ''))
+
+
+class Health(object):
+    """One node's health on /diagnostics (diagnostic_updater, every ~diagnostic_period):
+    status '<node>: inputs' (e.g. 'tracker/scan_matcher: inputs') has the rate and age (sim s) of each input subscribed through
+    ``subscribe`` (a stale required one is WARN, named) and the messages dropped, by kind
+    (the node's Warnings); status '<node>: state' is ``state()`` -> (level, message,
+    [(key, value)]) when given. ``fresh(t, what)`` is the stamp gate (~max_stamp_age,
+    ~max_stamp_lead): False (and a throttled warning) for a stamp that cannot be now."""
+
+    def __init__(self, name, params, warn, state=None):
+        import diagnostic_updater
+        self.name, self.warn, self.state = name, warn, state
+        self.streams = health.Streams()
+        self.last = {}                    # what -> the last stamp let through (s)
+        self.gate = health.StampGate(params.get('max_stamp_age', 1.0),
+                                     params.get('max_stamp_lead', 0.5)) \
+            if 'max_stamp_age' in params else None
+        self.updater = diagnostic_updater.Updater()
+        self.updater.setHardwareID(rospy.get_name())
+        # diagnostic_updater names each task '<node's full name>: <task>'
+        self.updater.add('inputs', self._inputs)
+        if state is not None:
+            self.updater.add('state', self._state)
+        self.timer = rospy.Timer(rospy.Duration(params.get('diagnostic_period', 1.0)),
+                                 quiet_at_shutdown(lambda e: self.updater.force_update()))
+
+    def subscribe(self, topic, cls, callback, queue_size, timeout=0.0, required=True,
+                  once_heard=False, **kw):
+        """rospy.Subscriber whose messages are counted as the input ``topic`` (its age
+        judged against ``timeout`` s of sim time when > 0; with ``once_heard`` only after
+        the first message); quiet at shutdown."""
+        self.streams.add(topic, timeout, required, once_heard)
+
+        def heard(msg):
+            self.streams.heard(topic, rospy.get_time())
+            callback(msg)
+        return rospy.Subscriber(topic, cls, quiet_at_shutdown(heard), queue_size=queue_size,
+                                **kw)
+
+    def fresh(self, t, what):
+        """True when the stamp ``t`` (s) can be now and is after the last one of ``what``;
+        else a warning naming ``what``. A stamp at or before the last is a copy or
+        out of order, unless the clock itself went back (a bag looping): then it starts
+        over."""
+        if self.gate is None:
+            return True
+        now = rospy.get_time()
+        why = self.gate.check(t, now)
+        last = self.last.get(what)
+        if why is None and last is not None and t <= last:
+            if 0.0 < now < last - self.gate.max_lead:
+                self.last.clear()          # the clock went back: a new run
+            else:
+                why = 'stamp %.3f s is not after the last (%.3f s)' % (t, last)
+        if why is None:
+            self.last[what] = t
+            return True
+        self.warn('%s dropped: %s' % (what, why))
+        return False
+
+    def stale(self, topic):
+        return self.streams.streams[topic].stale(rospy.get_time())
+
+    def _inputs(self, stat):
+        level, message, values = self.streams.report(rospy.get_time(), self.warn.counts)
+        stat.summary(level, message)
+        for k, v in values:
+            stat.add(k, v)
+        return stat
+
+    def _state(self, stat):
+        level, message, values = self.state()
+        stat.summary(level, message)
+        for k, v in values:
+            stat.add(k, str(v))
+        return stat

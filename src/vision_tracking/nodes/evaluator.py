@@ -11,9 +11,15 @@ The run is over when the follower is done (paper mode) or the target's path is d
 (Fig. 8), TUM files, summary.txt; it prints the summary, publishes metrics.json on
 ~metrics (std_msgs/String, latched) and shuts down (it is the demo's required node, so
 the launch ends with it).
+Gates: a sample that is not finite, farther than ~max_abs_position from the origin, stamped
+in the past or future (~max_stamp_age, ~max_stamp_lead) or not after the last of its series
+is dropped, logged (throttled) and counted, as are waypoints that are not finite and a
+reached count beyond the waypoints. /diagnostics: the inputs' rate and age, drops, the run.
 Params: SCHEMA below (the README's table is made from it).
 """
+import json
 import os
+import resource
 import threading
 import time
 
@@ -26,7 +32,9 @@ from std_msgs.msg import Int32, String
 from vision_tracking import conversions as conv
 from vision_tracking import evaluation as ev
 from vision_tracking import params as P
-from vision_tracking.nodes.common import node_params, quiet_at_shutdown, start
+from vision_tracking.health import OK
+from vision_tracking.nodes.common import (HEALTH, STAMPS, Health, Warnings, node_params,
+                                          quiet_at_shutdown, start)
 
 SCHEMA = P.Schema('evaluator', [
     P.text('output_dir', '/tmp/vision_tracking', 'where the results go'),
@@ -36,7 +44,9 @@ SCHEMA = P.Schema('evaluator', [
           's'),
     P.text('tracker_ns', 'tracker', "the tracker's namespace"),
     P.text('target_ns', 'target', "the target's namespace"),
-] + ev.SCHEMA.prefixed(''))
+    P.pos('max_abs_position', 1000.0, 'a position farther than this from the origin cannot be '
+          'true: dropped', 'm'),
+] + ev.SCHEMA.prefixed('') + HEALTH + STAMPS)
 
 
 class Evaluator(object):
@@ -54,38 +64,53 @@ class Evaluator(object):
         self.reached = 0
         self.windows = ev.RunWindows(p.mode, p.settle, p.max_duration)
         self.finished = False
-        self.dropped = 0
+        self.warn = Warnings('evaluator')
+        self.health = h = Health('evaluator', p, self.warn, self.state)
         tn, gn = p.tracker_ns, p.target_ns
         self.subs = [
-            rospy.Subscriber('%s/ground_truth/state' % tn, Odometry, self.on_odom,
-                             callback_args='tracker', queue_size=200),
-            rospy.Subscriber('%s/ground_truth/state' % gn, Odometry, self.on_odom,
-                             callback_args='target', queue_size=200),
-            rospy.Subscriber('%s/slam_out_pose' % tn, PoseStamped, self.on_est, queue_size=100),
-            rospy.Subscriber('%s/target_position' % tn, PointStamped, self.on_tpos,
-                             queue_size=100),
-            rospy.Subscriber('%s/trajectory_follower/state' % tn, String, self.on_follow,
-                             queue_size=10),
-            rospy.Subscriber('%s/trajectory_follower/waypoints' % tn, Path, self.on_wp,
-                             queue_size=2),
-            rospy.Subscriber('%s/trajectory_follower/reached' % tn, Int32, self.on_reached,
-                             queue_size=10),
-            rospy.Subscriber('%s/target_driver/state' % gn, String, self.on_driver,
-                             queue_size=10),
+            h.subscribe('%s/ground_truth/state' % tn, Odometry,
+                        lambda m: self.on_odom(m, 'tracker'), queue_size=200, timeout=0.5),
+            h.subscribe('%s/ground_truth/state' % gn, Odometry,
+                        lambda m: self.on_odom(m, 'target'), queue_size=200, timeout=0.5),
+            h.subscribe('%s/slam_out_pose' % tn, PoseStamped, self.on_est, queue_size=100,
+                        required=False),
+            h.subscribe('%s/target_position' % tn, PointStamped, self.on_tpos,
+                        queue_size=100, required=False),
+            h.subscribe('%s/trajectory_follower/state' % tn, String, self.on_follow,
+                        queue_size=10, required=False),
+            h.subscribe('%s/trajectory_follower/waypoints' % tn, Path, self.on_wp,
+                        queue_size=2, required=False),
+            h.subscribe('%s/trajectory_follower/reached' % tn, Int32, self.on_reached,
+                        queue_size=10, required=False),
+            h.subscribe('%s/target_driver/state' % gn, String, self.on_driver,
+                        queue_size=10, required=False),
         ]
         self.metrics_pub = rospy.Publisher('~metrics', String, queue_size=1, latch=True)
         self.timer = rospy.Timer(rospy.Duration(0.2), quiet_at_shutdown(self.tick))
 
+    @property
+    def dropped(self):
+        return sum(self.warn.counts.values())
+
+    def state(self):
+        n = {k: len(v) for k, v in self.rows.items()}
+        return OK, 'evaluated' if self.finished else 'recording', sorted(n.items())
+
     def _add(self, who, t, pos, quat=None):
+        if float(np.max(np.abs(pos))) > self.p.max_abs_position:
+            return self._drop(who, 'farther than %g m from the origin' % self.p.max_abs_position)
+        if not self.health.fresh(t, who):
+            return
         with self.lock:
-            self.rows[who].append((t, pos[0], pos[1], pos[2]))
+            rows = self.rows[who]
+            if rows and t <= rows[-1][0]:
+                return self._drop(who, 'not after the last sample')
+            rows.append((t, pos[0], pos[1], pos[2]))
             if quat is not None:
                 self.quats[who].append(tuple(quat))
 
     def _drop(self, what, e):
-        self.dropped += 1
-        rospy.logwarn_throttle(5.0, 'evaluator: %s dropped (%s); %d so far'
-                               % (what, e, self.dropped))
+        self.warn('%s dropped (%s)' % (what, e))
 
     def on_odom(self, m, who):
         try:
@@ -117,10 +142,18 @@ class Evaluator(object):
         self.windows.follower_state(m.data, self._now('tracker'))
 
     def on_wp(self, m):
-        self.waypoints = np.array([(q.pose.position.x, q.pose.position.y, q.pose.position.z)
-                                   for q in m.poses])
+        try:
+            wp = np.array([conv.pose_arrays(q.pose)[0] for q in m.poses]).reshape(-1, 3)
+        except ValueError as e:
+            return self._drop('waypoints', e)
+        if not len(wp) or float(np.max(np.abs(wp))) > self.p.max_abs_position:
+            return self._drop('waypoints', 'empty or too far')
+        self.waypoints = wp
 
     def on_reached(self, m):
+        n = len(self.waypoints) if self.waypoints is not None else 0
+        if not 0 <= m.data <= n:
+            return self._drop('reached count', '%d of %d waypoints' % (m.data, n))
         self.reached = max(self.reached, int(m.data))
 
     def on_driver(self, m):
@@ -149,6 +182,7 @@ class Evaluator(object):
         with self.lock:
             rows = {k: list(v) for k, v in self.rows.items()}
             quats = {k: list(v) for k, v in self.quats.items()}
+        t0 = time.perf_counter()
         series = ev.Series(rows['tracker'], rows['target'], rows['estimate'],
                            rows['target_estimates'], self.waypoints, self.reached,
                            self.windows.follow, self.windows.run, now)
@@ -161,7 +195,18 @@ class Evaluator(object):
         title = '%s mode, %s path (%s transform)' % (self.p.mode, self.p.path,
                                                      self.p.transform)
         table = ev.write_results(self.out, series, m, quats, title)
-        with open(os.path.join(self.out, 'metrics.json')) as f:
+        # what the evaluation cost (the soak benchmark's figures), added to metrics.json
+        path = os.path.join(self.out, 'metrics.json')
+        with open(path) as f:
+            m = json.load(f)
+        m['evaluation_s'] = time.perf_counter() - t0
+        m['evaluator_peak_rss_mb'] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+        with open(path, 'w') as f:
+            json.dump(m, f, indent=2, sort_keys=True)
+        rospy.loginfo('evaluator: evaluated %d samples in %.2f s (peak resident memory %.0f MB)'
+                      % (len(rows['tracker']) + len(rows['target']), m['evaluation_s'],
+                         m['evaluator_peak_rss_mb']))
+        with open(path) as f:
             self.metrics_pub.publish(String(f.read()))
         rospy.loginfo('evaluator: results in %s\n%s' % (self.out, table))
         print('\n' + table + '\nresults: %s' % self.out, flush=True)

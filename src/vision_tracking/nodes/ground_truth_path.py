@@ -2,6 +2,9 @@
 
 Subscribes: ground_truth/state (nav_msgs/Odometry)
 Publishes:  ground_truth/path (nav_msgs/Path, frame of the odometry), at ~rate
+            /diagnostics: the input's rate and age, dropped poses
+A pose that is not finite, not a unit quaternion, stamped in the past or future or not after
+the last is dropped and counted.
 Params: SCHEMA below (the README's table is made from it).
 """
 import rospy
@@ -11,13 +14,14 @@ from nav_msgs.msg import Odometry, Path
 from vision_tracking import conversions as conv
 from vision_tracking import params as P
 from vision_tracking.evaluation.trail import Trail
-from vision_tracking.nodes.common import node_params, quiet_at_shutdown, start
+from vision_tracking.nodes.common import (HEALTH, STAMPS, Health, Warnings, node_params,
+                                          quiet_at_shutdown, start)
 
 SCHEMA = P.Schema('ground_truth_path', [
     P.pos('rate', 2.0, 'publishing rate', 'Hz'),
     P.pos('min_distance', 0.02, 'distance between kept poses (xy + |dz|)', 'm'),
     P.integer('max_poses', 20000, lo=1, unit='-', doc='poses kept'),
-])
+] + HEALTH + STAMPS)
 
 
 class GroundTruthPath(object):
@@ -27,15 +31,23 @@ class GroundTruthPath(object):
         self.trail = Trail(p.min_distance, p.max_poses)
         self.path = Path()
         self.pub = rospy.Publisher('ground_truth/path', Path, queue_size=1, latch=True)
-        self.sub = rospy.Subscriber('ground_truth/state', Odometry, self.on_odom, queue_size=50)
+        self.warn = Warnings('ground_truth_path')
+        self.last_t = None
+        self.health = Health('ground_truth_path', p, self.warn)
+        self.sub = self.health.subscribe('ground_truth/state', Odometry, self.on_odom,
+                                         queue_size=50, timeout=0.5)
         self.timer = rospy.Timer(rospy.Duration(1.0 / p.rate), quiet_at_shutdown(self.tick))
 
     def on_odom(self, m):
         try:
             t, pos, _ = conv.odometry_arrays(m)
-        except ValueError:
-            rospy.logwarn_throttle(5.0, 'ground_truth_path: non-finite pose dropped')
+        except ValueError as e:
+            return self.warn('pose dropped: %s' % e)
+        if not self.health.fresh(t, 'pose'):
             return
+        if self.last_t is not None and t <= self.last_t:
+            return self.warn('pose dropped: not after the last')
+        self.last_t = t
         ps = PoseStamped()
         ps.header = m.header
         ps.pose = m.pose.pose

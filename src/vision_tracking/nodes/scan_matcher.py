@@ -12,21 +12,25 @@ Publishes:  tf ~map_frame -> ~base_frame (x, y, yaw from the scan matcher, z fro
             poseupdate (geometry_msgs/PoseWithCovarianceStamped; a real covariance)
             trajectory (nav_msgs/Path), every ~trajectory_every scans
             localization_ok (std_msgs/Bool), every scan
-            diagnostics (diagnostic_msgs/DiagnosticArray, 1 Hz; remap to /diagnostics)
+            /diagnostics (diagnostic_updater, every ~diagnostic_period): the inputs' rate
+            and age, dropped messages by kind, and the localization's state
 Also subscribes: initialpose (geometry_msgs/PoseWithCovarianceStamped in ~map_frame, as
             rviz's 2D Pose Estimate sends): start again there; syscommand (std_msgs/String,
             hector_mapping's): "reset" starts again at ~initial_pose
 Params: SCHEMA below (the README's table is made from it); values in
 config/localization.yaml.
-Bad scans (NaN ranges, a range count that does not match the angles) give a throttled
-warning; time going backwards (a bag looping) gives a warning and a reset. Never a crash.
+Bad input is dropped, logged (throttled) and counted: scans whose range count does not
+match the angles or whose angles are not finite (NaN ranges are ignored), IMU orientations
+that are not unit quaternions, barometer and sonar readings outside the altitude filter's
+plausible range or gate, any message stamped in the past or future (~max_stamp_age,
+~max_stamp_lead), an initialpose that is not finite or not unit. Time going backwards (a
+bag looping) gives a warning and a reset. Never a crash.
 """
 import threading
 
 import numpy as np
 import rospy
 import tf2_ros
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import PointStamped, PoseStamped, PoseWithCovarianceStamped
 from nav_msgs.msg import Path
 from sensor_msgs.msg import Imu, LaserScan, Range
@@ -37,14 +41,16 @@ from vision_tracking import params as P
 from vision_tracking.estimation import localizer
 from vision_tracking.estimation.localizer import Localizer
 from vision_tracking.geometry import Transform, rpy_to_quat, yaw_of_quat
-from vision_tracking.nodes.common import Warnings, node_params, quiet_at_shutdown, start
+from vision_tracking.health import ERROR, OK, WARN
+from vision_tracking.nodes.common import HEALTH, STAMPS, Health, Warnings, node_params, start
 
 SCHEMA = P.Schema('scan_matcher', [
     P.text('map_frame', 'map', 'the frame of the poses (REP-105)'),
     P.text('base_frame', '', "the tracker's base frame ('': <ns>/base_link)"),
     P.integer('trajectory_every', 10, lo=1, unit='-', doc='publish trajectory every n scans'),
     P.integer('max_trajectory', 20000, lo=1, unit='-', doc='poses kept in trajectory'),
-] + localizer.SCHEMA.prefixed(''))
+    P.pos('scan_timeout', 0.5, 'no scan (or IMU) for this long is reported stale', 's'),
+] + localizer.SCHEMA.prefixed('') + HEALTH + STAMPS)
 
 
 def pose_covariance(res_cov, z_var, rp_var):
@@ -80,17 +86,18 @@ class ScanMatcherNode(object):
         self.cov_pub = rospy.Publisher('poseupdate', PoseWithCovarianceStamped, queue_size=10)
         self.path_pub = rospy.Publisher('trajectory', Path, queue_size=1, latch=True)
         self.ok_pub = rospy.Publisher('localization_ok', Bool, queue_size=10, latch=True)
-        self.diag_pub = rospy.Publisher('diagnostics', DiagnosticArray, queue_size=5)
+        self.health = h = Health('scan_matcher', p, self.warn, self.state)
         self.subs = [
-            rospy.Subscriber('raw_imu', Imu, quiet_at_shutdown(self.on_imu), queue_size=20),
-            rospy.Subscriber('pressure_height', PointStamped, self.on_baro, queue_size=20),
-            rospy.Subscriber('sonar_height', Range, self.on_sonar, queue_size=20),
-            rospy.Subscriber('scan', LaserScan, quiet_at_shutdown(self.on_scan), queue_size=5),
-            rospy.Subscriber('initialpose', PoseWithCovarianceStamped, self.on_initialpose,
-                             queue_size=2),
-            rospy.Subscriber('syscommand', String, self.on_syscommand, queue_size=2),
+            h.subscribe('raw_imu', Imu, self.on_imu, queue_size=20, timeout=p.scan_timeout),
+            h.subscribe('pressure_height', PointStamped, self.on_baro, queue_size=20,
+                        timeout=1.0),
+            h.subscribe('sonar_height', Range, self.on_sonar, queue_size=20, required=False),
+            h.subscribe('scan', LaserScan, self.on_scan, queue_size=5, timeout=p.scan_timeout),
+            h.subscribe('initialpose', PoseWithCovarianceStamped, self.on_initialpose,
+                        queue_size=2, required=False),
+            h.subscribe('syscommand', String, self.on_syscommand, queue_size=2,
+                        required=False),
         ]
-        self.diag_timer = rospy.Timer(rospy.Duration(1.0), quiet_at_shutdown(self.diagnostics))
 
     def on_reset(self):
         self.path.poses = []
@@ -98,12 +105,16 @@ class ScanMatcherNode(object):
     # -- inputs ------------------------------------------------------------------
     def on_imu(self, m):
         q = m.orientation
+        if not self.health.fresh(m.header.stamp.to_sec(), 'IMU sample'):
+            return
         with self.lock:
             out = self.loc.imu(m.header.stamp.to_sec(), [q.x, q.y, q.z, q.w],
                                m.orientation_covariance[0])
             self.publish(out)
 
     def on_baro(self, m):
+        if not self.health.fresh(m.header.stamp.to_sec(), 'pressure_height'):
+            return
         with self.lock:
             self.loc.baro(m.header.stamp.to_sec(), m.point.z)
 
@@ -129,6 +140,8 @@ class ScanMatcherNode(object):
             rospy.loginfo('scan_matcher: reset (syscommand)')
 
     def on_sonar(self, m):
+        if not self.health.fresh(m.header.stamp.to_sec(), 'sonar_height'):
+            return
         with self.lock:
             self.loc.sonar(m.header.stamp.to_sec(), m.range, m.min_range, m.max_range)
 
@@ -150,6 +163,8 @@ class ScanMatcherNode(object):
             angles, ranges = conv.scan_to_arrays(m)
         except ValueError as e:
             return self.warn('scan dropped: %s' % e)
+        if not self.health.fresh(m.header.stamp.to_sec(), 'scan'):
+            return
         n_nan = int(np.isnan(ranges).sum())
         if n_nan:
             self.warn('%d NaN ranges in a scan, ignored' % n_nan)
@@ -195,28 +210,16 @@ class ScanMatcherNode(object):
             self.path.header.stamp = stamp
             self.path_pub.publish(self.path)
 
-    def diagnostics(self, event):
+    def state(self):
         res = self.loc.last
-        st = DiagnosticStatus()
-        st.name = 'scan_matcher: localization'
-        st.hardware_id = self.base_frame
         if res is None:
-            st.level, st.message = DiagnosticStatus.WARN, 'no scan yet'
-        elif res.ok:
-            st.level, st.message = DiagnosticStatus.OK, 'ok'
-        else:
-            st.level, st.message = DiagnosticStatus.ERROR, res.reason
-        if res is not None:
-            st.values = [KeyValue('valid returns', str(res.n_valid)),
-                         KeyValue('matched', str(res.n_matched)),
-                         KeyValue('residual rms [m]', '%.4f' % res.rms),
-                         KeyValue('degeneracy', '%.3f' % res.degeneracy),
-                         KeyValue('map points', str(len(self.loc.matcher.map))),
-                         KeyValue('altitude [m]', '%.3f' % self.loc.alt.z)]
-        a = DiagnosticArray()
-        a.header.stamp = rospy.Time.now()
-        a.status = [st]
-        self.diag_pub.publish(a)
+            return WARN, 'no scan yet', []
+        level, text = (OK, 'ok') if res.ok else (ERROR, res.reason)
+        return level, text, [
+            ('valid returns', res.n_valid), ('matched', res.n_matched),
+            ('residual rms [m]', '%.4f' % res.rms), ('degeneracy', '%.3f' % res.degeneracy),
+            ('map points', len(self.loc.matcher.map)), ('altitude [m]', '%.3f' % self.loc.alt.z),
+            ('frame', self.base_frame)]
 
 
 def main():

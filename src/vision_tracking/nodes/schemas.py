@@ -3,15 +3,15 @@
 The README's parameter tables are made from these (``tools/readme_params.py``); a test
 checks that the README and config/*.yaml agree with them.
 """
-from vision_tracking.control import driver
 from vision_tracking.nodes import (evaluator, ground_truth_path, scan_matcher, sim_bridge,
-                                   target_detector, target_localizer, trajectory_follower)
+                                   target_detector, target_driver, target_localizer,
+                                   trajectory_follower)
 
 NODES = {
     'sim_bridge': sim_bridge.SCHEMA,
     'target_detector': target_detector.SCHEMA,
     'target_localizer': target_localizer.SCHEMA,
-    'target_driver': driver.SCHEMA,
+    'target_driver': target_driver.SCHEMA,
     'scan_matcher': scan_matcher.SCHEMA,
     'trajectory_follower': trajectory_follower.SCHEMA,
     'evaluator': evaluator.SCHEMA,

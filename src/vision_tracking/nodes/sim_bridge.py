@@ -11,10 +11,14 @@ Publishes (relative to each vehicle's namespace ``<ns>``; see the README for the
   /tf: world -> target/base_link (ground truth); world -> tracker/base_link only with
        ~tracker_tf = ground_truth. /tf_static: base_link -> each sensor frame
        (and world -> map, identity, with ~tracker_tf = ground_truth).
-Subscribes: <ns>/cmd_vel (geometry_msgs/Twist, yaw-aligned frame).
+Subscribes: <ns>/cmd_vel (geometry_msgs/Twist, yaw-aligned frame); one that is not finite
+            or absurd is dropped (the command in force stays, its timeout runs on).
+Diagnostics: /diagnostics, the commands' rate and age, drops, the sim time and
+            real-time factor.
 
 Params: SCHEMA below (the README's table is made from it); values in config/sim.yaml.
 """
+import math
 import sys
 import threading
 import time
@@ -29,6 +33,8 @@ from sensor_msgs.msg import Image
 from vision_tracking import conversions as conv
 from vision_tracking import params as P
 from vision_tracking.config import ConfigError
+from vision_tracking.health import OK
+from vision_tracking.nodes.common import HEALTH, Health, Warnings
 from vision_tracking.sim import pacing, simulator
 from vision_tracking.sim.messages import Publishers
 from vision_tracking.sim.simulator import ROLES, SimConfig, Simulator
@@ -42,7 +48,7 @@ SCHEMA = P.Schema('sim_bridge', [
     P.nonneg('wait_timeout', 60.0, 'wall time to wait for them at most', 's'),
     P.choice('tracker_tf', 'none', ('none', 'ground_truth'), 'ground_truth: publish world -> '
              '<tracker>/base_link from ground truth, and world -> map'),
-] + simulator.SCHEMA.prefixed(''))
+] + simulator.SCHEMA.prefixed('') + HEALTH)
 
 class SimBridge(object):
     """The node: owns the Simulator, its publishers and the cmd_vel subscribers."""
@@ -56,8 +62,9 @@ class SimBridge(object):
         self.wait_timeout = params.wait_timeout
         tracker_tf = params.tracker_tf
         self.cfg = SimConfig(params)
-        self.sim = Simulator(self.cfg, warn=lambda text: rospy.logwarn_throttle(
-            1.0, 'sim_bridge: ' + text))
+        self.warn = Warnings('sim_bridge')
+        self.sim = Simulator(self.cfg, warn=self.warn)
+        self.rtf = 0.0
         self._lock = threading.Lock()
         self._pending = {}
         self._pubs = {}
@@ -70,9 +77,15 @@ class SimBridge(object):
         self.clock_count = 0
         self.static_tf = tf2_ros.StaticTransformBroadcaster()
         self.static_tf.sendTransform(self.out.static_transforms())
-        self._subs = [rospy.Subscriber('%s/cmd_vel' % self.cfg.roles[r]['ns'], Twist,
-                                       self._on_cmd, callback_args=r, queue_size=5)
+        self.health = Health('sim_bridge', params, self.warn, self.state)
+        self._subs = [self.health.subscribe('%s/cmd_vel' % self.cfg.roles[r]['ns'], Twist,
+                                            lambda m, r=r: self._on_cmd(m, r), queue_size=5,
+                                            required=False)
                       for r in ROLES]
+
+    def state(self):
+        return OK, 'running', [('sim time [s]', '%.2f' % self.sim.time),
+                               ('real-time factor', '%.2f' % self.rtf)]
 
     def wait_for_nodes(self):
         """Hold the clock at 0 until the ~wait_for topics have their nodes (other nodes
@@ -118,9 +131,14 @@ class SimBridge(object):
         try:
             cmd = (float(msg.linear.x), float(msg.linear.y), float(msg.linear.z),
                    float(msg.angular.z))
+            unused = (float(msg.angular.x), float(msg.angular.y))
         except (TypeError, ValueError, AttributeError):
-            rospy.logwarn_throttle(1.0, 'sim_bridge: malformed cmd_vel for %s dropped' % role)
-            return
+            return self.warn('malformed cmd_vel for %s dropped' % role)
+        if not all(math.isfinite(v) and abs(v) <= self.cfg.quad_params['absurd_vel']
+                   for v in unused):
+            # roll and pitch rates are not flown, but a message that carries an absurd one
+            # is malformed as a whole
+            return self.warn('cmd_vel for %s with an absurd angular x or y dropped' % role)
         with self._lock:
             self._pending[role] = cmd
 
@@ -155,6 +173,7 @@ class SimBridge(object):
                 rospy.rostime.wallsleep(ahead)
             if t >= next_log:
                 next_log += 10.0
+                self.rtf = t / max(time.perf_counter() - wall0, 1e-9)
                 rospy.loginfo('sim_bridge: t = %.0f s sim, real-time factor %.2f'
                               % (t, t / max(time.perf_counter() - wall0, 1e-9)))
             if self.duration and t >= self.duration:

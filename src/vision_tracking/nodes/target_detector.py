@@ -1,13 +1,18 @@
 """target_detector: the paper's Algorithm 1 on each camera image.
 
 Subscribes: downward_cam/camera/image (sensor_msgs/Image: rgb8, bgr8 or mono8)
-Publishes:  target_detection (vision_tracking/TargetDetection), the image's stamp and frame
+            downward_cam/camera/camera_info (sensor_msgs/CameraInfo): only the image size;
+            an image of another size than the camera's is dropped
+Publishes:  target_detection (vision_tracking/TargetDetection), the image's stamp, frame
+            and size
             ~debug_image (sensor_msgs/Image rgb8): the image with a red cross on the
             target (the paper's Fig. 4), rendered only while someone subscribes
+            /diagnostics: the inputs' rate and age, dropped images, detections
 Params: SCHEMA below (the README's table is made from it);
 values in config/paper.yaml and config/live.yaml, section target_detector.
-A malformed image (other encoding, size not matching the data, empty) is logged
-(throttled) and dropped; no target gives found = false.
+A malformed image (other encoding, size not matching the data or the camera_info, empty, a
+stamp that cannot be now) is logged (throttled), counted and dropped; no target gives
+found = false.
 """
 import rospy
 from sensor_msgs.msg import Image
@@ -15,7 +20,11 @@ from sensor_msgs.msg import Image
 from vision_tracking import conversions as conv
 from vision_tracking import params as P
 from vision_tracking.msg import TargetDetection
-from vision_tracking.nodes.common import Warnings, node_params, quiet_at_shutdown, start
+from sensor_msgs.msg import CameraInfo
+
+from vision_tracking.health import OK, WARN, Steady
+from vision_tracking.nodes.common import (HEALTH, STAMPS, Health, Warnings, node_params,
+                                          start)
 from vision_tracking.perception import detector
 from vision_tracking.perception.detector import TargetDetector, draw_cross, to_gray, to_rgb
 
@@ -23,7 +32,8 @@ SCHEMA = P.Schema('target_detector', detector.SCHEMA.prefixed('') + [
     P.integer('image_queue_size', 1, lo=1, unit='-', doc='images waiting for the detector '
               '(1: a late image is dropped for the newest; more for a bag replay that must '
               'not drop frames)'),
-])
+    P.pos('image_timeout', 0.5, 'no image for this long is reported stale', 's'),
+] + HEALTH + STAMPS)
 
 
 class DetectorNode(object):
@@ -34,20 +44,47 @@ class DetectorNode(object):
         self.detector = TargetDetector(p)
         self.dropped = 0
         self.seen = None                 # found in the last image (None: no image yet)
+        self.size = None                 # (width, height) px of camera_info
+        self.camera_size = Steady(3)     # taken when three camera_infos in a row agree
+        self.counts = [0, 0]             # images, detections
         self.pub = rospy.Publisher('target_detection', TargetDetection, queue_size=10)
         self.debug = rospy.Publisher('~debug_image', Image, queue_size=1)
-        self.sub = rospy.Subscriber('downward_cam/camera/image', Image,
-                                    quiet_at_shutdown(self.on_image),
-                                    queue_size=p.image_queue_size, buff_size=2 ** 24)
+        self.health = Health('target_detector', p, self.warn, self.state)
+        self.info_sub = self.health.subscribe('downward_cam/camera/camera_info', CameraInfo,
+                                              self.on_info, queue_size=1, required=False)
+        self.sub = self.health.subscribe('downward_cam/camera/image', Image, self.on_image,
+                                         queue_size=p.image_queue_size,
+                                         timeout=p.image_timeout, buff_size=2 ** 24)
+
+    def state(self):
+        level = OK if self.seen else WARN
+        return level, {None: 'no image yet', True: 'target in view',
+                       False: 'no target in view'}[self.seen], [
+            ('images', self.counts[0]), ('detections', self.counts[1]),
+            ('images dropped', self.dropped)]
+
+    def on_info(self, msg):
+        if msg.width > 0 and msg.height > 0:
+            self.size = self.camera_size.offer((msg.width, msg.height))
+        else:
+            self.warn('camera_info with an empty image size dropped')
 
     def on_image(self, msg):
         try:
             img, enc = conv.msg_to_image(msg)
+            if self.size is not None and (msg.width, msg.height) != self.size:
+                raise conv.ImageError('%dx%d, camera_info says %dx%d'
+                                      % ((msg.width, msg.height) + self.size))
         except conv.ImageError as e:
             self.dropped += 1
             self.warn('image dropped (%s)' % e)
             return
+        if not self.health.fresh(msg.header.stamp.to_sec(), 'image'):
+            self.dropped += 1
+            return
+        self.counts[0] += 1
         det, back = self.detector.step(msg.header.stamp.to_sec(), to_gray(img, enc))
+        self.counts[1] += int(det.found)
         if back:
             rospy.logwarn('target_detector: time went backwards, detector reset')
         if det.found != self.seen:
@@ -63,6 +100,7 @@ class DetectorNode(object):
         out.header = msg.header
         out.found = det.found
         out.u, out.v, out.area, out.num_areas = det.u, det.v, det.area, det.num_areas
+        out.width, out.height = msg.width, msg.height
         self.pub.publish(out)
         if self.debug.get_num_connections() > 0:
             rgb = to_rgb(img, enc)

@@ -4,7 +4,11 @@ Runs in the target's namespace; the logic is vision_tracking.control.driver.
 Subscribes: ground_truth/state (nav_msgs/Odometry, world): the target's own pose
 Publishes:  cmd_vel (geometry_msgs/Twist, yaw-aligned frame) at ~rate
             ~state (std_msgs/String, latched): waiting | transit | running | done
-Params: vision_tracking.control.driver.SCHEMA (the README's table is made from it);
+            /diagnostics: the input's rate and age, dropped poses, the state
+A pose that is not finite, not a unit quaternion, stamped in the past or future
+(~max_stamp_age, ~max_stamp_lead) or not after the last is dropped and counted; without a
+pose for ~pose_timeout s the target is stopped (no cmd_vel: the vehicle holds).
+Params: SCHEMA below (driver.SCHEMA and the node's own; the README's table is made from it);
 values in config/target.yaml.
 Teleop reads keys from the terminal the node runs in (see vision_tracking.control.teleop).
 """
@@ -18,22 +22,35 @@ from nav_msgs.msg import Odometry
 from std_msgs.msg import String
 
 from vision_tracking import conversions as conv
-from vision_tracking.control.driver import SCHEMA, TargetDriver
+from vision_tracking import params as P
+from vision_tracking.control import driver
+from vision_tracking.control.driver import TargetDriver
 from vision_tracking.geometry import yaw_of_quat
-from vision_tracking.nodes.common import node_params, quiet_at_shutdown, start
+from vision_tracking.health import OK, WARN
+from vision_tracking.nodes.common import (HEALTH, STAMPS, Health, Warnings, node_params,
+                                          quiet_at_shutdown, start)
+
+SCHEMA = P.Schema('target_driver', driver.SCHEMA.prefixed('') + [
+    P.pos('pose_timeout', 0.5, 'no pose for this long: no cmd_vel (the vehicle holds)', 's'),
+] + HEALTH + STAMPS)
 
 
 class DriverNode(object):
 
     def __init__(self):
         p = node_params(SCHEMA)
-        self.driver = TargetDriver(p)
+        self.driver = TargetDriver(p.section(''))
         self.pose = None
+        self.pose_t = None
         self.state = None
+        self.warn = Warnings('target_driver')
         self.cmd_pub = rospy.Publisher('cmd_vel', Twist, queue_size=10)
         self.state_pub = rospy.Publisher('~state', String, queue_size=1, latch=True)
         self.publish_state()
-        self.sub = rospy.Subscriber('ground_truth/state', Odometry, self.on_odom, queue_size=5)
+        self.health = Health('target_driver', p, self.warn, self.diagnose)
+        self.pose_timeout = p.pose_timeout
+        self.sub = self.health.subscribe('ground_truth/state', Odometry, self.on_odom,
+                                         queue_size=5, timeout=p.pose_timeout)
         if self.driver.teleop:
             threading.Thread(target=self.read_keys, daemon=True).start()
         self.timer = rospy.Timer(rospy.Duration(1.0 / p.rate), quiet_at_shutdown(self.tick))
@@ -44,13 +61,19 @@ class DriverNode(object):
             self.state_pub.publish(String(self.state))
             rospy.loginfo('target_driver: %s' % self.state)
 
+    def diagnose(self):
+        return (WARN if self.health.stale('ground_truth/state') else OK), self.driver.state, []
+
     def on_odom(self, msg):
         try:
-            _, pos, quat = conv.odometry_arrays(msg)
+            t, pos, quat = conv.odometry_arrays(msg)
         except ValueError as e:
-            rospy.logwarn_throttle(5.0, 'target_driver: pose dropped: %s' % e)
+            return self.warn('pose dropped: %s' % e)
+        if not self.health.fresh(t, 'pose'):
             return
-        self.pose = (pos, yaw_of_quat(quat))
+        if self.pose_t is not None and t <= self.pose_t:
+            return self.warn('pose dropped: not after the last')
+        self.pose, self.pose_t = (pos, yaw_of_quat(quat)), t
 
     def read_keys(self):
         if not sys.stdin.isatty():
@@ -70,7 +93,7 @@ class DriverNode(object):
             termios.tcsetattr(fd, termios.TCSADRAIN, old)
 
     def tick(self, event):
-        if self.pose is None:
+        if self.pose is None or rospy.get_time() - self.pose_t > self.pose_timeout:
             return
         cmd = self.driver.step(rospy.get_time(), *self.pose)
         self.publish_state()

@@ -25,7 +25,8 @@ from vision_tracking import conversions as conv
 from vision_tracking import params as P
 from vision_tracking.geometry import Transform
 from vision_tracking.msg import TargetDetection
-from vision_tracking.nodes.common import Warnings, node_params, start
+from vision_tracking.health import OK, WARN, Steady
+from vision_tracking.nodes.common import HEALTH, STAMPS, Health, Warnings, node_params, start
 from vision_tracking.perception import localizer
 from vision_tracking.perception.localizer import LocateError, TargetLocalizer
 
@@ -35,7 +36,8 @@ SCHEMA = P.Schema('target_localizer', localizer.SCHEMA.prefixed('') + [
           'it', 's'),
     P.integer('max_path_length', 5000, lo=1, unit='-', doc='poses kept in desired_path'),
     P.integer('path_every', 10, lo=1, unit='-', doc='publish desired_path every n detections'),
-])
+    P.pos('detection_timeout', 0.5, 'no detection for this long is reported stale', 's'),
+] + HEALTH + STAMPS)
 
 
 class LocalizerNode(object):
@@ -49,6 +51,9 @@ class LocalizerNode(object):
         self.max_len = p.max_path_length
         self.path_every = p.path_every
         self.count = 0
+        self.dropped = 0
+        self.last_target = None
+        self.info = Steady(3)           # camera_info taken when three in a row agree
         self.lock = threading.Lock()
         self.path = Path()
         self.path.header.frame_id = self.map_frame
@@ -57,10 +62,21 @@ class LocalizerNode(object):
         self.pos_pub = rospy.Publisher('target_position', PointStamped, queue_size=20)
         self.path_pub = rospy.Publisher('desired_path', Path, queue_size=2, latch=True)
         self.point_pub = rospy.Publisher('desired_point', PointStamped, queue_size=20)
-        self.info_sub = rospy.Subscriber('downward_cam/camera/camera_info', CameraInfo,
-                                         self.on_info, queue_size=1)
-        self.det_sub = rospy.Subscriber('target_detection', TargetDetection, self.on_detection,
-                                        queue_size=20)
+        self.health = Health('target_localizer', p, self.warn, self.state)
+        self.info_sub = self.health.subscribe(
+            'downward_cam/camera/camera_info', CameraInfo, self.on_info, queue_size=1,
+            timeout=1.0, required=p.transform == 'pinhole')
+        self.det_sub = self.health.subscribe('target_detection', TargetDetection,
+                                             self.on_detection, queue_size=20,
+                                             timeout=p.detection_timeout)
+
+    def state(self):
+        if self.last_target is None:
+            return WARN, 'no target position yet', [('detections dropped', self.dropped)]
+        t, xyz = self.last_target
+        return OK, 'locating', [('positions', self.count), ('detections dropped', self.dropped),
+                                ('last position [m]', '(%.3f, %.3f, %.3f)' % tuple(xyz)),
+                                ('last stamp [s]', '%.3f' % t)]
 
     def on_reset(self):
         rospy.logwarn('target_localizer: time went backwards, trajectory reset')
@@ -68,9 +84,13 @@ class LocalizerNode(object):
 
     def on_info(self, msg):
         try:
-            self.loc.intrinsics(msg.K, msg.width, msg.height)
+            localizer.check_intrinsics(msg.K, msg.width, msg.height)
         except LocateError as e:
-            self.warn('camera_info dropped: %s' % e)
+            return self.warn('camera_info dropped: %s' % e)
+        info = self.info.offer((tuple(msg.K), msg.width, msg.height))
+        if self.info.changed:
+            with self.lock:
+                self.loc.intrinsics(*info)
 
     def camera_pose(self, frame, stamp):
         """map -> ``frame`` at ``stamp`` (after the bounded wait) as a Transform, or None."""
@@ -95,6 +115,9 @@ class LocalizerNode(object):
     def on_detection(self, det):
         if not det.found:
             return
+        if not self.health.fresh(det.header.stamp.to_sec(), 'detection'):
+            self.dropped += 1
+            return
         with self.lock:
             stamp, frame = det.header.stamp, det.header.frame_id
             camera = None
@@ -104,9 +127,12 @@ class LocalizerNode(object):
                 if camera is None and self.loc.p.transform == 'pinhole':
                     return
             try:
-                target, desired = self.loc.locate(stamp.to_sec(), det.u, det.v, camera)
+                target, desired = self.loc.locate(stamp.to_sec(), det.u, det.v, camera,
+                                                  (det.width, det.height))
             except LocateError as e:
+                self.dropped += 1
                 return self.warn('detection dropped: %s' % e)
+            self.last_target = (stamp.to_sec(), target)
             self.publish(stamp, target, desired)
 
     def publish(self, stamp, target, desired):

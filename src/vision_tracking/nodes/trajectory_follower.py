@@ -12,10 +12,15 @@ Publishes:  cmd_vel (geometry_msgs/Twist, yaw-aligned frame) at ~rate
             holding
             ~waypoints (nav_msgs/Path, latched): the desired points of paper mode
             ~reached (std_msgs/Int32, latched): waypoints reached so far
+At shutdown (rosnode kill, Ctrl-C) a zero cmd_vel: brake at once.
 Services:   ~stop (std_srvs/Trigger): hover and hold where it is; ~start: go on;
             ~reset: paper mode captures the target's lap again (live: forgets the target)
+            /diagnostics: the inputs' rate and age, dropped inputs, the state
 Watchdogs:  a pose older than ~pose_timeout, or a localization_ok not refreshed within
             ~localization_timeout (once heard): brake and hover (state holding)
+Gates:      a pose, target position or desired point that is not finite, stamped in the
+            past or future (~max_stamp_age, ~max_stamp_lead), or far outside the envelope
+            (~pose_margin, ~target_margin) is dropped, logged (throttled) and counted
 Params: SCHEMA below (the README's table is made from it); values in config/paper.yaml
 and config/live.yaml, section trajectory_follower.
 """
@@ -32,11 +37,13 @@ from vision_tracking import params as P
 from vision_tracking.control import tracker
 from vision_tracking.control.tracker import TrackerController
 from vision_tracking.geometry import yaw_of_quat
-from vision_tracking.nodes.common import Warnings, node_params, quiet_at_shutdown, start
+from vision_tracking.health import OK, WARN
+from vision_tracking.nodes.common import (HEALTH, STAMPS, Health, Warnings, node_params,
+                                          quiet_at_shutdown, start)
 
 SCHEMA = P.Schema('trajectory_follower', [
     P.num('rate', 20.0, 'command rate', 'Hz', lo=20.0),
-] + tracker.SCHEMA.prefixed(''))
+] + tracker.SCHEMA.prefixed('') + HEALTH + STAMPS)
 
 
 class FollowerNode(object):
@@ -52,27 +59,47 @@ class FollowerNode(object):
         self.ctl = TrackerController(p.section(''), on_state=self.on_state,
                                      on_waypoints=self.on_waypoints,
                                      on_reached=self.on_reached, warn=self.warn)
-        self.subs = [rospy.Subscriber('slam_out_pose', PoseStamped, self.on_pose, queue_size=5),
-                     rospy.Subscriber('localization_ok', Bool, self.on_ok, queue_size=5)]
-        if p.mode == 'paper':
-            self.subs += [rospy.Subscriber('desired_point', PointStamped, self.on_point,
-                                           queue_size=50),
-                          rospy.Subscriber('target_state', String, self.on_target_state,
-                                           queue_size=5)]
-        else:
-            self.subs.append(rospy.Subscriber('target_position', PointStamped, self.on_target,
-                                              queue_size=5))
         self.lock = threading.Lock()
+        self.health = h = Health('trajectory_follower', p, self.warn, self.state)
+        self.subs = [h.subscribe('slam_out_pose', PoseStamped, self.on_pose, queue_size=5,
+                                 timeout=p.pose_timeout),
+                     h.subscribe('localization_ok', Bool, self.on_ok, queue_size=5,
+                                 timeout=p.localization_timeout, once_heard=True)]
+        if p.mode == 'paper':
+            self.subs += [h.subscribe('desired_point', PointStamped, self.on_point,
+                                      queue_size=50, required=False),
+                          h.subscribe('target_state', String, self.on_target_state,
+                                      queue_size=5, required=False)]
+        else:
+            self.subs.append(h.subscribe('target_position', PointStamped, self.on_target,
+                                         queue_size=5, timeout=p.live_timeout,
+                                         required=False))
         self.services = [rospy.Service('~' + name, Trigger, self.service(name))
                          for name in ('start', 'stop', 'reset')]
         self.timer = rospy.Timer(rospy.Duration(1.0 / p.rate), quiet_at_shutdown(self.tick))
+        rospy.on_shutdown(self.on_shutdown)
 
+    def on_shutdown(self):
+        """A last zero cmd_vel: the vehicle brakes now instead of flying on the last command
+        until the flight controller's timeout (hector's: 0.5 s) notices the silence."""
+        with self.lock:
+            self.ctl.stop()
+        self.cmd_pub.publish(Twist())
+        rospy.rostime.wallsleep(0.2)      # the publisher's thread sends it
     def service(self, name):
         def call(req):
             with self.lock:
                 {'start': self.ctl.start, 'stop': self.ctl.stop, 'reset': self.ctl.restart}[name]()
                 return TriggerResponse(True, 'state: %s' % self.ctl.state)
         return call
+
+    def state(self):
+        c = self.ctl
+        level = WARN if c.state in ('holding', 'stopped') else OK
+        pose = c.pose_
+        return level, c.state, [
+            ('pose [m]', '-' if pose is None else '(%.3f, %.3f, %.3f)' % pose[1:4]),
+            ('localization ok', c.loc_ok)]
 
     # -- what the controller says ---------------------------------------------
     def on_state(self, state, why):
@@ -94,7 +121,9 @@ class FollowerNode(object):
             t, pos, quat = conv.pose_stamped_arrays(m)
         except ValueError as e:
             return self.warn('pose dropped: %s' % e)
-        self.ctl.pose(t, pos, yaw_of_quat(quat))
+        if self.health.fresh(t, 'pose'):
+            with self.lock:
+                self.ctl.pose(t, pos, yaw_of_quat(quat))
 
     def on_ok(self, m):
         self.ctl.localization(m.data, rospy.get_time())
@@ -104,6 +133,8 @@ class FollowerNode(object):
             t, xyz = conv.point_arrays(m)
         except ValueError as e:
             return self.warn('desired point dropped: %s' % e)
+        if not self.health.fresh(t, 'desired point'):
+            return
         if self.ctl.path is None:
             self.frame_id = m.header.frame_id or 'map'
         self.ctl.desired_point(t, xyz[:2], self.now())
@@ -122,7 +153,9 @@ class FollowerNode(object):
             t, xyz = conv.point_arrays(m)
         except ValueError as e:
             return self.warn('target position dropped: %s' % e)
-        self.ctl.target(t, xyz[:2])
+        if self.health.fresh(t, 'target position'):
+            with self.lock:
+                self.ctl.target(t, xyz[:2])
 
     def tick(self, event):
         with self.lock:

@@ -31,15 +31,33 @@ class LocateError(ValueError):
     """A detection that gives no position (the reason is the message)."""
 
 
-def check_intrinsics(K):
-    """K (3, 3) of a camera_info's 9 numbers, or LocateError when it is not finite with
-    positive focal lengths."""
+#: a camera's field of view is between these (deg): a K outside them cannot be true
+MIN_FOV_DEG, MAX_FOV_DEG = 1.0, 179.0
+#: camera_infos of this many image sizes are kept (one per size)
+MAX_SIZES = 4
+
+
+def check_intrinsics(K, width=None, height=None):
+    """K (3, 3) of a camera_info's 9 numbers, or LocateError when it cannot be a camera's:
+    not finite, not of the form [fx s cx; 0 fy cy; 0 0 1] with positive focal lengths, and
+    with an image size (px) given: a principal point outside the image or a field of view
+    outside [MIN_FOV_DEG, MAX_FOV_DEG]."""
     K = np.asarray(K, dtype=float)
     if K.size != 9:
         raise LocateError('camera_info K has %d numbers, not 9' % K.size)
     K = K.reshape(3, 3)
     if not np.all(np.isfinite(K)) or K[0, 0] <= 0 or K[1, 1] <= 0:
         raise LocateError('camera_info K is not finite with positive focal lengths')
+    if K[1, 0] != 0 or K[2, 0] != 0 or K[2, 1] != 0 or K[2, 2] != 1:
+        raise LocateError('camera_info K is not upper triangular with K[2][2] = 1')
+    if width and height:
+        if not (0 < K[0, 2] < width and 0 < K[1, 2] < height):
+            raise LocateError('camera_info principal point (%.1f, %.1f) is outside its '
+                              '%dx%d image' % (K[0, 2], K[1, 2], width, height))
+        for f, n in ((K[0, 0], width), (K[1, 1], height)):
+            fov = math.degrees(2.0 * math.atan(0.5 * n / f))
+            if not MIN_FOV_DEG <= fov <= MAX_FOV_DEG:
+                raise LocateError('camera_info K gives a %.3g deg field of view' % fov)
     return K
 
 
@@ -60,6 +78,7 @@ class TargetLocalizer(object):
         self.pinhole = PinholeTransform(p.target_height, p.initial_position, p.desired_path)
         self.K = None
         self.size = None
+        self.cameras = {}                # (width, height) px -> K of that image size
         self.last_t = None
 
     @property
@@ -68,28 +87,45 @@ class TargetLocalizer(object):
         return self.p.transform == 'pinhole' or self.scale.center_xy is None
 
     def intrinsics(self, K, width=None, height=None):
-        """camera_info's K (9 numbers) and image size (px; None or 0: unknown)."""
-        K = check_intrinsics(K)
-        if width and height and not (0 <= K[0, 2] <= width and 0 <= K[1, 2] <= height):
-            raise LocateError('camera_info principal point (%.1f, %.1f) is outside its '
-                              '%dx%d image' % (K[0, 2], K[1, 2], width, height))
+        """camera_info's K (9 numbers) and image size (px; None or 0: unknown). One K is
+        kept per image size: a detection uses the K of its own image's size, so that a
+        camera_info of another size cannot move it."""
+        K = check_intrinsics(K, width, height)
         self.K = K
         self.size = (int(width), int(height)) if width and height else None
+        if self.size is not None:
+            self.cameras.pop(self.size, None)
+            self.cameras[self.size] = K
+            while len(self.cameras) > MAX_SIZES:
+                del self.cameras[next(iter(self.cameras))]
         self.scale.center = (K[0, 2], K[1, 2])
+
+    def _camera_for(self, size):
+        """(K, size) for a detection in an image of ``size`` (None: the latest K)."""
+        if not size or not all(size):
+            return self.K, self.size
+        size = (int(size[0]), int(size[1]))
+        if size not in self.cameras:
+            raise LocateError('no camera_info for a %dx%d image' % size)
+        return self.cameras[size], size
 
     def reset(self):
         self.scale.reset()
         self.pinhole.reset()
         self.last_t = None
 
-    def locate(self, t, u, v, camera=None):
-        """(target, desired) for a detection at (u, v) px stamped ``t`` (s)."""
-        if not (math.isfinite(u) and math.isfinite(v)):
-            raise LocateError('detection with a non-finite pixel')
-        if self.size is not None and not (-0.5 <= u <= self.size[0] - 0.5 and
-                                          -0.5 <= v <= self.size[1] - 0.5):
+    def locate(self, t, u, v, camera=None, size=None):
+        """(target, desired) for a detection at (u, v) px stamped ``t`` (s) in an image of
+        ``size`` (width, height) px (None or zeros: the size is not known)."""
+        if not (math.isfinite(u) and math.isfinite(v) and math.isfinite(t)):
+            raise LocateError('detection with a non-finite pixel or stamp')
+        K, known = self._camera_for(size) if self.K is not None else (None, None)
+        if known is not None and not (-0.5 <= u <= known[0] - 0.5 and
+                                      -0.5 <= v <= known[1] - 0.5):
             raise LocateError('detection at (%.1f, %.1f) px is outside the %dx%d image'
-                              % (u, v, self.size[0], self.size[1]))
+                              % (u, v, known[0], known[1]))
+        if K is not None:
+            self.scale.center = (K[0, 2], K[1, 2])
         reset = self.last_t is not None and t < self.last_t
         if reset:
             self.reset()
@@ -101,12 +137,12 @@ class TargetLocalizer(object):
                 # (the camera is not at the base); the tracker is static while it is used
                 self.scale.center_xy = (float(camera.t[0]), float(camera.t[1]))
             return self.scale.target(u, v), self.scale.desired(u, v)
-        if self.K is None:
+        if K is None:
             raise LocateError('no camera_info yet')
         if camera is None:
             raise LocateError('no camera pose at the detection\'s stamp')
         try:
-            target = self.pinhole.target(self.K, camera.R, camera.t, u, v)
+            target = self.pinhole.target(K, camera.R, camera.t, u, v)
         except ValueError as e:
             raise LocateError(str(e))
         return target, self.pinhole.desired(target)

@@ -178,10 +178,11 @@ class Quadrotor(object):
     # -- commands --------------------------------------------------------------
     def set_command(self, vx, vy, vz, wz, now):
         """Take a cmd_vel at sim time ``now`` (s). Returns None, or the reason it was
-        rejected (the command is then taken as zero)."""
+        rejected (not finite or absurd: it is dropped, the command in force stays, and its
+        age goes on counting toward ``cmd_timeout``)."""
         reason = self.check.check(vx, vy, vz, wz)
         if reason is not None:
-            vx = vy = vz = wz = 0.0
+            return reason
         prm = self.params
         vxy = math.hypot(vx, vy)
         if vxy > prm['max_vel_xy']:

@@ -242,10 +242,10 @@ class Simulator(object):
 
     def set_command(self, role, vx, vy, vz, wz):
         """cmd_vel for ``role``: returns None, or why it was rejected (then it is logged
-        through ``warn`` and taken as zero)."""
+        through ``warn`` and dropped: the command in force stays)."""
         reason = self.drones[role].set_command(vx, vy, vz, wz, self.time)
         if reason is not None:
-            self.warn('cmd_vel for %s rejected (%s), taken as zero' % (role, reason))
+            self.warn('cmd_vel for %s rejected (%s), dropped' % (role, reason))
         return reason
 
     def close(self):

@@ -1,0 +1,145 @@
+"""What a node knows of its inputs: their age and rate, and stamps that cannot be true.
+
+ROS-free (times are passed in, sim seconds); the nodes publish it on /diagnostics through
+vision_tracking.nodes.common.Health.
+"""
+import math
+
+OK, WARN, ERROR = 0, 1, 2        # diagnostic_msgs/DiagnosticStatus levels
+
+
+class StampGate(object):
+    """Rejects a message whose stamp cannot be the present: older than ``max_age`` s or
+    more than ``max_lead`` s ahead of the node's clock ``now`` (sim s), or not finite.
+
+    ``check(t, now)`` returns None or the reason. A clock at 0 (no /clock yet) judges
+    nothing. A clock that went back (a bag replay looping) moves the present with it: the
+    gate compares with ``now``, never with the stamps it saw before."""
+
+    def __init__(self, max_age=1.0, max_lead=0.5):
+        if not (max_age > 0 and max_lead > 0):
+            raise ValueError('max_age and max_lead must be > 0')
+        self.max_age, self.max_lead = float(max_age), float(max_lead)
+
+    def check(self, t, now):
+        if not math.isfinite(t) or t <= 0.0:
+            return 'stamp %r is not a time' % (t,)
+        if now <= 0.0:
+            return None
+        if t < now - self.max_age:
+            return 'stamp %.3f s is %.3f s old (> %.2f s)' % (t, now - t, self.max_age)
+        if t > now + self.max_lead:
+            return 'stamp %.3f s is %.3f s ahead of the clock (> %.2f s)' \
+                % (t, t - now, self.max_lead)
+        return None
+
+
+class Stream(object):
+    """One input: messages heard, when the last came (sim s), its rate over the last
+    report period; ``timeout`` s (0: no limit) makes an old one a warning; with
+    ``once_heard`` only after it has been heard (an input that some systems lack)."""
+
+    def __init__(self, name, timeout=0.0, required=True, once_heard=False):
+        self.name, self.timeout, self.required = name, float(timeout), required
+        self.once_heard = once_heard
+        self.count = 0
+        self.last = None
+        self._count0, self._t0 = 0, None
+
+    def heard(self, t):
+        self.count += 1
+        self.last = t
+
+    def age(self, now):
+        """s since the last message (None: never heard)."""
+        return None if self.last is None else max(0.0, now - self.last)
+
+    def stale(self, now):
+        """True when a required stream with a timeout is older than it (or never heard)."""
+        if not (self.required and self.timeout > 0):
+            return False
+        a = self.age(now)
+        if a is None:
+            return not self.once_heard
+        return a > self.timeout
+
+    def rate(self, now):
+        """Messages per sim s since the previous call (None the first time)."""
+        r = None
+        if self._t0 is not None and now > self._t0:
+            r = (self.count - self._count0) / (now - self._t0)
+        self._count0, self._t0 = self.count, now
+        return r
+
+
+class Streams(object):
+    """The inputs of one node, and the messages it rejected (kind -> count)."""
+
+    def __init__(self):
+        self.streams = {}
+        self.order = []
+        self.rejected = {}
+
+    def add(self, name, timeout=0.0, required=True, once_heard=False):
+        if name not in self.streams:
+            self.order.append(name)
+        self.streams[name] = Stream(name, timeout, required, once_heard)
+        return self.streams[name]
+
+    def heard(self, name, t):
+        s = self.streams.get(name) or self.add(name)
+        s.heard(t)
+
+    def reject(self, kind):
+        self.rejected[kind] = self.rejected.get(kind, 0) + 1
+
+    def report(self, now, rejected=None):
+        """(level, message, [(key, value text)]) of every stream at ``now`` (sim s), with
+        the rejected messages (this object's and ``rejected``: kind -> count): a stale
+        required stream is a warning that names it."""
+        values, stale = [], []
+        for name in self.order:
+            s = self.streams[name]
+            a, r = s.age(now), s.rate(now)
+            values.append(('%s rate [Hz]' % name, '-' if r is None else '%.1f' % r))
+            values.append(('%s age [s]' % name, 'never heard' if a is None else '%.3f' % a))
+            if s.stale(now):
+                stale.append(name)
+        kinds = dict(self.rejected)
+        for kind, n in (rejected or {}).items():
+            kinds[kind] = kinds.get(kind, 0) + n
+        values.append(('rejected messages', str(sum(kinds.values()))))
+        for kind in sorted(kinds):
+            values.append(('rejected: %s' % kind, str(kinds[kind])))
+        if stale:
+            return WARN, 'stale: %s' % ', '.join(stale), values
+        return OK, 'inputs fresh', values
+
+
+class Steady(object):
+    """A value taken only once ``n`` messages in a row have brought it: for what a sensor
+    cannot change from one message to the next (a camera's image size and intrinsics), so
+    that one odd message among good ones changes nothing.
+
+    ``offer(value)`` -> the value in force (None until the first has been seen ``n`` times);
+    ``changed`` tells whether the last offer changed it."""
+
+    def __init__(self, n=3):
+        self.n = int(n)
+        self.value = None
+        self.changed = False
+        self._candidate, self._count = None, 0
+
+    def offer(self, value):
+        self.changed = False
+        if value == self.value:
+            self._candidate, self._count = None, 0
+            return self.value
+        if value == self._candidate:
+            self._count += 1
+        else:
+            self._candidate, self._count = value, 1
+        if self._count >= self.n:
+            self.value, self.changed = value, True
+            self._candidate, self._count = None, 0
+        return self.value

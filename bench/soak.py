@@ -93,7 +93,7 @@ def main():
     env = dict(os.environ, ROS_MASTER_URI='http://127.0.0.1:%d' % port)
     cmd = ['roslaunch', '-p', str(port), 'vision_tracking', 'demo.launch', 'mode:=live',
            'path:=%s' % args.path, 'target_speed:=%g' % args.speed, 'repeats:=%d' % laps,
-           'max_duration:=%g' % (laps * lap_s + 120.0), 'output_dir:=%s' % out]
+           'max_duration:=%g' % (1.3 * laps * lap_s + 120.0), 'output_dir:=%s' % out]
     print('soak: %d laps of the %s at %.2f m/s (%.1f s each, %.1f simulated minutes)'
           % (laps, args.path, args.speed, lap_s, laps * lap_s / 60.0), flush=True)
     log = open(os.path.join(out, 'launch.log'), 'w')

@@ -5,7 +5,8 @@ baro_noise: 0.1            # m, barometer white noise sigma
 sonar_noise: 0.01          # m, sonar sigma (it is fused when within range and gate)
 altitude_q: 0.001          # m^2/s, random walk of the altitude in the filter
 trajectory_every: 10       # publish trajectory every n scans
-max_trajectory: 20000      # poses kept
+max_trajectory: 5000       # poses kept (the oldest go first)
+trajectory_min_distance: 0.02  # m between kept poses
 # matcher
 min_points: 80             # valid returns needed to match (fewer: localization lost)
 max_iterations: 4          # correspondence look-ups per scan

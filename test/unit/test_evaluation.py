@@ -28,8 +28,9 @@ def test_path_rmse_with_offset():
                             np.column_stack([1.05 + 0 * s, s]),
                             np.column_stack([1 - s, 1.05 + 0 * s]),
                             np.column_stack([-0.05 + 0 * s, 1 - s])])
-    assert ev.path_rmse(outer + [2, 3], square, offset=(2, 3)) == pytest.approx(0.05, abs=1e-9)
-    assert ev.path_rmse(outer, square) == pytest.approx(0.05, abs=1e-9)
+    # (the resampled path: within sqrt(d^2 + (0.5 mm)^2) - d = 2.5 um of it at 5 cm)
+    assert ev.path_rmse(outer + [2, 3], square, offset=(2, 3)) == pytest.approx(0.05, abs=1e-5)
+    assert ev.path_rmse(outer, square) == pytest.approx(0.05, abs=1e-5)
 
 
 def test_tracking_rmse_time_aligned():
@@ -227,14 +228,14 @@ def test_paper_window_and_offset():
     assert not m3['success']
 
 
-def test_point_to_polyline_in_blocks_agrees():
+def test_point_to_polyline_spacing():
+    """A coarser resampling is within its own bound: half its spacing."""
     rng = np.random.default_rng(0)
     pts = rng.uniform(-3, 3, (3000, 2))
     line = np.cumsum(rng.normal(0, 0.05, (5000, 2)), axis=0)
     a = ev.point_to_polyline(pts, line)
-    b = ev.point_to_polyline(pts, line, block=100)          # many small blocks
-    c = ev.point_to_polyline(pts, line, k=2)                # most points measured by brute
-    assert a == pytest.approx(b) and a == pytest.approx(c)
+    b = ev.point_to_polyline(pts, line, spacing=0.02)
+    assert np.all(b >= a - 0.0005) and np.all(b <= a + 0.01 + 1e-9)
 
 
 def test_live_a_tracker_that_loses_the_target_mid_run_fails():
@@ -252,19 +253,25 @@ def test_live_a_tracker_that_loses_the_target_mid_run_fails():
 
 
 @pytest.mark.parametrize('seed', [0, 1, 2])
-def test_the_indexed_path_distance_is_the_exact_one(seed):
-    """point_to_polyline (a k-d tree) against every point-segment pair: random walks at
-    100 Hz with a few long jumps and stops (repeated points), and points near and far."""
+def test_the_indexed_path_distance_is_within_half_a_millimetre_of_the_exact_one(seed):
+    """point_to_polyline (a resampled path in a k-d tree) against every point-segment
+    pair: random walks at 100 Hz with a few long jumps and stops (repeated points), forty
+    laps of one loop, and points near and far."""
     rng = np.random.default_rng(seed)
     steps = rng.normal(0, 0.005, (3000, 2))
     steps[rng.integers(0, 3000, 5)] *= 400            # a few segments of about 2 m
     steps[1000:1300] = 0.0                           # hovering: zero-length segments
     line = np.cumsum(steps, axis=0)
+    if seed == 2:                                    # forty laps of the same loop
+        u = np.linspace(0, 80 * np.pi, 8000)
+        line = np.stack([np.cos(u), np.sin(u)], axis=1) + rng.normal(0, 0.003, (8000, 2))
     pts = np.concatenate([line[::7] + rng.normal(0, 0.05, (len(line[::7]), 2)),
                           rng.uniform(line.min(0) - 3, line.max(0) + 3, (300, 2))])
     fast = ev.point_to_polyline(pts, line)
     A, B = line[:-1], line[1:]
     AB = B - A
     brute = metrics._brute_point_to_polyline(pts, A, AB, np.maximum((AB * AB).sum(1), 1e-18))
-    assert np.allclose(fast, brute, atol=1e-12)
+    # never below the exact distance, at most half the resampling spacing over it
+    assert np.all(fast >= brute - 1e-12)
+    assert np.all(fast <= np.sqrt(brute ** 2 + (metrics.PATH_SPACING / 2) ** 2) + 1e-12)
 

@@ -10,11 +10,10 @@ from vision_tracking.evaluation.figures import plot_2d, plot_3d
 
 def write_tum(path, traj, quats=None):
     """A TUM trajectory file: 't x y z qx qy qz qw' per line (evo reads it)."""
-    traj = np.asarray(traj, dtype=float)
-    with open(path, 'w') as f:
-        for i, row in enumerate(traj):
-            q = quats[i] if quats is not None else (0.0, 0.0, 0.0, 1.0)
-            f.write('%.6f %.6f %.6f %.6f %.7f %.7f %.7f %.7f\n' % (tuple(row[:4]) + tuple(q)))
+    traj = np.asarray(traj, dtype=float).reshape(-1, 4)
+    q = np.tile([0.0, 0.0, 0.0, 1.0], (len(traj), 1)) if quats is None else \
+        np.asarray(quats, dtype=float).reshape(-1, 4)
+    np.savetxt(path, np.hstack([traj[:, :4], q]), fmt=['%.6f'] * 4 + ['%.7f'] * 4)
 
 
 def save_metrics(path, metrics):

@@ -120,52 +120,33 @@ def _brute_point_to_polyline(P, A, AB, den, chunk=1 << 21):
     return best
 
 
-def point_to_polyline(points, polyline, k=16, block=50000):
-    """Distance (N,) from each 2D point (N, 2) to the polyline (M, 2), exact, in about
-    O((N + M) log M) time and O(N + M) memory: the segments (split so that none is much
-    longer than the typical one) go into a k-d tree by their midpoints; each point is
-    measured against the ``k`` nearest, which is exact whenever the k-th midpoint is
-    farther than the best distance plus the longest half-segment; the points where it is
-    not are measured against every segment."""
+#: spacing of the resampled path (m): a distance is at most half of it over the exact one
+PATH_SPACING = 0.001
+#: the resampled path has at most this many points (a longer path gets a wider spacing)
+MAX_PATH_POINTS = 5000000
+
+
+def point_to_polyline(points, polyline, spacing=PATH_SPACING):
+    """Distance (N,) from each 2D point (N, 2) to the polyline (M, 2), from the polyline
+    resampled every ``spacing`` m along its length (every vertex kept) in a k-d tree: one
+    nearest-neighbour query per point, O((N + L / spacing) log) time and memory linear in
+    the run. It is never below the exact distance d and at most sqrt(d^2 + spacing^2 / 4),
+    i.e. at most ``spacing`` / 2 (0.5 mm) over it, however many times the path passes the
+    same place."""
     from scipy.spatial import cKDTree
     P = np.asarray(points, dtype=float).reshape(-1, 2)[:, :2] if np.size(points) else \
         np.zeros((0, 2))
     L = np.asarray(polyline, dtype=float)[:, :2]
-    if len(L) == 1:
+    if len(L) == 1 or not len(P):
         return np.linalg.norm(P - L[0], axis=1)
     A, B = L[:-1], L[1:]
     seg = np.linalg.norm(B - A, axis=1)
-    moving = seg[seg > 0]
-    # pieces of at most h: about the typical segment, and never more than 5 M in all
-    h = max(4.0 * float(np.median(moving)) if len(moving) else 1.0,
-            float(seg.sum()) / (4 * len(seg)), 1e-9)
-    n = np.maximum(1, np.ceil(seg / h)).astype(int)
-    if n.max() > 1:                      # split the long segments into n pieces each
-        idx = np.repeat(np.arange(len(A)), n)
-        sub = np.arange(len(idx)) - np.repeat(np.cumsum(n) - n, n)
-        d = (B - A)[idx]
-        A, B = A[idx] + d * (sub / n[idx])[:, None], A[idx] + d * ((sub + 1) / n[idx])[:, None]
-    AB = B - A
-    den = np.maximum(np.sum(AB * AB, axis=1), 1e-18)
-    if not len(P):
-        return np.zeros(0)
-    kk = min(k, len(A))
-    tree = cKDTree(0.5 * (A + B))
-    half = 0.5 * float(np.sqrt(den.max()))
-    best = np.empty(len(P))
-    for s in range(0, len(P), block):
-        p = P[s:s + block]
-        dk, ik = tree.query(p, k=kk)
-        dk, ik = dk.reshape(len(p), kk), ik.reshape(len(p), kk)
-        a, ab = A[ik], AB[ik]
-        t = np.clip(np.sum((p[:, None, :] - a) * ab, axis=2) / den[ik], 0.0, 1.0)
-        d = np.linalg.norm(p[:, None, :] - (a + t[..., None] * ab), axis=2).min(axis=1)
-        if kk < len(A):
-            unsure = d > dk[:, -1] - half
-            if unsure.any():
-                d[unsure] = _brute_point_to_polyline(p[unsure], A, AB, den)
-        best[s:s + block] = d
-    return best
+    spacing = max(spacing, float(seg.sum()) / MAX_PATH_POINTS, 1e-12)
+    n = np.maximum(1, np.ceil(seg / spacing)).astype(int)
+    idx = np.repeat(np.arange(len(A)), n)
+    frac = (np.arange(len(idx)) - np.repeat(np.cumsum(n) - n, n)) / n[idx]
+    dense = np.concatenate([A[idx] + (B - A)[idx] * frac[:, None], L[-1:]])
+    return cKDTree(dense).query(P, k=1)[0]
 
 
 def rms(values):

@@ -22,6 +22,7 @@ import os
 import resource
 import threading
 import time
+from array import array
 
 import numpy as np
 import rospy
@@ -58,8 +59,12 @@ class Evaluator(object):
         self.wall0 = None               # wall time when the clock was first seen running
         self.sim0 = 0.0
         self.lock = threading.Lock()
-        self.rows = {'tracker': [], 'target': [], 'estimate': [], 'target_estimates': []}
-        self.quats = {'tracker': [], 'target': [], 'estimate': []}
+        # flat arrays of doubles (t, x, y, z per sample; x, y, z, w per quaternion): 32 bytes
+        # a sample, where lists of tuples took about 190 (30 minutes of 100 Hz ground truth
+        # are 360 000 samples)
+        self.rows = {k: array('d') for k in ('tracker', 'target', 'estimate',
+                                             'target_estimates')}
+        self.quats = {k: array('d') for k in ('tracker', 'target', 'estimate')}
         self.waypoints = None
         self.reached = 0
         self.windows = ev.RunWindows(p.mode, p.settle, p.max_duration)
@@ -93,7 +98,7 @@ class Evaluator(object):
         return sum(self.warn.counts.values())
 
     def state(self):
-        n = {k: len(v) for k, v in self.rows.items()}
+        n = {k: len(v) // 4 for k, v in self.rows.items()}
         return OK, 'evaluated' if self.finished else 'recording', sorted(n.items())
 
     def _add(self, who, t, pos, quat=None):
@@ -103,11 +108,11 @@ class Evaluator(object):
             return
         with self.lock:
             rows = self.rows[who]
-            if rows and t <= rows[-1][0]:
+            if rows and t <= rows[-4]:
                 return self._drop(who, 'not after the last sample')
-            rows.append((t, pos[0], pos[1], pos[2]))
+            rows.extend((t, pos[0], pos[1], pos[2]))
             if quat is not None:
-                self.quats[who].append(tuple(quat))
+                self.quats[who].extend(quat)
 
     def _drop(self, what, e):
         self.warn('%s dropped (%s)' % (what, e))
@@ -135,7 +140,7 @@ class Evaluator(object):
         than this node's clock (its /clock connection may come after the run's start)."""
         with self.lock:
             rows = self.rows[who]
-            last = rows[-1][0] if rows else 0.0
+            last = rows[-4] if rows else 0.0
         return max(rospy.get_time(), last)
 
     def on_follow(self, m):
@@ -180,8 +185,10 @@ class Evaluator(object):
 
     def finish(self, now, timed_out):
         with self.lock:
-            rows = {k: list(v) for k, v in self.rows.items()}
-            quats = {k: list(v) for k, v in self.quats.items()}
+            rows = {k: np.frombuffer(v, dtype=float).reshape(-1, 4).copy()
+                    for k, v in self.rows.items()}
+            quats = {k: np.frombuffer(v, dtype=float).reshape(-1, 4).copy()
+                     for k, v in self.quats.items()}
         t0 = time.perf_counter()
         series = ev.Series(rows['tracker'], rows['target'], rows['estimate'],
                            rows['target_estimates'], self.waypoints, self.reached,

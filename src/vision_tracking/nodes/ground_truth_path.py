@@ -20,7 +20,8 @@ from vision_tracking.nodes.common import (HEALTH, STAMPS, Health, Warnings, node
 SCHEMA = P.Schema('ground_truth_path', [
     P.pos('rate', 2.0, 'publishing rate', 'Hz'),
     P.pos('min_distance', 0.02, 'distance between kept poses (xy + |dz|)', 'm'),
-    P.integer('max_poses', 20000, lo=1, unit='-', doc='poses kept'),
+    P.integer('max_poses', 5000, lo=1, unit='-', doc='poses kept (the oldest go first: memory '
+              'stays bounded on a long run)'),
 ] + HEALTH + STAMPS)
 
 

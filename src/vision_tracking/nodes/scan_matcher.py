@@ -10,7 +10,8 @@ Publishes:  tf ~map_frame -> ~base_frame (x, y, yaw from the scan matcher, z fro
             altitude filter, roll and pitch from the IMU), at the scan's stamp
             slam_out_pose (geometry_msgs/PoseStamped)
             poseupdate (geometry_msgs/PoseWithCovarianceStamped; a real covariance)
-            trajectory (nav_msgs/Path), every ~trajectory_every scans
+            trajectory (nav_msgs/Path), every ~trajectory_every scans: the poses
+            ~trajectory_min_distance apart, the last ~max_trajectory
             localization_ok (std_msgs/Bool), every scan
             /diagnostics (diagnostic_updater, every ~diagnostic_period): the inputs' rate
             and age, dropped messages by kind, and the localization's state
@@ -40,6 +41,7 @@ from vision_tracking import conversions as conv
 from vision_tracking import params as P
 from vision_tracking.estimation import localizer
 from vision_tracking.estimation.localizer import Localizer
+from vision_tracking.evaluation.trail import Trail
 from vision_tracking.geometry import Transform, rpy_to_quat, yaw_of_quat
 from vision_tracking.health import ERROR, OK, WARN
 from vision_tracking.nodes.common import HEALTH, STAMPS, Health, Warnings, node_params, start
@@ -48,7 +50,10 @@ SCHEMA = P.Schema('scan_matcher', [
     P.text('map_frame', 'map', 'the frame of the poses (REP-105)'),
     P.text('base_frame', '', "the tracker's base frame ('': <ns>/base_link)"),
     P.integer('trajectory_every', 10, lo=1, unit='-', doc='publish trajectory every n scans'),
-    P.integer('max_trajectory', 20000, lo=1, unit='-', doc='poses kept in trajectory'),
+    P.integer('max_trajectory', 5000, lo=1, unit='-', doc='poses kept in trajectory (the '
+              'oldest go first: memory stays bounded on a long run)'),
+    P.nonneg('trajectory_min_distance', 0.02, 'a pose joins trajectory this far (xy + |dz|) '
+             'from the last kept one', 'm'),
     P.pos('scan_timeout', 0.5, 'no scan (or IMU) for this long is reported stale', 's'),
 ] + localizer.SCHEMA.prefixed('') + HEALTH + STAMPS)
 
@@ -72,7 +77,7 @@ class ScanMatcherNode(object):
         self.map_frame = p.map_frame
         self.base_frame = p.base_frame or ('%s/base_link' % ns if ns else 'base_link')
         self.traj_every = p.trajectory_every
-        self.max_traj = p.max_trajectory
+        self.trail = Trail(p.trajectory_min_distance, p.max_trajectory)
         self.lock = threading.Lock()
         self.laser_T = {}
         self.count = 0
@@ -100,7 +105,7 @@ class ScanMatcherNode(object):
         ]
 
     def on_reset(self):
-        self.path.poses = []
+        self.trail.items, self.trail.last = [], None
 
     # -- inputs ------------------------------------------------------------------
     def on_imu(self, m):
@@ -128,7 +133,7 @@ class ScanMatcherNode(object):
             return self.warn('initialpose dropped: %s' % e)
         with self.lock:
             self.loc.set_pose(pos[0], pos[1], yaw_of_quat(quat))
-            self.path.poses = []
+            self.trail.items, self.trail.last = [], None
         rospy.loginfo('scan_matcher: started again at (%.2f, %.2f), yaw %.2f (initialpose)'
                       % (pos[0], pos[1], yaw_of_quat(quat)))
 
@@ -136,7 +141,7 @@ class ScanMatcherNode(object):
         if m.data == 'reset':
             with self.lock:
                 self.loc.reset()
-                self.path.poses = []
+                self.trail.items, self.trail.last = [], None
             rospy.loginfo('scan_matcher: reset (syscommand)')
 
     def on_sonar(self, m):
@@ -203,10 +208,9 @@ class ScanMatcherNode(object):
             rospy.logwarn('scan_matcher: relocalized: the pose jumped %.2f m' % res.jump)
         self.ok_pub.publish(Bool(bool(res.ok)))
         self.count += 1
-        self.path.poses.append(ps)
-        if len(self.path.poses) > self.max_traj:
-            del self.path.poses[:len(self.path.poses) - self.max_traj]
+        self.trail.add(stamp.to_sec(), e.xyz, ps)
         if self.count % self.traj_every == 0:
+            self.path.poses = self.trail.items
             self.path.header.stamp = stamp
             self.path_pub.publish(self.path)
 

@@ -79,6 +79,9 @@ def main():
     ap.add_argument('--path', default='rectangle')
     ap.add_argument('--out', default=os.path.join(HERE, '..', 'output', 'soak'))
     ap.add_argument('--sample', type=float, default=2.0, help='wall s between samples')
+    ap.add_argument('--max-rtf', type=float, default=0.0,
+                    help='cap on the real-time factor (0: as fast as it goes; another load on '
+                         'the machine then starves the follower and the error per lap grows)')
     args = ap.parse_args()
     from vision_tracking.control.driver import TargetDriver
     drv = TargetDriver(path=args.path, speed=args.speed)
@@ -93,7 +96,8 @@ def main():
     env = dict(os.environ, ROS_MASTER_URI='http://127.0.0.1:%d' % port)
     cmd = ['roslaunch', '-p', str(port), 'vision_tracking', 'demo.launch', 'mode:=live',
            'path:=%s' % args.path, 'target_speed:=%g' % args.speed, 'repeats:=%d' % laps,
-           'max_duration:=%g' % (1.3 * laps * lap_s + 120.0), 'output_dir:=%s' % out]
+           'max_duration:=%g' % (1.3 * laps * lap_s + 120.0), 'output_dir:=%s' % out,
+           'max_rtf:=%g' % args.max_rtf]
     print('soak: %d laps of the %s at %.2f m/s (%.1f s each, %.1f simulated minutes)'
           % (laps, args.path, args.speed, lap_s, laps * lap_s / 60.0), flush=True)
     log = open(os.path.join(out, 'launch.log'), 'w')

@@ -2,9 +2,13 @@
 target_detector:
   level: 0.5
   connectivity: 8
-  rank: 2             # the first detection; then the nearest area (R changes in flight)
+  rank: 2             # (only before camera_info and a pose have come)
   min_area: 1
-  selection: nearest
+  selection: expected # acquire by the expected size and shape; then the nearest area
+  target_area: 0.254  # m², the target's dark area from above (3200 px at 2.4 m, fx 268.5)
+  size_tolerance: 2.0 # a candidate within 2x of the expected area
+  max_aspect: 3.0     # and at most 3x as long as wide (not a wall's edge)
+  target_height: 0.3  # m, the target's plane (as target_localizer's)
   area_min: 800       # px: the target is ~3400 px at 2.4 m
   area_max: 12000
   max_jump: 100.0     # px between images
@@ -24,6 +28,8 @@ trajectory_follower:
   rate: 20.0
   altitude: -1.0
   max_accel: 1.5      # m/s^2, rate limit of the command while holding
+  search_altitude: 2.7 # m: without the target for search_after s, climb here to see more
+  search_after: 1.0   # s
   live_max_accel: 1.5 # m/s^2, rate limit of the reference velocity (a gentle tilt)
   kz: 1.0
   kyaw: 1.0

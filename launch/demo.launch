@@ -10,6 +10,13 @@
   <arg name="tracker_y" default="-0.6065"/>
   <arg name="tracker_z" default="2.68734" doc="m, the tracker's altitude"/>
   <arg name="tracker_yaw" default="1.5708"/>
+  <arg name="target_x" default="-3.4" doc="m, the target's start (its path starts at the rectangle's corner)"/>
+  <arg name="target_y" default="-1.0"/>
+  <arg name="world" default="indoor" doc="a world of config/worlds: indoor | hall"/>
+  <arg name="camera_noise" default="0.0" doc="grey levels"/>
+  <arg name="camera_exposure" default="0.0" doc="s, motion blur"/>
+  <arg name="camera_brightness" default="0.0" doc="std of the gain per image"/>
+  <arg name="camera_k1" default="0.0" doc="lens distortion (undone by target_localizer)"/>
   <arg name="gui" default="false" doc="PyBullet window"/>
   <arg name="rviz" default="false" doc="open rviz with rviz/tracking.rviz"/>
   <arg name="record" default="false" doc="record a bag of the run in output_dir"/>
@@ -35,6 +42,13 @@
     <arg name="tracker_y" value="$(arg tracker_y)"/>
     <arg name="tracker_z" value="$(arg tracker_z)"/>
     <arg name="tracker_yaw" value="$(arg tracker_yaw)"/>
+    <arg name="target_x" value="$(arg target_x)"/>
+    <arg name="target_y" value="$(arg target_y)"/>
+    <arg name="world_file" value="$(find vision_tracking)/config/worlds/$(arg world).yaml"/>
+    <arg name="camera_noise" value="$(arg camera_noise)"/>
+    <arg name="camera_exposure" value="$(arg camera_exposure)"/>
+    <arg name="camera_brightness" value="$(arg camera_brightness)"/>
+    <arg name="camera_k1" value="$(arg camera_k1)"/>
     <!-- every node up before the clock starts: none misses the target's start, and the
          scan matcher has its IMU (levelling) and barometer from the first scan, and the
          tf listeners (scan matcher, target localizer) have the sensor frames -->

@@ -28,6 +28,10 @@
   <arg name="baro_rate" default="10.0"/>
   <arg name="sonar_rate" default="10.0"/>
   <arg name="ground_truth_rate" default="100.0"/>
+  <arg name="camera_noise" default="0.0" doc="sensor noise, grey levels (normal)"/>
+  <arg name="camera_exposure" default="0.0" doc="s: motion blur of a moving camera (0: none)"/>
+  <arg name="camera_brightness" default="0.0" doc="std of the brightness gain per image"/>
+  <arg name="camera_k1" default="0.0" doc="radial lens distortion k1 (plumb_bob, in camera_info's D)"/>
   <arg name="required" default="true" doc="end the launch when the simulator exits"/>
   <arg name="wait_for" default="[]"
        doc="YAML list of topics ('topic' or 'topic:n') whose nodes must be up before the clock starts"/>
@@ -52,6 +56,10 @@
     <rosparam param="target/sensors" subst_value="true">$(arg target_sensors)</rosparam>
     <param name="camera/rate" value="$(arg camera_rate)"/>
     <param name="camera/encoding" value="$(arg camera_encoding)"/>
+    <param name="camera/noise_std" value="$(arg camera_noise)"/>
+    <param name="camera/exposure" value="$(arg camera_exposure)"/>
+    <param name="camera/brightness_std" value="$(arg camera_brightness)"/>
+    <rosparam param="camera/distortion" subst_value="true">[$(arg camera_k1), 0.0, 0.0, 0.0, 0.0]</rosparam>
     <param name="lidar/rate" value="$(arg lidar_rate)"/>
     <param name="imu/rate" value="$(arg imu_rate)"/>
     <param name="baro/rate" value="$(arg baro_rate)"/>

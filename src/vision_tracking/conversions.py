@@ -72,13 +72,44 @@ def msg_to_image(msg):
     return arr.copy(), enc
 
 
-def camera_info_msg(model, hdr):
-    """sensor_msgs/CameraInfo of a CameraModel (no distortion, plumb_bob)."""
+def compressed_to_image(msg):
+    """(grey array (H, W) uint8, 'mono8') of a sensor_msgs/CompressedImage (image_transport's
+    ``compressed``: jpeg or png); ImageError when it does not decode."""
+    import cv2
+    fmt = (msg.format or '').lower()
+    if fmt and not any(k in fmt for k in ('jpeg', 'jpg', 'png')):
+        raise ImageError('unsupported compressed format %r (jpeg, png only)' % msg.format)
+    buf = np.frombuffer(msg.data, dtype=np.uint8)
+    img = cv2.imdecode(buf, cv2.IMREAD_GRAYSCALE) if len(buf) else None
+    if img is None or not img.size:
+        raise ImageError('compressed image does not decode (%d bytes)' % len(buf))
+    return img, 'mono8'
+
+
+def image_to_compressed(img, encoding, hdr, fmt='jpeg', quality=90):
+    """sensor_msgs/CompressedImage of an rgb8 / bgr8 / mono8 array (a bag's or a test's)."""
+    import cv2
+    from sensor_msgs.msg import CompressedImage
+    if encoding == 'rgb8':
+        img = cv2.cvtColor(img, cv2.COLOR_RGB2BGR)
+    ok, data = cv2.imencode('.jpg' if fmt == 'jpeg' else '.png', img,
+                            [cv2.IMWRITE_JPEG_QUALITY, quality] if fmt == 'jpeg' else [])
+    m = CompressedImage()
+    m.header = hdr
+    m.format = ('%s; %s compressed bgr8' % (encoding, fmt)) if img.ndim == 3 else \
+        ('mono8; %s compressed mono8' % fmt)
+    m.data = data.tobytes()
+    return m
+
+
+def camera_info_msg(model, hdr, D=None):
+    """sensor_msgs/CameraInfo of a CameraModel, plumb_bob with D (k1, k2, p1, p2, k3;
+    None: no distortion); P = K (the undistorted image's projection)."""
     m = CameraInfo()
     m.header = hdr
     m.width, m.height = model.width, model.height
     m.distortion_model = 'plumb_bob'
-    m.D = [0.0] * 5
+    m.D = [float(x) for x in D] if D is not None else [0.0] * 5
     m.K = [model.fx, 0.0, model.cx, 0.0, model.fy, model.cy, 0.0, 0.0, 1.0]
     m.R = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]
     m.P = [model.fx, 0.0, model.cx, 0.0, 0.0, model.fy, model.cy, 0.0, 0.0, 0.0, 1.0, 0.0]

@@ -12,6 +12,8 @@ Params: ~max (dict metric -> upper bound), ~min (dict metric -> lower bound),
           paper: coverage (share of the target's path, shifted by the start offset,
                  within 0.1 m of the tracker's following path), far (m, RMS distance
                  from the target's shifted path to the tracker's)
+        ~require_success (bool, default true): the evaluator's success;
+        ~seen_states (list): follower states that must have been seen;
         ~agree (m): the evaluator's tracking_rmse_m (live) or path_rmse_target_to_tracker_m
                  (paper) within this of this test's own figure."""
 import bisect
@@ -34,6 +36,7 @@ class Demo(unittest.TestCase):
         self.lock = threading.Lock()
         self.gt = {'tracker': [], 'target': []}
         self.windows = {'running': None, 'done': None, 'following': None, 'fdone': None}
+        self.follower_states = []
         self.subs = [
             rospy.Subscriber('/tracker/ground_truth/state', Odometry, self.on_gt,
                              callback_args='tracker', queue_size=1000),
@@ -62,6 +65,7 @@ class Demo(unittest.TestCase):
             self._mark(m.data, 'target')
 
     def on_follower(self, m):
+        self.follower_states.append(m.data)
         if m.data == 'following':
             self._mark('following', 'tracker')
         elif m.data == 'done':
@@ -105,7 +109,10 @@ class Demo(unittest.TestCase):
         self.assertIsNotNone(m, 'no metrics from the evaluator')
         rospy.loginfo('demo metric: %s', json.dumps(m, sort_keys=True))
         self.assertTrue(m.get('completed'), 'the run did not finish')
-        self.assertTrue(m.get('success'), 'the evaluator says the run failed')
+        if rospy.get_param('~require_success', True):
+            self.assertTrue(m.get('success'), 'the evaluator says the run failed')
+        for state in rospy.get_param('~seen_states', []):
+            self.assertIn(state, self.follower_states, 'the follower was never %s' % state)
         for k, bound in rospy.get_param('~max', {}).items():
             self.assertIsNotNone(m.get(k), k)
             self.assertLessEqual(m[k], bound, '%s = %s > %s' % (k, m[k], bound))

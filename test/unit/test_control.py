@@ -314,6 +314,36 @@ def test_live_mode_holds_without_a_target_follows_and_holds_when_it_is_lost():
     assert log.states == ['live', 'holding', 'live', 'holding']
 
 
+def test_live_mode_searches_higher_without_a_target_and_comes_back_down_with_it():
+    """search_altitude: after search_after s without the target the tracker climbs (its
+    camera sees more), and once the target is back it returns to its own altitude."""
+    log = Log()
+    c = TrackerController(mode='live', live_timeout=0.5, search_altitude=2.7, search_after=1.0,
+                          kz=1.0, **log.kw())
+    z = 1.6
+    for k in range(0, 200):                         # 10 s, no target
+        t = 0.05 * k
+        c.pose(t, (0.0, 0.0, z), 0.0)
+        cmd = c.step(t)
+        z += cmd.vz * 0.05
+        if t < 0.95:
+            assert c.state == 'holding' and abs(cmd.vz) < 1e-9
+    assert c.state == 'searching' and abs(z - 2.7) < 0.05, z
+    for k in range(200, 400):                       # the target, right below
+        t = 0.05 * k
+        c.pose(t, (0.0, 0.0, z), 0.0)
+        c.target(t, (0.0, 0.0))
+        cmd = c.step(t)
+        z += cmd.vz * 0.05
+    assert c.state == 'live' and abs(z - 1.6) < 0.05, z
+    assert log.states == ['live', 'holding', 'searching', 'live']
+    # without search_altitude it holds where it is
+    c = TrackerController(mode='live', live_timeout=0.5)
+    for k in range(0, 100):
+        c.pose(0.05 * k, (0.0, 0.0, 1.6), 0.0)
+        assert abs(c.step(0.05 * k).vz) < 1e-9 and c.state == 'holding'
+
+
 def test_altitude_and_yaw_hold():
     c = TrackerController(mode='live', kz=1.0, kyaw=2.0)
     c.pose(0.0, (0.0, 0.0, 2.5), 0.2)               # holds z 2.5 and yaw 0.2 from here

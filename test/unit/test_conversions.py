@@ -54,3 +54,19 @@ def test_scan_round_trip_and_mismatch():
                     angle_increment=m.angle_increment, ranges=list(r[:1000]))
     with pytest.raises(ValueError):
         conv.scan_to_arrays(bad)
+
+
+def test_compressed_images_decode_and_bad_ones_raise():
+    from sensor_msgs.msg import CompressedImage
+    img = np.full((48, 64, 3), 200, np.uint8)
+    img[10:20, 30:40] = 20
+    for fmt in ('jpeg', 'png'):
+        m = conv.image_to_compressed(img, 'rgb8', conv.header('cam', None), fmt)
+        gray, enc = conv.compressed_to_image(m)
+        assert enc == 'mono8' and gray.shape == (48, 64)
+        assert gray[15, 35] < 60 and gray[40, 5] > 150
+    for bad in (CompressedImage(format='jpeg', data=b''),
+                CompressedImage(format='jpeg', data=b'not an image'),
+                CompressedImage(format='tiff', data=b'II*')):
+        with pytest.raises(conv.ImageError):
+            conv.compressed_to_image(bad)

@@ -1,4 +1,6 @@
 """Algorithm 1 on synthetic images (no ROS master)."""
+import math
+
 import cv2
 import numpy as np
 import pytest
@@ -121,3 +123,58 @@ def test_bad_detector_params_are_named(params, name):
     with pytest.raises(ConfigError) as e:
         detector_params(params)
     assert name in str(e.value)
+
+
+def _scene(z, world=None, target_xy=(-2.4, -1.0)):
+    """(gray image, expected target area px, the target's pixel) seen from a tracker at
+    altitude ``z`` 0.4 m behind the target (its camera is mounted 0.4 m ahead)."""
+    import sys
+    import os
+    sys.path.insert(0, os.path.dirname(__file__))
+    from sim_helpers import make_sim
+    from vision_tracking.perception.detector import expected_area
+    kw = {'world_file': world} if world else {}
+    sim = make_sim(tracker={'spawn': [target_xy[0] - 0.4, target_xy[1], z, 0.0]},
+                   target={'spawn': [target_xy[0], target_xy[1], 0.3, 0.0]}, **kw)
+    try:
+        gray = cv2.cvtColor(sim.render('tracker'), cv2.COLOR_RGB2GRAY)
+        T = sim.camera_pose('tracker')
+        cam = sim.cfg.camera
+        p = T.inverse().apply(np.array([target_xy[0], target_xy[1], 0.3]))
+        uv = (cam.fx * p[0] / p[2] + cam.cx, cam.fy * p[1] / p[2] + cam.cy)
+        return gray, expected_area(0.254, cam.fx, cam.fy, T.t[2] - 0.3), uv
+    finally:
+        sim.close()
+
+
+@pytest.mark.parametrize('case', ['no wall', 'larger distractor', 'box of its size',
+                                  'wall at 1.5 m', 'wall at 2.8 m'])
+def test_acquisition_by_the_expected_size_picks_the_target(case, tmp_path):
+    """selection 'expected' finds the target wherever it is in view: alone (no wall: the
+    paper's rank 2 finds nothing), beside a larger dark rug on the floor, beside a dark box
+    of about its size (solid: its shape is not the target's), and with the wall in view at
+    1.5 m and 2.8 m."""
+    import yaml
+    from vision_tracking.perception.detector import TargetDetector, algorithm1
+    world = None
+    if case in ('no wall', 'larger distractor', 'box of its size'):
+        boxes = {'no wall': [], 'larger distractor': [
+            {'name': 'rug', 'center': [-3.3, -0.1, 0.001], 'size': [0.9, 0.9, 0.002],
+             'color': [0.08, 0.08, 0.08]}], 'box of its size': [   # solid: fill 1
+            {'name': 'box', 'center': [-3.3, -0.1, 0.15], 'size': [0.5, 0.5, 0.3],
+             'color': [0.08, 0.08, 0.08]}]}[case]
+        world = str(tmp_path / 'w.yaml')
+        with open(world, 'w') as f:
+            yaml.safe_dump({'ground': {'size': [40, 40], 'color': [0.86, 0.84, 0.8]},
+                            'boxes': boxes}, f)
+    z = {'wall at 1.5 m': 1.5, 'wall at 2.8 m': 2.8}.get(case, 2.2)
+    gray, expected, (u, v) = _scene(z, world)
+    det = TargetDetector(selection='expected', target_area=0.254).detect(gray, expected)
+    assert det.found, case
+    assert math.hypot(det.u - u, det.v - v) < 6.0, (case, det, u, v)
+    if case == 'no wall':
+        assert not algorithm1(gray, rank=2).found          # why the paper's R fails here
+    if case in ('larger distractor', 'box of its size'):
+        assert det.num_areas == 2
+        largest = algorithm1(gray, rank=1)
+        assert math.hypot(largest.u - u, largest.v - v) > 50    # the rug is the largest

@@ -158,9 +158,30 @@ def test_live_a_correct_tracker_passes():
         return start + (p - start) * (t / 1.5) if t < 1.5 else p + [0.03, 0.0]
     m = ev.evaluate(_live_series(tracker), mode='live')
     assert m['success'], m
-    assert m['acquisition_delay_s'] == pytest.approx(0.95, abs=0.06)   # |e| < 0.25 at 1.16 s
+    # |e| < 0.25 at 1.16 s, before the target moves (2 s): no delay from its start
+    assert m['acquisition_s'] == pytest.approx(1.15, abs=0.06)
+    assert m['acquisition_delay_s'] == 0.0
     assert m['tracking_rmse_m'] == pytest.approx(0.03, abs=1e-6)
     assert m['tracked_fraction'] == 1.0 and m['approach_rmse_m'] > 0.2
+    assert m['lost_s'] == 0.0
+
+
+def test_live_acquisition_delay_counts_from_the_targets_start_and_lost_s_the_gaps():
+    start = np.array([-1.0, -1.8])
+
+    def slow(t, p):                             # closes in over 4 s: acquired at ~3.1 s
+        return start + (p - start) * (t / 4.0) if t < 4.0 else p
+    series = _live_series(slow)
+    m = ev.evaluate(series, mode='live')
+    assert m['acquired'] and m['acquisition_delay_s'] == pytest.approx(1.1, abs=0.15)
+    # no target estimates after 5.95 s until 8.05 s: lost for 2.1 s
+    keep = (series.target_estimates[:, 0] < 6.0) | (series.target_estimates[:, 0] > 8.0)
+    series.target_estimates = series.target_estimates[keep]
+    assert ev.evaluate(series, mode='live')['lost_s'] == pytest.approx(2.1, abs=1e-6)
+    # acquired only after max_acquisition_delay (5 s) from the target's start: not acquired
+    late = ev.evaluate(_live_series(lambda t, p: start + (p - start) * (t / 12.0)
+                                    if t < 12.0 else p), mode='live')
+    assert late['acquisition_delay_s'] > 5.0 and not late['acquired'] and not late['success']
 
 
 def test_live_a_tracker_that_closes_in_only_at_the_end_fails():

@@ -131,3 +131,21 @@ def test_noise_is_seeded():
     a, b, c = scans(1), scans(1), scans(2)
     assert np.array_equal(a, b)
     assert not np.array_equal(a, c)
+
+
+def test_camera_effects_noise_blur_and_brightness_are_seeded_and_do_what_they_say():
+    from vision_tracking.sim.sensors import CameraEffects, CameraModel
+    cam = CameraModel(64, 48, math.radians(100.0))
+    img = np.full((48, 64, 3), 200, np.uint8)
+    img[:, 30:34] = 20                                   # a thin dark vertical bar
+    off = CameraEffects(cam)
+    assert not off.active and off.apply(img, (0.0, 0.0), None) is img
+    noisy = CameraEffects(cam, noise_std=5.0, brightness_std=0.1)
+    a = noisy.apply(img, (0.0, 0.0), np.random.default_rng(3))
+    b = noisy.apply(img, (0.0, 0.0), np.random.default_rng(3))
+    assert np.array_equal(a, b) and not np.array_equal(a, img)     # seeded, not ideal
+    blur = CameraEffects(cam, exposure=0.02)
+    across = blur.apply(img, (8.0, 0.0), None)          # motion across the bar: smeared
+    along = blur.apply(img, (0.0, 8.0), None)           # along it: unchanged inside
+    assert across[24, 30:34].min() > 60 and across[24, 26:38].max() < 200
+    assert np.array_equal(along[10:38], img[10:38])

@@ -85,3 +85,40 @@ def test_pinhole_desired_path_modes():
     assert rel.desired([1.5, 1.0, 0.3]) == pytest.approx([-1.8744, -1.6065, 2.68734])
     above = PinholeTransform(desired_path='above')
     assert above.desired([1.5, 1.0, 0.3]) == pytest.approx([1.5, 1.0, 2.68734])
+
+
+@pytest.mark.parametrize('marker_xy', [(-3.6, 0.5), (-1.2, -1.2), (-2.37, -0.2)])
+def test_undistortion_recovers_a_ground_point_within_1cm(marker_xy):
+    """A lens with k1 = -0.25 (barrel) in the simulator: the marker's centroid in the
+    distorted image, undistorted with camera_info's D by target_localizer's core and cast
+    on the ground plane, lands within 1 cm of where the marker is; without D it does not."""
+    import os
+    import sys
+    import cv2
+    sys.path.insert(0, os.path.dirname(__file__))
+    from sim_helpers import make_sim, world_file
+    from vision_tracking.perception.localizer import TargetLocalizer
+    x, y = marker_xy
+    wf = world_file([{'name': 'marker', 'center': [x, y, 0.001], 'size': [0.1, 0.1, 0.002],
+                      'color': [0.1, 0.1, 0.1]}])
+    D = [-0.25, 0.0, 0.0, 0.0, 0.0]
+    sim = make_sim(target={'spawn': [10.0, 10.0, 0.3, 0.0]}, world_file=wf,
+                   camera={'distortion': D})
+    try:
+        T = sim.camera_pose('tracker')
+        gray = cv2.cvtColor(sim._read_camera('tracker'), cv2.COLOR_RGB2GRAY)
+        _, _, stats, cents = cv2.connectedComponentsWithStats((gray < 128).astype(np.uint8))
+        assert len(cents) == 2
+        u, v = cents[1]
+        cam = sim.cfg.camera
+        errs = []
+        for d in (D, None):
+            loc = TargetLocalizer(transform='pinhole', target_height=0.002)
+            loc.intrinsics(cam.K.reshape(-1), cam.width, cam.height, d)
+            target, _ = loc.locate(1.0, u, v, T, (cam.width, cam.height))
+            errs.append(math.hypot(target[0] - x, target[1] - y))
+        assert errs[0] < 0.01, errs
+        if abs(x + 2.37) > 0.5:
+            assert errs[1] > 0.05, errs                 # the distortion matters there
+    finally:
+        sim.close()

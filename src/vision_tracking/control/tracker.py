@@ -3,7 +3,10 @@
 Paper mode: ``capturing`` (hold the initial position while the target flies its path and
 the desired points come in) -> ``following`` (the N frames of the capture window,
 re-based on the tracker's position, point to point) -> ``done`` (hold). Live mode:
-``live`` (above the target) or ``holding`` (no target yet, or lost). Both: ``holding``
+``live`` (above the target) or ``holding`` (no target yet, or lost), then ``searching``
+(with ``search_altitude`` > 0: after ``search_after`` s without the target it climbs to
+the search altitude, where the camera sees more, and returns to its own altitude once the
+target is back). Both: ``holding``
 (brake to zero velocity) while localization is not ok, or the pose or localization_ok is
 stale (the watchdogs of :mod:`.safety`), and back when they are fresh and ok. The command
 never leaves the safety envelope (geofence, altitude band, speed limits) and is never
@@ -46,6 +49,9 @@ OWN = [
     P.nonneg('kyaw', 1.0, 'yaw hold gain', '1/s'),
     P.pos('max_accel', 1.5, 'rate limit of the horizontal command outside live tracking (a '
           'gentle tilt keeps the lidar on the walls)', 'm/s²'),
+    P.num('search_altitude', -1.0, 'live: without the target for search_after s, climb to '
+          'this altitude to widen the view, and return once it is back (< 0: no search)', 'm'),
+    P.nonneg('search_after', 1.0, 'live: time without the target before the search', 's'),
     P.nonneg('hold_kp', 0.8, 'position gain of a hold', '1/s'),
     P.pos('hold_max_speed', 0.5, 'per-axis speed limit of a hold', 'm/s'),
 ]
@@ -101,6 +107,8 @@ class TrackerController(object):
         self.hold_xy = None
         self.v_prev = np.zeros(2)
         self.t = None
+        self.alt_target = None           # the search altitude while searching (m)
+        self.lost_t = None               # since when live mode has had no target (s)
         self.live = LiveController(self.p.section('live_'))
         self.state = None
         self.resume_state = 'capturing' if self.mode == 'paper' else 'live'
@@ -128,7 +136,7 @@ class TrackerController(object):
 
     def _set_state(self, s, why=''):
         if s != self.state:
-            if self.state not in (None, 'stopped', 'holding'):
+            if self.state not in (None, 'stopped', 'holding', 'searching'):
                 self.resume_state = self.state   # where start() goes back to
             self.state = s
             self.hold_xy = None          # a hold starts where the vehicle is now
@@ -248,13 +256,21 @@ class TrackerController(object):
         else:
             v = self.live.step(t, (x, y))
             if v is None:
-                if self.state != 'holding':
+                if self.state not in ('holding', 'searching'):
                     self.live.reset()
-                self._set_state('holding', 'target lost' if self.live.last else
-                                'no target yet')
+                    self.lost_t = t
+                if self.lost_t is None:
+                    self.lost_t = t
+                if self.p.search_altitude > 0 and t - self.lost_t >= self.p.search_after:
+                    self._set_state('searching', 'climbing to %.2f m' % self.p.search_altitude)
+                    self.alt_target = self.p.search_altitude
+                else:
+                    self._set_state('holding', 'target lost' if self.live.last else
+                                    'no target yet')
                 vxy = self.hold((x, y))
             else:
                 self._set_state('live', 'following the target')
+                self.alt_target, self.lost_t = None, None
                 vxy = v
         # acceleration limit: a gentle tilt keeps the lidar on the walls (live tracking
         # limits its reference velocity itself)
@@ -267,7 +283,8 @@ class TrackerController(object):
         held; zero if anything in it is not finite."""
         vxy = self.envelope.limit_xy(vxy, (x, y))
         self.v_prev = np.asarray(vxy, dtype=float)
-        vz = self.envelope.limit_vz(self.p.kz * (self.envelope.altitude(self.altitude) - z), z)
+        alt = self.altitude if self.alt_target is None else self.alt_target
+        vz = self.envelope.limit_vz(self.p.kz * (self.envelope.altitude(alt) - z), z)
         bx, by = world_to_body(vxy[0], vxy[1], yaw)
         cmd = Command(bx, by, vz, self.p.kyaw * wrap_angle(self.yaw_hold - yaw))
         if not all(math.isfinite(c) for c in cmd):

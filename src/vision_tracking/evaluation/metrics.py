@@ -23,8 +23,10 @@ SCHEMA = P.Schema('evaluation', [
     P.text('transform', 'scale', 'the transform (a label)'),
     P.pos('acquire_radius', 0.25, 'live: the tracker has the target when this close to it; '
           'tracked_fraction counts the time within it', 'm'),
-    P.pos('max_acquisition_delay', 8.0, 'live: acquisition this long after the first '
-          'detection at most (later, the approach counts in tracking_rmse_m)', 's'),
+    P.pos('max_acquisition_delay', 5.0, "live: acquired means within this long of the "
+          "target's start of motion (later, the approach counts in tracking_rmse_m)", 's'),
+    P.pos('lost_gap', 0.5, 'live: a gap between target estimates longer than this counts in '
+          'lost_s (the follower\'s live_timeout)', 's'),
     P.pos('coverage_radius', 0.1, "paper: the target's path is covered where the tracker's "
           'path passes within this (the tolerant radius)', 'm'),
     P.pos('waypoint_radius', 0.15, 'paper: a waypoint is reached on ground truth when the '
@@ -311,18 +313,27 @@ def _live(s, p, run0, run1, tgt_run):
         if len(close):
             t_acq = float(t[close[0]])
     acquired = math.isfinite(t_acq)
-    delay = t_acq - t_det if acquired else float('inf')
+    # from the target's start of motion (0: it had the target before the target moved)
+    delay = max(0.0, t_acq - run0) if acquired else float('inf')
     m['first_detection_s'] = t_det
     m['acquisition_s'] = t_acq
     m['acquisition_delay_s'] = delay if acquired else float('nan')
     m['acquired'] = bool(acquired and delay <= p.max_acquisition_delay)
+    # lost: the time without a target estimate after acquisition (gaps over lost_gap)
+    lost = float('nan')
+    if acquired:
+        ts = tpos[(tpos[:, 0] >= t_acq) & (tpos[:, 0] <= run1), 0]
+        gaps = np.diff(np.concatenate([[t_acq], ts, [run1]])) if len(ts) else \
+            np.array([run1 - t_acq])
+        lost = float(np.sum(gaps[gaps > p.lost_gap]))
+    m['lost_s'] = lost
     # tracking: the whole time the target moves; only an approach within the bound is
     # left out (reported apart)
     t_from = run0
     if m['acquired']:
         t_from = max(run0, t_acq)
-    elif len(tpos):
-        t_from = max(run0, t_det + p.max_acquisition_delay)
+    else:
+        t_from = run0 + p.max_acquisition_delay
     m['tracking_rmse_m'] = tracking_rmse(s.tracker, s.target, t_from, run1) \
         if len(s.target) else float('nan')
     if not math.isfinite(m['tracking_rmse_m']) and len(s.target):

@@ -1,8 +1,12 @@
 """target_detector: the paper's Algorithm 1 on each camera image.
 
-Subscribes: downward_cam/camera/image (sensor_msgs/Image: rgb8, bgr8 or mono8)
-            downward_cam/camera/camera_info (sensor_msgs/CameraInfo): only the image size;
-            an image of another size than the camera's is dropped
+Subscribes: downward_cam/camera/image (sensor_msgs/Image: rgb8, bgr8 or mono8), or with
+            ~image_transport compressed its .../image/compressed (sensor_msgs/
+            CompressedImage, jpeg or png: image_transport's, as a real drone's bag has)
+            downward_cam/camera/camera_info (sensor_msgs/CameraInfo): the image size (an
+            image of another size than the camera's is dropped) and fx, fy
+            slam_out_pose (geometry_msgs/PoseStamped; selection expected): the camera's
+            height, for the target's expected size
 Publishes:  target_detection (vision_tracking/TargetDetection), the image's stamp, frame
             and size
             ~debug_image (sensor_msgs/Image rgb8): the image with a red cross on the
@@ -15,24 +19,28 @@ stamp that cannot be now) is logged (throttled), counted and dropped; no target 
 found = false.
 """
 import rospy
-from sensor_msgs.msg import Image
+from geometry_msgs.msg import PoseStamped
+from sensor_msgs.msg import CameraInfo, CompressedImage, Image
 
 from vision_tracking import conversions as conv
 from vision_tracking import params as P
 from vision_tracking.msg import TargetDetection
-from sensor_msgs.msg import CameraInfo
-
 from vision_tracking.health import OK, WARN, Steady
 from vision_tracking.nodes.common import (HEALTH, STAMPS, Health, Warnings, node_params,
                                           start)
 from vision_tracking.perception import detector
-from vision_tracking.perception.detector import TargetDetector, draw_cross, to_gray, to_rgb
+from vision_tracking.perception import localizer
+from vision_tracking.perception.detector import (TargetDetector, draw_cross, expected_area,
+                                                 to_gray, to_rgb)
 
 SCHEMA = P.Schema('target_detector', detector.SCHEMA.prefixed('') + [
     P.integer('image_queue_size', 1, lo=1, unit='-', doc='images waiting for the detector '
               '(1: a late image is dropped for the newest; more for a bag replay that must '
               'not drop frames)'),
     P.pos('image_timeout', 0.5, 'no image for this long is reported stale', 's'),
+    P.choice('image_transport', 'raw', ('raw', 'compressed'), "raw: sensor_msgs/Image on "
+             "downward_cam/camera/image | compressed: CompressedImage on its /compressed"),
+    localizer.TARGET_HEIGHT,
 ] + HEALTH + STAMPS)
 
 
@@ -46,15 +54,24 @@ class DetectorNode(object):
         self.seen = None                 # found in the last image (None: no image yet)
         self.size = None                 # (width, height) px of camera_info
         self.camera_size = Steady(3)     # taken when three camera_infos in a row agree
+        self.focal = None                # (fx, fy) px of camera_info
+        self.height = None               # the camera's altitude (m, from slam_out_pose)
+        self.target_height = p.target_height
+        self.target_area = p.target_area
         self.counts = [0, 0]             # images, detections
         self.pub = rospy.Publisher('target_detection', TargetDetection, queue_size=10)
         self.debug = rospy.Publisher('~debug_image', Image, queue_size=1)
         self.health = Health('target_detector', p, self.warn, self.state)
         self.info_sub = self.health.subscribe('downward_cam/camera/camera_info', CameraInfo,
                                               self.on_info, queue_size=1, required=False)
-        self.sub = self.health.subscribe('downward_cam/camera/image', Image, self.on_image,
-                                         queue_size=p.image_queue_size,
-                                         timeout=p.image_timeout, buff_size=2 ** 24)
+        if p.selection == 'expected':
+            self.pose_sub = self.health.subscribe('slam_out_pose', PoseStamped, self.on_pose,
+                                                  queue_size=5, required=False)
+        raw = p.image_transport == 'raw'
+        self.sub = self.health.subscribe(
+            'downward_cam/camera/image' + ('' if raw else '/compressed'),
+            Image if raw else CompressedImage, self.on_image, queue_size=p.image_queue_size,
+            timeout=p.image_timeout, buff_size=2 ** 24)
 
     def state(self):
         level = OK if self.seen else WARN
@@ -64,17 +81,33 @@ class DetectorNode(object):
             ('images dropped', self.dropped)]
 
     def on_info(self, msg):
-        if msg.width > 0 and msg.height > 0:
-            self.size = self.camera_size.offer((msg.width, msg.height))
+        fx, fy = float(msg.K[0]), float(msg.K[4])
+        if msg.width > 0 and msg.height > 0 and 0 < fx < 1e6 and 0 < fy < 1e6:
+            cam = self.camera_size.offer((msg.width, msg.height, fx, fy))
+            if cam is not None:
+                self.size, self.focal = cam[:2], cam[2:]
         else:
-            self.warn('camera_info with an empty image size dropped')
+            self.warn('camera_info with an empty image size or a bad K dropped')
+
+    def on_pose(self, msg):
+        z = msg.pose.position.z
+        if -100.0 < z < 100.0:           # (also not NaN)
+            self.height = z
+
+    def expected(self):
+        """The target's expected area (px) in the next image, or None (not known yet)."""
+        if self.focal is None or self.height is None:
+            return None
+        return expected_area(self.target_area, self.focal[0], self.focal[1],
+                             self.height - self.target_height)
 
     def on_image(self, msg):
         try:
-            img, enc = conv.msg_to_image(msg)
-            if self.size is not None and (msg.width, msg.height) != self.size:
-                raise conv.ImageError('%dx%d, camera_info says %dx%d'
-                                      % ((msg.width, msg.height) + self.size))
+            img, enc = conv.msg_to_image(msg) if isinstance(msg, Image) else \
+                conv.compressed_to_image(msg)
+            size = (img.shape[1], img.shape[0])
+            if self.size is not None and size != self.size:
+                raise conv.ImageError('%dx%d, camera_info says %dx%d' % (size + self.size))
         except conv.ImageError as e:
             self.dropped += 1
             self.warn('image dropped (%s)' % e)
@@ -83,7 +116,8 @@ class DetectorNode(object):
             self.dropped += 1
             return
         self.counts[0] += 1
-        det, back = self.detector.step(msg.header.stamp.to_sec(), to_gray(img, enc))
+        det, back = self.detector.step(msg.header.stamp.to_sec(), to_gray(img, enc),
+                                       self.expected())
         self.counts[1] += int(det.found)
         if back:
             rospy.logwarn('target_detector: time went backwards, detector reset')
@@ -100,7 +134,7 @@ class DetectorNode(object):
         out.header = msg.header
         out.found = det.found
         out.u, out.v, out.area, out.num_areas = det.u, det.v, det.area, det.num_areas
-        out.width, out.height = msg.width, msg.height
+        out.width, out.height = size
         self.pub.publish(out)
         if self.debug.get_num_connections() > 0:
             rgb = to_rgb(img, enc)

@@ -87,10 +87,16 @@ class LocalizerNode(object):
             localizer.check_intrinsics(msg.K, msg.width, msg.height)
         except LocateError as e:
             return self.warn('camera_info dropped: %s' % e)
-        info = self.info.offer((tuple(msg.K), msg.width, msg.height))
+        if msg.distortion_model not in ('plumb_bob', 'rational_polynomial', '') and any(msg.D):
+            return self.warn('camera_info dropped: distortion model %r (plumb_bob only)'
+                             % msg.distortion_model)
+        info = self.info.offer((tuple(msg.K), msg.width, msg.height, tuple(msg.D)))
         if self.info.changed:
             with self.lock:
-                self.loc.intrinsics(*info)
+                try:
+                    self.loc.intrinsics(*info)
+                except LocateError as e:
+                    self.warn('camera_info dropped: %s' % e)
 
     def camera_pose(self, frame, stamp):
         """map -> ``frame`` at ``stamp`` (after the bounded wait) as a Transform, or None."""

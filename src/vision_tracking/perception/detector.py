@@ -14,7 +14,17 @@ and falls back to rank R when there is no previous detection. After ``reacquire_
 images in a row without the target the ``max_jump`` gate is lifted: the area nearest to
 where the target was last seen is taken, wherever it is (the target moved on while it
 was not seen, or the tracker did).
+
+``selection = 'expected'`` (live mode) acquires the target wherever it is in view, with or
+without other dark areas: with the camera's focal lengths fx, fy (px) and the camera's
+height above the target's plane d (m) it expects the target's area to be
+``target_area`` * fx * fy / d^2 px and takes, among the candidates whose size is within a
+factor ``size_tolerance`` of that and whose bounding box is no longer than ``max_aspect``
+times its width (a wall's edge is long and thin) and that fill at most ``max_fill`` of
+it (a solid rug or box fills all of it), the one whose size is nearest (in log ratio); once acquired it keeps the ``nearest`` gate (within the same size band).
+Without the camera or the height (no camera_info or pose yet) it falls back to rank R.
 """
+import math
 import collections
 
 import cv2
@@ -35,14 +45,24 @@ SCHEMA = P.Schema('target_detector', [
     P.integer('rank', 2, lo=1, unit='-', doc='R: the target is the R-th largest dark area'),
     P.integer('min_area', 1, lo=1, unit='px', doc="smallest area that counts (the paper's "
               'text also calls this "connectivity")'),
-    P.choice('selection', 'rank', ('rank', 'nearest'), "rank (the paper) | nearest: among "
-             'areas of area_min..area_max px, the one nearest the previous detection within '
-             'max_jump px (survives a moving tracker, for which R is not constant)'),
+    P.choice('selection', 'rank', ('rank', 'nearest', 'expected'), "rank (the paper) | "
+             'nearest: among areas of area_min..area_max px, the one nearest the previous '
+             'detection within max_jump px (survives a moving tracker, for which R is not '
+             'constant) | expected: acquire by the expected size and shape, then nearest'),
     P.nonneg('area_min', 200, 'smallest area of a candidate (nearest)', 'px'),
     P.pos('area_max', 20000, 'largest area of a candidate (nearest)', 'px'),
     P.pos('max_jump', 80.0, 'how far the target may move between images (nearest)', 'px'),
     P.integer('reacquire_after', 10, lo=1, unit='-', doc='nearest: images without the target '
               'after which the max_jump gate is lifted (the area nearest the last sighting)'),
+    P.pos('target_area', 0.254, "the target's dark area seen from above (expected; the "
+          "testbed's quadrotor: 3200 px at 2.4 m above it with fx 268.5)", 'm²'),
+    P.num('size_tolerance', 2.0, "expected: a candidate's area within this factor of the "
+          'expected one', '-', lo=1.0),
+    P.num('max_aspect', 3.0, "expected: a candidate's bounding box at most this long for its "
+          'width', '-', lo=1.0),
+    P.num('max_fill', 0.7, "expected: a candidate fills at most this share of its bounding box "
+          "(the quadrotor's rotors and arms fill about 0.4; a rug or a box fills it all)", '-',
+          0.0, 1.0),
 ])
 
 
@@ -76,8 +96,9 @@ def to_rgb(img, encoding):
     raise ValueError('unsupported encoding %r' % encoding)
 
 
-def dark_areas(gray, level, connectivity):
-    """Steps 2-5: (areas (M,), centroids (M, 2) as (u, v)) of the dark areas of F.
+def dark_areas(gray, level, connectivity, boxes=False):
+    """Steps 2-5: (areas (M,), centroids (M, 2) as (u, v)) of the dark areas of F, and with
+    ``boxes`` their bounding boxes' (width, height) (M, 2) px too.
 
     ``gray`` (H, W) uint8; ``level`` in [0, 1]. F = grey <= level * 255.
     """
@@ -88,7 +109,18 @@ def dark_areas(gray, level, connectivity):
     _, F = cv2.threshold(gray, level * 255.0, 1, cv2.THRESH_BINARY_INV)
     n, _, stats, cents = cv2.connectedComponentsWithStatsWithAlgorithm(
         F, connectivity, cv2.CV_32S, cv2.CCL_BBDT)
+    if boxes:
+        return stats[1:, cv2.CC_STAT_AREA], cents[1:], \
+            stats[1:, [cv2.CC_STAT_WIDTH, cv2.CC_STAT_HEIGHT]]
     return stats[1:, cv2.CC_STAT_AREA], cents[1:]
+
+
+def expected_area(target_area, fx, fy, distance):
+    """The area (px) of a flat ``target_area`` (m²) seen straight down from ``distance`` m
+    by a camera of focal lengths fx, fy (px); None when the distance is not positive."""
+    if not (distance > 0 and fx > 0 and fy > 0):
+        return None
+    return target_area * fx * fy / (distance * distance)
 
 
 def algorithm1(gray, level=0.5, connectivity=8, rank=2, min_area=1):
@@ -120,18 +152,22 @@ class TargetDetector(object):
         self.misses = 0
         self.t = None
 
-    def step(self, t, gray):
+    def step(self, t, gray, expected=None):
         """``detect`` of an image stamped ``t`` (s); time going back (a bag looped) resets
         the detector first. Returns (Detection, True if it was reset)."""
         back = self.t is not None and t < self.t
         if back:
             self.reset()
         self.t = t
-        return self.detect(gray), back
+        return self.detect(gray, expected), back
 
-    def detect(self, gray):
+    def detect(self, gray, expected=None):
+        """The Detection in ``gray`` (H, W) uint8; ``expected``: the target's expected area
+        (px, see :func:`expected_area`; selection 'expected')."""
         p = self.p
-        if p.selection == 'rank' or self.previous is None:
+        if p.selection == 'expected' and expected:
+            det = self._expected(gray, expected)
+        elif p.selection == 'rank' or self.previous is None:
             det = algorithm1(gray, p.level, p.connectivity, p.rank, p.min_area)
             if det.found and p.selection == 'nearest' and \
                     not p.area_min <= det.area <= p.area_max:
@@ -155,6 +191,28 @@ class TargetDetector(object):
         else:
             self.misses += 1
         return det
+
+    def _expected(self, gray, expected):
+        p = self.p
+        areas, cents, wh = dark_areas(gray, p.level, p.connectivity, boxes=True)
+        keep = np.nonzero(areas >= p.min_area)[0]
+        ratio = np.abs(np.log(np.maximum(areas[keep], 1) / float(expected)))
+        aspect = wh[keep].max(axis=1) / np.maximum(wh[keep].min(axis=1), 1)
+        fill = areas[keep] / np.maximum(wh[keep, 0] * wh[keep, 1], 1)
+        ok = (ratio <= math.log(p.size_tolerance)) & (aspect <= p.max_aspect) & \
+            (fill <= p.max_fill)
+        cand, score = keep[ok], ratio[ok]
+        if not len(cand):
+            return Detection(False, 0.0, 0.0, 0, len(keep))
+        if self.previous is not None and self.misses < p.reacquire_after:
+            d = np.hypot(cents[cand, 0] - self.previous[0], cents[cand, 1] - self.previous[1])
+            j = int(np.argmin(d))
+            if d[j] > p.max_jump:
+                return Detection(False, 0.0, 0.0, 0, len(keep))
+        else:
+            j = int(np.argmin(score))
+        i = cand[j]
+        return Detection(True, float(cents[i, 0]), float(cents[i, 1]), int(areas[i]), len(keep))
 
 
 def draw_cross(img, u, v, size=12, color=(255, 0, 0), thickness=2):

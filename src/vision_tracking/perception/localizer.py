@@ -12,6 +12,10 @@ from vision_tracking import params as P
 from vision_tracking.params import configure
 from vision_tracking.perception.transform import PinholeTransform, ScaleTransform
 
+#: the target's plane: the localizer's and the detector's (its expected size) ~target_height
+TARGET_HEIGHT = P.num('target_height', constants.TARGET_HEIGHT, 'height of the plane the '
+                      'target flies in', 'm')
+
 SCHEMA = P.Schema('target_localizer', [
     P.choice('transform', 'scale', ('scale', 'pinhole'), "scale: the paper's Eq. (1) | "
              'pinhole: camera_info + tf, right at any altitude and tilt'),
@@ -19,8 +23,7 @@ SCHEMA = P.Schema('target_localizer', [
     P.pos('tf_resolution', constants.TF_RESOLUTION, "Eq. (1)'s TF_resolution", 'px/m'),
     P.vector('initial_position', constants.PAPER_START_POSITION, 3,
              "the tracker's initial position (Eq. (1)'s origin)", 'm'),
-    P.num('target_height', constants.TARGET_HEIGHT, 'height of the plane the target flies in',
-          'm'),
+    TARGET_HEIGHT,
     P.choice('desired_path', 'relative', ('relative', 'above'), 'pinhole: relative (initial '
              "position + the target's displacement, the paper's sense) | above (over the "
              'target)'),
@@ -77,6 +80,8 @@ class TargetLocalizer(object):
                                     target_height=p.target_height)
         self.pinhole = PinholeTransform(p.target_height, p.initial_position, p.desired_path)
         self.K = None
+        self.D = None
+        self.Ds = {}
         self.size = None
         self.cameras = {}                # (width, height) px -> K of that image size
         self.last_t = None
@@ -86,16 +91,23 @@ class TargetLocalizer(object):
         """True when ``locate`` needs the camera's pose: pinhole, or scale not anchored."""
         return self.p.transform == 'pinhole' or self.scale.center_xy is None
 
-    def intrinsics(self, K, width=None, height=None):
-        """camera_info's K (9 numbers) and image size (px; None or 0: unknown). One K is
-        kept per image size: a detection uses the K of its own image's size, so that a
-        camera_info of another size cannot move it."""
+    def intrinsics(self, K, width=None, height=None, D=None):
+        """camera_info's K (9 numbers), image size (px; None or 0: unknown) and plumb_bob D
+        (k1, k2, p1, p2, k3; None or zeros: none). One camera is kept per image size: a
+        detection uses the one of its own image's size, so that a camera_info of another
+        size cannot move it. With D, a detection's pixel is undistorted first."""
         K = check_intrinsics(K, width, height)
+        D = None if D is None or not np.any(np.asarray(D, dtype=float)) else \
+            np.asarray(D, dtype=float).reshape(-1)
+        if D is not None and (len(D) not in (4, 5, 8) or not np.all(np.isfinite(D))):
+            raise LocateError('camera_info D is not 4, 5 or 8 finite numbers')
+        self.D = D
         self.K = K
         self.size = (int(width), int(height)) if width and height else None
         if self.size is not None:
             self.cameras.pop(self.size, None)
             self.cameras[self.size] = K
+            self.Ds[self.size] = D
             while len(self.cameras) > MAX_SIZES:
                 del self.cameras[next(iter(self.cameras))]
         self.scale.center = (K[0, 2], K[1, 2])
@@ -108,6 +120,15 @@ class TargetLocalizer(object):
         if size not in self.cameras:
             raise LocateError('no camera_info for a %dx%d image' % size)
         return self.cameras[size], size
+
+    def undistort(self, u, v, K, size):
+        """The ideal (pinhole) pixel of a detection at (u, v) px of a distorted image."""
+        D = self.Ds.get(size) if size is not None else self.D
+        if D is None:
+            return u, v
+        import cv2
+        p = cv2.undistortPoints(np.array([[[u, v]]], dtype=np.float64), K, D, P=K)
+        return float(p[0, 0, 0]), float(p[0, 0, 1])
 
     def reset(self):
         self.scale.reset()
@@ -126,6 +147,7 @@ class TargetLocalizer(object):
                               % (u, v, known[0], known[1]))
         if K is not None:
             self.scale.center = (K[0, 2], K[1, 2])
+            u, v = self.undistort(u, v, K, known)
         reset = self.last_t is not None and t < self.last_t
         if reset:
             self.reset()

@@ -66,7 +66,7 @@ class Publishers(object):
             self._pub(self.topic(role, 'downward_cam/camera/image'),
                       conv.image_to_msg(reading.data, cfg.camera_encoding, hdr))
             self._pub(self.topic(role, 'downward_cam/camera/camera_info'),
-                      conv.camera_info_msg(cfg.camera, hdr))
+                      conv.camera_info_msg(cfg.camera, hdr, cfg.camera_effects['D']))
         elif sensor == 'lidar':
             hdr = conv.header(self.frame(role, 'laser0_frame'), stamp)
             self._pub(self.topic(role, 'scan'),

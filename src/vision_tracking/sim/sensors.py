@@ -151,3 +151,55 @@ class ImuModel(object):
         n = rng.normal(0.0, self.orientation_noise, 3) if self.orientation_noise > 0 \
             else np.zeros(3)
         return R_world_body @ rpy_to_matrix(*n), gyro, acc
+
+
+class CameraEffects(object):
+    """What makes the rendered image a real camera's (all off by default): lens distortion
+    (plumb_bob: k1, k2, p1, p2, k3, the image warped so that camera_info's D undoes it),
+    motion blur (the image's motion during ``exposure`` s, from the camera's velocity over
+    the ground at its height), a brightness gain per image (normal, ``brightness_std``),
+    sensor noise (normal, ``noise_std`` grey levels). ``apply(img, flow_px, rng)`` with
+    ``flow_px`` the image motion (du, dv) px during the exposure."""
+
+    def __init__(self, model, D=(0.0,) * 5, exposure=0.0, brightness_std=0.0, noise_std=0.0):
+        import cv2
+        self.model = model
+        self.D = np.asarray(D, dtype=float).reshape(5)
+        self.exposure, self.brightness_std, self.noise_std = exposure, brightness_std, noise_std
+        self.maps = None
+        if np.any(self.D != 0.0):
+            # for each pixel of the distorted image, where it is in the ideal one
+            u, v = np.meshgrid(np.arange(model.width, dtype=np.float32),
+                               np.arange(model.height, dtype=np.float32))
+            pts = np.stack([u.ravel(), v.ravel()], axis=1).reshape(-1, 1, 2)
+            und = cv2.undistortPoints(pts, model.K, self.D, P=model.K).reshape(
+                model.height, model.width, 2)
+            self.maps = (und[..., 0].astype(np.float32), und[..., 1].astype(np.float32))
+
+    @property
+    def active(self):
+        return self.maps is not None or self.exposure > 0 or self.brightness_std > 0 or \
+            self.noise_std > 0
+
+    def apply(self, img, flow_px, rng):
+        import cv2
+        out = img
+        if self.exposure > 0:
+            du, dv = flow_px
+            n = int(round(math.hypot(du, dv)))
+            if n >= 2:
+                k = np.zeros((2 * n + 1, 2 * n + 1), np.float32)
+                for s in np.linspace(-0.5, 0.5, 2 * n + 1):
+                    k[int(round(n + s * dv)), int(round(n + s * du))] = 1.0
+                out = cv2.filter2D(out, -1, k / k.sum(), borderType=cv2.BORDER_REPLICATE)
+        if self.maps is not None:
+            out = cv2.remap(out, self.maps[0], self.maps[1], cv2.INTER_LINEAR,
+                            borderMode=cv2.BORDER_REPLICATE)
+        if self.brightness_std > 0 or self.noise_std > 0:
+            f = out.astype(np.float32)
+            if self.brightness_std > 0:
+                f *= max(0.0, 1.0 + rng.normal(0.0, self.brightness_std))
+            if self.noise_std > 0:
+                f += rng.normal(0.0, self.noise_std, f.shape).astype(np.float32)
+            out = np.clip(f, 0, 255).astype(np.uint8)
+        return out

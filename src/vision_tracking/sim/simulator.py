@@ -18,8 +18,8 @@ from vision_tracking.geometry import Transform, matrix_to_quat, rpy_to_matrix
 from vision_tracking.resources import data_path
 from vision_tracking.sim import quadrotor as quad
 from vision_tracking.sim.raster import RasterCamera
-from vision_tracking.sim.sensors import (R_BASE_OPTICAL, BaroModel, CameraModel, ImuModel,
-                                         LidarModel, SonarModel, gl_view)
+from vision_tracking.sim.sensors import (R_BASE_OPTICAL, BaroModel, CameraEffects, CameraModel,
+                                         ImuModel, LidarModel, SonarModel, gl_view)
 from vision_tracking.sim.world import WORLD_GROUP, load_world
 
 SENSORS = ('camera', 'lidar', 'baro', 'sonar', 'imu')
@@ -56,6 +56,12 @@ SCHEMA = P.Schema('simulator', [
     P.choice('camera/encoding', 'rgb8', ENCODINGS, 'image encoding'),
     P.vector('camera/xyz', [0.4, 0.0, 0.0], 3, "mount in base_link (hector's); looks "
              'straight down', 'm'),
+    P.vector('camera/distortion', [0.0] * 5, 5, 'plumb_bob k1, k2, p1, p2, k3 of the lens '
+             "(camera_info's D; the image is warped by it)", '-'),
+    P.nonneg('camera/exposure', 0.0, 'exposure time: the motion blur of a moving camera (0: '
+             'none)', 's'),
+    P.nonneg('camera/brightness_std', 0.0, 'brightness gain per image, normal around 1', '-'),
+    P.nonneg('camera/noise_std', 0.0, 'sensor noise, normal', 'grey levels'),
     P.pos('lidar/rate', 40.0, 'lidar rate (Hokuyo UTM-30LX)', 'Hz'),
     P.integer('lidar/beams', 1081, lo=2, unit='-', doc='beams per scan'),
     P.num('lidar/angle_min_deg', -135.0, 'first beam', 'deg', -180.0, 180.0),
@@ -127,6 +133,9 @@ class SimConfig(object):
         self.camera = CameraModel(d['camera/width'], d['camera/height'],
                                   math.radians(d['camera/hfov_deg']))
         self.camera_encoding = d['camera/encoding']
+        self.camera_effects = dict(D=d['camera/distortion'], exposure=d['camera/exposure'],
+                                   brightness_std=d['camera/brightness_std'],
+                                   noise_std=d['camera/noise_std'])
         self.camera_mount = Transform(R_BASE_OPTICAL, d['camera/xyz'])
         self.lidar_rate = d['lidar/rate']
         amin, amax = d['lidar/angle_min_deg'], d['lidar/angle_max_deg']
@@ -200,6 +209,7 @@ class Simulator(object):
         self.world_ids = config.world.build(self.client)
         self.world_meshes = config.world.meshes()
         cam = config.camera
+        self.effects = CameraEffects(cam, **config.camera_effects)
         self.raster = RasterCamera(cam.width, cam.height, cam.fx, cam.fy, cam.cx, cam.cy)
         self.world_shaded = [self.raster.shade(m.normals, m.colors) for m in self.world_meshes]
         self.drones = {}
@@ -315,6 +325,17 @@ class Simulator(object):
         return self.cfg.lidar.scan(self._p, self.client, T, self._mask(role),
                                    self.rngs[role, 'lidar'])
 
+    def _image_flow(self, role):
+        """(du, dv) px: how far the ground under the camera moves in the image during the
+        exposure (the camera's velocity in its optical frame, at its height)."""
+        d = self.drones[role]
+        T = self.camera_pose(role)
+        h = max(T.t[2] - 0.0, 0.1)
+        v_opt = T.R.T @ (np.asarray(d.vel) + np.cross(d.omega, T.t - d.pos))
+        cam, e = self.cfg.camera, self.cfg.camera_effects['exposure']
+        # a static ground point moves opposite to the camera
+        return (-cam.fx * v_opt[0] * e / h, -cam.fy * v_opt[1] * e / h)
+
     def camera_pose(self, role):
         """world -> ``role``'s downward_cam_optical_frame (true), a Transform."""
         return self.body_transform(role) * self.cfg.camera_mount
@@ -344,6 +365,8 @@ class Simulator(object):
 
     def _read_camera(self, role):
         img = self.render(role)
+        if self.effects.active:
+            img = self.effects.apply(img, self._image_flow(role), self.rngs[role, 'camera'])
         if self.cfg.camera_encoding == 'mono8':
             import cv2
             img = cv2.cvtColor(img, cv2.COLOR_RGB2GRAY)

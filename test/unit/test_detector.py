@@ -178,3 +178,17 @@ def test_acquisition_by_the_expected_size_picks_the_target(case, tmp_path):
         assert det.num_areas == 2
         largest = algorithm1(gray, rank=1)
         assert math.hypot(largest.u - u, largest.v - v) > 50    # the rug is the largest
+
+
+def test_acquisition_ignores_an_area_cut_by_the_image_border():
+    """A wall's corner at the image border can have the target's size; only an area
+    wholly in view is acquired (once tracking, the nearest gate may follow the target to
+    the border)."""
+    from vision_tracking.perception.detector import TargetDetector
+    gray = np.full((120, 160), 210, np.uint8)
+    gray[80:120, 120:160] = 30                       # 40 x 40, touching two borders
+    det = TargetDetector(selection='expected', max_fill=1.0)
+    assert not det.detect(gray, expected=1600.0).found
+    gray[20:60, 20:60] = 30                          # the same, wholly in view
+    d = det.detect(gray, expected=1600.0)
+    assert d.found and abs(d.u - 39.5) < 1 and abs(d.v - 39.5) < 1

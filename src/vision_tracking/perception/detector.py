@@ -21,7 +21,8 @@ height above the target's plane d (m) it expects the target's area to be
 ``target_area`` * fx * fy / d^2 px and takes, among the candidates whose size is within a
 factor ``size_tolerance`` of that and whose bounding box is no longer than ``max_aspect``
 times its width (a wall's edge is long and thin) and that fill at most ``max_fill`` of
-it (a solid rug or box fills all of it), the one whose size is nearest (in log ratio); once acquired it keeps the ``nearest`` gate (within the same size band).
+it (a solid rug or box fills all of it), and (to acquire) that do not touch the image
+border, the one whose size is nearest (in log ratio); once acquired it keeps the ``nearest`` gate (within the same size band).
 Without the camera or the height (no camera_info or pose yet) it falls back to rank R.
 """
 import math
@@ -98,7 +99,7 @@ def to_rgb(img, encoding):
 
 def dark_areas(gray, level, connectivity, boxes=False):
     """Steps 2-5: (areas (M,), centroids (M, 2) as (u, v)) of the dark areas of F, and with
-    ``boxes`` their bounding boxes' (width, height) (M, 2) px too.
+    ``boxes`` their bounding boxes (left, top, width, height) (M, 4) px too.
 
     ``gray`` (H, W) uint8; ``level`` in [0, 1]. F = grey <= level * 255.
     """
@@ -111,7 +112,8 @@ def dark_areas(gray, level, connectivity, boxes=False):
         F, connectivity, cv2.CV_32S, cv2.CCL_BBDT)
     if boxes:
         return stats[1:, cv2.CC_STAT_AREA], cents[1:], \
-            stats[1:, [cv2.CC_STAT_WIDTH, cv2.CC_STAT_HEIGHT]]
+            stats[1:, [cv2.CC_STAT_LEFT, cv2.CC_STAT_TOP, cv2.CC_STAT_WIDTH,
+                       cv2.CC_STAT_HEIGHT]]
     return stats[1:, cv2.CC_STAT_AREA], cents[1:]
 
 
@@ -194,17 +196,26 @@ class TargetDetector(object):
 
     def _expected(self, gray, expected):
         p = self.p
-        areas, cents, wh = dark_areas(gray, p.level, p.connectivity, boxes=True)
+        areas, cents, box = dark_areas(gray, p.level, p.connectivity, boxes=True)
         keep = np.nonzero(areas >= p.min_area)[0]
         ratio = np.abs(np.log(np.maximum(areas[keep], 1) / float(expected)))
-        aspect = wh[keep].max(axis=1) / np.maximum(wh[keep].min(axis=1), 1)
-        fill = areas[keep] / np.maximum(wh[keep, 0] * wh[keep, 1], 1)
+        wh = box[keep, 2:]
+        aspect = wh.max(axis=1) / np.maximum(wh.min(axis=1), 1)
+        fill = areas[keep] / np.maximum(wh[:, 0] * wh[:, 1], 1)
         ok = (ratio <= math.log(p.size_tolerance)) & (aspect <= p.max_aspect) & \
             (fill <= p.max_fill)
+        tracking = self.previous is not None and self.misses < p.reacquire_after
+        if not tracking:
+            # to acquire, the whole area must be in view: a wall's corner cut by the
+            # image border can look like anything
+            h, w = gray.shape[:2]
+            b = box[keep]
+            ok &= (b[:, 0] > 0) & (b[:, 1] > 0) & (b[:, 0] + b[:, 2] < w) & \
+                (b[:, 1] + b[:, 3] < h)
         cand, score = keep[ok], ratio[ok]
         if not len(cand):
             return Detection(False, 0.0, 0.0, 0, len(keep))
-        if self.previous is not None and self.misses < p.reacquire_after:
+        if tracking:
             d = np.hypot(cents[cand, 0] - self.previous[0], cents[cand, 1] - self.previous[1])
             j = int(np.argmin(d))
             if d[j] > p.max_jump:

@@ -11,7 +11,8 @@ if [ ! -f "$_vt_root/.build/ws/devel/setup.bash" ]; then
 fi
 # shellcheck disable=SC1091
 source "$_vt_root/.build/ws/devel/setup.bash"
-export ROS_MASTER_URI="${_vt_master:-${ROS_MASTER_URI:-http://127.0.0.1:11311}}"
+# (the workspace's setup.bash sets http://localhost:11311 when unset: not the caller's)
+export ROS_MASTER_URI="${_vt_master:-http://127.0.0.1:11311}"
 # ROS 1 has no authentication: by default the master and every node bind to loopback only
 # (rosgraph binds to 127.0.0.1 when ROS_IP or ROS_HOSTNAME is a loopback address). A caller
 # who set either keeps it: that is how to open the system to a trusted network (README).

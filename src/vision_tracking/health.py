@@ -20,6 +20,23 @@ class StampGate(object):
         if not (max_age > 0 and max_lead > 0):
             raise ValueError('max_age and max_lead must be > 0')
         self.max_age, self.max_lead = float(max_age), float(max_lead)
+        self.last = {}                   # stream -> the last stamp let through (s)
+
+    def admit(self, t, now, stream):
+        """None when a message of ``stream`` stamped ``t`` may enter at ``now``, else why
+        not: ``check``, then order: a stamp at or before the stream's last one is a copy or
+        out of order, unless the clock itself went back (a bag looping: every stream starts
+        over)."""
+        why = self.check(t, now)
+        last = self.last.get(stream)
+        if why is None and last is not None and t <= last:
+            if 0.0 < now < last - self.max_lead:
+                self.last.clear()
+            else:
+                why = 'stamp %.3f s is not after the last (%.3f s)' % (t, last)
+        if why is None:
+            self.last[stream] = t
+        return why
 
     def check(self, t, now):
         if not math.isfinite(t) or t <= 0.0:

@@ -11,9 +11,10 @@ CLEAN = {'HOME': os.environ.get('HOME', '/root'), 'PATH': '/usr/bin:/bin'}
 
 def test_install_space_runs_the_demo(tmp_path):
     prefix = tmp_path / 'install'
+    # (errors='replace': a log line may carry bytes that are not UTF-8)
     r = subprocess.run(['make', '-C', ROOT, 'install', 'PREFIX=%s' % prefix], env=CLEAN,
                        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                       timeout=900)
+                       errors='replace', timeout=900)
     assert r.returncode == 0, r.stdout[-3000:]
     assert (prefix / 'share' / 'vision_tracking' / 'config' / 'worlds' / 'indoor.yaml').exists()
     out = tmp_path / 'run'
@@ -24,7 +25,7 @@ def test_install_space_runs_the_demo(tmp_path):
               'mode:=live max_duration:=40 output_dir:=%s' % (prefix, port, out))
     r = subprocess.run(['bash', '-c', script], env=dict(CLEAN, ROS_HOME=str(tmp_path / 'ros')),
                        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                       timeout=600, cwd='/')
+                       errors='replace', timeout=600, cwd='/')
     assert (out / 'metrics.json').exists(), r.stdout[-3000:]
     m = json.load(open(out / 'metrics.json'))
     # the installed nodes ran: the target was seen and localized, the tracker localized

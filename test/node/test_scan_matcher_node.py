@@ -38,7 +38,7 @@ def _scan(ranges, stamp, n=None):
     return m
 
 
-def test_bad_scans_warn_and_reset_never_crash(matcher):
+def test_bad_scans_warn_and_are_dropped_never_crash(matcher):
     import rospy
     import tf2_ros
     from geometry_msgs.msg import PoseStamped
@@ -71,16 +71,20 @@ def test_bad_scans_warn_and_reset_never_crash(matcher):
     r[::5] = np.nan                              # NaN ranges: ignored with a warning
     send(r, t + 0.25)
     send(r[:900], t + 0.275, answer=False)       # 900 ranges for 1081 angles: dropped
-    send(cast((0.0, 0, 0), room()), t - 50.0)    # time went backwards: reset
+    # a stamp before the last while the clock goes on (wall clock here): out of order or a
+    # copy, dropped (only a clock that goes back too, a bag looping, resets the matcher)
+    send(cast((0.0, 0, 0), room()), t - 50.0, answer=False)
+    send(cast((0.11, 0, 0), room()), t + 0.3)    # and it goes on where it was
     if matcher.poll() is not None:
         pytest.fail('scan_matcher died: ' + matcher.communicate(timeout=5)[0][-3000:])
     assert not answered(t + 0.275)               # the mismatched scan produced nothing
+    assert not answered(t - 50.0)                # nor the one from the past
     assert abs(answered(t + 0.225)[0][1] - 0.09) < 0.005
     assert abs(answered(t + 0.25)[0][1] - 0.10) < 0.005      # the NaN scan still matched
-    assert abs(answered(t - 50.0)[0][1]) < 1e-6  # reset: back at the initial pose
+    assert abs(answered(t + 0.3)[0][1] - 0.11) < 0.005
     matcher.terminate()
     out = matcher.communicate(timeout=10)[0]
-    assert 'NaN ranges' in out and 'scan dropped' in out and 'time went backwards' in out, out
+    assert 'NaN ranges' in out and 'scan dropped' in out and 'not after the last' in out, out
 
 
 @pytest.fixture

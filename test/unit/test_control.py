@@ -337,6 +337,20 @@ def test_live_mode_searches_higher_without_a_target_and_comes_back_down_with_it(
         z += cmd.vz * 0.05
     assert c.state == 'live' and abs(z - 1.6) < 0.05, z
     assert log.states == ['live', 'holding', 'searching', 'live']
+    # lost while moving at 0.5 m/s: it brakes, and the search keeps the hold it began
+    c = TrackerController(mode='live', live_timeout=0.5, search_altitude=2.7, search_after=1.0)
+    pos, v = np.zeros(2), np.array([0.5, 0.0])
+    for k in range(0, 200):
+        t = 0.05 * k
+        c.pose(t, (pos[0], pos[1], 2.0), 0.0)
+        if t < 2.0:
+            c.target(t, pos + [0.0 + 0.5 * 0.05, 0.0])
+        cmd = c.step(t)
+        v = v + (_body_to_world(cmd, 0.0) - v) * 0.05 / 0.33    # hector's velocity lag
+        pos = pos + v * 0.05
+        if t > 5.5:
+            assert np.linalg.norm(v) < 0.1, (t, v)
+    assert c.state == 'searching'
     # without search_altitude it holds where it is
     c = TrackerController(mode='live', live_timeout=0.5)
     for k in range(0, 100):

@@ -155,3 +155,15 @@ def test_an_input_some_systems_lack_is_judged_once_heard():
     assert s.report(5.0)[0] == OK
     s.heard('localization_ok', 5.0)
     assert s.report(5.2)[0] == OK and s.report(5.8)[0] == WARN
+
+
+def test_the_stamp_gate_keeps_each_stream_in_order_unless_the_clock_went_back():
+    g = StampGate(max_age=1.0, max_lead=0.5)
+    assert g.admit(10.0, 10.0, 'scan') is None
+    assert 'not after' in g.admit(10.0, 10.01, 'scan')          # a copy
+    assert 'not after' in g.admit(9.9, 10.02, 'scan')           # out of order
+    assert g.admit(9.9, 10.02, 'imu') is None                   # another stream
+    assert g.admit(10.05, 10.05, 'scan') is None
+    # a bag looping: the clock and the stamps go back together: every stream starts over
+    assert g.admit(0.2, 0.25, 'scan') is None
+    assert g.admit(0.21, 0.25, 'imu') is None

@@ -138,8 +138,11 @@ class TrackerController(object):
         if s != self.state:
             if self.state not in (None, 'stopped', 'holding', 'searching'):
                 self.resume_state = self.state   # where start() goes back to
+            # a hold starts where the vehicle is now (a search goes on with the hold it
+            # climbs from: a new one while it still brakes would pull it back)
+            if {self.state, s} != {'holding', 'searching'}:
+                self.hold_xy = None
             self.state = s
-            self.hold_xy = None          # a hold starts where the vehicle is now
             self.on_state(s, why)
 
     # -- inputs ------------------------------------------------------------------

@@ -95,7 +95,6 @@ class Health(object):
         import diagnostic_updater
         self.name, self.warn, self.state = name, warn, state
         self.streams = health.Streams()
-        self.last = {}                    # what -> the last stamp let through (s)
         self.gate = health.StampGate(params.get('max_stamp_age', 1.0),
                                      params.get('max_stamp_lead', 0.5)) \
             if 'max_stamp_age' in params else None
@@ -128,16 +127,8 @@ class Health(object):
         over."""
         if self.gate is None:
             return True
-        now = rospy.get_time()
-        why = self.gate.check(t, now)
-        last = self.last.get(what)
-        if why is None and last is not None and t <= last:
-            if 0.0 < now < last - self.gate.max_lead:
-                self.last.clear()          # the clock went back: a new run
-            else:
-                why = 'stamp %.3f s is not after the last (%.3f s)' % (t, last)
+        why = self.gate.admit(t, rospy.get_time(), what)
         if why is None:
-            self.last[what] = t
             return True
         self.warn('%s dropped: %s' % (what, why))
         return False

@@ -5,6 +5,8 @@
   <arg name="path" default="rectangle" doc="rectangle | circle | figure8 | waypoints | teleop"/>
   <arg name="transform" default="$(eval 'scale' if arg('mode') == 'paper' else 'pinhole')"
        doc="scale (default in paper mode) | pinhole (default in live mode)"/>
+  <arg name="selection" default="$(eval 'rank' if arg('mode') == 'paper' and arg('transform') == 'scale' else 'expected')"
+       doc="the detector's: rank (the paper's R, with its Eq. (1)) | nearest | expected (by the target's expected size: any altitude)"/>
   <arg name="target_speed" default="0.3" doc="m/s"/>
   <arg name="tracker_x" default="-2.3744"/>
   <arg name="tracker_y" default="-0.6065"/>
@@ -64,6 +66,7 @@
     <arg name="transform" value="$(arg transform)"/>
     <arg name="config" value="$(arg config)"/>
     <arg name="initial_position" value="[$(arg tracker_x), $(arg tracker_y), $(arg tracker_z)]"/>
+    <arg name="selection" value="$(arg selection)"/>
     <arg name="respawn" value="$(arg respawn)"/>
     <arg name="respawn_delay" value="$(arg respawn_delay)"/>
   </include>

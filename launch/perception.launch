@@ -6,6 +6,7 @@
        doc="parameters, one section per node"/>
   <arg name="initial_position" default="[-2.3744, -0.6065, 2.68734]"
        doc="the tracker's initial position (m, map) for Eq. (1)"/>
+  <arg name="selection" default="" doc="the detector's ~selection ('': the config's)"/>
   <arg name="respawn" default="true" doc="restart the detector and the localizer if they die"/>
   <arg name="respawn_delay" default="2.0" doc="s (wall) before a restart"/>
   <arg name="use_sim_time" default="true"/>
@@ -14,7 +15,9 @@
     <rosparam command="load" file="$(arg config)"/>
     <!-- both hold no state a restart would need: respawned, they pick up the next image -->
     <node pkg="vision_tracking" type="target_detector" name="target_detector" output="screen"
-          respawn="$(arg respawn)" respawn_delay="$(arg respawn_delay)"/>
+          respawn="$(arg respawn)" respawn_delay="$(arg respawn_delay)">
+      <param if="$(eval arg('selection') != '')" name="selection" value="$(arg selection)"/>
+    </node>
     <node pkg="vision_tracking" type="target_localizer" name="target_localizer" output="screen"
           respawn="$(arg respawn)" respawn_delay="$(arg respawn_delay)">
       <param name="transform" value="$(arg transform)"/>

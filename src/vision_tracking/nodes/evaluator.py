@@ -104,13 +104,10 @@ class Evaluator(object):
     def _add(self, who, t, pos, quat=None):
         if float(np.max(np.abs(pos))) > self.p.max_abs_position:
             return self._drop(who, 'farther than %g m from the origin' % self.p.max_abs_position)
-        if not self.health.fresh(t, who):
+        if not self.health.fresh(t, who):        # the stamp gate keeps each series in order
             return
         with self.lock:
-            rows = self.rows[who]
-            if rows and t <= rows[-4]:
-                return self._drop(who, 'not after the last sample')
-            rows.extend((t, pos[0], pos[1], pos[2]))
+            self.rows[who].extend((t, pos[0], pos[1], pos[2]))
             if quat is not None:
                 self.quats[who].extend(quat)
 

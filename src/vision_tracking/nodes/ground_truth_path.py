@@ -33,7 +33,6 @@ class GroundTruthPath(object):
         self.path = Path()
         self.pub = rospy.Publisher('ground_truth/path', Path, queue_size=1, latch=True)
         self.warn = Warnings('ground_truth_path')
-        self.last_t = None
         self.health = Health('ground_truth_path', p, self.warn)
         self.sub = self.health.subscribe('ground_truth/state', Odometry, self.on_odom,
                                          queue_size=50, timeout=0.5)
@@ -44,11 +43,8 @@ class GroundTruthPath(object):
             t, pos, _ = conv.odometry_arrays(m)
         except ValueError as e:
             return self.warn('pose dropped: %s' % e)
-        if not self.health.fresh(t, 'pose'):
+        if not self.health.fresh(t, 'pose'):     # (also: not after the last)
             return
-        if self.last_t is not None and t <= self.last_t:
-            return self.warn('pose dropped: not after the last')
-        self.last_t = t
         ps = PoseStamped()
         ps.header = m.header
         ps.pose = m.pose.pose

@@ -69,10 +69,8 @@ class DriverNode(object):
             t, pos, quat = conv.odometry_arrays(msg)
         except ValueError as e:
             return self.warn('pose dropped: %s' % e)
-        if not self.health.fresh(t, 'pose'):
+        if not self.health.fresh(t, 'pose'):     # (also: not after the last)
             return
-        if self.pose_t is not None and t <= self.pose_t:
-            return self.warn('pose dropped: not after the last')
         self.pose, self.pose_t = (pos, yaw_of_quat(quat)), t
 
     def read_keys(self):

@@ -9,8 +9,13 @@ if [ ! -f "$_vt_root/.build/ws/devel/setup.bash" ]; then
   echo "env.sh: not built yet; run 'make build' first" >&2
   return 1 2>/dev/null || exit 1
 fi
+# (catkin's setup.bash parses the positional parameters: hide ours, e.g. a --help)
+_vt_args=("$@")
+set --
 # shellcheck disable=SC1091
 source "$_vt_root/.build/ws/devel/setup.bash"
+set -- "${_vt_args[@]}"
+unset _vt_args
 # (the workspace's setup.bash sets http://localhost:11311 when unset: not the caller's)
 export ROS_MASTER_URI="${_vt_master:-http://127.0.0.1:11311}"
 # ROS 1 has no authentication: by default the master and every node bind to loopback only

@@ -8,7 +8,7 @@ target_detector:
   target_area: 0.254  # m², the target's dark area from above (3200 px at 2.4 m, fx 268.5)
   size_tolerance: 2.0 # a candidate within 2x of the expected area
   max_aspect: 3.0     # and at most 3x as long as wide (not a wall's edge)
-  target_height: 0.3  # m, the target's plane (as target_localizer's)
+  target_height: 0.335 # m, the target's visible top (its rotors; it flies at 0.3)
   area_min: 800       # px: the target is ~3400 px at 2.4 m
   area_max: 12000
   max_jump: 100.0     # px between images
@@ -17,7 +17,7 @@ target_localizer:
   transform: pinhole
   tf_scale: 32.0
   tf_resolution: 3780.0
-  target_height: 0.3
+  target_height: 0.335 # m, the target's visible top (its rotors; it flies at 0.3)
   desired_path: above
   map_frame: map
   tf_timeout: 0.2
@@ -30,7 +30,8 @@ trajectory_follower:
   max_accel: 1.5      # m/s^2, rate limit of the command while holding
   search_altitude: 2.7 # m: without the target for search_after s, climb here to see more
   search_after: 1.0   # s
-  live_max_accel: 1.5 # m/s^2, rate limit of the reference velocity (a gentle tilt)
+  live_max_accel: 2.5 # m/s^2, rate limit of the reference velocity (14 deg of tilt: the
+                      # figure8 at 0.8 m/s asks 2 m/s^2; 1.5 lagged it by 0.14 m rms)
   kz: 1.0
   kyaw: 1.0
   live_kp: 3.0        # 1/s on the position error

@@ -14,7 +14,7 @@ target_localizer:
   transform: scale    # scale: Eq. (1) | pinhole: camera_info + tf
   tf_scale: 32.0      # TF_scale: 2.5 cm in the image for 0.8 m real
   tf_resolution: 3780.0   # TF_resolution, px/m (96 dpi)
-  target_height: 0.3  # m, the plane the target flies in (pinhole)
+  target_height: 0.335 # m, the target's visible top (its rotors; it flies at 0.3)
   desired_path: relative   # relative (the paper) | above
   map_frame: map
   tf_timeout: 0.2     # s to wait for tf at a detection's stamp

@@ -54,7 +54,7 @@
     <!-- every node up before the clock starts: none misses the target's start, and the
          scan matcher has its IMU (levelling) and barometer from the first scan, and the
          tf listeners (scan matcher, target localizer) have the sensor frames -->
-    <arg name="wait_for" value="$(eval '[tracker/cmd_vel, target/cmd_vel, tracker/scan:%d, tracker/downward_cam/camera/image:%d, tracker/downward_cam/camera/camera_info:%d, target/ground_truth/state:%d, tracker/ground_truth/state:%d, tracker/raw_imu:%d, tracker/pressure_height:%d, /tf_static:%d, /clock:8]' % ((2, 2, 2, 4 + int(arg('ground_truth_listeners')), 3 + int(arg('ground_truth_listeners')), 2, 2, 3) if arg('record') else (1, 1, 1, 3 + int(arg('ground_truth_listeners')), 2 + int(arg('ground_truth_listeners')), 1, 1, 2)))"/>
+    <arg name="wait_for" value="$(eval '[tracker/cmd_vel, target/cmd_vel, tracker/scan:%d, tracker/downward_cam/camera/image:%d, tracker/downward_cam/camera/camera_info:%d, target/ground_truth/state:%d, tracker/ground_truth/state:%d, tracker/raw_imu:%d, tracker/pressure_height:%d, tracker/sonar_height:%d, /tf_static:%d, /clock:8]' % ((2, 2, 2, 4 + int(arg('ground_truth_listeners')), 3 + int(arg('ground_truth_listeners')), 2, 2, 2, 3) if arg('record') else (1, 1, 1, 3 + int(arg('ground_truth_listeners')), 2 + int(arg('ground_truth_listeners')), 1, 1, 1, 2)))"/>
   </include>
   <include file="$(find vision_tracking)/launch/localization.launch">
     <arg name="x" value="$(arg tracker_x)"/>
@@ -104,7 +104,7 @@
               /tracker/ground_truth/state /target/ground_truth/state
               /tracker/target_detection /tracker/target_position /tracker/desired_path
               /tracker/trajectory_follower/waypoints /tracker/trajectory_follower/state
-              /tracker/pressure_height /tracker/raw_imu"/>
+              /tracker/pressure_height /tracker/sonar_height /tracker/raw_imu"/>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
         args="-d $(find vision_tracking)/rviz/tracking.rviz"/>
 </launch>

@@ -15,6 +15,11 @@ PAPER_START_POSITION = PAPER_START[:3]
 TARGET_HEIGHT = 0.3
 """m, the plane the target flies in (the target's altitude)."""
 
+TARGET_TOP = 0.335
+"""m, the plane the camera sees the target in: the top of its rotors, 3.5 cm above the
+centre of the quadrotor flying at TARGET_HEIGHT (fitted: the pinhole estimate's error over
+random poses is least for 0.33-0.34 m at 1.6, 2.2 and 2.7 m altitude)."""
+
 TARGET_START = (-3.4, -1.0, TARGET_HEIGHT, 0.0)
 """The target's spawn pose: x, y, z (m), yaw (rad)."""
 

@@ -5,6 +5,7 @@ import cv2
 import numpy as np
 import pytest
 
+from vision_tracking import constants
 from vision_tracking.config import ConfigError
 from vision_tracking.perception.detector import (detector_params, TargetDetector, algorithm1,
                                                  dark_areas, to_gray)
@@ -125,24 +126,26 @@ def test_bad_detector_params_are_named(params, name):
     assert name in str(e.value)
 
 
-def _scene(z, world=None, target_xy=(-2.4, -1.0)):
+def _scene(z, world=None, target_xy=(-2.4, -1.0), behind=0.4):
     """(gray image, expected target area px, the target's pixel) seen from a tracker at
-    altitude ``z`` 0.4 m behind the target (its camera is mounted 0.4 m ahead)."""
+    altitude ``z`` ``behind`` m behind the target (its camera is mounted 0.4 m ahead)."""
     import sys
     import os
     sys.path.insert(0, os.path.dirname(__file__))
     from sim_helpers import make_sim
     from vision_tracking.perception.detector import expected_area
     kw = {'world_file': world} if world else {}
-    sim = make_sim(tracker={'spawn': [target_xy[0] - 0.4, target_xy[1], z, 0.0]},
+    sim = make_sim(tracker={'spawn': [target_xy[0] - behind, target_xy[1], z, 0.0]},
                    target={'spawn': [target_xy[0], target_xy[1], 0.3, 0.0]}, **kw)
     try:
         gray = cv2.cvtColor(sim.render('tracker'), cv2.COLOR_RGB2GRAY)
         T = sim.camera_pose('tracker')
         cam = sim.cfg.camera
-        p = T.inverse().apply(np.array([target_xy[0], target_xy[1], 0.3]))
+        # the target's centre at its top, the plane the camera sees it in
+        top = constants.TARGET_TOP
+        p = T.inverse().apply(np.array([target_xy[0], target_xy[1], top]))
         uv = (cam.fx * p[0] / p[2] + cam.cx, cam.fy * p[1] / p[2] + cam.cy)
-        return gray, expected_area(0.254, cam.fx, cam.fy, T.t[2] - 0.3), uv
+        return gray, expected_area(0.254, cam.fx, cam.fy, T.t[2] - top), uv
     finally:
         sim.close()
 
@@ -192,3 +195,62 @@ def test_acquisition_ignores_an_area_cut_by_the_image_border():
     gray[20:60, 20:60] = 30                          # the same, wholly in view
     d = det.detect(gray, expected=1600.0)
     assert d.found and abs(d.u - 39.5) < 1 and abs(d.v - 39.5) < 1
+
+
+@pytest.mark.parametrize('behind', [-0.6, -0.7, 1.4, 1.5])
+def test_a_target_cut_by_the_border_is_completed(behind):
+    """At 1.6 m the target's path runs along the image border (paper mode from the paper's
+    start): a target cut by one border is acquired, and its centre is the far edge minus
+    half its width (the square box of a '+'), within 2 px of the truth where the centroid
+    of what is in view is 8-18 px off; without completion it is not acquired."""
+    from vision_tracking.perception.detector import TargetDetector, dark_areas
+    gray, expected, (u, v) = _scene(1.6, behind=behind)
+    areas, cents, box = dark_areas(gray, 0.5, 8, boxes=True)
+    i = int(np.argmin(np.hypot(cents[:, 0] - u, cents[:, 1] - v)))
+    assert box[i, 1] == 0 or box[i, 1] + box[i, 3] == gray.shape[0]    # it is cut
+    raw = abs(cents[i, 1] - v)
+    assert raw > 7.0
+    det = TargetDetector(selection='expected').detect(gray, expected)
+    assert det.found
+    assert math.hypot(det.u - u, det.v - v) < 2.0, (det, u, v, raw)
+    assert not TargetDetector(selection='expected', border_completion=False).detect(
+        gray, expected).found
+
+
+def _plus(gray, top, left, w, h=None, t=15):
+    """Draw a dark '+' of bounding box w x h px (arms t px thick) at (top, left), clipped to
+    the image; returns its centre (u, v) px."""
+    h = h or w
+    H, W = gray.shape
+    rows = np.arange(top, top + h)
+    cols = np.arange(left, left + w)
+    cy, cx = top + (h - 1) / 2.0, left + (w - 1) / 2.0
+    for r in rows:
+        for c in cols:
+            if 0 <= r < H and 0 <= c < W and (abs(r - cy) < t / 2.0 or abs(c - cx) < t / 2.0):
+                gray[r, c] = 30
+    return cx, cy
+
+
+def test_completion_refuses_what_the_target_cannot_be():
+    """Cut on two axes (a wall's corner), more than half out of view, or with a side along
+    the border of another width than the target's: not acquired; the target with 50 of
+    its 64 rows in view is, at its centre."""
+    from vision_tracking.perception.detector import TargetDetector
+    det = TargetDetector(selection='expected', target_width=0.79, target_area=0.254)
+    w = 64
+    expected = w * w * 0.254 / 0.79 ** 2          # px: a target w px wide (1667 px)
+    blank = np.full((240, 320), 210, np.uint8)
+    g = blank.copy()
+    _plus(g, 200, 290, w)                          # a corner: cut by two borders
+    assert not det.detect(g, expected).found
+    g = blank.copy()
+    _plus(g, -44, 100, w)                          # 20 of its 64 rows in view
+    assert not det.detect(g, expected).found
+    g = blank.copy()
+    _plus(g, -14, 100, 2 * w, w, t=8)              # twice as wide as the target
+    assert not det.detect(g, expected).found
+    g = blank.copy()
+    u, v = _plus(g, -14, 100, w)                   # 50 of its 64 rows in view
+    d = det.detect(g, expected)
+    assert d.found and abs(d.u - u) < 0.6 and abs(d.v - v) < 0.6, (d, u, v)

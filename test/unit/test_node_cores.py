@@ -4,6 +4,7 @@ scan matcher's covariance (no master)."""
 import numpy as np
 import pytest
 
+from vision_tracking import constants
 from vision_tracking.config import ConfigError
 from vision_tracking.evaluation.trail import Trail
 from vision_tracking.geometry import Transform, rpy_to_matrix
@@ -73,7 +74,7 @@ def test_target_localizer_pinhole_needs_intrinsics_and_a_camera_pose():
     with pytest.raises(LocateError):
         loc.locate(1.0, 319.5, 239.5, None)          # no camera pose
     target, desired = loc.locate(1.0, 319.5, 239.5, cam)
-    assert target == pytest.approx([0.0, 0.0, 0.3], abs=1e-9)
+    assert target == pytest.approx([0.0, 0.0, constants.TARGET_TOP], abs=1e-9)
     assert desired[:2] == pytest.approx([0.0, 0.0])
     for bad in ([float('nan')] + K[1:], [-1.0] + K[1:], K[:8]):
         with pytest.raises(LocateError):

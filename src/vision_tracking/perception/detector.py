@@ -22,7 +22,14 @@ height above the target's plane d (m) it expects the target's area to be
 factor ``size_tolerance`` of that and whose bounding box is no longer than ``max_aspect``
 times its width (a wall's edge is long and thin) and that fill at most ``max_fill`` of
 it (a solid rug or box fills all of it), and (to acquire) that do not touch the image
-border, the one whose size is nearest (in log ratio); once acquired it keeps the ``nearest`` gate (within the same size band).
+border, the one whose size is nearest (in log ratio); once acquired it keeps the ``nearest``
+gate (within the same size band). With ``border_completion`` a candidate cut by one border
+(on one axis) is completed to the square box of the target: the side along the border must
+be within sqrt(size_tolerance) of the expected width ``target_width`` * sqrt(fx fy) / d, more
+than half of it in view, its area is compared with the expected area times the share in
+view, and its centre on the cut axis is the far edge minus half the width (the centroid of
+what is in view would be pulled inward); cut on two axes it is not acquired, and while
+tracking its centroid is taken as it is.
 Without the camera or the height (no camera_info or pose yet) it falls back to rank R.
 """
 import math
@@ -64,6 +71,13 @@ SCHEMA = P.Schema('target_detector', [
     P.num('max_fill', 0.7, "expected: a candidate fills at most this share of its bounding box "
           "(the quadrotor's rotors and arms fill about 0.4; a rug or a box fills it all)", '-',
           0.0, 1.0),
+    P.pos('target_width', 0.79, "expected: the target's width seen from above (the testbed's "
+          'quadrotor: 0.79 m tip to tip, 0.63 m turned by 45 deg)', 'm'),
+    P.flag('border_completion', True, 'expected: a candidate cut by one image border is '
+           "completed: the target's bounding box is square whatever its yaw (a '+' turned by "
+           '90 deg is itself), so the side along the border gives its size and the far edge '
+           'its centre; such a candidate may be acquired when its size fits and more than '
+           'half of it is in view'),
 ])
 
 
@@ -198,21 +212,45 @@ class TargetDetector(object):
         p = self.p
         areas, cents, box = dark_areas(gray, p.level, p.connectivity, boxes=True)
         keep = np.nonzero(areas >= p.min_area)[0]
-        ratio = np.abs(np.log(np.maximum(areas[keep], 1) / float(expected)))
-        wh = box[keep, 2:]
+        b = box[keep]
+        cents = cents[keep].copy()
+        h, w = gray.shape[:2]
+        # which candidates touch the border, on which axis
+        lo = np.stack([b[:, 0] <= 0, b[:, 1] <= 0], axis=1)
+        hi = np.stack([b[:, 0] + b[:, 2] >= w, b[:, 1] + b[:, 3] >= h], axis=1)
+        cut = lo | hi
+        whole = ~cut.any(axis=1)
+        share = np.ones(len(keep))          # share of the (completed) box in view
+        completed = np.zeros(len(keep), bool)
+        if p.border_completion:
+            width = math.sqrt(expected * p.target_width ** 2 / p.target_area)   # px
+            for k in np.nonzero(cut[:, 0] ^ cut[:, 1])[0]:
+                a = 0 if cut[k, 0] else 1              # the cut axis (0: u, 1: v)
+                if lo[k, a] and hi[k, a]:
+                    continue                           # cut at both ends: no far edge
+                side = float(b[k, 3 - a])              # the extent along the border
+                seen = float(b[k, 2 + a])
+                if abs(math.log(side / width)) > 0.5 * math.log(p.size_tolerance) or \
+                        seen <= 0.5 * side:
+                    continue
+                if lo[k, a]:                           # far edge at the high end
+                    cents[k, a] = b[k, a] + seen - 0.5 - 0.5 * side
+                else:
+                    cents[k, a] = b[k, a] - 0.5 + 0.5 * side
+                share[k] = seen / side
+                completed[k] = True
+        ratio = np.abs(np.log(np.maximum(areas[keep], 1) / (float(expected) * share)))
+        wh = b[:, 2:]
         aspect = wh.max(axis=1) / np.maximum(wh.min(axis=1), 1)
         fill = areas[keep] / np.maximum(wh[:, 0] * wh[:, 1], 1)
         ok = (ratio <= math.log(p.size_tolerance)) & (aspect <= p.max_aspect) & \
             (fill <= p.max_fill)
         tracking = self.previous is not None and self.misses < p.reacquire_after
         if not tracking:
-            # to acquire, the whole area must be in view: a wall's corner cut by the
+            # to acquire, the area must be whole or completed: a wall's corner cut by the
             # image border can look like anything
-            h, w = gray.shape[:2]
-            b = box[keep]
-            ok &= (b[:, 0] > 0) & (b[:, 1] > 0) & (b[:, 0] + b[:, 2] < w) & \
-                (b[:, 1] + b[:, 3] < h)
-        cand, score = keep[ok], ratio[ok]
+            ok &= whole | completed
+        cand, score = np.nonzero(ok)[0], ratio[ok]
         if not len(cand):
             return Detection(False, 0.0, 0.0, 0, len(keep))
         if tracking:
@@ -223,7 +261,8 @@ class TargetDetector(object):
         else:
             j = int(np.argmin(score))
         i = cand[j]
-        return Detection(True, float(cents[i, 0]), float(cents[i, 1]), int(areas[i]), len(keep))
+        return Detection(True, float(cents[i, 0]), float(cents[i, 1]), int(areas[keep[i]]),
+                         len(keep))
 
 
 def draw_cross(img, u, v, size=12, color=(255, 0, 0), thickness=2):

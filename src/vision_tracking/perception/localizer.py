@@ -13,8 +13,8 @@ from vision_tracking.params import configure
 from vision_tracking.perception.transform import PinholeTransform, ScaleTransform
 
 #: the target's plane: the localizer's and the detector's (its expected size) ~target_height
-TARGET_HEIGHT = P.num('target_height', constants.TARGET_HEIGHT, 'height of the plane the '
-                      'target flies in', 'm')
+TARGET_HEIGHT = P.num('target_height', constants.TARGET_TOP, 'height of the plane the '
+                      "camera sees the target in (its top: the quadrotor's rotors)", 'm')
 
 SCHEMA = P.Schema('target_localizer', [
     P.choice('transform', 'scale', ('scale', 'pinhole'), "scale: the paper's Eq. (1) | "

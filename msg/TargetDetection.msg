@@ -7,3 +7,5 @@ uint32 area          # px, size of the selected area
 uint32 num_areas     # number of qualifying dark areas (size >= min_area)
 uint32 width         # px, the image's size (0: not known)
 uint32 height
+float64[3] spread    # px², the area's second central moments (uu, uv, vv); zeros: not known
+                     # (with them target_localizer takes the centroid on the target's plane)

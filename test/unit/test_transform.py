@@ -4,7 +4,7 @@ import math
 import numpy as np
 import pytest
 
-from vision_tracking.geometry import rpy_to_matrix
+from vision_tracking.geometry import Transform, rpy_to_matrix
 from vision_tracking.perception.transform import (PinholeTransform, ScaleTransform,
                                                   intersect_plane)
 from vision_tracking.sim.sensors import R_BASE_OPTICAL, CameraModel
@@ -122,3 +122,78 @@ def test_undistortion_recovers_a_ground_point_within_1cm(marker_xy):
             assert errs[1] > 0.05, errs                 # the distortion matters there
     finally:
         sim.close()
+
+
+def _tilted_view(sim, z, roll, pitch, distortion=None):
+    """(detection, camera pose, true xy) of the testbed's target under a tracker at ``z``
+    tilted by roll/pitch (rad), its camera 0.4 m ahead of the target (as while tracking)."""
+    import cv2
+    from vision_tracking.geometry import rpy_to_quat
+    from vision_tracking.perception.detector import TargetDetector, expected_area
+    from vision_tracking import constants
+    p = sim._p
+    tr, tg = sim.drones['tracker'], sim.drones['target']
+    xy = (-2.4, -0.6)
+    p.resetBasePositionAndOrientation(tr.body, [xy[0], xy[1] - 0.4, z],
+                                      rpy_to_quat(roll, pitch, math.pi / 2),
+                                      physicsClientId=sim.client)
+    p.resetBasePositionAndOrientation(tg.body, [xy[0], xy[1], 0.3], rpy_to_quat(0, 0, 0.3),
+                                      physicsClientId=sim.client)
+    tr.read_state()
+    tg.read_state()
+    gray = cv2.cvtColor(sim._read_camera('tracker'), cv2.COLOR_RGB2GRAY)
+    T = sim.camera_pose('tracker')
+    cam = sim.cfg.camera
+    det = TargetDetector(selection='expected').detect(
+        gray, expected_area(0.254, cam.fx, cam.fy, T.t[2] - constants.TARGET_TOP))
+    assert det.found
+    return det, T, xy
+
+
+@pytest.mark.parametrize('z', [1.6, 2.2])
+@pytest.mark.parametrize('k1', [0.0, -0.25])
+def test_the_centroid_on_the_plane_does_not_move_with_the_tilt(z, k1):
+    """The image centroid of the (large, close) target moves on the plane with the camera's
+    tilt (perspective: 8-13 mm at 7 deg, what drove the tracker to wobble at 1-2 Hz); its
+    centroid on the plane, from the area's moments (the detector's spread), stays within
+    3 mm of the level camera's, with and without lens distortion."""
+    import os
+    import sys
+    sys.path.insert(0, os.path.dirname(__file__))
+    from sim_helpers import make_sim
+    from vision_tracking.perception.localizer import TargetLocalizer
+    D = [k1, 0.0, 0.0, 0.0, 0.0]
+    sim = make_sim(camera={'distortion': D} if k1 else {})
+    try:
+        cam = sim.cfg.camera
+        got = {}
+        for tilt in [(0.0, 0.0), (0.12, 0.0), (-0.12, 0.0), (0.0, 0.12), (0.0, -0.12)]:
+            det, T, xy = _tilted_view(sim, z, *tilt)
+            loc = TargetLocalizer(transform='pinhole')
+            loc.intrinsics(cam.K.reshape(-1), cam.width, cam.height, D if k1 else None)
+            size = (cam.width, cam.height)
+            plane, _ = loc.locate(1.0, det.u, det.v, T, size, det.spread)
+            image, _ = loc.locate(1.0, det.u, det.v, T, size)
+            got[tilt] = (np.array(plane[:2]), np.array(image[:2]), np.array(xy))
+        level_p, level_i, xy = got[(0.0, 0.0)]
+        assert np.linalg.norm(level_p - xy) < 0.01
+        moved_p = max(np.linalg.norm(g[0] - level_p) for g in got.values())
+        moved_i = max(np.linalg.norm(g[1] - level_i) for g in got.values())
+        assert moved_p < 0.003, (moved_p, moved_i)
+        if not k1:
+            # (barrel distortion shrinks the near side and hides part of the effect: 3 mm)
+            assert moved_i > 0.007, (moved_p, moved_i)
+    finally:
+        sim.close()
+
+
+def test_a_spread_that_is_no_covariance_is_refused():
+    from vision_tracking.perception.localizer import LocateError, TargetLocalizer
+    loc = TargetLocalizer(transform='pinhole')
+    loc.intrinsics([268.5, 0, 319.5, 0, 268.5, 239.5, 0, 0, 1], 640, 480)
+    R = rpy_to_matrix(math.pi, 0.0, 0.0)
+    for bad in ([float('nan'), 0, 1], [-1.0, 0, 1], [1.0, 5.0, 1.0], [1e7, 0, 1], [1, 2]):
+        with pytest.raises(LocateError):
+            loc.locate(1.0, 319.5, 239.5, Transform(R, [0, 0, 2.0]), (640, 480), bad)
+    t, _ = loc.locate(1.0, 319.5, 239.5, Transform(R, [0, 0, 2.0]), (640, 480), [0, 0, 0])
+    assert t[:2] == pytest.approx([0.0, 0.0], abs=1e-9)

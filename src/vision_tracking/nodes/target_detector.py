@@ -134,6 +134,7 @@ class DetectorNode(object):
         out.header = msg.header
         out.found = det.found
         out.u, out.v, out.area, out.num_areas = det.u, det.v, det.area, det.num_areas
+        out.spread = list(det.spread)
         out.width, out.height = size
         self.pub.publish(out)
         if self.debug.get_num_connections() > 0:

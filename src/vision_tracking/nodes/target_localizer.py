@@ -134,7 +134,7 @@ class LocalizerNode(object):
                     return
             try:
                 target, desired = self.loc.locate(stamp.to_sec(), det.u, det.v, camera,
-                                                  (det.width, det.height))
+                                                  (det.width, det.height), det.spread)
             except LocateError as e:
                 self.dropped += 1
                 return self.warn('detection dropped: %s' % e)

@@ -42,8 +42,11 @@ from vision_tracking import params as P
 from vision_tracking.config import ConfigError
 from vision_tracking.params import configure
 
-Detection = collections.namedtuple('Detection', 'found u v area num_areas')
-"""found (bool); u, v (px) centroid; area (px); num_areas qualifying areas."""
+Detection = collections.namedtuple('Detection', 'found u v area num_areas spread',
+                                   defaults=((0.0, 0.0, 0.0),))
+"""found (bool); u, v (px) centroid; area (px); num_areas qualifying areas; spread: the
+area's second central moments (uu, uv, vv) px² (zeros: not known), with which the pinhole
+transform takes the centroid on the target's plane rather than in the image."""
 
 NOT_FOUND = Detection(False, 0.0, 0.0, 0, 0)
 
@@ -111,9 +114,10 @@ def to_rgb(img, encoding):
     raise ValueError('unsupported encoding %r' % encoding)
 
 
-def dark_areas(gray, level, connectivity, boxes=False):
+def dark_areas(gray, level, connectivity, boxes=False, labels=False):
     """Steps 2-5: (areas (M,), centroids (M, 2) as (u, v)) of the dark areas of F, and with
-    ``boxes`` their bounding boxes (left, top, width, height) (M, 4) px too.
+    ``boxes`` their bounding boxes (left, top, width, height) (M, 4) px too, and with
+    ``labels`` the label image (H, W) int32 (area k is label k + 1) last.
 
     ``gray`` (H, W) uint8; ``level`` in [0, 1]. F = grey <= level * 255.
     """
@@ -122,13 +126,25 @@ def dark_areas(gray, level, connectivity, boxes=False):
     # THRESH_BINARY_INV: 1 where grey <= thresh; on uint8 thresh is floored, so this is
     # exactly not (grey > level * 255).
     _, F = cv2.threshold(gray, level * 255.0, 1, cv2.THRESH_BINARY_INV)
-    n, _, stats, cents = cv2.connectedComponentsWithStatsWithAlgorithm(
+    n, lab, stats, cents = cv2.connectedComponentsWithStatsWithAlgorithm(
         F, connectivity, cv2.CV_32S, cv2.CCL_BBDT)
+    out = (stats[1:, cv2.CC_STAT_AREA], cents[1:])
     if boxes:
-        return stats[1:, cv2.CC_STAT_AREA], cents[1:], \
-            stats[1:, [cv2.CC_STAT_LEFT, cv2.CC_STAT_TOP, cv2.CC_STAT_WIDTH,
-                       cv2.CC_STAT_HEIGHT]]
-    return stats[1:, cv2.CC_STAT_AREA], cents[1:]
+        out += (stats[1:, [cv2.CC_STAT_LEFT, cv2.CC_STAT_TOP, cv2.CC_STAT_WIDTH,
+                           cv2.CC_STAT_HEIGHT]],)
+    if labels:
+        out += (lab,)
+    return out
+
+
+def spread(labels, box, k):
+    """Second central moments (uu, uv, vv) px² of area ``k`` (label k + 1) whose bounding
+    box is ``box`` (left, top, width, height)."""
+    x, y, w, h = (int(b) for b in box)
+    m = cv2.moments((labels[y:y + h, x:x + w] == k + 1).astype(np.uint8), binaryImage=True)
+    if m['m00'] <= 0:
+        return (0.0, 0.0, 0.0)
+    return (m['mu20'] / m['m00'], m['mu11'] / m['m00'], m['mu02'] / m['m00'])
 
 
 def expected_area(target_area, fx, fy, distance):
@@ -210,7 +226,8 @@ class TargetDetector(object):
 
     def _expected(self, gray, expected):
         p = self.p
-        areas, cents, box = dark_areas(gray, p.level, p.connectivity, boxes=True)
+        areas, cents, box, labels = dark_areas(gray, p.level, p.connectivity, boxes=True,
+                                               labels=True)
         keep = np.nonzero(areas >= p.min_area)[0]
         b = box[keep]
         cents = cents[keep].copy()
@@ -261,8 +278,10 @@ class TargetDetector(object):
         else:
             j = int(np.argmin(score))
         i = cand[j]
+        # a completed area's moments would be those of its part in view: none then
+        sp = (0.0, 0.0, 0.0) if completed[i] else spread(labels, b[i], keep[i])
         return Detection(True, float(cents[i, 0]), float(cents[i, 1]), int(areas[keep[i]]),
-                         len(keep))
+                         len(keep), sp)
 
 
 def draw_cross(img, u, v, size=12, color=(255, 0, 0), thickness=2):

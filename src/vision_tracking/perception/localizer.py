@@ -10,7 +10,8 @@ import numpy as np
 from vision_tracking import constants
 from vision_tracking import params as P
 from vision_tracking.params import configure
-from vision_tracking.perception.transform import PinholeTransform, ScaleTransform
+from vision_tracking.perception.transform import (PinholeTransform, ScaleTransform,
+                                                  intersect_plane_many, plane_centroid)
 
 #: the target's plane: the localizer's and the detector's (its expected size) ~target_height
 TARGET_HEIGHT = P.num('target_height', constants.TARGET_TOP, 'height of the plane the '
@@ -130,21 +131,35 @@ class TargetLocalizer(object):
         p = cv2.undistortPoints(np.array([[[u, v]]], dtype=np.float64), K, D, P=K)
         return float(p[0, 0, 0]), float(p[0, 0, 1])
 
+    def undistort_many(self, uv, K, size):
+        """The ideal pixels (N, 2) of pixels ``uv`` (N, 2) of a distorted image."""
+        D = self.Ds.get(size) if size is not None else self.D
+        uv = np.asarray(uv, dtype=np.float64).reshape(-1, 2)
+        if D is None:
+            return uv
+        import cv2
+        return cv2.undistortPoints(uv.reshape(-1, 1, 2), K, D, P=K).reshape(-1, 2)
+
     def reset(self):
         self.scale.reset()
         self.pinhole.reset()
         self.last_t = None
 
-    def locate(self, t, u, v, camera=None, size=None):
+    def locate(self, t, u, v, camera=None, size=None, spread=None):
         """(target, desired) for a detection at (u, v) px stamped ``t`` (s) in an image of
-        ``size`` (width, height) px (None or zeros: the size is not known)."""
+        ``size`` (width, height) px (None or zeros: the size is not known). ``spread``: the
+        area's second central moments (uu, uv, vv) px² (None or zeros: not known); with it
+        the pinhole transform takes the area's centroid on the target's plane
+        (:func:`plane_centroid`) rather than the ray through its image centroid."""
         if not (math.isfinite(u) and math.isfinite(v) and math.isfinite(t)):
             raise LocateError('detection with a non-finite pixel or stamp')
+        cov = self._spread(spread, size)
         K, known = self._camera_for(size) if self.K is not None else (None, None)
         if known is not None and not (-0.5 <= u <= known[0] - 0.5 and
                                       -0.5 <= v <= known[1] - 0.5):
             raise LocateError('detection at (%.1f, %.1f) px is outside the %dx%d image'
                               % (u, v, known[0], known[1]))
+        u_img, v_img = u, v
         if K is not None:
             self.scale.center = (K[0, 2], K[1, 2])
             u, v = self.undistort(u, v, K, known)
@@ -167,4 +182,31 @@ class TargetLocalizer(object):
             target = self.pinhole.target(K, camera.R, camera.t, u, v)
         except ValueError as e:
             raise LocateError(str(e))
+        if cov is not None:
+            h = self.pinhole.target_height
+            on_plane = plane_centroid(
+                lambda uv: intersect_plane_many(K, camera.R, camera.t,
+                                                self.undistort_many(uv, K, known), h),
+                u_img, v_img, cov)
+            if on_plane is not None:
+                target = on_plane
         return target, self.pinhole.desired(target)
+
+    @staticmethod
+    def _spread(spread, size):
+        """The covariance (2, 2) px² of a detection's ``spread`` (uu, uv, vv), None when it
+        is not given (None or zeros); LocateError when it cannot be one."""
+        if spread is None:
+            return None
+        s = np.asarray(spread, dtype=float).reshape(-1)
+        if len(s) != 3 or not np.all(np.isfinite(s)):
+            raise LocateError('detection spread is not three finite numbers')
+        if not np.any(s):
+            return None
+        # a covariance (positive semi-definite), no wider than the image (or 10^4 px)
+        limit = (max(size) if size and all(size) else 1e4) ** 2
+        if s[0] < 0 or s[2] < 0 or s[0] * s[2] - s[1] ** 2 < -1e-9 * max(s[0] * s[2], 1.0) \
+                or max(s[0], s[2]) > limit:
+            raise LocateError('detection spread (%.4g, %.4g, %.4g) px² is not the covariance '
+                              'of an area in the image' % tuple(s))
+        return np.array([[s[0], s[1]], [s[1], s[2]]])

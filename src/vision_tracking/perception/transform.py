@@ -90,6 +90,47 @@ def intersect_plane(K, R_map_opt, t_map_opt, u, v, height):
     return t + s * d
 
 
+def intersect_plane_many(K, R_map_opt, t_map_opt, uv, height):
+    """Points (N, 3) in map where the rays of pixels ``uv`` (N, 2) meet the plane
+    z = ``height`` (m); NaN rows where a ray does not reach it (see intersect_plane)."""
+    uv = np.asarray(uv, dtype=float).reshape(-1, 2)
+    h = np.hstack([uv, np.ones((len(uv), 1))])
+    d = np.linalg.solve(np.asarray(K, dtype=float), h.T).T @ np.asarray(R_map_opt).T
+    t = np.asarray(t_map_opt, dtype=float)
+    with np.errstate(divide='ignore', invalid='ignore'):
+        s = (height - t[2]) / d[:, 2]
+    s[~(s > 0) | ~np.isfinite(s)] = np.nan
+    return t + s[:, None] * d
+
+
+def plane_centroid(to_plane, u, v, cov, step=0.5):
+    """The centroid on the target's plane (3,) of an image area of centroid (u, v) px and
+    pixel covariance ``cov`` (2, 2) px², or None when a ray misses the plane.
+
+    The centroid of an area in the image is not the image of its centroid on the plane
+    (a tilted camera's perspective weighs the near side more: 1.2 cm at 1.6 m altitude and
+    7 deg of tilt for the testbed's target). This takes the plane's centroid, the mean of
+    the plane point weighted by its area per pixel, E[G J] / E[J], by the unscented
+    transform of the area's mean and covariance (exact to the second order).
+    ``to_plane`` maps pixels (N, 2) to plane points (N, 3) (undistortion included); J is
+    its area per pixel, from central differences of ``step`` px.
+    """
+    cov = np.asarray(cov, dtype=float)
+    w, V = np.linalg.eigh(0.5 * (cov + cov.T))
+    S = V * np.sqrt(2.0 * np.maximum(w, 0.0))          # sqrt(n) * cov^(1/2), n = 2
+    c = np.array([u, v], dtype=float)
+    sig = np.array([c + S[:, 0], c - S[:, 0], c + S[:, 1], c - S[:, 1]])   # weights 1/4
+    off = np.array([[0, 0], [step, 0], [-step, 0], [0, step], [0, -step]])
+    G = to_plane((sig[:, None, :] + off[None]).reshape(-1, 2)).reshape(4, 5, 3)
+    if not np.all(np.isfinite(G)):
+        return None
+    gu, gv = G[:, 1] - G[:, 2], G[:, 3] - G[:, 4]
+    J = np.abs(gu[:, 0] * gv[:, 1] - gu[:, 1] * gv[:, 0])
+    if not J.sum() > 0:
+        return None
+    return (G[:, 0] * J[:, None]).sum(axis=0) / J.sum()
+
+
 class PinholeTransform(object):
     """Pinhole transform; ``target_height`` (m) the plane the target flies in.
 

@@ -21,6 +21,7 @@ catkin_install_python(PROGRAMS
   scripts/evaluator
   scripts/ground_truth_path
   scripts/sweep
+  scripts/reconfigure
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # the data files (parameters, worlds, rviz configs): found through rospkg at run time

@@ -104,7 +104,9 @@
               /tracker/ground_truth/state /target/ground_truth/state
               /tracker/target_detection /tracker/target_position /tracker/desired_path
               /tracker/trajectory_follower/waypoints /tracker/trajectory_follower/state
-              /tracker/pressure_height /tracker/sonar_height /tracker/raw_imu"/>
+              /tracker/trajectory_follower/reached
+              /tracker/pressure_height /tracker/sonar_height /tracker/raw_imu
+              /target/target_driver/state"/>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
         args="-d $(find vision_tracking)/rviz/tracking.rviz"/>
 </launch>

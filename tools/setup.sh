@@ -13,8 +13,9 @@ APT_PKGS=(
   ros-core-dev catkin python3-catkin-pkg python3-rospy python3-rostest python3-rosbag
   python3-roslaunch python3-rosmaster python3-rostopic python3-tf2-ros python3-tf2-msgs tf2-tools
   python3-std-msgs python3-geometry-msgs python3-sensor-msgs python3-nav-msgs
+  python3-visualization-msgs
   python3-diagnostic-msgs python3-diagnostic-updater rosdiagnostic python3-rosgraph-msgs
-  python3-std-srvs
+  python3-std-srvs python3-dynamic-reconfigure
   rosbash python3-yaml python3-venv python3-pip rviz xvfb xauth python3-xlib libegl1
   libgl1-mesa-dri
   cmake g++ make
@@ -74,8 +75,15 @@ step_build() {
 
 step_test_deps() {
   step_venv
-  "$VENV/bin/python" -c "import catkin_lint" 2>/dev/null || \
-    "$VENV/bin/python" -m pip install -q --disable-pip-version-check -r requirements-test.txt
+  local want have=""
+  want=$(cat requirements.txt requirements-test.txt | sha1sum | cut -c1-40)
+  [ -f "$VENV/.requirements-test.sha1" ] && have=$(cat "$VENV/.requirements-test.sha1")
+  if [ "$want" != "$have" ]; then
+    # requirements.txt as constraints: a test tool must not move the pinned numpy
+    "$VENV/bin/python" -m pip install -q --disable-pip-version-check \
+      -r requirements-test.txt -c requirements.txt
+    echo "$want" > "$VENV/.requirements-test.sha1"
+  fi
 }
 
 step_install() {

@@ -10,7 +10,8 @@ from geometry_msgs.msg import (Point, PointStamped, Pose, PoseStamped, Quaternio
                                TransformStamped, Twist, Vector3)
 from nav_msgs.msg import Path
 from sensor_msgs.msg import CameraInfo, Image, Imu, LaserScan, Range
-from std_msgs.msg import Header
+from std_msgs.msg import ColorRGBA, Header
+from visualization_msgs.msg import Marker
 
 ENCODING_CHANNELS = {'rgb8': 3, 'bgr8': 3, 'mono8': 1}
 
@@ -268,4 +269,22 @@ def twist_msg(vx, vy, vz, wz):
     """geometry_msgs/Twist with linear (vx, vy, vz) m/s and angular z ``wz`` rad/s."""
     m = Twist()
     m.linear.x, m.linear.y, m.linear.z, m.angular.z = (float(v) for v in (vx, vy, vz, wz))
+    return m
+
+
+def marker_msg(frame_id, stamp, kind, xyz, scale, rgba, ns='', marker_id=0, text='',
+               lifetime=0.0):
+    """visualization_msgs/Marker of type ``kind`` (Marker.SPHERE, Marker.TEXT_VIEW_FACING,
+    ...) at ``xyz`` (3,) m in ``frame_id``; ``scale`` (3,) m (a text's height is scale[2]);
+    ``rgba`` (4,) in [0, 1]; ``lifetime`` s (0: until replaced)."""
+    m = Marker()
+    m.header = header(frame_id, stamp)
+    m.ns, m.id, m.type, m.action = ns, int(marker_id), int(kind), Marker.ADD
+    m.pose.position.x, m.pose.position.y, m.pose.position.z = (float(v) for v in xyz)
+    m.pose.orientation.w = 1.0
+    m.scale.x, m.scale.y, m.scale.z = (float(v) for v in scale)
+    m.color = ColorRGBA(*(float(v) for v in rgba))
+    m.text = text
+    import genpy
+    m.lifetime = genpy.Duration.from_sec(float(lifetime))
     return m

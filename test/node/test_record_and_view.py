@@ -1,7 +1,9 @@
 """view_bag.launch plays a bag that demo.launch record:=true wrote into rviz under Xvfb,
-and a screenshot shows the red (tracker) and green (target) trajectories. (That the bag
-holds the camera, scan, cmd_vel, pose and ground-truth topics is the rostest
-demo_record.test.)"""
+and a screenshot shows the red (tracker) and green (target) trajectories; replay.launch
+re-runs localization and perception on it and scores them as the live run was scored.
+(That the bag holds the camera, scan, cmd_vel, pose and ground-truth topics is the
+rostest demo_record.test.)"""
+import json
 import os
 import shutil
 import subprocess
@@ -50,6 +52,28 @@ def bag(tmp_path_factory):
     return path
 
 
+def test_replay_scores_the_recorded_run_as_it_was_scored_live(bag, tmp_path):
+    """replay.launch on the recorded live run (at twice real time): the scan matcher, the
+    detector and the target localizer run again on the bag's sensors, the evaluator on its
+    ground truth: slam_ate_m and target_estimate_rmse_m within 1 cm of the live run's, and
+    metrics.json has every key the live run's has."""
+    live = json.load(open(os.path.join(os.path.dirname(bag), 'metrics.json')))
+    out = tmp_path / 'replay'
+    proc = _roslaunch(['replay.launch', 'bag:=%s' % bag, 'output_dir:=%s' % out,
+                       'path:=circle', 'rate:=2'], dict(os.environ), 600)
+    path = out / 'metrics.json'
+    assert path.exists(), proc.stdout[-3000:]
+    m = json.load(open(str(path)))
+    missing = sorted(set(live) - set(m))
+    assert not missing, missing
+    for k in ('slam_ate_m', 'target_estimate_rmse_m'):
+        assert abs(m[k] - live[k]) < 0.01, (k, m[k], live[k])
+    assert m['target_detections'] > 0.9 * live['target_detections'], \
+        (m['target_detections'], live['target_detections'])
+    for name in ('tracker_estimate.tum', 'target_estimate.tum', 'trajectories_2d.png'):
+        assert (out / name).exists(), name
+
+
 def _colour_pixels(rgb, colour, tol=60):
     d = np.abs(rgb.astype(int) - np.array(colour)).sum(axis=2)
     return d < tol
@@ -84,6 +108,64 @@ def test_view_bag_shows_red_and_green_trajectories(bag, tmp_path):
         cv2.imwrite(str(tmp_path / 'view_bag.png'), cv2.cvtColor(best[2], cv2.COLOR_RGB2BGR))
         assert best[0] > 2000 and best[1] > 2000, \
             'red %d, green %d pixels (screenshot %s)' % (best[0], best[1], tmp_path)
+    finally:
+        if view is not None and view.poll() is None:
+            view.terminate()
+            try:
+                view.wait(20)
+            except subprocess.TimeoutExpired:
+                view.kill()
+        xvfb.terminate()
+        xvfb.wait(10)
+
+
+def _hue_pixels(rgb, hue, tol=6, min_sat=150, min_val=80):
+    """Pixels of OpenCV hue ``hue`` (0-180) +- tol, saturated and bright enough."""
+    import cv2
+    hsv = cv2.cvtColor(rgb, cv2.COLOR_RGB2HSV)
+    d = np.abs(((hsv[..., 0].astype(int) - hue + 90) % 180) - 90)
+    return (d <= tol) & (hsv[..., 1] >= min_sat) & (hsv[..., 2] >= min_val)
+
+
+#: what the replay's rviz must show, by hue (OpenCV, 0-180): the scan matcher's estimated
+#: trajectory (blue 0, 60, 255: hue 113), the target estimate marker (orange 255, 128, 0:
+#: hue 15) and the scan matcher's map (cyan 0, 200, 200: hue 90); px each
+REPLAY_SHOWS = {'estimated trajectory': (113, 300), 'target estimate marker': (15, 300),
+                'map': (90, 300)}
+
+
+def test_a_replay_in_rviz_shows_the_estimates_the_target_marker_and_the_map(bag, tmp_path):
+    """replay.launch rviz:=true under Xvfb, with the live runs' rviz config: a screenshot
+    finds the estimated trajectory, the target estimate's marker and the scan matcher's
+    map (each by its colour, at least 300 px)."""
+    assert shutil.which('Xvfb'), 'Xvfb is missing: run make build'
+    sys.path.insert(0, os.path.join(ROOT, 'tools'))
+    from screenshot import grab
+    xvfb, disp = _xvfb()
+    port = free_port()
+    env = dict(os.environ, DISPLAY=disp, ROS_MASTER_URI='http://127.0.0.1:%d' % port)
+    view = None
+    try:
+        view = subprocess.Popen(['roslaunch', '-p', str(port), 'vision_tracking',
+                                 'replay.launch', 'bag:=%s' % bag, 'rviz:=true', 'path:=circle',
+                                 'output_dir:=%s' % (tmp_path / 'replay')], env=env,
+                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        best, best_rgb = None, None
+        deadline = time.time() + 120
+        while time.time() < deadline and view.poll() is None:
+            time.sleep(3)
+            rgb = grab(disp)
+            got = {k: int(_hue_pixels(rgb, hue).sum()) for k, (hue, _) in REPLAY_SHOWS.items()}
+            score = min(got[k] / float(n) for k, (_, n) in REPLAY_SHOWS.items())
+            if best is None or score > best[0]:
+                best, best_rgb = (score, got), rgb
+            if score >= 1.0:
+                break
+        assert best is not None, 'rviz did not come up'
+        import cv2
+        cv2.imwrite(str(tmp_path / 'replay_rviz.png'), cv2.cvtColor(best_rgb, cv2.COLOR_RGB2BGR))
+        for k, (_, n) in REPLAY_SHOWS.items():
+            assert best[1][k] >= n, '%s: %d px (screenshot %s)' % (k, best[1][k], tmp_path)
     finally:
         if view is not None and view.poll() is None:
             view.terminate()

@@ -15,9 +15,16 @@ Params: ~max (dict metric -> upper bound), ~min (dict metric -> lower bound),
         ~require_success (bool, default true): the evaluator's success;
         ~seen_states (list): follower states that must have been seen;
         ~agree (m): the evaluator's tracking_rmse_m (live) or path_rmse_target_to_tracker_m
-                 (paper) within this of this test's own figure."""
+                 (paper) within this of this test's own figure;
+        ~evo_dir (the run's output_dir): evo_ape (evo, a test requirement) on the run's TUM
+                 files gives the evaluator's slam_ate_m and (live) target_estimate_rmse_m
+                 within ~evo_agree m (default 0.001): xy (--project_to_plane xy), not
+                 aligned, on the stamps both files have (--t_max_diff 0.001)."""
 import bisect
 import json
+import os
+import re
+import subprocess
 import threading
 import unittest
 
@@ -135,6 +142,28 @@ class Demo(unittest.TestCase):
             self.assertLess(abs(m[key] - mine), agree,
                             'the evaluator (%s %.4f) and this test (%.4f) disagree'
                             % (key, m[key], mine))
+
+        evo_dir = rospy.get_param('~evo_dir', '')
+        if evo_dir:
+            self.check_evo(m, evo_dir, rospy.get_param('~evo_agree', 0.001))
+
+    def check_evo(self, m, out, agree):
+        pairs = [('slam_ate_m', 'tracker_ground_truth.tum', 'tracker_estimate.tum')]
+        if m['mode'] == 'live':
+            pairs.append(('target_estimate_rmse_m', 'target_ground_truth.tum',
+                          'target_estimate.tum'))
+        for key, ref, est in pairs:
+            cmd = ['evo_ape', 'tum', os.path.join(out, ref), os.path.join(out, est),
+                   '--project_to_plane', 'xy', '--t_max_diff', '0.001', '--no_warnings']
+            r = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
+            self.assertEqual(r.returncode, 0, 'evo_ape failed: %s' % r.stderr[-2000:])
+            got = re.search(r'^\s*rmse\s+([0-9.eE+-]+)', r.stdout, re.M)
+            self.assertIsNotNone(got, 'no rmse in evo_ape output: %s' % r.stdout[-2000:])
+            rmse = float(got.group(1))
+            rospy.loginfo('evo_ape %s: rmse %.6f, the evaluator\'s %s %.6f', est, rmse, key,
+                          m[key])
+            self.assertLess(abs(rmse - m[key]), agree, 'evo_ape %s rmse %.6f vs %s %.6f'
+                            % (est, rmse, key, m[key]))
 
 
 if __name__ == '__main__':

@@ -458,3 +458,18 @@ def test_stop_holds_start_resumes_and_restart_captures_again():
     c.restart()
     assert c.state == 'capturing' and c.ptp is None and c.pose_ is not None
     assert log.states[-4:] == ['following', 'stopped', 'following', 'capturing']
+
+
+def test_live_tuning_changes_the_gains_and_keeps_the_state():
+    """LiveController.tune (dynamic_reconfigure's end): the PID takes the new kp at once;
+    a param that may not change while running is refused."""
+    from vision_tracking.control.live import LiveController
+    c = LiveController(kp=3.0, kd=0.0, approach_accel=0.0, max_accel=0.0, vehicle_lag=0.0)
+    c.target(0.0, [1.0, 0.0])
+    c.step(0.0, [0.8, 0.0])
+    v1 = c.step(0.05, [0.8, 0.0])
+    c.tune({'kp': 1.0})
+    v2 = c.step(0.10, [0.8, 0.0])
+    assert v1[0] == pytest.approx(0.6, abs=1e-6) and v2[0] == pytest.approx(0.2, abs=1e-6)
+    with pytest.raises(KeyError):
+        c.tune({'timeout': 2.0})

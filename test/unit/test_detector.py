@@ -254,3 +254,18 @@ def test_completion_refuses_what_the_target_cannot_be():
     u, v = _plus(g, -14, 100, w)                   # 50 of its 64 rows in view
     d = det.detect(g, expected)
     assert d.found and abs(d.u - u) < 0.6 and abs(d.v - v) < 0.6, (d, u, v)
+
+
+def test_detector_tuning_is_checked_as_a_whole():
+    """TargetDetector.tune: a new level applies; area_max below area_min is refused and
+    changes nothing; a param that may not change while running is refused."""
+    from vision_tracking.config import ConfigError
+    from vision_tracking.perception.detector import TargetDetector
+    d = TargetDetector(selection='nearest', area_min=200, area_max=20000)
+    d.tune({'level': 0.3})
+    assert d.p.level == 0.3
+    with pytest.raises(ConfigError):
+        d.tune({'area_max': 100})
+    assert d.p.area_max == 20000
+    with pytest.raises(KeyError):
+        d.tune({'selection': 'rank'})

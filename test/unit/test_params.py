@@ -130,3 +130,24 @@ def test_the_readme_layout_is_the_tree():
     for word in named:
         if word.endswith('.py') and '*' not in word:
             assert word in files, '%s in the README layout does not exist' % word
+
+
+def test_the_dynamic_reconfigure_description_is_the_schema():
+    """nodes/reconfigure builds dynamic_reconfigure's config type from a schema: types,
+    defaults (the node's values), bounds and docs are the schema's; dynamic_reconfigure
+    encodes it."""
+    from dynamic_reconfigure.encoding import encode_description
+    from vision_tracking.control.live import LiveController
+    from vision_tracking.nodes.reconfigure import config_type
+    from vision_tracking.nodes.trajectory_follower import SCHEMA
+    names = ['live_' + n for n in LiveController.TUNABLE]
+    values = {n: v for n, v in SCHEMA.defaults().items() if n in names}
+    values['live_kp'] = 2.5
+    t = config_type(SCHEMA, names, values)
+    assert t.defaults['live_kp'] == 2.5 and t.type['live_kp'] == 'double'
+    assert t.min['live_kp'] == 0.0 and t.max['live_kp'] == float('inf')
+    msg = encode_description(t)
+    assert sorted(p.name for p in msg.groups[0].parameters) == sorted(names)
+    kp = [p for p in msg.groups[0].parameters if p.name == 'live_kp'][0]
+    doc = [p for p in SCHEMA if p.name == 'live_kp'][0].doc
+    assert kp.type == 'double' and kp.description.startswith(doc)

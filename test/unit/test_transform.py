@@ -197,3 +197,24 @@ def test_a_spread_that_is_no_covariance_is_refused():
             loc.locate(1.0, 319.5, 239.5, Transform(R, [0, 0, 2.0]), (640, 480), bad)
     t, _ = loc.locate(1.0, 319.5, 239.5, Transform(R, [0, 0, 2.0]), (640, 480), [0, 0, 0])
     assert t[:2] == pytest.approx([0.0, 0.0], abs=1e-9)
+
+
+def test_a_detection_outside_the_lens_models_image_circle_is_refused():
+    """k1 = -0.25 on this 100 deg camera folds back beyond about 207 px from the centre: no
+    ray lands on a distorted pixel there, and undistortPoints returns no answer (a target
+    seen there was put 0.9 m off). The localizer refuses it; inside, it undistorts."""
+    from vision_tracking.perception.localizer import LocateError, TargetLocalizer
+    from vision_tracking.perception.transform import distort
+    K = [268.5, 0, 319.5, 0, 268.5, 239.5, 0, 0, 1]
+    D = [-0.25, 0.0, 0.0, 0.0, 0.0]
+    loc = TargetLocalizer(transform='pinhole')
+    loc.intrinsics(K, 640, 480, D)
+    cam = Transform(rpy_to_matrix(math.pi, 0.0, 0.0), [0.0, 0.0, 2.2])
+    with pytest.raises(LocateError):
+        loc.locate(1.0, 152.0, 380.0, cam, (640, 480))          # 218 px from the centre
+    t, _ = loc.locate(1.0, 193.0, 337.0, cam, (640, 480))       # 160 px: inside
+    # the ray of the undistorted pixel lands on the detection again
+    ideal = loc.undistort_many([[193.0, 337.0]], np.array(K).reshape(3, 3), (640, 480))
+    assert np.allclose(distort(np.array(K).reshape(3, 3), D, ideal), [[193.0, 337.0]],
+                       atol=0.05)
+    assert np.isfinite(t).all()

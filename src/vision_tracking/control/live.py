@@ -58,6 +58,21 @@ class LiveController(object):
         self.t = None             # time of the last step (s)
         self.reset()
 
+    #: what may change while it runs (dynamic_reconfigure): the loop's gains and limits
+    TUNABLE = ('kp', 'ki', 'kd', 'max_speed', 'feedforward', 'lead', 'approach_accel',
+               'max_accel', 'vehicle_lag', 'velocity_gain')
+
+    def tune(self, changes):
+        """Take new values of :data:`TUNABLE` params (dict name -> value, already checked);
+        the loop's state (integrators, the reference) is kept."""
+        for k, v in changes.items():
+            if k not in self.TUNABLE:
+                raise KeyError('%s cannot be tuned while running' % k)
+            self.p[k] = v
+        for c in self.pid:
+            c.kp, c.ki, c.kd, c.limit = (float(self.p.kp), float(self.p.ki), float(self.p.kd),
+                                         float(self.p.max_speed))
+
     def target(self, t, xy):
         """Take a target estimate ``xy`` (m, map) stamped ``t`` (s)."""
         xy = np.asarray(xy, dtype=float)[:2]
@@ -90,7 +105,8 @@ class LiveController(object):
         estimates, and the time of the last step, are kept."""
         for c in self.pid:
             c.reset()
-        self.v_ref = None
+        self.v_ref = None         # the reference velocity (2,) m/s, map
+        self.setpoint = None      # where it aims (2,) m, map: the target's prediction
 
     def step(self, t, pos):
         """Command (2,) m/s at ``t`` (s) for the tracker at ``pos`` (xy, m), or None."""
@@ -101,7 +117,8 @@ class LiveController(object):
         p = self.p
         # where the target is now (the filter's state moved on to t), and ``lead`` s ahead
         xy, vt = self.filter.predict(t)
-        e = xy + vt * p.lead - np.asarray(pos, dtype=float)[:2]
+        self.setpoint = xy + vt * p.lead
+        e = self.setpoint - np.asarray(pos, dtype=float)[:2]
         c = np.array([self.pid[0].update(e[0], dt), self.pid[1].update(e[1], dt)])
         if p.approach_accel > 0:
             c = limit_norm(c, math.sqrt(2.0 * p.approach_accel * float(np.linalg.norm(e))))

@@ -11,6 +11,10 @@ The run is over when the follower is done (paper mode) or the target's path is d
 (Fig. 8), TUM files, summary.txt; it prints the summary, publishes metrics.json on
 ~metrics (std_msgs/String, latched) and shuts down (it is the demo's required node, so
 the launch ends with it).
+While the run goes, for live plots (rqt_plot, PlotJuggler): ~tracking_error
+(std_msgs/Float64, m: the tracker's xy distance to the target, at ~error_rate Hz) and
+~target_estimate_error (std_msgs/Float64, m: each target_position's xy distance to the
+target).
 Gates: a sample that is not finite, farther than ~max_abs_position from the origin, stamped
 in the past or future (~max_stamp_age, ~max_stamp_lead) or not after the last of its series
 is dropped, logged (throttled) and counted, as are waypoints that are not finite and a
@@ -28,7 +32,7 @@ import numpy as np
 import rospy
 from geometry_msgs.msg import PointStamped, PoseStamped
 from nav_msgs.msg import Odometry, Path
-from std_msgs.msg import Int32, String
+from std_msgs.msg import Float64, Int32, String
 
 from vision_tracking import conversions as conv
 from vision_tracking import evaluation as ev
@@ -47,6 +51,8 @@ SCHEMA = P.Schema('evaluator', [
     P.text('target_ns', 'target', "the target's namespace"),
     P.pos('max_abs_position', 1000.0, 'a position farther than this from the origin cannot be '
           'true: dropped', 'm'),
+    P.nonneg('error_rate', 20.0, 'rate of ~tracking_error, the live distance to the target '
+             '(0: not published)', 'Hz'),
 ] + ev.SCHEMA.prefixed('') + HEALTH + STAMPS)
 
 
@@ -91,6 +97,9 @@ class Evaluator(object):
                         queue_size=10, required=False),
         ]
         self.metrics_pub = rospy.Publisher('~metrics', String, queue_size=1, latch=True)
+        self.error_pub = rospy.Publisher('~tracking_error', Float64, queue_size=10)
+        self.est_error_pub = rospy.Publisher('~target_estimate_error', Float64, queue_size=10)
+        self.error_t = None              # sim time of the last ~tracking_error
         self.timer = rospy.Timer(rospy.Duration(0.2), quiet_at_shutdown(self.tick))
 
     @property
@@ -110,15 +119,32 @@ class Evaluator(object):
             self.rows[who].extend((t, pos[0], pos[1], pos[2]))
             if quat is not None:
                 self.quats[who].extend(quat)
+        return True
 
     def _drop(self, what, e):
         self.warn('%s dropped (%s)' % (what, e))
 
     def on_odom(self, m, who):
         try:
-            self._add(who, *conv.odometry_arrays(m))
+            kept = self._add(who, *conv.odometry_arrays(m))
         except ValueError as e:
-            self._drop('ground truth', e)
+            return self._drop('ground truth', e)
+        if kept and who == 'tracker' and self.p.error_rate > 0:
+            t = m.header.stamp.to_sec()
+            if self.error_t is None or t - self.error_t >= 1.0 / self.p.error_rate or \
+                    t < self.error_t:
+                d = self._distance('tracker')
+                if d is not None:
+                    self.error_t = t
+                    self.error_pub.publish(Float64(d))
+
+    def _distance(self, who):
+        """xy distance (m) of the latest ``who`` sample to the latest target sample."""
+        with self.lock:
+            a, b = self.rows[who], self.rows['target']
+            if not a or not b:
+                return None
+            return float(np.hypot(a[-3] - b[-3], a[-2] - b[-2]))
 
     def on_est(self, m):
         try:
@@ -128,9 +154,12 @@ class Evaluator(object):
 
     def on_tpos(self, m):
         try:
-            self._add('target_estimates', *conv.point_arrays(m))
+            kept = self._add('target_estimates', *conv.point_arrays(m))
         except ValueError as e:
-            self._drop('target position', e)
+            return self._drop('target position', e)
+        d = self._distance('target_estimates') if kept else None
+        if d is not None:
+            self.est_error_pub.publish(Float64(d))
 
     def _now(self, who):
         """Sim time of an event: the latest ``who`` ground-truth stamp when it is later

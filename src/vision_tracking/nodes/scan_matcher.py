@@ -13,6 +13,9 @@ Publishes:  tf ~map_frame -> ~base_frame (x, y, yaw from the scan matcher, z fro
             trajectory (nav_msgs/Path), every ~trajectory_every scans: the poses
             ~trajectory_min_distance apart, the last ~max_trajectory
             localization_ok (std_msgs/Bool), every scan
+            map_points (sensor_msgs/PointCloud2 in ~map_frame, every ~map_period while
+            someone subscribes): the matcher's map as it grows (x, y of its points, z
+            the lidar's height), for rviz
             /diagnostics (diagnostic_updater, every ~diagnostic_period): the inputs' rate
             and age, dropped messages by kind, and the localization's state
 Also subscribes: initialpose (geometry_msgs/PoseWithCovarianceStamped in ~map_frame, as
@@ -34,7 +37,8 @@ import rospy
 import tf2_ros
 from geometry_msgs.msg import PointStamped, PoseStamped, PoseWithCovarianceStamped
 from nav_msgs.msg import Path
-from sensor_msgs.msg import Imu, LaserScan, Range
+from sensor_msgs import point_cloud2
+from sensor_msgs.msg import Imu, LaserScan, PointCloud2, Range
 from std_msgs.msg import Bool, String
 
 from vision_tracking import conversions as conv
@@ -44,7 +48,8 @@ from vision_tracking.estimation.localizer import Localizer
 from vision_tracking.evaluation.trail import Trail
 from vision_tracking.geometry import Transform, rpy_to_quat, yaw_of_quat
 from vision_tracking.health import ERROR, OK, WARN
-from vision_tracking.nodes.common import HEALTH, STAMPS, Health, Warnings, node_params, start
+from vision_tracking.nodes.common import (HEALTH, STAMPS, Health, Warnings, node_params,
+                                          quiet_at_shutdown, start)
 
 SCHEMA = P.Schema('scan_matcher', [
     P.text('map_frame', 'map', 'the frame of the poses (REP-105)'),
@@ -54,6 +59,7 @@ SCHEMA = P.Schema('scan_matcher', [
               'oldest go first: memory stays bounded on a long run)'),
     P.nonneg('trajectory_min_distance', 0.02, 'a pose joins trajectory this far (xy + |dz|) '
              'from the last kept one', 'm'),
+    P.nonneg('map_period', 2.0, 'period of map_points while subscribed (0: never)', 's'),
     P.pos('scan_timeout', 0.5, 'no scan (or IMU) for this long is reported stale', 's'),
 ] + localizer.SCHEMA.prefixed('') + HEALTH + STAMPS)
 
@@ -91,6 +97,11 @@ class ScanMatcherNode(object):
         self.cov_pub = rospy.Publisher('poseupdate', PoseWithCovarianceStamped, queue_size=10)
         self.path_pub = rospy.Publisher('trajectory', Path, queue_size=1, latch=True)
         self.ok_pub = rospy.Publisher('localization_ok', Bool, queue_size=10, latch=True)
+        self.map_pub = rospy.Publisher('map_points', PointCloud2, queue_size=1, latch=True)
+        self.map_height = None           # m: the lidar's height at the latest pose
+        if p.map_period > 0:
+            self.map_timer = rospy.Timer(rospy.Duration(p.map_period),
+                                         quiet_at_shutdown(self.publish_map))
         self.health = h = Health('scan_matcher', p, self.warn, self.state)
         self.subs = [
             h.subscribe('raw_imu', Imu, self.on_imu, queue_size=20, timeout=p.scan_timeout),
@@ -181,6 +192,18 @@ class ScanMatcherNode(object):
                                        m.range_max, T, m.header.stamp))
 
     # -- outputs -----------------------------------------------------------------
+    def publish_map(self, event):
+        if self.map_pub.get_num_connections() == 0:
+            return
+        with self.lock:
+            pts = np.array(self.loc.matcher.map.points, dtype=np.float32)
+            z = self.map_height
+        if not len(pts) or z is None:
+            return
+        header = conv.header(self.map_frame, rospy.Time.now())
+        xyz = np.column_stack([pts[:, 0], pts[:, 1], np.full(len(pts), z, np.float32)])
+        self.map_pub.publish(point_cloud2.create_cloud_xyz32(header, xyz.tolist()))
+
     def publish(self, estimates):
         for e in estimates:
             self.publish_one(e)
@@ -188,6 +211,8 @@ class ScanMatcherNode(object):
     def publish_one(self, e):
         res, stamp = e.result, e.stamp
         q = rpy_to_quat(*e.rpy)
+        mount = next(iter(self.laser_T.values()), None)
+        self.map_height = float(e.xyz[2]) + (float(mount.t[2]) if mount is not None else 0.0)
         self.br.sendTransform(conv.transform_msg(self.map_frame, self.base_frame, stamp,
                                                  e.xyz, q))
         ps = conv.pose_stamped_msg(self.map_frame, stamp, e.xyz, q)

@@ -12,6 +12,9 @@ Publishes:  target_detection (vision_tracking/TargetDetection), the image's stam
             ~debug_image (sensor_msgs/Image rgb8): the image with a red cross on the
             target (the paper's Fig. 4), rendered only while someone subscribes
             /diagnostics: the inputs' rate and age, dropped images, detections
+dynamic_reconfigure: the threshold and the windows (level, min_area, area_min, area_max,
+            max_jump, target_area, size_tolerance, max_aspect, max_fill, target_width),
+            checked by the schema (rqt_reconfigure, or `rosrun vision_tracking reconfigure`)
 Params: SCHEMA below (the README's table is made from it);
 values in config/paper.yaml and config/live.yaml, section target_detector.
 A malformed image (other encoding, size not matching the data or the camera_info, empty, a
@@ -72,6 +75,14 @@ class DetectorNode(object):
             'downward_cam/camera/image' + ('' if raw else '/compressed'),
             Image if raw else CompressedImage, self.on_image, queue_size=p.image_queue_size,
             timeout=p.image_timeout, buff_size=2 ** 24)
+        from vision_tracking.nodes.reconfigure import Reconfigure
+        self.reconfigure = Reconfigure(SCHEMA, TargetDetector.TUNABLE,
+                                       {n: p[n] for n in TargetDetector.TUNABLE},
+                                       self.on_reconfigure)
+
+    def on_reconfigure(self, changes):
+        self.detector.tune(changes)          # a ConfigError refuses the whole change
+        self.target_area = self.detector.p.target_area
 
     def state(self):
         level = OK if self.seen else WARN

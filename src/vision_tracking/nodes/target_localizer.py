@@ -10,6 +10,8 @@ Publishes:  target_position (geometry_msgs/PointStamped, frame ~map_frame), per 
             position for each detection
             desired_path (nav_msgs/Path, ~map_frame, latched): the desired trajectory so
             far, every ~path_every detections (a growing message: for display)
+            target_marker (visualization_msgs/Marker, ~map_frame, while subscribed): an
+            orange sphere on the latest target position, for rviz (1 s lifetime)
 Params: SCHEMA below (the README's table is made from it); values in config/paper.yaml and
 config/live.yaml, section target_localizer.
 """
@@ -20,6 +22,7 @@ import tf2_ros
 from nav_msgs.msg import Path
 from geometry_msgs.msg import PointStamped
 from sensor_msgs.msg import CameraInfo
+from visualization_msgs.msg import Marker
 
 from vision_tracking import conversions as conv
 from vision_tracking import params as P
@@ -62,6 +65,7 @@ class LocalizerNode(object):
         self.pos_pub = rospy.Publisher('target_position', PointStamped, queue_size=20)
         self.path_pub = rospy.Publisher('desired_path', Path, queue_size=2, latch=True)
         self.point_pub = rospy.Publisher('desired_point', PointStamped, queue_size=20)
+        self.marker_pub = rospy.Publisher('target_marker', Marker, queue_size=20)
         self.health = Health('target_localizer', p, self.warn, self.state)
         self.info_sub = self.health.subscribe(
             'downward_cam/camera/camera_info', CameraInfo, self.on_info, queue_size=1,
@@ -143,6 +147,10 @@ class LocalizerNode(object):
 
     def publish(self, stamp, target, desired):
         self.pos_pub.publish(conv.point_stamped_msg(self.map_frame, stamp, target))
+        if self.marker_pub.get_num_connections():
+            self.marker_pub.publish(conv.marker_msg(
+                self.map_frame, stamp, Marker.SPHERE, target, (0.3, 0.3, 0.3),
+                (1.0, 0.5, 0.0, 0.9), ns='target_estimate', lifetime=1.0))
         self.point_pub.publish(conv.point_stamped_msg(self.map_frame, stamp, desired))
         self.path.poses.append(conv.pose_stamped_msg(self.map_frame, stamp, desired))
         if len(self.path.poses) > self.max_len:

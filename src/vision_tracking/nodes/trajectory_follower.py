@@ -12,7 +12,19 @@ Publishes:  cmd_vel (geometry_msgs/Twist, yaw-aligned frame) at ~rate
             holding
             ~waypoints (nav_msgs/Path, latched): the desired points of paper mode
             ~reached (std_msgs/Int32, latched): waypoints reached so far
+            live, for live plots (rqt_plot, PlotJuggler), each tick while it follows:
+            ~setpoint (geometry_msgs/PointStamped, map): where it aims (the target
+            filter's prediction, at the altitude it holds), ~reference (geometry_msgs/Vector3Stamped, map, m/s):
+            the reference velocity before the lag compensation; ~target
+            (geometry_msgs/PoseWithCovarianceStamped, map): the target filter's position
+            and its covariance (xy), for rviz
+            ~state_marker (visualization_msgs/Marker, latched): the state as a text above
+            the tracker (frame <ns>/base_link), for rviz
 At shutdown (rosnode kill, Ctrl-C) a zero cmd_vel: brake at once.
+dynamic_reconfigure (live): the live loop's gains and limits (live_kp, live_ki, live_kd,
+            live_max_speed, live_feedforward, live_lead, live_approach_accel,
+            live_max_accel, live_vehicle_lag, live_velocity_gain), checked by the schema
+            (rqt_reconfigure, or `rosrun vision_tracking reconfigure`)
 Services:   ~stop (std_srvs/Trigger): hover and hold where it is; ~start: go on;
             ~reset: paper mode captures the target's lap again (live: forgets the target)
             /diagnostics: the inputs' rate and age, dropped inputs, the state
@@ -27,10 +39,12 @@ and config/live.yaml, section trajectory_follower.
 import threading
 
 import rospy
-from geometry_msgs.msg import PointStamped, PoseStamped, Twist
+from geometry_msgs.msg import (PointStamped, PoseStamped, PoseWithCovarianceStamped, Twist,
+                               Vector3Stamped)
 from nav_msgs.msg import Path
 from std_msgs.msg import Bool, Int32, String
 from std_srvs.srv import Trigger, TriggerResponse
+from visualization_msgs.msg import Marker
 
 from vision_tracking import conversions as conv
 from vision_tracking import params as P
@@ -56,6 +70,13 @@ class FollowerNode(object):
         self.state_pub = rospy.Publisher('~state', String, queue_size=2, latch=True)
         self.wp_pub = rospy.Publisher('~waypoints', Path, queue_size=1, latch=True)
         self.reached_pub = rospy.Publisher('~reached', Int32, queue_size=5, latch=True)
+        self.setpoint_pub = rospy.Publisher('~setpoint', PointStamped, queue_size=10)
+        self.reference_pub = rospy.Publisher('~reference', Vector3Stamped, queue_size=10)
+        self.target_pub = rospy.Publisher('~target', PoseWithCovarianceStamped, queue_size=10)
+        self.marker_pub = rospy.Publisher('~state_marker', Marker, queue_size=2, latch=True)
+        self.base_frame = rospy.get_namespace().strip('/') + '/base_link' \
+            if rospy.get_namespace().strip('/') else 'base_link'
+        self.target_z = 0.0              # m: the latest target position's height
         self.ctl = TrackerController(p.section(''), on_state=self.on_state,
                                      on_waypoints=self.on_waypoints,
                                      on_reached=self.on_reached, warn=self.warn)
@@ -76,8 +97,19 @@ class FollowerNode(object):
                                          required=False))
         self.services = [rospy.Service('~' + name, Trigger, self.service(name))
                          for name in ('start', 'stop', 'reset')]
+        self.reconfigure = None
+        if p.mode == 'live':
+            from vision_tracking.control.live import LiveController
+            from vision_tracking.nodes.reconfigure import Reconfigure
+            names = ['live_' + n for n in LiveController.TUNABLE]
+            self.reconfigure = Reconfigure(SCHEMA, names, {n: p[n] for n in names},
+                                           self.on_reconfigure)
         self.timer = rospy.Timer(rospy.Duration(1.0 / p.rate), quiet_at_shutdown(self.tick))
         rospy.on_shutdown(self.on_shutdown)
+
+    def on_reconfigure(self, changes):
+        with self.lock:
+            self.ctl.live.tune({k[len('live_'):]: v for k, v in changes.items()})
 
     def on_shutdown(self):
         """A last zero cmd_vel: the vehicle brakes now instead of flying on the last command
@@ -104,6 +136,9 @@ class FollowerNode(object):
     # -- what the controller says ---------------------------------------------
     def on_state(self, state, why):
         self.state_pub.publish(String(state))
+        self.marker_pub.publish(conv.marker_msg(
+            self.base_frame, rospy.Time(0), Marker.TEXT_VIEW_FACING, (0.0, 0.0, 0.6),
+            (0.0, 0.0, 0.25), (0.1, 0.1, 0.1, 1.0), ns='follower_state', text=state))
         rospy.loginfo('trajectory_follower: %s%s' % (state, (' (%s)' % why) if why else ''))
 
     def on_waypoints(self, frames, altitude):
@@ -156,12 +191,39 @@ class FollowerNode(object):
         if self.health.fresh(t, 'target position'):
             with self.lock:
                 self.ctl.target(t, xyz[:2])
+                self.target_z = float(xyz[2])
 
     def tick(self, event):
         with self.lock:
-            cmd = self.ctl.step(rospy.get_time())
+            now = rospy.get_time()
+            cmd = self.ctl.step(now)
+            live = self.ctl.live if self.ctl.state == 'live' else None
+            aim = None if live is None or live.setpoint is None else live.setpoint.copy()
+            ref = None if live is None or live.v_ref is None else live.v_ref.copy()
+            alt = self.ctl.altitude if self.ctl.altitude is not None else 0.0
+            f = self.ctl.live.filter if self.ctl.mode == 'live' else None
+            filt = None if f is None or f.t is None else \
+                (f.predict(now)[0], f.P[:2, :2].copy())
         if cmd is not None:
             self.cmd_pub.publish(conv.twist_msg(*cmd))
+        if aim is not None and ref is not None:
+            stamp = rospy.Time.from_sec(now)
+            self.setpoint_pub.publish(conv.point_stamped_msg(
+                self.frame_id, stamp, (aim[0], aim[1], alt)))
+            r = Vector3Stamped()
+            r.header.stamp, r.header.frame_id = stamp, self.frame_id
+            r.vector.x, r.vector.y = float(ref[0]), float(ref[1])
+            self.reference_pub.publish(r)
+        if filt is not None and self.target_pub.get_num_connections():
+            m = PoseWithCovarianceStamped()
+            m.header.stamp, m.header.frame_id = rospy.Time.from_sec(now), self.frame_id
+            m.pose.pose.position.x, m.pose.pose.position.y = (float(v) for v in filt[0])
+            m.pose.pose.position.z = self.target_z
+            m.pose.pose.orientation.w = 1.0
+            cov = [0.0] * 36
+            cov[0], cov[1], cov[6], cov[7] = (float(v) for v in filt[1].reshape(-1))
+            m.pose.covariance = cov
+            self.target_pub.publish(m)
 
 
 def main():

@@ -30,7 +30,9 @@ than half of it in view, its area is compared with the expected area times the s
 view, and its centre on the cut axis is the far edge minus half the width (the centroid of
 what is in view would be pulled inward); cut on two axes it is not acquired, and while
 tracking its centroid is taken as it is.
-Without the camera or the height (no camera_info or pose yet) it falls back to rank R.
+Without the camera or the height (no camera_info or pose yet) it finds nothing: rank R
+there picked a dark corner of the hall in the first images, and the live follower flew to
+it.
 """
 import math
 import collections
@@ -184,6 +186,20 @@ class TargetDetector(object):
         self.misses = 0
         self.t = None
 
+    #: what may change while it runs (dynamic_reconfigure): the threshold and the windows
+    TUNABLE = ('level', 'min_area', 'area_min', 'area_max', 'max_jump', 'target_area',
+               'size_tolerance', 'max_aspect', 'max_fill', 'target_width')
+
+    def tune(self, changes):
+        """Take new values of :data:`TUNABLE` params (dict, each already checked); a
+        combination that cannot hold (area_max < area_min) is a ConfigError and changes
+        nothing."""
+        bad = [k for k in changes if k not in self.TUNABLE]
+        if bad:
+            raise KeyError('%s cannot be tuned while running' % ', '.join(bad))
+        p = detector_params(dict(self.p, **changes))
+        self.p.update(p)
+
     def step(self, t, gray, expected=None):
         """``detect`` of an image stamped ``t`` (s); time going back (a bag looped) resets
         the detector first. Returns (Detection, True if it was reset)."""
@@ -197,7 +213,9 @@ class TargetDetector(object):
         """The Detection in ``gray`` (H, W) uint8; ``expected``: the target's expected area
         (px, see :func:`expected_area`; selection 'expected')."""
         p = self.p
-        if p.selection == 'expected' and expected:
+        if p.selection == 'expected':
+            if not expected:
+                return Detection(False, 0.0, 0.0, 0, 0)      # no size to expect yet
             det = self._expected(gray, expected)
         elif p.selection == 'rank' or self.previous is None:
             det = algorithm1(gray, p.level, p.connectivity, p.rank, p.min_area)

@@ -11,7 +11,8 @@ from vision_tracking import constants
 from vision_tracking import params as P
 from vision_tracking.params import configure
 from vision_tracking.perception.transform import (PinholeTransform, ScaleTransform,
-                                                  intersect_plane_many, plane_centroid)
+                                                  intersect_plane_many, plane_centroid,
+                                                  undistortion_valid)
 
 #: the target's plane: the localizer's and the detector's (its expected size) ~target_height
 TARGET_HEIGHT = P.num('target_height', constants.TARGET_TOP, 'height of the plane the '
@@ -123,22 +124,28 @@ class TargetLocalizer(object):
         return self.cameras[size], size
 
     def undistort(self, u, v, K, size):
-        """The ideal (pinhole) pixel of a detection at (u, v) px of a distorted image."""
+        """The ideal (pinhole) pixel of a detection at (u, v) px of a distorted image;
+        LocateError outside the lens model's image circle (no ray lands there)."""
         D = self.Ds.get(size) if size is not None else self.D
         if D is None:
             return u, v
-        import cv2
-        p = cv2.undistortPoints(np.array([[[u, v]]], dtype=np.float64), K, D, P=K)
-        return float(p[0, 0, 0]), float(p[0, 0, 1])
+        p = self.undistort_many([[u, v]], K, size)[0]
+        if not np.all(np.isfinite(p)):
+            raise LocateError('detection at (%.1f, %.1f) px is outside the lens model\'s '
+                              'image circle (camera_info D): no ray lands there' % (u, v))
+        return float(p[0]), float(p[1])
 
     def undistort_many(self, uv, K, size):
-        """The ideal pixels (N, 2) of pixels ``uv`` (N, 2) of a distorted image."""
+        """The ideal pixels (N, 2) of pixels ``uv`` (N, 2) of a distorted image; NaN rows
+        outside the lens model's image circle (see undistortion_valid)."""
         D = self.Ds.get(size) if size is not None else self.D
         uv = np.asarray(uv, dtype=np.float64).reshape(-1, 2)
         if D is None:
             return uv
         import cv2
-        return cv2.undistortPoints(uv.reshape(-1, 1, 2), K, D, P=K).reshape(-1, 2)
+        ideal = cv2.undistortPoints(uv.reshape(-1, 1, 2), K, D, P=K).reshape(-1, 2)
+        ideal[~undistortion_valid(K, D, uv, ideal)] = np.nan
+        return ideal
 
     def reset(self):
         self.scale.reset()

@@ -90,6 +90,29 @@ def intersect_plane(K, R_map_opt, t_map_opt, u, v, height):
     return t + s * d
 
 
+def distort(K, D, uv):
+    """The distorted pixels (N, 2) of ideal (pinhole) pixels ``uv`` (N, 2) for plumb_bob
+    ``D`` (k1, k2, p1, p2[, k3]) and intrinsics K (3, 3)."""
+    import cv2
+    K = np.asarray(K, dtype=float)
+    uv = np.asarray(uv, dtype=float).reshape(-1, 2)
+    xy = (uv - K[:2, 2]) / np.diag(K)[:2]
+    pts = np.hstack([xy, np.ones((len(xy), 1))]).reshape(-1, 1, 3)
+    out, _ = cv2.projectPoints(pts, np.zeros(3), np.zeros(3), K, np.asarray(D, dtype=float))
+    return out.reshape(-1, 2)
+
+
+def undistortion_valid(K, D, distorted, ideal, tol=0.5):
+    """(N,) bool: the ideal pixels ``ideal`` (cv2.undistortPoints of ``distorted``) are
+    where a ray of the lens model lands on ``distorted`` again (within ``tol`` px). False
+    outside the model's image circle: a strong barrel distortion (k1 = -0.25 with this
+    100 deg camera) folds back beyond some radius, and no ray reaches the distorted image
+    there (undistortPoints then returns a point that is no answer)."""
+    back = distort(K, D, ideal)
+    return np.linalg.norm(back - np.asarray(distorted, dtype=float).reshape(-1, 2), axis=1) \
+        <= tol
+
+
 def intersect_plane_many(K, R_map_opt, t_map_opt, uv, height):
     """Points (N, 3) in map where the rays of pixels ``uv`` (N, 2) meet the plane
     z = ``height`` (m); NaN rows where a ray does not reach it (see intersect_plane)."""

@@ -1,0 +1,76 @@
+<launch>
+  <!-- Re-run localization and perception on a bag that demo.launch record:=true wrote (or
+       a real drone's bag with the same topics) and score them against the bag's ground
+       truth: the same metrics.json, TUM files and figures as a live run, in output_dir.
+       Only the sensors, the ground truths and the run's state topics are played: the
+       recorded estimates (slam_out_pose, its map -> tracker/base_link on /tf, the
+       detections, target positions) are made again here. /tf is not played at all
+       (the target's world -> target/base_link there is for rviz only); /tf_static is
+       (world -> map and the sensor mounts). The player waits until every topic it plays
+       has a subscriber, so that no node misses the start. -->
+  <arg name="bag" doc="the bag file (absolute path)"/>
+  <arg name="output_dir" default="$(optenv VT_OUTPUT_DIR /tmp/vision_tracking)/replay"
+       doc="where metrics.json and the figures go"/>
+  <arg name="rate" default="1.0" doc="playback rate (faster than real time where the CPU allows)"/>
+  <arg name="mode" default="live" doc="the recorded run's mode: paper | live"/>
+  <arg name="path" default="rectangle" doc="the recorded run's target path (the figures' title)"/>
+  <arg name="transform" default="$(eval 'scale' if arg('mode') == 'paper' else 'pinhole')"
+       doc="scale (Eq. 1) | pinhole"/>
+  <arg name="selection" default="$(eval 'rank' if arg('mode') == 'paper' and arg('transform') == 'scale' else 'expected')"
+       doc="the detector's selection"/>
+  <arg name="tracker_x" default="-2.3744" doc="the recorded run's start pose (the scan matcher's initial pose)"/>
+  <arg name="tracker_y" default="-0.6065"/>
+  <arg name="tracker_z" default="2.68734"/>
+  <arg name="tracker_yaw" default="1.5708"/>
+  <arg name="follower" default="false"
+       doc="also run the follower, dry: it publishes its cmd_vel on cmd_vel_replay and moves nothing (its state, waypoints and reached then replace the recorded ones)"/>
+  <arg name="max_duration" default="400" doc="s of sim time after which the evaluation is cut"/>
+  <arg name="rviz" default="false" doc="open rviz with rviz/tracking.rviz (the same config as a live run's)"/>
+  <arg name="config" default="$(eval find('vision_tracking') + ('/config/paper.yaml' if arg('mode') == 'paper' else '/config/live.yaml'))"/>
+  <param name="/use_sim_time" value="true"/>
+
+  <arg name="_sensors" value="/tf_static /tracker/downward_cam/camera/image /tracker/downward_cam/camera/camera_info /tracker/scan /tracker/raw_imu /tracker/pressure_height /tracker/sonar_height /tracker/ground_truth/state /target/ground_truth/state /target/target_driver/state"/>
+  <arg name="_follower" value="/tracker/trajectory_follower/state /tracker/trajectory_follower/waypoints /tracker/trajectory_follower/reached"/>
+  <node pkg="rosbag" type="play" name="play"
+        args="$(eval '%s --clock -q -r %s --wait-for-subscribers --topics %s %s' % (arg('bag'), arg('rate'), arg('_sensors'), '' if arg('follower') else arg('_follower')))"/>
+
+  <include file="$(find vision_tracking)/launch/localization.launch">
+    <arg name="x" value="$(arg tracker_x)"/>
+    <arg name="y" value="$(arg tracker_y)"/>
+    <arg name="z" value="$(arg tracker_z)"/>
+    <arg name="yaw" value="$(arg tracker_yaw)"/>
+    <arg name="world_to_map" value="false"/>
+  </include>
+  <include file="$(find vision_tracking)/launch/perception.launch">
+    <arg name="transform" value="$(arg transform)"/>
+    <arg name="config" value="$(arg config)"/>
+    <arg name="initial_position" value="[$(arg tracker_x), $(arg tracker_y), $(arg tracker_z)]"/>
+    <arg name="selection" value="$(arg selection)"/>
+    <arg name="respawn" value="false"/>
+  </include>
+  <group ns="tracker">
+    <!-- a bag's images come in bursts when the player runs fast: none dropped -->
+    <param name="target_detector/image_queue_size" value="10"/>
+    <node if="$(arg follower)" pkg="vision_tracking" type="trajectory_follower"
+          name="trajectory_follower" output="screen">
+      <param name="mode" value="$(arg mode)"/>
+      <remap from="cmd_vel" to="cmd_vel_replay"/>
+      <remap from="target_state" to="/target/target_driver/state"/>
+    </node>
+  </group>
+  <group if="$(arg rviz)">
+    <node pkg="vision_tracking" type="ground_truth_path" name="ground_truth_path" ns="target"/>
+    <node pkg="vision_tracking" type="ground_truth_path" name="ground_truth_path" ns="tracker"/>
+    <node pkg="rviz" type="rviz" name="rviz" args="-d $(find vision_tracking)/rviz/tracking.rviz"/>
+  </group>
+  <node pkg="vision_tracking" type="evaluator" name="evaluator" output="screen" required="true">
+    <param name="mode" value="$(arg mode)"/>
+    <param name="path" value="$(arg path)"/>
+    <param name="transform" value="$(arg transform)"/>
+    <param name="output_dir" value="$(arg output_dir)"/>
+    <param name="max_duration" value="$(arg max_duration)"/>
+    <!-- the bag ends about 1 s after the target's done (the recorder stopped with the live
+         evaluator): the replay's clock stops there -->
+    <param name="settle" value="0.5"/>
+  </node>
+</launch>

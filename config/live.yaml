@@ -31,7 +31,7 @@ trajectory_follower:
   search_altitude: 2.7 # m: without the target for search_after s, climb here to see more
   search_after: 1.0   # s
   live_max_accel: 2.5 # m/s^2, rate limit of the reference velocity (14 deg of tilt: the
-                      # figure8 at 0.8 m/s asks 2 m/s^2; 1.5 lagged it by 0.14 m rms)
+                      # figure8 at 0.8 m/s asks 2 m/s^2; with 1.5 it tracked at 0.138 m, 0.090 with 2.5)
   kz: 1.0
   kyaw: 1.0
   live_kp: 3.0        # 1/s on the position error

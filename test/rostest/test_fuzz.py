@@ -15,7 +15,8 @@ one from the truth); NaNs and bad quaternions go to the real frames (tf2 refuses
 Asserted: no node died or restarted (each still registered, with the same pid); no message
 that a node published during the run holds a non-finite float (every float of every message
 on every topic a node publishes, messages from this node left out by their callerid; the
-+-inf of a LaserScan's or Range's range is REP-117's "no return", not an error);
++-inf of a LaserScan's or Range's range is REP-117's "no return", not an error, and so is
++-inf as a dynamic_reconfigure parameter's bound in its description: no bound);
 every slam_out_pose is within ~max_slam_error m (xy and z) of the ground truth at its stamp;
 the run's tracking_rmse_m is within ~max_rmse_increase m of the clean run's (the metrics of
 demo_live_rectangle.test, the same scenario: ~clean_metrics).
@@ -100,6 +101,10 @@ def has_floats(cls, seen=None):
 
 #: fields where an infinity is a value, not an error: REP-117's "no return within range"
 INF_ALLOWED = {('sensor_msgs/LaserScan', 'ranges'), ('sensor_msgs/Range', 'range')}
+#: whole sub-messages where it is: dynamic_reconfigure's "no bound" in a parameter's range
+#: (its generator writes inf; the current values, parameter_updates, must be finite)
+INF_ALLOWED_BELOW = {('dynamic_reconfigure/ConfigDescription', 'max'),
+                     ('dynamic_reconfigure/ConfigDescription', 'min')}
 
 
 def non_finite(msg):
@@ -115,6 +120,8 @@ def non_finite(msg):
             if not all(ok(x) for x in vals):
                 bad.append(name)
         elif '/' in base and base not in ('time', 'duration'):
+            if (msg._type, name) in INF_ALLOWED_BELOW:
+                continue
             for item in (v if typ.endswith(']') else [v]):
                 if hasattr(item, '__slots__'):
                     bad += ['%s.%s' % (name, b) for b in non_finite(item)]

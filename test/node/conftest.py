@@ -98,3 +98,22 @@ def ros_node(master):
     import rospy
     rospy.init_node('vision_tracking_node_tests', anonymous=True, disable_signals=True)
     return rospy
+
+
+def feed_follower(pose_pub, target_pub, target_x, poses=True):
+    """Publish, stamped now in map, a tracker pose at the origin 2.5 m up (unless not
+    ``poses``) and a target position ``target_x`` m ahead at 0.3 m; returns False (for
+    wait_for conditions: ``feed() or condition``)."""
+    import rospy
+    from geometry_msgs.msg import PointStamped, PoseStamped
+    now = rospy.Time.now()
+    if poses:
+        p = PoseStamped()
+        p.header.stamp, p.header.frame_id = now, 'map'
+        p.pose.position.z, p.pose.orientation.w = 2.5, 1.0
+        pose_pub.publish(p)
+    t = PointStamped()
+    t.header.stamp, t.header.frame_id = now, 'map'
+    t.point.x, t.point.z = target_x, 0.3
+    target_pub.publish(t)
+    return False

@@ -3,7 +3,7 @@ says so and counts a dropped pose, and its services stop, start and reset it
 (std_srvs/Trigger). Wall clock here (no /clock)."""
 import pytest
 
-from conftest import node_process, wait_for
+from conftest import feed_follower, node_process, wait_for
 
 
 @pytest.fixture
@@ -33,17 +33,7 @@ def test_watchdog_and_services(follower):
     target = rospy.Publisher('/fw_test/target_position', PointStamped, queue_size=10)
 
     def feed(poses=True):
-        now = rospy.Time.now()
-        if poses:
-            p = PoseStamped()
-            p.header.stamp, p.header.frame_id = now, 'map'
-            p.pose.position.z, p.pose.orientation.w = 2.5, 1.0
-            pose.publish(p)
-        t = PointStamped()
-        t.header.stamp, t.header.frame_id = now, 'map'
-        t.point.x, t.point.z = 1.0, 0.3
-        target.publish(t)
-        return False
+        return feed_follower(pose, target, 1.0, poses)
     assert wait_for(lambda: pose.get_num_connections() and target.get_num_connections() and
                     all(s.get_num_connections() for s in subs), 30)
     # a target 1 m ahead: the follower flies toward it

@@ -5,7 +5,7 @@ refuses it, leaves the old one; the detector's level and area window can be set 
 clock here)."""
 import pytest
 
-from conftest import node_process, wait_for
+from conftest import feed_follower, node_process, wait_for
 
 
 @pytest.fixture
@@ -27,16 +27,7 @@ def test_a_live_gain_changed_by_dynamic_reconfigure_is_used(follower):
     target = rospy.Publisher('/rc_test/target_position', PointStamped, queue_size=10)
 
     def feed():
-        now = rospy.Time.now()
-        p = PoseStamped()
-        p.header.stamp, p.header.frame_id = now, 'map'
-        p.pose.position.z, p.pose.orientation.w = 2.5, 1.0
-        pose.publish(p)
-        t = PointStamped()
-        t.header.stamp, t.header.frame_id = now, 'map'
-        t.point.x, t.point.z = 0.2, 0.3          # 0.2 m ahead, still
-        target.publish(t)
-        return False
+        return feed_follower(pose, target, 0.2)          # 0.2 m ahead, still
     assert wait_for(lambda: pose.get_num_connections() and target.get_num_connections() and
                     sub.get_num_connections(), 30)
     # kp 3 on 0.2 m: 0.6 m/s

@@ -79,7 +79,11 @@ def _colour_pixels(rgb, colour, tol=60):
     return d < tol
 
 
-def test_view_bag_shows_red_and_green_trajectories(bag, tmp_path):
+def _watch_rviz(launch_args, count, enough, timeout):
+    """Run ``roslaunch vision_tracking`` ``launch_args`` (it opens rviz) under its own Xvfb
+    and grab the screen every 3 s until ``enough(count(rgb))`` or ``timeout`` s: the best
+    (score, counts, rgb) by ``enough``'s score, or None when rviz never came up.
+    ``enough(counts)`` -> (score, done)."""
     # Xvfb comes with `make build` (tools/setup.sh): a missing one fails, not skips
     assert shutil.which('Xvfb'), 'Xvfb is missing: run make build'
     sys.path.insert(0, os.path.join(ROOT, 'tools'))
@@ -87,27 +91,22 @@ def test_view_bag_shows_red_and_green_trajectories(bag, tmp_path):
     xvfb, disp = _xvfb()
     port = free_port()
     env = dict(os.environ, DISPLAY=disp, ROS_MASTER_URI='http://127.0.0.1:%d' % port)
-    view = None
+    view, best = None, None
     try:
-        view = subprocess.Popen(['roslaunch', '-p', str(port), 'vision_tracking',
-                                 'view_bag.launch', 'bag:=%s' % bag, 'rate:=3'], env=env,
-                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-        best = None
-        deadline = time.time() + 90
+        view = subprocess.Popen(['roslaunch', '-p', str(port), 'vision_tracking'] + launch_args,
+                                env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                                text=True)
+        deadline = time.time() + timeout
         while time.time() < deadline and view.poll() is None:
             time.sleep(3)
             rgb = grab(disp)
-            red = _colour_pixels(rgb, (230, 0, 0)).sum()
-            green = _colour_pixels(rgb, (0, 200, 0)).sum()
-            if best is None or min(red, green) > min(best[0], best[1]):
-                best = (red, green, rgb)
-            if red > 2000 and green > 2000:
+            got = count(rgb)
+            score, done = enough(got)
+            if best is None or score > best[0]:
+                best = (score, got, rgb)
+            if done:
                 break
-        assert best is not None, 'rviz did not come up'
-        import cv2
-        cv2.imwrite(str(tmp_path / 'view_bag.png'), cv2.cvtColor(best[2], cv2.COLOR_RGB2BGR))
-        assert best[0] > 2000 and best[1] > 2000, \
-            'red %d, green %d pixels (screenshot %s)' % (best[0], best[1], tmp_path)
+        return best
     finally:
         if view is not None and view.poll() is None:
             view.terminate()
@@ -117,6 +116,24 @@ def test_view_bag_shows_red_and_green_trajectories(bag, tmp_path):
                 view.kill()
         xvfb.terminate()
         xvfb.wait(10)
+
+
+def _save(rgb, path):
+    import cv2
+    cv2.imwrite(str(path), cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR))
+
+
+def test_view_bag_shows_red_and_green_trajectories(bag, tmp_path):
+    best = _watch_rviz(
+        ['view_bag.launch', 'bag:=%s' % bag, 'rate:=3'],
+        lambda rgb: (_colour_pixels(rgb, (230, 0, 0)).sum(),
+                     _colour_pixels(rgb, (0, 200, 0)).sum()),
+        lambda rg: (min(rg), rg[0] > 2000 and rg[1] > 2000), 90)
+    assert best is not None, 'rviz did not come up'
+    _save(best[2], tmp_path / 'view_bag.png')
+    red, green = best[1]
+    assert red > 2000 and green > 2000, \
+        'red %d, green %d pixels (screenshot %s)' % (red, green, tmp_path)
 
 
 def _hue_pixels(rgb, hue, tol=6, min_sat=150, min_val=80):
@@ -138,40 +155,15 @@ def test_a_replay_in_rviz_shows_the_estimates_the_target_marker_and_the_map(bag,
     """replay.launch rviz:=true under Xvfb, with the live runs' rviz config: a screenshot
     finds the estimated trajectory, the target estimate's marker and the scan matcher's
     map (each by its colour, at least 300 px)."""
-    assert shutil.which('Xvfb'), 'Xvfb is missing: run make build'
-    sys.path.insert(0, os.path.join(ROOT, 'tools'))
-    from screenshot import grab
-    xvfb, disp = _xvfb()
-    port = free_port()
-    env = dict(os.environ, DISPLAY=disp, ROS_MASTER_URI='http://127.0.0.1:%d' % port)
-    view = None
-    try:
-        view = subprocess.Popen(['roslaunch', '-p', str(port), 'vision_tracking',
-                                 'replay.launch', 'bag:=%s' % bag, 'rviz:=true', 'path:=circle',
-                                 'output_dir:=%s' % (tmp_path / 'replay')], env=env,
-                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-        best, best_rgb = None, None
-        deadline = time.time() + 120
-        while time.time() < deadline and view.poll() is None:
-            time.sleep(3)
-            rgb = grab(disp)
-            got = {k: int(_hue_pixels(rgb, hue).sum()) for k, (hue, _) in REPLAY_SHOWS.items()}
-            score = min(got[k] / float(n) for k, (_, n) in REPLAY_SHOWS.items())
-            if best is None or score > best[0]:
-                best, best_rgb = (score, got), rgb
-            if score >= 1.0:
-                break
-        assert best is not None, 'rviz did not come up'
-        import cv2
-        cv2.imwrite(str(tmp_path / 'replay_rviz.png'), cv2.cvtColor(best_rgb, cv2.COLOR_RGB2BGR))
-        for k, (_, n) in REPLAY_SHOWS.items():
-            assert best[1][k] >= n, '%s: %d px (screenshot %s)' % (k, best[1][k], tmp_path)
-    finally:
-        if view is not None and view.poll() is None:
-            view.terminate()
-            try:
-                view.wait(20)
-            except subprocess.TimeoutExpired:
-                view.kill()
-        xvfb.terminate()
-        xvfb.wait(10)
+    def score(got):
+        s = min(got[k] / float(n) for k, (_, n) in REPLAY_SHOWS.items())
+        return s, s >= 1.0
+    best = _watch_rviz(
+        ['replay.launch', 'bag:=%s' % bag, 'rviz:=true', 'path:=circle',
+         'output_dir:=%s' % (tmp_path / 'replay')],
+        lambda rgb: {k: int(_hue_pixels(rgb, hue).sum()) for k, (hue, _) in REPLAY_SHOWS.items()},
+        score, 120)
+    assert best is not None, 'rviz did not come up'
+    _save(best[2], tmp_path / 'replay_rviz.png')
+    for k, (_, n) in REPLAY_SHOWS.items():
+        assert best[1][k] >= n, '%s: %d px (screenshot %s)' % (k, best[1][k], tmp_path)

@@ -25,13 +25,6 @@ _TYPES = {'float': 'double', 'int': 'int', 'bool': 'bool', 'str': 'str'}
 _INT_MIN, _INT_MAX = -2 ** 31, 2 ** 31 - 1
 
 
-def _param(schema, name):
-    for p in schema:
-        if p.name == name:
-            return p
-    raise KeyError('%s is not a param of %s' % (name, schema.name))
-
-
 def _bounds(p, kind):
     if kind == 'double':
         return (float(p.lo) if p.lo is not None else -math.inf,
@@ -54,7 +47,7 @@ def config_type(schema, names, values):
     ``names`` of ``schema``, their defaults ``values`` (dict, the node's start values)."""
     params = []
     for n in names:
-        p = _param(schema, n)
+        p = schema.by_name[n]
         kind = _TYPES[p.kind]
         lo, hi = _bounds(p, kind)
         edit = ''
@@ -94,7 +87,7 @@ class Reconfigure(object):
         changes = {}
         try:
             for n in self.names:
-                v = _param(self.schema, n).check(config[n])
+                v = self.schema.by_name[n].check(config[n])
                 if v != self.current[n]:
                     changes[n] = v
             if changes:

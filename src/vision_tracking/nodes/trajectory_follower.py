@@ -74,8 +74,8 @@ class FollowerNode(object):
         self.reference_pub = rospy.Publisher('~reference', Vector3Stamped, queue_size=10)
         self.target_pub = rospy.Publisher('~target', PoseWithCovarianceStamped, queue_size=10)
         self.marker_pub = rospy.Publisher('~state_marker', Marker, queue_size=2, latch=True)
-        self.base_frame = rospy.get_namespace().strip('/') + '/base_link' \
-            if rospy.get_namespace().strip('/') else 'base_link'
+        ns = rospy.get_namespace().strip('/')
+        self.base_frame = '%s/base_link' % ns if ns else 'base_link'
         self.target_z = 0.0              # m: the latest target position's height
         self.ctl = TrackerController(p.section(''), on_state=self.on_state,
                                      on_waypoints=self.on_waypoints,

@@ -45,7 +45,7 @@ def bench_sim(seconds, renderer):
         buf.seek(0)
         msg.serialize(buf)
 
-    out = Publishers(cfg, publish, 'none', lambda tf: publish('/tf', tf))
+    out = Publishers(cfg, publish, lambda tf: publish('/tf', tf))
     from rosgraph_msgs.msg import Clock
     import genpy
     clock = Clock()
@@ -257,7 +257,7 @@ def record_flight():
     try:
         rec = fly_tracker(sim, tracker_square(), final_yaw_turn=math.pi / 2)
         lid, mount = sim.cfg.lidar, sim.cfg.lidar_mount
-        spawn = sim.cfg.roles['tracker']['spawn']
+        spawn = sim.cfg.vehicles['tracker']['spawn']
         return rec, lid, mount, spawn
     finally:
         sim.close()

@@ -48,3 +48,4 @@ trajectory_follower:
   live_velocity_gain: 0.0  # inner loop on the tracker's own velocity from its poses (0: off)
   live_pose_filter: 0.3    # smoothing of that velocity, per pose
   live_approach_accel: 0.6 # m/s^2: closing speed <= sqrt(2 a |e|), no overshoot
+  live_offset: [0.0, 0.0]  # m, where it holds relative to the target (a formation: two_trackers.launch)

@@ -8,17 +8,19 @@ clock_rate: 50.0          # Hz of /clock (each message is a write to every node)
 wait_for: []               # topics ('topic' or 'topic:n') whose nodes must be up before the clock starts
                            # (n live connections for the sim's own topics, /tf_static included)
 wait_timeout: 60.0         # s of wall time to wait for them at most
-tracker_tf: none           # none | ground_truth (publish world -> tracker/base_link and world -> map)
 # world_file: defaults to $(find vision_tracking)/config/worlds/indoor.yaml
 
 tracker:
   ns: tracker
   # spawn: x, y, z (m), yaw (rad); default the paper's start (launch arg tracker_x ...)
   sensors: [camera, lidar, baro, sonar, imu]
+  ground_truth_tf: false   # world -> tracker/base_link comes from its localization
 target:
   ns: target
   # spawn: default [-3.4, -1.0, 0.3, 0.0] (launch args target_x ...)
   sensors: []
+  ground_truth_tf: true    # world -> target/base_link from ground truth
+vehicles: []               # more: [{ns: tracker2, spawn: [x, y, z, yaw], sensors: [...], ground_truth_tf: false}]
 
 camera:                    # downward camera, <ns>/downward_cam_optical_frame
   rate: 20.0               # Hz

@@ -7,6 +7,7 @@
   <arg name="initial_position" default="[-2.3744, -0.6065, 2.68734]"
        doc="the tracker's initial position (m, map) for Eq. (1)"/>
   <arg name="selection" default="" doc="the detector's ~selection ('': the config's)"/>
+  <arg name="map_frame" default="map" doc="the frame of target_position (the tracker's map frame)"/>
   <arg name="respawn" default="true" doc="restart the detector and the localizer if they die"/>
   <arg name="respawn_delay" default="2.0" doc="s (wall) before a restart"/>
   <arg name="use_sim_time" default="true"/>
@@ -21,6 +22,7 @@
     <node pkg="vision_tracking" type="target_localizer" name="target_localizer" output="screen"
           respawn="$(arg respawn)" respawn_delay="$(arg respawn_delay)">
       <param name="transform" value="$(arg transform)"/>
+      <param name="map_frame" value="$(arg map_frame)"/>
       <rosparam param="initial_position" subst_value="true">$(arg initial_position)</rosparam>
     </node>
   </group>

@@ -6,7 +6,7 @@
   <arg name="max_rtf" default="0" doc="cap on the real-time factor, 0 = as fast as possible"/>
   <arg name="duration" default="0" doc="sim seconds after which the simulator exits (0 = never)"/>
   <arg name="renderer" default="raster" doc="raster | tiny | egl"/>
-  <arg name="tracker_tf" default="none" doc="none | ground_truth: publish world -> tracker/base_link from ground truth"/>
+  <arg name="tracker_tf" default="none" doc="none | ground_truth: publish world -> tracker/base_link from ground truth, and world -> map (identity)"/>
   <arg name="world_file" default="$(find vision_tracking)/config/worlds/indoor.yaml"/>
   <arg name="config" default="$(find vision_tracking)/config/sim.yaml"/>
   <arg name="tracker_ns" default="tracker"/>
@@ -21,6 +21,7 @@
   <arg name="target_yaw" default="0.0"/>
   <arg name="target_sensors" default="[]" doc="YAML list, e.g. [imu]"/>
   <arg name="tracker_sensors" default="[camera, lidar, baro, sonar, imu]"/>
+  <arg name="vehicles" default="[]" doc="YAML list of more vehicles, each {ns: NAME, spawn: [x, y, z, yaw], sensors: [...], ground_truth_tf: false}"/>
   <arg name="camera_rate" default="20.0"/>
   <arg name="camera_encoding" default="rgb8" doc="rgb8 | mono8"/>
   <arg name="lidar_rate" default="40.0"/>
@@ -46,7 +47,7 @@
     <param name="max_rtf" value="$(arg max_rtf)"/>
     <param name="duration" value="$(arg duration)"/>
     <param name="renderer" value="$(arg renderer)"/>
-    <param name="tracker_tf" value="$(arg tracker_tf)"/>
+    <param name="tracker/ground_truth_tf" value="$(eval arg('tracker_tf') == 'ground_truth')"/>
     <param name="world_file" value="$(arg world_file)"/>
     <param name="tracker/ns" value="$(arg tracker_ns)"/>
     <param name="target/ns" value="$(arg target_ns)"/>
@@ -54,6 +55,7 @@
     <rosparam param="target/spawn" subst_value="true">[$(arg target_x), $(arg target_y), $(arg target_z), $(arg target_yaw)]</rosparam>
     <rosparam param="tracker/sensors" subst_value="true">$(arg tracker_sensors)</rosparam>
     <rosparam param="target/sensors" subst_value="true">$(arg target_sensors)</rosparam>
+    <rosparam param="vehicles" subst_value="true">$(arg vehicles)</rosparam>
     <param name="camera/rate" value="$(arg camera_rate)"/>
     <param name="camera/encoding" value="$(arg camera_encoding)"/>
     <param name="camera/noise_std" value="$(arg camera_noise)"/>
@@ -67,4 +69,7 @@
     <param name="ground_truth/rate" value="$(arg ground_truth_rate)"/>
     <rosparam param="wait_for" subst_value="true">$(arg wait_for)</rosparam>
   </node>
+  <!-- no localization runs then: map = world -->
+  <node if="$(eval arg('tracker_tf') == 'ground_truth')" pkg="tf2_ros"
+        type="static_transform_publisher" name="world_to_map" args="0 0 0 0 0 0 world map"/>
 </launch>

@@ -34,7 +34,8 @@ check() {   # check NAME CMD...: one test that passes when CMD exits 0
 echo "== lint and launch files"
 check "catkin_lint -W2" tools/lint.sh
 for f in launch/*.launch; do
-  args=(); case "$(basename "$f")" in view_bag.launch|replay.launch) args=(bag:=run.bag) ;; esac
+  args=(); case "$(basename "$f")" in view_bag.launch|replay.launch) args=(bag:=run.bag) ;;
+    tracker.launch) args=(ns:=tracker1 x:=0 y:=0 z:=2 output_dir:=/tmp/tracker1) ;; esac
   check "roslaunch-check $f" ./env.sh python /usr/share/roslaunch/scripts/roslaunch-check \
     -o "$log/check_$(basename "$f").xml" "$f" "${args[@]}"
 done

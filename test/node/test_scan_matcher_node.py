@@ -142,3 +142,65 @@ def test_a_scan_waits_for_the_imu_and_is_levelled_at_its_own_stamp(imu_matcher):
     assert wait_for(at_10, 10)
     assert len(at_10()) == 1
     assert at_10()[0][1] == pytest.approx(0.01, abs=1e-4)  # halfway: interpolated
+
+
+@pytest.fixture
+def odom_matcher(master, ros_node):
+    yield from node_process(master, 'scan_matcher', '__ns:=/sm_odom',
+                            '_initial_pose:=[0, 0, 1, 0]', '_map_frame:=sm_odom/map',
+                            '_odom_frame:=sm_odom/odom', *OPEN_GATE)
+
+
+def test_with_an_odom_frame_it_publishes_map_to_odom_and_the_chain_is_the_pose(odom_matcher):
+    """REP-105: map -> odom (the scan matcher) and odom -> base_link (an odometry) compose
+    to the scan matcher's pose; map -> base_link itself is published by no one."""
+    import rospy
+    import tf2_ros
+    from geometry_msgs.msg import PoseStamped
+    from sensor_msgs.msg import LaserScan
+    from tf2_msgs.msg import TFMessage
+    from vision_tracking import conversions as conv
+    from vision_tracking.geometry import rpy_to_quat
+    br = tf2_ros.StaticTransformBroadcaster()
+    br.sendTransform([
+        conv.transform_msg('sm_odom/base_link', 'sm_odom/laser0_frame', rospy.Time(0),
+                           [0, 0, 0], [0, 0, 0, 1]),
+        # the odometry's drift: 0.3 m, 0.2 m and 0.1 rad off
+        conv.transform_msg('sm_odom/odom', 'sm_odom/base_link', rospy.Time(0),
+                           [0.3, -0.2, 1.0], rpy_to_quat(0, 0, 0.1))])
+    buf = tf2_ros.Buffer()
+    tf2_ros.TransformListener(buf)
+    children = {}
+    tf_sub = rospy.Subscriber('/tf', TFMessage, lambda m: [children.setdefault(
+        t.child_frame_id, t.header.frame_id) for t in m.transforms], queue_size=100)
+    poses = {}
+    sub = rospy.Subscriber('/sm_odom/slam_out_pose', PoseStamped, lambda m: poses.update(
+        {round(m.header.stamp.to_sec(), 6): m.pose}), queue_size=100)
+    pub = rospy.Publisher('/sm_odom/scan', LaserScan, queue_size=100)
+    assert wait_for(lambda: pub.get_num_connections() > 0 and sub.get_num_connections() > 0
+                    and tf_sub.get_num_connections() > 0, 30)
+
+    def scan(x, stamp):
+        m = _scan(cast((x, 0, 0), room()), stamp)
+        m.header.frame_id = 'sm_odom/laser0_frame'
+        pub.publish(m)
+    t = 200.0
+    assert wait_for(lambda: poses or scan(0.0, t), 15, 0.3)
+    for k in range(1, 6):
+        scan(0.02 * k, t + 0.025 * k)
+        assert wait_for(lambda: round(t + 0.025 * k, 6) in poses, 10)
+    stamp = round(t + 0.125, 6)
+    got = wait_for(lambda: buf.can_transform('sm_odom/map', 'sm_odom/base_link',
+                                             rospy.Time.from_sec(stamp)), 10)
+    assert got, 'no map -> base_link through odom'
+    tr = buf.lookup_transform('sm_odom/map', 'sm_odom/base_link', rospy.Time.from_sec(stamp))
+    p = poses[stamp]
+    assert abs(tr.transform.translation.x - p.position.x) < 1e-6
+    assert abs(tr.transform.translation.y - p.position.y) < 1e-6
+    assert abs(tr.transform.translation.z - p.position.z) < 1e-6
+    assert abs(p.position.x - 0.1) < 0.005
+    q = tr.transform.rotation
+    assert abs(abs(q.w * p.orientation.w + q.x * p.orientation.x + q.y * p.orientation.y +
+                   q.z * p.orientation.z) - 1.0) < 1e-6
+    assert children.get('sm_odom/odom') == 'sm_odom/map'
+    assert 'sm_odom/base_link' not in children      # only through odom

@@ -6,11 +6,11 @@ import rospy
 from std_msgs.msg import String
 
 
-def wait_for_metrics(timeout):
+def wait_for_metrics(timeout, topic='/evaluator/metrics'):
     """The evaluator's metrics (dict) once the run is evaluated, or None after ``timeout``
     s of wall time."""
     got = []
-    sub = rospy.Subscriber('/evaluator/metrics', String, lambda m: got.append(m.data),
+    sub = rospy.Subscriber(topic, String, lambda m: got.append(m.data),
                            queue_size=1)
     deadline = time.time() + timeout
     while not got and time.time() < deadline and not rospy.is_shutdown():

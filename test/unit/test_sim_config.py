@@ -19,6 +19,16 @@ from vision_tracking.sim.world import parse_world
     ({'quadrotor': {'mass': -1}}, '~quadrotor/mass'),
     ({'quadrotor': {'weight': 1}}, '~quadrotor/weight'),
     ({'cameras': {}}, '~cameras'),
+    ({'vehicles': [{'ns': 'uav3'}]}, '~vehicles[0]/spawn'),
+    ({'vehicles': [{'ns': 'uav3', 'spawn': [0, 0, 1, 0], 'sensors': ['sonar', 'gps']}]},
+     "~vehicles[0]/sensors: unknown sensor 'gps'"),
+    ({'vehicles': [{'ns': 'tracker', 'spawn': [0, 0, 1, 0]}]}, '~vehicles[0]/ns'),
+    ({'vehicles': [{'ns': 'uav3', 'spawn': [0, 0, 1]}]}, '~vehicles[0]/spawn'),
+    ({'vehicles': [{'ns': 'uav3', 'spawn': [0, 0, 1, 0], 'colour': 'red'}]},
+     '~vehicles[0]/colour'),
+    ({'vehicles': ['uav3']}, '~vehicles[0]'),
+    ({'vehicles': [{'ns': 'u%d' % i, 'spawn': [i, 0, 1, 0]} for i in range(13)]},
+     '~vehicles'),
 ])
 def test_bad_parameter_is_named(params, name):
     with pytest.raises(ConfigError) as e:
@@ -36,7 +46,7 @@ def test_bad_world_data_is_named():
 
 def test_defaults_are_the_papers_initial_condition():
     c = SimConfig({})
-    assert c.roles['tracker']['spawn'][:3] == (-2.3744, -0.6065, 2.68734)
+    assert c.vehicles['tracker']['spawn'][:3] == (-2.3744, -0.6065, 2.68734)
     assert c.camera.width == 640 and c.camera.height == 480
     assert c.camera.fx == pytest.approx(268.5, abs=0.1)
     assert c.lidar.beams == 1081

@@ -27,6 +27,8 @@ SCHEMA = P.Schema('live', pid.gains(1.2, 0.0, 0.05, 1.5, 'the reference velocity
     P.nonneg('max_accel', 1.5, 'rate limit of the reference velocity (0: off)', 'm/s²'),
     P.nonneg('vehicle_lag', 0.0, "the vehicle's velocity time constant (hector: 1/kp of its "
              'velocity loop), fed forward: u += lag dv_ref/dt', 's'),
+    P.vector('offset', [0.0, 0.0], 2, 'hold this far from the target (x, y in map): a '
+             'formation of several trackers (0, 0: above it)', 'm'),
 ] + target_filter.SCHEMA.prefixed('target_'))
 
 
@@ -37,7 +39,7 @@ class LiveController(object):
     The target's position and velocity v_t come from a :class:`TargetFilter` of its
     estimates (params ``target_*``).
     Reference: v_ref = ff v_t + PID(e), e = the filter's prediction at t (plus ``lead`` s
-    along v_t) - tracker (m, map); the PID part limited to sqrt(2 ``approach_accel`` |e|)
+    along v_t, plus ``offset``) - tracker (m, map); the PID part limited to sqrt(2 ``approach_accel`` |e|)
     so that the tracker brakes in time and does not overshoot a target it approaches
     (0: no limit); |v_ref| <= ``max_speed``, and v_ref changes by at most ``max_accel``
     (m/s^2, 0: off) per s, which bounds the tilt.
@@ -117,7 +119,7 @@ class LiveController(object):
         p = self.p
         # where the target is now (the filter's state moved on to t), and ``lead`` s ahead
         xy, vt = self.filter.predict(t)
-        self.setpoint = xy + vt * p.lead
+        self.setpoint = xy + vt * p.lead + np.asarray(p.offset, dtype=float)
         e = self.setpoint - np.asarray(pos, dtype=float)[:2]
         c = np.array([self.pid[0].update(e[0], dt), self.pid[1].update(e[1], dt)])
         if p.approach_accel > 0:

@@ -38,6 +38,9 @@ SCHEMA = P.Schema('evaluation', [
           'm'),
     P.num('success_tracked_fraction', 0.8, 'live: success needs tracked_fraction at least '
           'this', '-', 0.0, 1.0),
+    P.vector('follow_offset', [0.0, 0.0], 2, 'live: where the tracker should be relative to '
+             'the target (x, y in map; a formation of several trackers), the goal of every '
+             'tracking metric', 'm'),
 ])
 
 EMPTY = np.zeros((0, 4))
@@ -300,15 +303,25 @@ def _paper(s, p, run0, run1, tgt_run):
     return m
 
 
+def shifted(traj, offset):
+    """``traj`` (N, 4) moved by ``offset`` (dx, dy) m."""
+    traj = np.array(traj, dtype=float)
+    if len(traj) and any(offset):
+        traj[:, 1:3] += np.asarray(offset, dtype=float)
+    return traj
+
+
 def _live(s, p, run0, run1, tgt_run):
     m = {}
-    tpos = s.target_estimates
+    # the tracker's goal: above the target, or at its formation offset from it
+    goal, tgt_run = shifted(s.target, p.follow_offset), shifted(tgt_run, p.follow_offset)
+    tpos = shifted(s.target_estimates, p.follow_offset)
     t_det = float(tpos[0, 0]) if len(tpos) else float('nan')
     # acquisition: after the first detection, the first time the tracker is within
     # acquire_radius of the target
     t_acq = float('nan')
     if len(tpos):
-        t, d = distances(s.tracker, s.target, t_det, run1)
+        t, d = distances(s.tracker, goal, t_det, run1)
         close = np.nonzero(d < p.acquire_radius)[0]
         if len(close):
             t_acq = float(t[close[0]])
@@ -334,13 +347,13 @@ def _live(s, p, run0, run1, tgt_run):
         t_from = max(run0, t_acq)
     else:
         t_from = run0 + p.max_acquisition_delay
-    m['tracking_rmse_m'] = tracking_rmse(s.tracker, s.target, t_from, run1) \
-        if len(s.target) else float('nan')
-    if not math.isfinite(m['tracking_rmse_m']) and len(s.target):
-        m['tracking_rmse_m'] = tracking_rmse(s.tracker, s.target, run0, run1)
-    m['approach_rmse_m'] = tracking_rmse(s.tracker, s.target, t_det, t_acq) \
+    m['tracking_rmse_m'] = tracking_rmse(s.tracker, goal, t_from, run1) \
+        if len(goal) else float('nan')
+    if not math.isfinite(m['tracking_rmse_m']) and len(goal):
+        m['tracking_rmse_m'] = tracking_rmse(s.tracker, goal, run0, run1)
+    m['approach_rmse_m'] = tracking_rmse(s.tracker, goal, t_det, t_acq) \
         if acquired else float('nan')
-    _, d_run = distances(s.tracker, s.target, run0, run1)
+    _, d_run = distances(s.tracker, goal, run0, run1)
     m['tracked_fraction'] = float(np.mean(d_run < p.acquire_radius)) if len(d_run) else 0.0
     trk = window(s.tracker, t_from, run1)
     a, b, sym, cov = path_errors(trk[:, 1:3], tgt_run[:, 1:3], radius=p.acquire_radius)

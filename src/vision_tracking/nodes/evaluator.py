@@ -15,6 +15,9 @@ While the run goes, for live plots (rqt_plot, PlotJuggler): ~tracking_error
 (std_msgs/Float64, m: the tracker's xy distance to the target, at ~error_rate Hz) and
 ~target_estimate_error (std_msgs/Float64, m: each target_position's xy distance to the
 target).
+Several trackers (one evaluator each, ~tracker_ns and ~output_dir apart): ~end_with lists
+the other evaluators' metrics topics; this one ends the launch (the required one) only once
+they have all been published (or ~end_timeout s of wall time after its own).
 Gates: a sample that is not finite, farther than ~max_abs_position from the origin, stamped
 in the past or future (~max_stamp_age, ~max_stamp_lead) or not after the last of its series
 is dropped, logged (throttled) and counted, as are waypoints that are not finite and a
@@ -53,6 +56,9 @@ SCHEMA = P.Schema('evaluator', [
           'true: dropped', 'm'),
     P.nonneg('error_rate', 20.0, 'rate of ~tracking_error, the live distance to the target '
              '(0: not published)', 'Hz'),
+    P.items('end_with', [], "other evaluators' ~metrics topics to wait for before shutting "
+            'down (several trackers: the required evaluator waits for the others)'),
+    P.pos('end_timeout', 120.0, 'wall time to wait for them at most', 's'),
 ] + ev.SCHEMA.prefixed('') + HEALTH + STAMPS)
 
 
@@ -100,6 +106,9 @@ class Evaluator(object):
         self.error_pub = rospy.Publisher('~tracking_error', Float64, queue_size=10)
         self.est_error_pub = rospy.Publisher('~target_estimate_error', Float64, queue_size=10)
         self.error_t = None              # sim time of the last ~tracking_error
+        self.others = {t: False for t in p.end_with}
+        self.others_subs = [rospy.Subscriber(t, String, lambda m, t=t: self.others.update(
+            {t: True}), queue_size=1) for t in p.end_with]
         self.timer = rospy.Timer(rospy.Duration(0.2), quiet_at_shutdown(self.tick))
 
     @property
@@ -207,7 +216,18 @@ class Evaluator(object):
             finally:
                 # give latched ~metrics a moment to reach its subscribers (tests)
                 rospy.rostime.wallsleep(1.0)
+                self.wait_for_others()
                 rospy.signal_shutdown('run evaluated')
+
+    def wait_for_others(self):
+        """Until every ~end_with topic has had its metrics (wall time: the clock may stop)."""
+        t_end = time.time() + self.p.end_timeout
+        while not all(self.others.values()) and time.time() < t_end \
+                and not rospy.is_shutdown():
+            rospy.rostime.wallsleep(0.1)
+        missing = [t for t, done in self.others.items() if not done]
+        if missing:
+            rospy.logwarn('evaluator: ending without the metrics of %s' % ', '.join(missing))
 
     def finish(self, now, timed_out):
         with self.lock:

@@ -7,7 +7,10 @@ Subscribes: scan (sensor_msgs/LaserScan), raw_imu (sensor_msgs/Imu: roll and pit
             A scan is matched once the IMU has reached its stamp (roll and pitch are
             interpolated at the stamp), or when ~sync_depth - 1 more scans have come.
 Publishes:  tf ~map_frame -> ~base_frame (x, y, yaw from the scan matcher, z from the
-            altitude filter, roll and pitch from the IMU), at the scan's stamp
+            altitude filter, roll and pitch from the IMU), at the scan's stamp; with an
+            ~odom_frame, tf ~map_frame -> ~odom_frame instead (REP-105, hector_mapping's
+            pub_map_odom_transform): the pose times the inverse of ~odom_frame ->
+            ~base_frame, which another node (an odometry) publishes
             slam_out_pose (geometry_msgs/PoseStamped)
             poseupdate (geometry_msgs/PoseWithCovarianceStamped; a real covariance)
             trajectory (nav_msgs/Path), every ~trajectory_every scans: the poses
@@ -43,6 +46,7 @@ from std_msgs.msg import Bool, String
 
 from vision_tracking import conversions as conv
 from vision_tracking import params as P
+from vision_tracking.config import ConfigError
 from vision_tracking.estimation import localizer
 from vision_tracking.estimation.localizer import Localizer
 from vision_tracking.evaluation.trail import Trail
@@ -54,6 +58,8 @@ from vision_tracking.nodes.common import (HEALTH, STAMPS, Health, Warnings, node
 SCHEMA = P.Schema('scan_matcher', [
     P.text('map_frame', 'map', 'the frame of the poses (REP-105)'),
     P.text('base_frame', '', "the tracker's base frame ('': <ns>/base_link)"),
+    P.text('odom_frame', '', "REP-105's odom frame: publish map -> odom from the pose and the "
+           "odometry's odom -> base_frame ('': none, publish map -> base_frame)"),
     P.integer('trajectory_every', 10, lo=1, unit='-', doc='publish trajectory every n scans'),
     P.integer('max_trajectory', 5000, lo=1, unit='-', doc='poses kept in trajectory (the '
               'oldest go first: memory stays bounded on a long run)'),
@@ -82,6 +88,10 @@ class ScanMatcherNode(object):
         ns = rospy.get_namespace().strip('/')
         self.map_frame = p.map_frame
         self.base_frame = p.base_frame or ('%s/base_link' % ns if ns else 'base_link')
+        self.odom_frame = p.odom_frame.strip('/')
+        if self.odom_frame in (self.map_frame, self.base_frame):
+            raise ConfigError('~odom_frame must differ from ~map_frame and ~base_frame, got %r'
+                              % p.odom_frame)
         self.traj_every = p.trajectory_every
         self.trail = Trail(p.trajectory_min_distance, p.max_trajectory)
         self.lock = threading.Lock()
@@ -213,8 +223,11 @@ class ScanMatcherNode(object):
         q = rpy_to_quat(*e.rpy)
         mount = next(iter(self.laser_T.values()), None)
         self.map_height = float(e.xyz[2]) + (float(mount.t[2]) if mount is not None else 0.0)
-        self.br.sendTransform(conv.transform_msg(self.map_frame, self.base_frame, stamp,
-                                                 e.xyz, q))
+        if not self.odom_frame:
+            self.br.sendTransform(conv.transform_msg(self.map_frame, self.base_frame, stamp,
+                                                     e.xyz, q))
+        else:
+            self.publish_map_to_odom(Transform.from_quat(e.xyz, q), stamp)
         ps = conv.pose_stamped_msg(self.map_frame, stamp, e.xyz, q)
         self.pose_pub.publish(ps)
         pc = PoseWithCovarianceStamped()
@@ -238,6 +251,21 @@ class ScanMatcherNode(object):
             self.path.poses = self.trail.items
             self.path.header.stamp = stamp
             self.path_pub.publish(self.path)
+
+    def publish_map_to_odom(self, T_map_base, stamp):
+        """map -> odom = (map -> base) (odom -> base)^-1, odom -> base at the scan's stamp
+        (or the latest one, if the odometry has not reached it)."""
+        try:
+            at = stamp if self.tf.can_transform(self.odom_frame, self.base_frame, stamp) \
+                else rospy.Time(0)
+            t = self.tf.lookup_transform(self.odom_frame, self.base_frame, at)
+            T_odom_base = Transform.from_quat(*conv.transform_arrays(t))
+        except (tf2_ros.TransformException, ValueError) as e:
+            return self.warn('no tf %s -> %s: map -> %s not published (%s)'
+                             % (self.odom_frame, self.base_frame, self.odom_frame, e))
+        T = T_map_base * T_odom_base.inverse()
+        self.br.sendTransform(conv.transform_msg(self.map_frame, self.odom_frame, stamp, T.t,
+                                                 T.quat()))
 
     def state(self):
         res = self.loc.last

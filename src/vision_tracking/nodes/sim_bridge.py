@@ -8,9 +8,10 @@ Publishes (relative to each vehicle's namespace ``<ns>``; see the README for the
   <ns>/pressure_height (geometry_msgs/PointStamped)  ~baro/rate, altitude in z
   <ns>/sonar_height (sensor_msgs/Range)           ~sonar/rate
   <ns>/raw_imu (sensor_msgs/Imu)                  ~imu/rate
-  /tf: world -> target/base_link (ground truth); world -> tracker/base_link only with
-       ~tracker_tf = ground_truth. /tf_static: base_link -> each sensor frame
-       (and world -> map, identity, with ~tracker_tf = ground_truth).
+  /tf: world -> <ns>/base_link (ground truth) of the vehicles with ground_truth_tf (the
+       target by default). /tf_static: <ns>/base_link -> each sensor frame.
+Vehicles: ~tracker/*, ~target/* and any number more in ~vehicles (a list of dicts: ns,
+       spawn, sensors, ground_truth_tf), each with its own namespace, spawn and sensors.
 Subscribes: <ns>/cmd_vel (geometry_msgs/Twist, yaw-aligned frame); one that is not finite
             or absurd is dropped (the command in force stays, its timeout runs on).
 Diagnostics: /diagnostics, the commands' rate and age, drops, the sim time and
@@ -37,7 +38,7 @@ from vision_tracking.health import OK
 from vision_tracking.nodes.common import HEALTH, Health, Warnings
 from vision_tracking.sim import pacing, simulator
 from vision_tracking.sim.messages import Publishers
-from vision_tracking.sim.simulator import ROLES, SimConfig, Simulator
+from vision_tracking.sim.simulator import SimConfig, Simulator
 
 SCHEMA = P.Schema('sim_bridge', [
     P.nonneg('max_rtf', 0.0, 'cap on the real-time factor (0: as fast as possible)', '-'),
@@ -46,8 +47,6 @@ SCHEMA = P.Schema('sim_bridge', [
     P.items('wait_for', [], "topics ('topic' or 'topic:n') whose nodes must be up before the "
             "clock starts (n live connections for the sim's own topics, /tf_static included)"),
     P.nonneg('wait_timeout', 60.0, 'wall time to wait for them at most', 's'),
-    P.choice('tracker_tf', 'none', ('none', 'ground_truth'), 'ground_truth: publish world -> '
-             '<tracker>/base_link from ground truth, and world -> map'),
 ] + simulator.SCHEMA.prefixed('') + HEALTH)
 
 class SimBridge(object):
@@ -60,7 +59,6 @@ class SimBridge(object):
         self.clock_rate = params.clock_rate
         self.wait_for = pacing.parse_wait_for(params.wait_for, rospy.resolve_name)
         self.wait_timeout = params.wait_timeout
-        tracker_tf = params.tracker_tf
         self.cfg = SimConfig(params)
         self.warn = Warnings('sim_bridge')
         self.sim = Simulator(self.cfg, warn=self.warn)
@@ -69,7 +67,7 @@ class SimBridge(object):
         self._pending = {}
         self._pubs = {}
         self.tf = tf2_ros.TransformBroadcaster()
-        self.out = Publishers(self.cfg, self._publish, tracker_tf, self.tf.sendTransform)
+        self.out = Publishers(self.cfg, self._publish, self.tf.sendTransform)
         for topic, cls in self.out.topics():
             big = cls is Image
             self._pubs[topic] = rospy.Publisher(topic, cls, queue_size=2 if big else 100)
@@ -78,10 +76,10 @@ class SimBridge(object):
         self.static_tf = tf2_ros.StaticTransformBroadcaster()
         self.static_tf.sendTransform(self.out.static_transforms())
         self.health = Health('sim_bridge', params, self.warn, self.state)
-        self._subs = [self.health.subscribe('%s/cmd_vel' % self.cfg.roles[r]['ns'], Twist,
+        self._subs = [self.health.subscribe('%s/cmd_vel' % v['ns'], Twist,
                                             lambda m, r=r: self._on_cmd(m, r), queue_size=5,
                                             required=False)
-                      for r in ROLES]
+                      for r, v in self.cfg.vehicles.items()]
 
     def state(self):
         return OK, 'running', [('sim time [s]', '%.2f' % self.sim.time),

@@ -10,7 +10,6 @@ from sensor_msgs.msg import CameraInfo, Image, Imu, LaserScan, Range
 
 from vision_tracking import conversions as conv
 from vision_tracking.geometry import Transform
-from vision_tracking.sim.simulator import ROLES
 
 
 TOPICS = {
@@ -27,15 +26,18 @@ TOPICS = {
 class Publishers(object):
     """Turns simulator readings into messages and hands them to ``publish(topic, msg)``.
 
-    ``publish`` is rospy in the node and a serializer in the benchmark.
+    ``publish`` is rospy in the node and a serializer in the benchmark; ``send_tf`` takes
+    a TransformStamped (world -> <ns>/base_link of the vehicles with ``ground_truth_tf``).
+    Every frame is under its vehicle's namespace: ``<ns>/base_link``, ``<ns>/laser0_frame``,
+    ...; ground truth is in ``world``. pressure_height is stamped in ``<ns>/base_link``, as
+    hector's gazebo_ros_baro stamps it in its link's frame.
     """
 
-    def __init__(self, cfg, publish, tracker_tf, send_tf):
+    def __init__(self, cfg, publish, send_tf):
         self.cfg = cfg
         self.publish = publish
-        self.tracker_tf = tracker_tf
         self.send_tf = send_tf
-        self.ns = {role: cfg.roles[role]['ns'] for role in ROLES}
+        self.ns = {role: v['ns'] for role, v in cfg.vehicles.items()}
         self.counts = {}
 
     def frame(self, role, name):
@@ -47,8 +49,8 @@ class Publishers(object):
     def topics(self):
         """[(topic, message class)] that will be published."""
         out = []
-        for role in ROLES:
-            for s in self.cfg.roles[role]['sensors'] + ['ground_truth']:
+        for role, v in self.cfg.vehicles.items():
+            for s in v['sensors'] + ['ground_truth']:
                 out.extend((self.topic(role, t), cls) for t, cls in TOPICS[s])
         return out
 
@@ -73,7 +75,7 @@ class Publishers(object):
                       conv.scan_msg(cfg.lidar, reading.data, cfg.lidar_rate, hdr))
         elif sensor == 'baro':
             m = PointStamped()
-            m.header = conv.header('world', stamp)
+            m.header = conv.header(self.frame(role, 'base_link'), stamp)
             m.point.z = float(reading.data)
             self._pub(self.topic(role, 'pressure_height'), m)
         elif sensor == 'sonar':
@@ -94,24 +96,22 @@ class Publishers(object):
             m.twist.twist.linear.x, m.twist.twist.linear.y, m.twist.twist.linear.z = v
             m.twist.twist.angular.x, m.twist.twist.angular.y, m.twist.twist.angular.z = w
             self._pub(self.topic(role, 'ground_truth/state'), m)
-            if role == 'target' or self.tracker_tf == 'ground_truth':
+            if cfg.vehicles[role]['ground_truth_tf']:
                 self.send_tf(conv.transform_msg('world', self.frame(role, 'base_link'),
                                                 stamp, gt.pos, gt.quat))
 
     def static_transforms(self):
-        """base_link -> sensor frames of each vehicle (and world -> map if ground truth)."""
+        """base_link -> sensor frames of each vehicle."""
         cfg = self.cfg
         stamp = genpy.Time(0, 0)
         mounts = {'camera': ('downward_cam_optical_frame', cfg.camera_mount),
                   'lidar': ('laser0_frame', cfg.lidar_mount),
                   'sonar': ('sonar_link', cfg.sonar_mount)}
         out = []
-        for role in ROLES:
-            for s in cfg.roles[role]['sensors']:
+        for role, v in cfg.vehicles.items():
+            for s in v['sensors']:
                 if s in mounts:
                     name, T = mounts[s]
                     out.append(conv.transform_msg(self.frame(role, 'base_link'),
                                                   self.frame(role, name), stamp, T.t, T.quat()))
-        if self.tracker_tf == 'ground_truth':
-            out.append(conv.transform_msg('world', 'map', stamp, [0, 0, 0], [0, 0, 0, 1]))
         return out

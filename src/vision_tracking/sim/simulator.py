@@ -1,4 +1,4 @@
-"""The testbed's core: a PyBullet world with two quadrotors and their sensors.
+"""The testbed's core: a PyBullet world with quadrotors and their sensors.
 
 ROS-free. :class:`Simulator` advances the physics by fixed steps of
 1 / ``physics_rate`` s and returns the sensor readings that fall due at each step; the
@@ -24,6 +24,8 @@ from vision_tracking.sim.world import WORLD_GROUP, load_world
 
 SENSORS = ('camera', 'lidar', 'baro', 'sonar', 'imu')
 ROLES = ('tracker', 'target')
+"""The two vehicles every configuration has; ``~vehicles`` adds more."""
+MAX_VEHICLES = 14        # each has a collision-filter bit of 16 (the world has one)
 RENDERERS = ('raster', 'tiny', 'egl')
 ENCODINGS = ('rgb8', 'mono8')
 
@@ -45,9 +47,14 @@ SCHEMA = P.Schema('simulator', [
     P.vector('tracker/spawn', constants.PAPER_START, 4, "x, y, z, yaw at the start (the "
              "paper's)", 'm, rad'),
     P.items('tracker/sensors', SENSORS, 'its sensors: a subset of ' + ', '.join(SENSORS)),
+    P.flag('tracker/ground_truth_tf', False, 'publish world -> <ns>/base_link from ground '
+           'truth (false: its localization does)'),
     P.text('target/ns', 'target', "the target's namespace"),
     P.vector('target/spawn', constants.TARGET_START, 4, 'x, y, z, yaw at the start', 'm, rad'),
     P.items('target/sensors', [], 'its sensors'),
+    P.flag('target/ground_truth_tf', True, 'publish world -> <ns>/base_link from ground truth'),
+    P.items('vehicles', [], 'more vehicles, each a dict: ns, spawn [x, y, z, yaw] (both '
+            'required), sensors (default all), ground_truth_tf (default false)'),
     P.pos('camera/rate', 20.0, 'downward camera rate', 'Hz'),
     P.integer('camera/width', 640, lo=1, unit='px', doc='image width'),
     P.integer('camera/height', 480, lo=1, unit='px', doc='image height'),
@@ -93,8 +100,18 @@ SCHEMA = P.Schema('simulator', [
 ] + quad.SCHEMA.prefixed('quadrotor/'))
 
 
+VEHICLE = P.Schema('vehicle', [
+    P.text('ns', '', 'its namespace (required)'),
+    P.vector('spawn', [0.0, 0.0, 0.0, 0.0], 4, 'x, y, z, yaw at the start (required)',
+             'm, rad'),
+    P.items('sensors', SENSORS, 'its sensors'),
+    P.flag('ground_truth_tf', False, 'publish world -> <ns>/base_link from ground truth'),
+])
+"""One entry of ``~vehicles``."""
+
 Reading = collections.namedtuple('Reading', 'role sensor stamp_ns data')
-"""One sensor reading: role ('tracker'|'target'), sensor name, sim time (ns), data."""
+"""One sensor reading: role (a vehicle's name: 'tracker', 'target' or the ns of one of
+``~vehicles``), sensor name, sim time (ns), data."""
 
 GroundTruth = collections.namedtuple('GroundTruth', 'pos quat vel omega')
 """Ground truth in world: pos (3,) m, quat (x, y, z, w), vel (3,) m/s, omega (3,) rad/s."""
@@ -117,18 +134,22 @@ class SimConfig(object):
         self.world_file = existing_file('~world_file', d['world_file'] or
                                         data_path('config', 'worlds', 'indoor.yaml'))
         self.gui = d['gui']
-        self.roles = {}
+        self.vehicles = collections.OrderedDict()
         for role in ROLES:
-            ns = d[role + '/ns']
-            if not ns.strip('/'):
-                raise ConfigError('~%s/ns must be a non-empty name, got %r' % (role, ns))
-            sensors = d[role + '/sensors']
-            for x in sensors:
-                if x not in SENSORS:
-                    raise ConfigError('~%s/sensors: unknown sensor %r (known: %s)'
-                                      % (role, x, ', '.join(SENSORS)))
-            self.roles[role] = {'ns': ns.strip('/'), 'spawn': d[role + '/spawn'],
-                                'sensors': list(sensors)}
+            self._add_vehicle(role, d.section(role + '/'), '~%s/' % role)
+        extra = d['vehicles']
+        for i, v in enumerate(extra):
+            label = '~vehicles[%d]' % i
+            if not isinstance(v, dict):
+                raise ConfigError('%s must be a dict (ns, spawn, sensors), got %r' % (label, v))
+            for k in ('ns', 'spawn'):
+                if k not in v:
+                    raise ConfigError('%s/%s is required' % (label, k))
+            vp = VEHICLE.resolve(v, prefix=label[1:] + '/')
+            self._add_vehicle(vp['ns'].strip('/'), vp, label + '/')
+        if len(self.vehicles) > MAX_VEHICLES:
+            raise ConfigError('~vehicles: at most %d vehicles in all, got %d'
+                              % (MAX_VEHICLES, len(self.vehicles)))
         self.camera_rate = d['camera/rate']
         self.camera = CameraModel(d['camera/width'], d['camera/height'],
                                   math.radians(d['camera/hfov_deg']))
@@ -162,6 +183,20 @@ class SimConfig(object):
         self.quad_params = quad.validate_params(d.section('quadrotor/'))
         self.world = load_world(self.world_file, param='~world_file')
 
+    def _add_vehicle(self, name, v, label):
+        ns = v['ns'].strip('/')
+        if not ns:
+            raise ConfigError('%sns must be a non-empty name, got %r' % (label, v['ns']))
+        if name in self.vehicles or ns in [x['ns'] for x in self.vehicles.values()]:
+            raise ConfigError('%sns: %r is the namespace of another vehicle' % (label, ns))
+        for x in v['sensors']:
+            if x not in SENSORS:
+                raise ConfigError('%ssensors: unknown sensor %r (known: %s)'
+                                  % (label, x, ', '.join(SENSORS)))
+        self.vehicles[name] = {'ns': ns, 'spawn': tuple(v['spawn']),
+                               'sensors': list(v['sensors']),
+                               'ground_truth_tf': v['ground_truth_tf']}
+
     def rate(self, sensor):
         """Configured rate (Hz) of ``sensor`` ('camera', ..., 'ground_truth')."""
         return {'camera': self.camera_rate, 'lidar': self.lidar_rate, 'baro': self.baro_rate,
@@ -180,7 +215,7 @@ class Profile(object):
 
 
 class Simulator(object):
-    """Two quadrotors in the indoor world, stepped at a fixed rate.
+    """The quadrotors of ``config.vehicles`` in the world, stepped at a fixed rate.
 
     ``config`` a :class:`SimConfig`; ``warn`` a callable taking a message (a logger).
     ``step()`` advances one physics step and returns the
@@ -213,8 +248,7 @@ class Simulator(object):
         self.raster = RasterCamera(cam.width, cam.height, cam.fx, cam.fy, cam.cx, cam.cy)
         self.world_shaded = [self.raster.shade(m.normals, m.colors) for m in self.world_meshes]
         self.drones = {}
-        for i, role in enumerate(ROLES):
-            r = config.roles[role]
+        for i, (role, r) in enumerate(config.vehicles.items()):
             self.drones[role] = quad.Quadrotor(self.client, r['ns'], config.quad_params,
                                                r['spawn'], group=2 << i)
         self.profile = Profile()
@@ -225,17 +259,17 @@ class Simulator(object):
         self.steps = 0
         self.baro = {}
         self.rngs = {}
-        for i, role in enumerate(ROLES):
-            self.drones[role].reset(self.cfg.roles[role]['spawn'])
+        for i, (role, v) in enumerate(self.cfg.vehicles.items()):
+            self.drones[role].reset(v['spawn'])
             for j, s in enumerate(SENSORS):
                 self.rngs[role, s] = np.random.default_rng([self.cfg.seed, i, j])
             b = self.cfg.baro
             self.baro[role] = BaroModel(b['noise'], b['bias_sigma'], b['drift_sigma'],
                                         b['drift_tau'], self.rngs[role, 'baro'])
         self._due = {}
-        for role in ROLES:
+        for role, v in self.cfg.vehicles.items():
             # ground truth first: its tf then precedes the images of the same stamp
-            for s in ['ground_truth'] + self.cfg.roles[role]['sensors']:
+            for s in ['ground_truth'] + v['sensors']:
                 # step index at which it is next due: one period after the start
                 self._due[role, s] = self.cfg.physics_rate / self.cfg.rate(s)
 

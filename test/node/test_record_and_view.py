@@ -1,9 +1,8 @@
 """view_bag.launch plays a bag that demo.launch record:=true wrote into rviz under Xvfb,
 and a screenshot shows the red (tracker) and green (target) trajectories; replay.launch
-re-runs localization and perception on it and scores them as the live run was scored.
-(That the bag holds the camera, scan, cmd_vel, pose and ground-truth topics is the
-rostest demo_record.test.)"""
-import json
+on it in rviz shows what the system believed. (That the bag holds the camera, scan,
+cmd_vel, pose and ground-truth topics, and that replay.launch scores it as the live run
+was scored, is the rostest demo_record.test.)"""
 import os
 import shutil
 import subprocess
@@ -50,28 +49,6 @@ def bag(tmp_path_factory):
     path = os.path.join(str(out), 'run.bag')
     assert os.path.exists(path), proc.stdout[-3000:]
     return path
-
-
-def test_replay_scores_the_recorded_run_as_it_was_scored_live(bag, tmp_path):
-    """replay.launch on the recorded live run (at twice real time): the scan matcher, the
-    detector and the target localizer run again on the bag's sensors, the evaluator on its
-    ground truth: slam_ate_m and target_estimate_rmse_m within 1 cm of the live run's, and
-    metrics.json has every key the live run's has."""
-    live = json.load(open(os.path.join(os.path.dirname(bag), 'metrics.json')))
-    out = tmp_path / 'replay'
-    proc = _roslaunch(['replay.launch', 'bag:=%s' % bag, 'output_dir:=%s' % out,
-                       'path:=circle', 'rate:=2'], dict(os.environ), 600)
-    path = out / 'metrics.json'
-    assert path.exists(), proc.stdout[-3000:]
-    m = json.load(open(str(path)))
-    missing = sorted(set(live) - set(m))
-    assert not missing, missing
-    for k in ('slam_ate_m', 'target_estimate_rmse_m'):
-        assert abs(m[k] - live[k]) < 0.01, (k, m[k], live[k])
-    assert m['target_detections'] > 0.9 * live['target_detections'], \
-        (m['target_detections'], live['target_detections'])
-    for name in ('tracker_estimate.tum', 'target_estimate.tum', 'trajectories_2d.png'):
-        assert (out / name).exists(), name
 
 
 def _colour_pixels(rgb, colour, tol=60):

@@ -1,10 +1,19 @@
 #!/usr/bin/env python3
 """rostest: demo.launch record:=true writes a bag that rosbag reads, with the camera, scan,
-cmd_vel, pose and ground-truth topics in it.
+cmd_vel, pose and ground-truth topics in it; replay.launch on that bag (its own master,
+at ~replay_rate x) re-runs localization and perception and scores them as the live run
+was scored: slam_ate_m and target_estimate_rmse_m within ~replay_agree m of the live
+run's metrics.json (next to the bag), every key of it in the replay's, at least
+~min_detections of the live run's detections.
 
-Params: ~bag (the bag's path), ~recorder (node name, /record), ~timeout (wall s)."""
+Params: ~bag (the bag's path), ~recorder (node name, /record), ~timeout (wall s),
+        ~path (the run's target path), ~replay_rate, ~replay_agree (m), ~min_detections."""
+import json
 import os
 import signal
+import socket
+import subprocess
+import tempfile
 import time
 import unittest
 from xmlrpc.client import ServerProxy
@@ -53,6 +62,39 @@ class Record(unittest.TestCase):
             self.assertEqual((m.width, m.height), (640, 480))
             rospy.loginfo('record metric: %d topics, %d scans, %.1f s in %s',
                           len(info), n, b.get_end_time() - b.get_start_time(), path)
+        self.replay(path)
+
+    def replay(self, bag):
+        live = json.load(open(os.path.join(os.path.dirname(bag), 'metrics.json')))
+        out = tempfile.mkdtemp(prefix='replay_', dir=os.path.dirname(bag))
+        for _ in range(3):                  # a port taken meanwhile: another one
+            with socket.socket() as sock:
+                sock.bind(('127.0.0.1', 0))
+                port = sock.getsockname()[1]
+            env = dict(os.environ, ROS_MASTER_URI='http://127.0.0.1:%d' % port)
+            proc = subprocess.run(
+                ['roslaunch', '-p', str(port), 'vision_tracking', 'replay.launch',
+                 'bag:=%s' % bag, 'output_dir:=%s' % out,
+                 'path:=%s' % rospy.get_param('~path', 'rectangle'),
+                 'rate:=%s' % rospy.get_param('~replay_rate', 2.0)],
+                env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                timeout=600)
+            if 'Address already in use' not in proc.stdout:
+                break
+        path = os.path.join(out, 'metrics.json')
+        self.assertTrue(os.path.exists(path), 'the replay wrote no metrics: %s'
+                        % proc.stdout[-3000:])
+        m = json.load(open(path))
+        self.assertEqual(sorted(set(live) - set(m)), [], 'keys missing from the replay')
+        agree = rospy.get_param('~replay_agree', 0.01)
+        for k in ('slam_ate_m', 'target_estimate_rmse_m'):
+            rospy.loginfo('replay metric: %s %.5f (live %.5f)', k, m[k], live[k])
+            self.assertLess(abs(m[k] - live[k]), agree, (k, m[k], live[k]))
+        self.assertGreaterEqual(m['target_detections'],
+                                rospy.get_param('~min_detections', 0.9) *
+                                live['target_detections'])
+        for name in ('tracker_estimate.tum', 'target_estimate.tum', 'trajectories_2d.png'):
+            self.assertTrue(os.path.exists(os.path.join(out, name)), name)
 
 
 if __name__ == '__main__':

@@ -35,11 +35,12 @@ class Record(unittest.TestCase):
         started = time.time()
         m = wait_for_metrics(rospy.get_param('~timeout', 400.0))
         self.assertIsNotNone(m, 'no metrics from the evaluator: the run did not end')
-        # stop the recorder as a user would (Ctrl-C): it closes and indexes the bag
-        name = rospy.get_param('~recorder', '/record')
-        api = rosgraph.Master(rospy.get_name()).lookupNode(name)
-        pid = ServerProxy(api).getPid(rospy.get_name())[2]
-        os.kill(pid, signal.SIGINT)
+        # stop the recorder as a user would (Ctrl-C): it closes and indexes the bag; and
+        # the simulator (its clock stops, the demo's nodes idle: the replay has the CPU)
+        for name in (rospy.get_param('~recorder', '/record'), '/sim_bridge'):
+            api = rosgraph.Master(rospy.get_name()).lookupNode(name)
+            pid = ServerProxy(api).getPid(rospy.get_name())[2]
+            os.kill(pid, signal.SIGINT)
         path = rospy.get_param('~bag')
         deadline = time.time() + 60
         while (not os.path.exists(path) or os.path.exists(path + '.active')) and \

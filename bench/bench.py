@@ -16,6 +16,14 @@ Sections:
   sim   real-time factor of the headless simulator with the tracker's sensors at their
         default rates, and what each part costs per simulated second; ours (raster
         camera) against PyBullet's plain TinyRenderer camera (and EGL when it loads).
+  system  the whole demo (paper, and three live laps at 0.5 m/s) at full sensor rates:
+        its real-time factor, each node's CPU seconds per simulated second (psutil) once
+        running and over the whole launch; latencies image -> target_position, image ->
+        cmd_vel, scan -> slam_out_pose (wall, median and p95) in every shipped world.
+  scaling  the simulator's real-time factor against camera resolution, the number of
+        vehicles with camera and lidar, and lidar beams, ours beside TinyRenderer; and the
+        like-for-like row of gym-pybullet-drones' table (one drone, 64x48 at 24 Hz, 240 Hz
+        physics) beside its published 1.3x (TinyRenderer) and 10.8x (OpenGL).
 """
 import argparse
 import io
@@ -27,17 +35,23 @@ import time
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), '..'))
 sys.path.insert(0, os.path.join(ROOT, 'src'))
 
-TARGETS = {'sim_rtf': 2.0, 'scan_median_ms': 3.0, 'demo_rtf': 1.5, 'paper_path_rmse': 0.05,
+TARGETS = {'sim_rtf': 2.0, 'scan_median_ms': 1.5, 'demo_rtf': 1.5, 'paper_path_rmse': 0.05,
            'live_tracking_rmse': 0.10, 'detector_median_ms': 1.0, 'detector_speedup': 3.0,
-           'latency_p95_ms': 10.0}
+           'latency_p95_ms': 3.0,
+           # the whole system (performance issue)
+           'system_rtf': 3.0, 'cpu_running': 0.45, 'cpu_launch': 0.60,
+           'system_path_rmse': 0.05, 'system_tracking_rmse': 0.08,
+           'image_to_target_p95_ms': 3.0, 'image_to_cmd_p95_ms': 10.0,
+           'scan_to_pose_p95_ms': 10.0}
 
 
-def bench_sim(seconds, renderer):
+def bench_sim(seconds, renderer, params=None):
     """Run the simulator core and the bridge's message building + serialization (what
-    rospy.publish does per subscriber) for ``seconds`` of sim time."""
+    rospy.publish does per subscriber) for ``seconds`` of sim time; ``params`` over the
+    simulator's defaults."""
     from vision_tracking.sim.messages import Publishers
     from vision_tracking.sim.simulator import SimConfig, Simulator
-    cfg = SimConfig({'renderer': renderer})
+    cfg = SimConfig(dict(params or {}, renderer=renderer))
     sim = Simulator(cfg)
     buf = io.BytesIO()
 
@@ -129,7 +143,8 @@ def sim_frames(n_seconds=10.0):
     from vision_tracking.control.paths import make_path
     from vision_tracking.sim.recording import fly_target
     from vision_tracking.sim.simulator import SimConfig, Simulator
-    sim = Simulator(SimConfig({'tracker': {'sensors': ['camera']}}))
+    sim = Simulator(SimConfig({'tracker': {'sensors': ['camera']},
+                               'camera': {'encoding': 'rgb8'}}))
     try:
         return [f[1] for f in fly_target(sim, PathDriver(make_path('rectangle'), 0.5, 0.3),
                                          n_seconds)]
@@ -407,8 +422,126 @@ def section_demo(args, results):
     results['demo'] = {'paper': paper, 'live': live}
 
 
+def section_system(args, results):
+    import system
+    runs = {'paper': system.cpu_run(os.path.join(args.out, 'system_paper'), 'mode:=paper'),
+            'live': system.cpu_run(os.path.join(args.out, 'system_live'), 'mode:=live',
+                                   'target_speed:=0.5', 'repeats:=3')}
+    print('\n== whole system: demo.launch at full sensor rates (camera 20 Hz 640x480, lidar '
+          '40 Hz 1081 beams, IMU 100 Hz), as fast as it goes; paper rectangle, live 3 laps '
+          'at 0.5 m/s')
+    print('  CPU seconds per simulated second (psutil, user + system): once running '
+          '(clock start .. evaluated) | whole launch')
+    names = sorted(set(runs['paper'][1]) | set(runs['live'][1]),
+                   key=lambda n: -runs['live'][1].get(n, (0, 0))[0])
+    print('  %-40s%22s%22s' % ('node', 'paper', 'live'))
+    sim = {k: r[0]['sim_duration_s'] for k, r in runs.items()}
+    totals = {}
+    for k, (m, nodes, wall) in runs.items():
+        run = sum(v[0] for v in nodes.values()) / sim[k]
+        whole = sum(v[1] for v in nodes.values()) / sim[k]
+        totals[k] = (run, whole)
+    for n in names:
+        cells = []
+        for k in ('paper', 'live'):
+            v = runs[k][1].get(n)
+            cells.append('%9.3f | %-9.3f' % (v[0] / sim[k], v[1] / sim[k]) if v else 'n/a')
+        print('  %-40s%22s%22s' % (n, cells[0], cells[1]))
+    print('  %-40s%22s%22s' % ('total', '%9.3f | %-9.3f' % totals['paper'],
+                               '%9.3f | %-9.3f' % totals['live']))
+    print('  %-40s%22s%22s' % ('real-time factor (evaluator)',
+                               '%.2f' % runs['paper'][0]['real_time_factor'],
+                               '%.2f' % runs['live'][0]['real_time_factor']))
+    print('  %-40s%22s%22s' % ('sim s, launch wall s',
+                               '%.1f, %.1f' % (sim['paper'], runs['paper'][2]),
+                               '%.1f, %.1f' % (sim['live'], runs['live'][2])))
+    pm, lm = runs['paper'][0], runs['live'][0]
+    print('  %-40s%22s%22s' % ('path_rmse_tracker_to_target_m | tracking_rmse_m',
+                               '%.4f' % pm['path_rmse_tracker_to_target_m'],
+                               '%.4f' % lm['tracking_rmse_m']))
+    lat = {}
+    for world in sorted(f[:-5] for f in os.listdir(os.path.join(ROOT, 'config', 'worlds'))
+                        if f.endswith('.yaml')):
+        lat[world] = system.latency_run(os.path.join(args.out, 'system_latency_' + world),
+                                        'mode:=live', 'target_speed:=0.5',
+                                        'world:=%s' % world)
+    print('  latency (wall, ms; a live lap at 0.5 m/s, one more subscriber of each topic)')
+    print('  %-30s' % '' + ''.join('%26s' % w for w in lat))
+    for k in next(iter(lat.values())):
+        print('  %-30s' % k + ''.join('%26s' % ('median %.2f p95 %.2f (%d)' % lat[w][k])
+                                      for w in lat))
+    worst = lambda k: max(lat[w][k][1] for w in lat)
+    checks = [
+        ('paper and live >= %.1fx real time' % TARGETS['system_rtf'],
+         min(pm['real_time_factor'], lm['real_time_factor']) >= TARGETS['system_rtf'],
+         '%.2f, %.2f' % (pm['real_time_factor'], lm['real_time_factor'])),
+        ('CPU once running <= %.2f s per sim s' % TARGETS['cpu_running'],
+         max(t[0] for t in totals.values()) <= TARGETS['cpu_running'],
+         '%.3f, %.3f' % (totals['paper'][0], totals['live'][0])),
+        ('CPU over the whole launch <= %.2f s per sim s' % TARGETS['cpu_launch'],
+         max(t[1] for t in totals.values()) <= TARGETS['cpu_launch'],
+         '%.3f, %.3f' % (totals['paper'][1], totals['live'][1])),
+        ('paper path_rmse <= %.2f, live tracking_rmse_m <= %.2f'
+         % (TARGETS['system_path_rmse'], TARGETS['system_tracking_rmse']),
+         pm['path_rmse_tracker_to_target_m'] <= TARGETS['system_path_rmse'] and
+         lm['tracking_rmse_m'] <= TARGETS['system_tracking_rmse'],
+         '%.4f, %.4f' % (pm['path_rmse_tracker_to_target_m'], lm['tracking_rmse_m'])),
+        ('image -> target_position p95 <= %.0f ms' % TARGETS['image_to_target_p95_ms'],
+         worst('image -> target_position') <= TARGETS['image_to_target_p95_ms'],
+         '%.2f' % worst('image -> target_position')),
+        ('image -> cmd_vel p95 <= %.0f ms' % TARGETS['image_to_cmd_p95_ms'],
+         worst('image -> cmd_vel') <= TARGETS['image_to_cmd_p95_ms'],
+         '%.2f' % worst('image -> cmd_vel')),
+        ('scan -> slam_out_pose p95 <= %.0f ms in every world' % TARGETS['scan_to_pose_p95_ms'],
+         worst('scan -> slam_out_pose') <= TARGETS['scan_to_pose_p95_ms'],
+         '%.2f' % worst('scan -> slam_out_pose'))]
+    for name, ok, v in checks:
+        print('  target: %s: %s (%s)' % (name, 'MET' if ok else 'NOT MET', v))
+    results['system'] = {
+        k: {'metrics': r[0], 'launch_wall_s': r[2], 'cpu_s_per_sim_s': {
+            n: [v[0] / sim[k], v[1] / sim[k]] for n, v in r[1].items()},
+            'total': list(totals[k])} for k, r in runs.items()}
+    results['system']['latency_ms'] = lat
+
+
+# gym-pybullet-drones' README: one drone with 64x48 vision at 24 Hz, 240 Hz physics
+GYM_PUBLISHED = {'tiny': 1.3, 'opengl': 10.8}
+
+
+def section_scaling(args, results):
+    s = args.scaling_seconds
+    both = ('raster', 'tiny')
+    table = {}
+
+    def row(name, params, renderers=both):
+        table[name] = {r: bench_sim(s, r, params)['rtf'] for r in renderers}
+        cells = ''.join('%14.2f' % table[name][r] if r in table[name] else '%14s' % '-'
+                        for r in both)
+        print('  %-44s%s' % (name, cells), flush=True)
+    print('\n== simulator scaling: real-time factor (sim core and message building, %g s '
+          'of sim time each; tracker sensors at default rates unless said)' % s)
+    print('  %-44s%14s%14s' % ('', 'raster (ours)', 'TinyRenderer'))
+    for w, h in ((64, 48), (160, 120), (320, 240), (640, 480), (1280, 960)):
+        row('camera %dx%d' % (w, h), {'camera': {'width': w, 'height': h}})
+    cam_lidar = ['camera', 'lidar']
+    for n in (1, 2, 4):
+        more = [{'ns': 'uav%d' % (i + 2), 'spawn': [-4.0 + 1.2 * i, 1.5, 2.2, 0.0],
+                 'sensors': cam_lidar} for i in range(n - 1)]
+        row('%d vehicle%s with camera and lidar' % (n, 's' if n > 1 else ''),
+            {'tracker': {'sensors': cam_lidar}, 'vehicles': more})
+    for beams in (270, 1081, 2160):
+        row('lidar %d beams' % beams, {'lidar': {'beams': beams}}, ('raster',))
+    gym = {'physics_rate': 240.0, 'camera': {'rate': 24.0, 'width': 64, 'height': 48},
+           'tracker': {'sensors': ['camera']}}
+    row('gym-pybullet-drones row: 1 drone, 64x48 24 Hz, 240 Hz physics', gym)
+    print('  %-44s%14s%14.2f   (OpenGL: %.1f)' % ('  gym-pybullet-drones, published', '-',
+                                                 GYM_PUBLISHED['tiny'], GYM_PUBLISHED['opengl']))
+    results['scaling'] = {'sim_seconds': s, 'rtf': table, 'gym_published': GYM_PUBLISHED}
+
+
 SECTIONS = {'sim': section_sim, 'perception': section_perception,
-            'localization': section_localization, 'demo': section_demo}
+            'localization': section_localization, 'demo': section_demo,
+            'system': section_system, 'scaling': section_scaling}
 
 
 def main():
@@ -417,6 +550,8 @@ def main():
     ap.add_argument('--only', default=','.join(SECTIONS), help='comma-separated sections')
     ap.add_argument('--sim-seconds', type=float, default=20.0)
     ap.add_argument('--demo-runs', type=int, default=3, help='seeds per demo mode')
+    ap.add_argument('--scaling-seconds', type=float, default=5.0,
+                    help='sim s per scaling row')
     ap.add_argument('--out', default=os.path.join(ROOT, 'output', 'bench'))
     args = ap.parse_args()
     results = {}

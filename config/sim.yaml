@@ -27,7 +27,7 @@ camera:                    # downward camera, <ns>/downward_cam_optical_frame
   width: 640               # px
   height: 480              # px
   hfov_deg: 100.0          # horizontal field of view; fx = (width/2) / tan(hfov/2)
-  encoding: rgb8           # rgb8 | mono8
+  encoding: mono8          # mono8 (hector's L8, rendered grey) | rgb8
   xyz: [0.4, 0.0, 0.0]     # m, in base_link (hector's mount); looks straight down
 lidar:                     # Hokuyo UTM-30LX, <ns>/laser0_frame
   rate: 40.0               # Hz

@@ -23,7 +23,7 @@
   <arg name="tracker_sensors" default="[camera, lidar, baro, sonar, imu]"/>
   <arg name="vehicles" default="[]" doc="YAML list of more vehicles, each {ns: NAME, spawn: [x, y, z, yaw], sensors: [...], ground_truth_tf: false}"/>
   <arg name="camera_rate" default="20.0"/>
-  <arg name="camera_encoding" default="rgb8" doc="rgb8 | mono8"/>
+  <arg name="camera_encoding" default="mono8" doc="mono8 (hector's L8) | rgb8"/>
   <arg name="lidar_rate" default="40.0"/>
   <arg name="imu_rate" default="100.0"/>
   <arg name="baro_rate" default="10.0"/>

@@ -15,7 +15,7 @@ from vision_tracking.control.paths import rectangle
 @pytest.fixture(scope='module')
 def lap():
     """One rectangular lap of the target under the hovering tracker, camera at 20 Hz."""
-    sim = make_sim(tracker={'sensors': ['camera']})
+    sim = make_sim(tracker={'sensors': ['camera']}, camera={'encoding': 'rgb8'})  # colour frames
     try:
         follower = PathDriver(rectangle((-2.4, -0.2), (2.0, 1.6)), speed=0.5, altitude=0.3)
         return fly_target(sim, follower, 15.0)

@@ -106,7 +106,7 @@ def test_undistortion_recovers_a_ground_point_within_1cm(marker_xy):
                    camera={'distortion': D})
     try:
         T = sim.camera_pose('tracker')
-        gray = cv2.cvtColor(sim._read_camera('tracker'), cv2.COLOR_RGB2GRAY)
+        gray = sim._read_camera('tracker')      # mono8, hector's L8
         _, _, stats, cents = cv2.connectedComponentsWithStats((gray < 128).astype(np.uint8))
         assert len(cents) == 2
         u, v = cents[1]
@@ -141,7 +141,7 @@ def _tilted_view(sim, z, roll, pitch, distortion=None):
                                       physicsClientId=sim.client)
     tr.read_state()
     tg.read_state()
-    gray = cv2.cvtColor(sim._read_camera('tracker'), cv2.COLOR_RGB2GRAY)
+    gray = sim._read_camera('tracker')      # mono8, hector's L8
     T = sim.camera_pose('tracker')
     cam = sim.cfg.camera
     det = TargetDetector(selection='expected').detect(

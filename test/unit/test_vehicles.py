@@ -37,7 +37,7 @@ def test_each_vehicle_has_its_readings_at_its_rates():
         assert np.all(np.abs(b3 - 1.5 - sim.baro['uav3'].bias) < 0.5)
         # uav2 (at 2.2 m, 1.5 m to the tracker's side) sees the floor, not itself
         img = got['uav2', 'camera'][-1].data
-        assert img.shape == (480, 640, 3)
+        assert img.shape == (480, 640)               # mono8 (hector's L8)
         scan = got['uav2', 'lidar'][-1].data
         assert np.isfinite(scan).mean() > 0.5
     finally:

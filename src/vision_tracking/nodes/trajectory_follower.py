@@ -7,7 +7,9 @@ Subscribes: slam_out_pose (geometry_msgs/PoseStamped): the current pose cp (from
             (geometry_msgs/PointStamped, live mode)
             target_state (std_msgs/String; remap to the target driver's ~state): the
             paper mode's capture window (running .. done), with ~capture = driver
-Publishes:  cmd_vel (geometry_msgs/Twist, yaw-aligned frame) at ~rate
+Publishes:  cmd_vel (geometry_msgs/Twist, yaw-aligned frame) at ~rate; live, with
+            ~act_on_target, on each new target estimate (the ~rate tick then only when
+            none came for 0.75 of its period: while the target is lost, or holding)
             ~state (std_msgs/String, latched): capturing | following | done | live |
             holding
             ~waypoints (nav_msgs/Path, latched): the desired points of paper mode
@@ -57,6 +59,8 @@ from vision_tracking.nodes.common import (HEALTH, STAMPS, Health, Warnings, node
 
 SCHEMA = P.Schema('trajectory_follower', [
     P.num('rate', 20.0, 'command rate', 'Hz', lo=20.0),
+    P.flag('act_on_target', True, 'live: a command on each new target estimate, at once '
+           '(the ~rate tick then fills in only when none came for 0.75 of its period)'),
 ] + tracker.SCHEMA.prefixed('') + HEALTH + STAMPS)
 
 
@@ -77,6 +81,9 @@ class FollowerNode(object):
         ns = rospy.get_namespace().strip('/')
         self.base_frame = '%s/base_link' % ns if ns else 'base_link'
         self.target_z = 0.0              # m: the latest target position's height
+        self.act_on_target = p.act_on_target and p.mode == 'live'
+        self.period = 1.0 / p.rate
+        self.target_cmd_t = None         # sim time of the last command made on an estimate
         self.ctl = TrackerController(p.section(''), on_state=self.on_state,
                                      on_waypoints=self.on_waypoints,
                                      on_reached=self.on_reached, warn=self.warn)
@@ -192,10 +199,17 @@ class FollowerNode(object):
             with self.lock:
                 self.ctl.target(t, xyz[:2])
                 self.target_z = float(xyz[2])
+            if self.act_on_target:
+                self.tick(None, on_target=True)
 
-    def tick(self, event):
+    def tick(self, event, on_target=False):
         with self.lock:
             now = rospy.get_time()
+            if on_target:
+                self.target_cmd_t = now
+            elif self.act_on_target and self.target_cmd_t is not None and \
+                    0.0 <= now - self.target_cmd_t < 0.75 * self.period:
+                return                   # an estimate just made the command
             cmd = self.ctl.step(now)
             live = self.ctl.live if self.ctl.state == 'live' else None
             aim = None if live is None or live.setpoint is None else live.setpoint.copy()

@@ -10,7 +10,9 @@ milliseconds per frame.
 Conventions: the camera frame is the ``_optical`` frame (REP-103: z forward, x right,
 y down); a point (X, Y, Z) in it projects to pixel u = fx X / Z + cx, v = fy Y / Z + cy,
 where integer (u, v) is the centre of a pixel (OpenCV's convention). Colours are RGB in
-[0, 1]; the output is an (H, W, 3) uint8 RGB image.
+[0, 1]; the output is an (H, W, 3) uint8 RGB image, or with ``gray`` an (H, W) uint8
+image equal to OpenCV's RGB -> grey conversion of it (hector's downward camera is L8):
+a third of the memory written, and no conversion.
 """
 import math
 
@@ -99,6 +101,12 @@ def _clip(poly, plane):
     return np.array(out) if len(out) >= 3 else None
 
 
+def to_gray(rgb):
+    """(F, 1) int grey levels of (F, 3) 0-255 RGB colours, exactly as cv2.cvtColor's."""
+    px = np.asarray(rgb, dtype=np.uint8).reshape(1, -1, 3)
+    return cv2.cvtColor(px, cv2.COLOR_RGB2GRAY).reshape(-1, 1).astype(int)
+
+
 class RasterCamera(object):
     """Pinhole camera that rasterizes meshes into an RGB image.
 
@@ -128,23 +136,29 @@ class RasterCamera(object):
                         np.array([0, 1.0, -top, 0]), np.array([0, -1.0, bottom, 0])]
         self._bounds = (left, right, top, bottom)
 
-    def shade(self, normals, colors):
-        """Face colours (F, 3) as 0-255 ints for world-frame ``normals`` (F, 3)."""
+    def shade(self, normals, colors, gray=False):
+        """Face colours (F, 3) as 0-255 ints for world-frame ``normals`` (F, 3); with
+        ``gray`` (F, 1): OpenCV's grey of those colours."""
         k = self.ambient + self.diffuse * np.clip(normals @ self.light, 0.0, None)
         c = np.asarray(colors, dtype=float) * k[:, None]
-        return np.clip(np.round(255 * c), 0, 255).astype(int)
+        rgb = np.clip(np.round(255 * c), 0, 255).astype(int)
+        return to_gray(rgb) if gray else rgb
 
-    def render(self, T_world_cam, meshes, shaded=None):
+    def render(self, T_world_cam, meshes, shaded=None, gray=False):
         """Draw ``meshes`` (world frame) seen from the camera at ``T_world_cam``.
 
         ``T_world_cam``: (R (3, 3), t (3,)) of the optical frame in the world frame.
-        ``shaded``: optional list of precomputed face colours per mesh (see :meth:`shade`).
-        Returns an (H, W, 3) uint8 RGB image.
+        ``shaded``: optional list of precomputed face colours per mesh (see :meth:`shade`,
+        grey ones with ``gray``). Returns an (H, W, 3) uint8 RGB image, or (H, W) grey.
         """
         R, t = T_world_cam
         Rt = np.asarray(R).T
-        img = np.empty((self.height, self.width, 3), np.uint8)
-        img[:] = self.background
+        if gray:
+            img = np.empty((self.height, self.width), np.uint8)
+            img[:] = int(to_gray(np.array([self.background]))[0, 0])
+        else:
+            img = np.empty((self.height, self.width, 3), np.uint8)
+            img[:] = self.background
         left, right, top, bottom = self._bounds
         items = []
         for k, mesh in enumerate(meshes):
@@ -167,7 +181,8 @@ class RasterCamera(object):
         items.sort(key=lambda it: it[0])
         for _, k, pc in items:
             mesh = meshes[k]
-            cols = shaded[k] if shaded is not None else self.shade(mesh.normals, mesh.colors)
+            cols = shaded[k] if shaded is not None else self.shade(mesh.normals, mesh.colors,
+                                                                  gray)
             normals_c = mesh.normals @ Rt.T
             self._draw(img, pc, mesh.faces, normals_c, cols)
         return img

@@ -60,7 +60,8 @@ SCHEMA = P.Schema('simulator', [
     P.integer('camera/height', 480, lo=1, unit='px', doc='image height'),
     P.num('camera/hfov_deg', 100.0, 'horizontal field of view; fx = (width/2) / tan(hfov/2)',
           'deg', 1.0, 170.0),
-    P.choice('camera/encoding', 'rgb8', ENCODINGS, 'image encoding'),
+    P.choice('camera/encoding', 'mono8', ENCODINGS, "image encoding (hector's L8: mono8, "
+             'rendered grey; rgb8 costs twice the drawing and three times the bytes)'),
     P.vector('camera/xyz', [0.4, 0.0, 0.0], 3, "mount in base_link (hector's); looks "
              'straight down', 'm'),
     P.vector('camera/distortion', [0.0] * 5, 5, 'plumb_bob k1, k2, p1, p2, k3 of the lens '
@@ -247,6 +248,8 @@ class Simulator(object):
         self.effects = CameraEffects(cam, **config.camera_effects)
         self.raster = RasterCamera(cam.width, cam.height, cam.fx, cam.fy, cam.cx, cam.cy)
         self.world_shaded = [self.raster.shade(m.normals, m.colors) for m in self.world_meshes]
+        self.world_gray = [self.raster.shade(m.normals, m.colors, True)
+                           for m in self.world_meshes]
         self.drones = {}
         for i, (role, r) in enumerate(config.vehicles.items()):
             self.drones[role] = quad.Quadrotor(self.client, r['ns'], config.quad_params,
@@ -374,34 +377,38 @@ class Simulator(object):
         """world -> ``role``'s downward_cam_optical_frame (true), a Transform."""
         return self.body_transform(role) * self.cfg.camera_mount
 
-    def render(self, role, renderer=None):
-        """The RGB image (H, W, 3) uint8 of ``role``'s downward camera now."""
+    def render(self, role, renderer=None, gray=False):
+        """The image of ``role``'s downward camera now: RGB (H, W, 3) uint8, or with
+        ``gray`` (H, W) uint8 (OpenCV's grey of the RGB one; the raster camera draws it
+        directly)."""
         T = self.camera_pose(role)
         renderer = renderer or self.cfg.renderer
         if renderer == 'raster':
             meshes = list(self.world_meshes)
-            shaded = list(self.world_shaded)
+            shaded = list(self.world_gray if gray else self.world_shaded)
             for r, d in self.drones.items():
                 if r == role:
                     continue
                 m = d.mesh.transformed(d.R, d.pos)
                 meshes.append(m)
-                shaded.append(self.raster.shade(m.normals, m.colors))
-            return self.raster.render((T.R, T.t), meshes, shaded)
+                shaded.append(self.raster.shade(m.normals, m.colors, gray))
+            return self.raster.render((T.R, T.t), meshes, shaded, gray)
         p = self._p
         cam = self.cfg.camera
         flag = p.ER_BULLET_HARDWARE_OPENGL if renderer == 'egl' else p.ER_TINY_RENDERER
         _, _, rgba, _, _ = p.getCameraImage(cam.width, cam.height, gl_view(T),
                                             cam.gl_projection(), shadow=0, renderer=flag,
                                             physicsClientId=self.client)
-        return np.reshape(np.asarray(rgba, dtype=np.uint8),
-                          (cam.height, cam.width, 4))[:, :, :3].copy()
+        rgb = np.reshape(np.asarray(rgba, dtype=np.uint8),
+                         (cam.height, cam.width, 4))[:, :, :3].copy()
+        if gray:
+            import cv2
+            return cv2.cvtColor(rgb, cv2.COLOR_RGB2GRAY)
+        return rgb
 
     def _read_camera(self, role):
-        img = self.render(role)
+        # mono8 (hector's L8) is rendered grey: the effects then act on grey levels
+        img = self.render(role, gray=self.cfg.camera_encoding == 'mono8')
         if self.effects.active:
             img = self.effects.apply(img, self._image_flow(role), self.rngs[role, 'camera'])
-        if self.cfg.camera_encoding == 'mono8':
-            import cv2
-            img = cv2.cvtColor(img, cv2.COLOR_RGB2GRAY)
         return img

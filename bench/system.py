@@ -1,0 +1,193 @@
+"""The whole system's cost, for make bench: each node's CPU time per simulated second and
+the latencies through the pipeline, measured on demo.launch runs.
+
+CPU (psutil, user + system, each process of the launch sampled every 0.1 s): once running
+(from the clock's start, the bridge's "starting the clock", to the evaluator's results)
+and over the whole launch (start-up included), divided by the simulated time.
+Latencies (wall, one extra subscriber in the bench process, a separate run): an image's
+arrival to its target_position's, to the first cmd_vel after it, and a scan's arrival to
+its slam_out_pose's.
+"""
+import os
+import subprocess
+import threading
+import time
+
+import numpy as np
+import psutil
+
+from soak import free_port, node_name
+
+
+class CpuMonitor(object):
+    """CPU seconds (user + system) of every process under ``root_pid`` by node name,
+    sampled every ``period`` s; ``mark(name)`` keeps a snapshot."""
+
+    def __init__(self, root_pid, period=0.1):
+        self.root = psutil.Process(root_pid)
+        self.period = period
+        self.cpu = {}                  # pid -> (name, cpu s at the last sample)
+        self.marks = {}
+        self.lock = threading.Lock()
+        self.running = True
+        self.thread = threading.Thread(target=self.loop, daemon=True)
+        self.thread.start()
+
+    def name(self, proc):
+        n = node_name(proc)
+        if n is None:
+            try:
+                cmd = ' '.join(proc.cmdline()[:3])
+            except psutil.Error:
+                return None
+            n = 'roslaunch' if 'roslaunch' in cmd else None
+        return n
+
+    def sample(self):
+        try:
+            procs = [self.root] + self.root.children(recursive=True)
+        except psutil.Error:
+            return
+        for p in procs:
+            try:
+                t = p.cpu_times()
+                cpu = t.user + t.system
+            except psutil.Error:
+                continue
+            with self.lock:
+                if p.pid not in self.cpu:
+                    name = self.name(p)
+                    if name is None:
+                        continue
+                    self.cpu[p.pid] = (name, cpu)
+                else:
+                    self.cpu[p.pid] = (self.cpu[p.pid][0], cpu)
+
+    def loop(self):
+        while self.running:
+            self.sample()
+            time.sleep(self.period)
+
+    def totals(self):
+        """{node: cpu s} now (summed over the processes of one name: a respawn)."""
+        out = {}
+        with self.lock:
+            for name, cpu in self.cpu.values():
+                out[name] = out.get(name, 0.0) + cpu
+        return out
+
+    def mark(self, name):
+        self.sample()
+        self.marks[name] = self.totals()
+
+    def stop(self):
+        self.running = False
+        self.thread.join(5)
+
+
+def cpu_run(out, *launch_args, timeout=900):
+    """One demo.launch run watched by a CpuMonitor: (metrics dict, {node: (running cpu s,
+    whole-launch cpu s)}, launch wall s)."""
+    import json
+    port = free_port()
+    env = dict(os.environ, ROS_MASTER_URI='http://127.0.0.1:%d' % port)
+    os.makedirs(out, exist_ok=True)
+    t0 = time.time()
+    proc = subprocess.Popen(['roslaunch', '-p', str(port), 'vision_tracking', 'demo.launch',
+                             'output_dir:=%s' % out] + list(launch_args), env=env,
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    mon = CpuMonitor(proc.pid)
+    tail = []
+    for line in proc.stdout:
+        tail = (tail + [line])[-50:]
+        if 'starting the clock' in line and 'start' not in mon.marks:
+            mon.mark('start')
+        elif 'evaluator: results in' in line and 'end' not in mon.marks:
+            mon.mark('end')
+    proc.wait(timeout)
+    mon.sample()
+    mon.stop()
+    wall = time.time() - t0
+    path = os.path.join(out, 'metrics.json')
+    if not os.path.exists(path) or 'start' not in mon.marks or 'end' not in mon.marks:
+        raise RuntimeError('the demo did not finish:\n' + ''.join(tail))
+    with open(path) as f:
+        m = json.load(f)
+    final = mon.totals()
+    s, e = mon.marks['start'], mon.marks['end']
+    nodes = {n: (e.get(n, 0.0) - s.get(n, 0.0), final.get(n, 0.0)) for n in final}
+    return m, nodes, wall
+
+
+def latency_run(out, *launch_args, timeout=900):
+    """A demo.launch run with this process subscribed to the image, target_position,
+    cmd_vel, scan and slam_out_pose: {name: (median, p95, n)} in ms (wall)."""
+    import rosgraph
+    import rospy
+    from geometry_msgs.msg import PointStamped, PoseStamped, Twist
+    from sensor_msgs.msg import Image, LaserScan
+    port = free_port()
+    env = dict(os.environ, ROS_MASTER_URI='http://127.0.0.1:%d' % port)
+    os.environ['ROS_MASTER_URI'] = env['ROS_MASTER_URI']
+    os.makedirs(out, exist_ok=True)
+    proc = subprocess.Popen(['roslaunch', '-p', str(port), 'vision_tracking', 'demo.launch',
+                             'output_dir:=%s' % out] + list(launch_args), env=env,
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        deadline = time.time() + 60
+        while time.time() < deadline:      # the launch sets use_sim_time first
+            try:
+                if rosgraph.Master('/bench').hasParam('/use_sim_time'):
+                    break
+            except Exception:
+                pass
+            time.sleep(0.2)
+        rospy.init_node('bench_system_latency', disable_signals=True)
+        lock = threading.Lock()
+        arr = {k: {} for k in ('image', 'target', 'scan', 'pose')}
+        cmds = []
+
+        def stamp_cb(kind):
+            def cb(m):
+                t = time.perf_counter()
+                with lock:
+                    arr[kind][m.header.stamp.to_nsec()] = t
+            return cb
+
+        def on_cmd(m):
+            t = time.perf_counter()
+            with lock:
+                cmds.append(t)
+        subs = [rospy.Subscriber('/tracker/downward_cam/camera/image', Image,
+                                 stamp_cb('image'), queue_size=5, buff_size=2 ** 24),
+                rospy.Subscriber('/tracker/target_position', PointStamped, stamp_cb('target'),
+                                 queue_size=50),
+                rospy.Subscriber('/tracker/scan', LaserScan, stamp_cb('scan'), queue_size=50,
+                                 buff_size=2 ** 22),
+                rospy.Subscriber('/tracker/slam_out_pose', PoseStamped, stamp_cb('pose'),
+                                 queue_size=50),
+                rospy.Subscriber('/tracker/cmd_vel', Twist, on_cmd, queue_size=50)]
+        proc.wait(timeout)
+        for s in subs:
+            s.unregister()
+    finally:
+        if proc.poll() is None:
+            proc.terminate()
+            proc.wait(30)
+    with lock:
+        img, tgt, scan, pose = arr['image'], arr['target'], arr['scan'], arr['pose']
+        c = np.array(sorted(cmds))
+    pos = [1e3 * (tgt[k] - img[k]) for k in tgt if k in img]
+    to_cmd = []
+    for k in tgt:
+        if k in img:
+            i = np.searchsorted(c, tgt[k])
+            if i < len(c):
+                to_cmd.append(1e3 * (c[i] - img[k]))
+    sc = [1e3 * (pose[k] - scan[k]) for k in pose if k in scan]
+
+    def stats(v):
+        return (float(np.median(v)), float(np.percentile(v, 95)), len(v)) if v else \
+            (float('nan'), float('nan'), 0)
+    return {'image -> target_position': stats(pos), 'image -> cmd_vel': stats(to_cmd),
+            'scan -> slam_out_pose': stats(sc)}

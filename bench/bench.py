@@ -103,7 +103,7 @@ def bench_node(seconds, renderer):
                           'duration:=%g' % seconds, 'renderer:=%s' % renderer],
                          env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                          text=True, timeout=600).stdout
-    m = re.findall(r'simulated in ([0-9.]+) s wall \(real-time factor ([0-9.]+)\)', out)
+    m = re.findall(r'simulated in ([0-9.]+) s wall \(real-time factor ([0-9.]+)', out)
     if not m:
         raise RuntimeError('no summary from sim_bridge:\n' + out[-2000:])
     return float(m[-1][1])
@@ -464,8 +464,9 @@ def section_system(args, results):
                         if f.endswith('.yaml')):
         lat[world] = system.latency_run(os.path.join(args.out, 'system_latency_' + world),
                                         'mode:=live', 'target_speed:=0.5',
-                                        'world:=%s' % world)
-    print('  latency (wall, ms; a live lap at 0.5 m/s, one more subscriber of each topic)')
+                                        'world:=%s' % world, 'max_rtf:=1')
+    print('  latency (wall, ms; a live lap at 0.5 m/s in real time, as a real drone\'s data '
+          'comes: one more subscriber of each topic)')
     print('  %-30s' % '' + ''.join('%26s' % w for w in lat))
     for k in next(iter(lat.values())):
         print('  %-30s' % k + ''.join('%26s' % ('median %.2f p95 %.2f (%d)' % lat[w][k])

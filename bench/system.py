@@ -8,8 +8,10 @@ Latencies (wall, one extra subscriber in the bench process, a separate run): an 
 arrival to its target_position's, to the first cmd_vel after it, and a scan's arrival to
 its slam_out_pose's.
 """
+import json
 import os
 import subprocess
+import sys
 import threading
 import time
 
@@ -34,14 +36,15 @@ class CpuMonitor(object):
         self.thread.start()
 
     def name(self, proc):
+        """The node's full name (roslaunch gives the namespace in ROS_NAMESPACE)."""
         n = node_name(proc)
-        if n is None:
-            try:
-                cmd = ' '.join(proc.cmdline()[:3])
-            except psutil.Error:
-                return None
-            n = 'roslaunch' if 'roslaunch' in cmd else None
-        return n
+        try:
+            if n is None:
+                return 'roslaunch' if 'roslaunch' in ' '.join(proc.cmdline()[:3]) else None
+            ns = proc.environ().get('ROS_NAMESPACE', '').strip('/')
+        except psutil.Error:
+            return n
+        return '%s/%s' % (ns, n) if ns and '/' not in n else n
 
     def sample(self):
         try:
@@ -54,14 +57,13 @@ class CpuMonitor(object):
                 cpu = t.user + t.system
             except psutil.Error:
                 continue
+            # named again each time: a child caught between roslaunch's fork and its exec
+            # still has roslaunch's command line
+            name = self.name(p) if p.pid != self.root.pid else 'roslaunch'
+            if name is None:
+                continue
             with self.lock:
-                if p.pid not in self.cpu:
-                    name = self.name(p)
-                    if name is None:
-                        continue
-                    self.cpu[p.pid] = (name, cpu)
-                else:
-                    self.cpu[p.pid] = (self.cpu[p.pid][0], cpu)
+                self.cpu[p.pid] = (name, cpu)
 
     def loop(self):
         while self.running:
@@ -120,8 +122,20 @@ def cpu_run(out, *launch_args, timeout=900):
 
 
 def latency_run(out, *launch_args, timeout=900):
-    """A demo.launch run with this process subscribed to the image, target_position,
-    cmd_vel, scan and slam_out_pose: {name: (median, p95, n)} in ms (wall)."""
+    """A demo.launch run with a probe subscribed to the image, target_position, cmd_vel,
+    scan and slam_out_pose: {name: (median, p95, n)} in ms (wall). The probe is a process
+    of its own (rospy joins one master per process, once)."""
+    r = subprocess.run([sys.executable, os.path.abspath(__file__), 'latency', out] +
+                       list(launch_args), stdout=subprocess.PIPE, text=True,
+                       timeout=timeout + 60)
+    lines = [x for x in r.stdout.splitlines() if x.startswith('{')]
+    if r.returncode or not lines:
+        raise RuntimeError('the latency run failed:\n' + r.stdout[-2000:])
+    return {k: tuple(v) for k, v in json.loads(lines[-1]).items()}
+
+
+def _latency_probe(out, *launch_args, timeout=900):
+    """latency_run's body, in its own process."""
     import rosgraph
     import rospy
     from geometry_msgs.msg import PointStamped, PoseStamped, Twist
@@ -168,8 +182,7 @@ def latency_run(out, *launch_args, timeout=900):
                                  queue_size=50),
                 rospy.Subscriber('/tracker/cmd_vel', Twist, on_cmd, queue_size=50)]
         proc.wait(timeout)
-        for s in subs:
-            s.unregister()
+        del subs                 # not unregistered: the master is gone with the launch
     finally:
         if proc.poll() is None:
             proc.terminate()
@@ -191,3 +204,10 @@ def latency_run(out, *launch_args, timeout=900):
             (float('nan'), float('nan'), 0)
     return {'image -> target_position': stats(pos), 'image -> cmd_vel': stats(to_cmd),
             'scan -> slam_out_pose': stats(sc)}
+
+
+if __name__ == '__main__':
+    # python bench/system.py latency OUT [launch args...]: prints the latencies as JSON
+    if len(sys.argv) >= 3 and sys.argv[1] == 'latency':
+        print(json.dumps(_latency_probe(sys.argv[2], *sys.argv[3:])), flush=True)
+        os._exit(0)              # rospy's threads would go on calling the master that is gone

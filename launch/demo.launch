@@ -21,6 +21,8 @@
   <arg name="camera_k1" default="0.0" doc="lens distortion (undone by target_localizer)"/>
   <arg name="gui" default="false" doc="PyBullet window"/>
   <arg name="rviz" default="false" doc="open rviz with rviz/tracking.rviz"/>
+  <arg name="ground_truth_paths" default="$(arg rviz)"
+       doc="the ground-truth paths for rviz (two ground_truth_path nodes, 100 Hz odometry each)"/>
   <arg name="record" default="false" doc="record a bag of the run in output_dir"/>
   <arg name="output_dir" default="$(optenv VT_OUTPUT_DIR /tmp/vision_tracking)"/>
   <arg name="seed" default="0"/>
@@ -54,7 +56,10 @@
     <!-- every node up before the clock starts: none misses the target's start, and the
          scan matcher has its IMU (levelling) and barometer from the first scan, and the
          tf listeners (scan matcher, target localizer) have the sensor frames -->
-    <arg name="wait_for" value="$(eval '[tracker/cmd_vel, target/cmd_vel, tracker/scan:%d, tracker/downward_cam/camera/image:%d, tracker/downward_cam/camera/camera_info:%d, target/ground_truth/state:%d, tracker/ground_truth/state:%d, tracker/raw_imu:%d, tracker/pressure_height:%d, tracker/sonar_height:%d, /tf_static:%d, /clock:8]' % ((2, 2, 2, 4 + int(arg('ground_truth_listeners')), 3 + int(arg('ground_truth_listeners')), 2, 2, 2, 3) if arg('record') else (1, 1, 1, 3 + int(arg('ground_truth_listeners')), 2 + int(arg('ground_truth_listeners')), 1, 1, 1, 2)))"/>
+    <!-- as fast as it goes, but never faster than the scan matcher and the detector keep
+         up (beyond about 3x on 2 cores they fell behind and tracking failed) -->
+    <arg name="lag_topics" value="[tracker/slam_out_pose, tracker/target_detection]"/>
+    <arg name="wait_for" value="$(eval '[tracker/cmd_vel, target/cmd_vel, tracker/scan:%d, tracker/downward_cam/camera/image:%d, tracker/downward_cam/camera/camera_info:%d, target/ground_truth/state:%d, tracker/ground_truth/state:%d, tracker/raw_imu:%d, tracker/pressure_height:%d, tracker/sonar_height:%d, /tf_static:%d, /clock:%d]' % (1 + int(arg('record')), 1 + int(arg('record')), 1 + int(arg('record')), 2 + int(arg('ground_truth_paths')) + int(arg('record')) + int(arg('ground_truth_listeners')), 1 + int(arg('ground_truth_paths')) + int(arg('record')) + int(arg('ground_truth_listeners')), 1 + int(arg('record')), 1 + int(arg('record')), 1 + int(arg('record')), 2 + int(arg('record')), 6 + 2 * int(arg('ground_truth_paths'))))"/>
   </include>
   <include file="$(find vision_tracking)/launch/localization.launch">
     <arg name="x" value="$(arg tracker_x)"/>
@@ -85,8 +90,10 @@
       <remap from="target_state" to="/target/target_driver/state"/>
     </node>
   </group>
-  <node pkg="vision_tracking" type="ground_truth_path" name="ground_truth_path" ns="target"/>
-  <node pkg="vision_tracking" type="ground_truth_path" name="ground_truth_path" ns="tracker"/>
+  <node if="$(arg ground_truth_paths)" pkg="vision_tracking" type="ground_truth_path"
+        name="ground_truth_path" ns="target"/>
+  <node if="$(arg ground_truth_paths)" pkg="vision_tracking" type="ground_truth_path"
+        name="ground_truth_path" ns="tracker"/>
   <node pkg="vision_tracking" type="evaluator" name="evaluator" output="screen"
         required="$(arg evaluator_required)">
     <param name="mode" value="$(arg mode)"/>

@@ -34,6 +34,8 @@
   <arg name="camera_brightness" default="0.0" doc="std of the brightness gain per image"/>
   <arg name="camera_k1" default="0.0" doc="radial lens distortion k1 (plumb_bob, in camera_info's D)"/>
   <arg name="required" default="true" doc="end the launch when the simulator exits"/>
+  <arg name="lag_topics" default="[]"
+       doc="YAML list of the pipeline's stamped outputs the clock waits for (~lag_topics)"/>
   <arg name="wait_for" default="[]"
        doc="YAML list of topics ('topic' or 'topic:n') whose nodes must be up before the clock starts"/>
 
@@ -68,6 +70,7 @@
     <param name="sonar/rate" value="$(arg sonar_rate)"/>
     <param name="ground_truth/rate" value="$(arg ground_truth_rate)"/>
     <rosparam param="wait_for" subst_value="true">$(arg wait_for)</rosparam>
+    <rosparam param="lag_topics" subst_value="true">$(arg lag_topics)</rosparam>
   </node>
   <!-- no localization runs then: map = world -->
   <node if="$(eval arg('tracker_tf') == 'ground_truth')" pkg="tf2_ros"

@@ -51,8 +51,15 @@ step_venv() {
 
 step_bench_deps() {
   step_venv
-  "$VENV/bin/python" -c "import kiss_icp" 2>/dev/null || \
-    "$VENV/bin/python" -m pip install -q --disable-pip-version-check -r requirements-bench.txt
+  local want have=""
+  want=$(cat requirements.txt requirements-bench.txt | sha1sum | cut -c1-40)
+  [ -f "$VENV/.requirements-bench.sha1" ] && have=$(cat "$VENV/.requirements-bench.sha1")
+  if [ "$want" != "$have" ]; then
+    # requirements.txt as constraints: a benchmark tool must not move the pinned numpy
+    "$VENV/bin/python" -m pip install -q --disable-pip-version-check \
+      -r requirements-bench.txt -c requirements.txt
+    echo "$want" > "$VENV/.requirements-bench.sha1"
+  fi
 }
 
 step_build() {

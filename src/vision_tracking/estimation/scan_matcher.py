@@ -228,20 +228,26 @@ class ScanMatcher(object):
                 break
             jm, pm = j[m], pts[m]
             nrm = self.map.normals[jm]
-            mp = self.map.points[jm]
+            nx, ny = nrm[:, 0].copy(), nrm[:, 1].copy()
+            # with the correspondences fixed, r_i = n_i . (R(yaw) p_i + t - m_i)
+            #   = cos(yaw) A_i + sin(yaw) B_i + nx_i tx + ny_i ty - C_i:
+            # A, B, C once per look-up, each Gauss-Newton step is then a few dot products
+            A = nx * pm[:, 0] + ny * pm[:, 1]
+            B = ny * pm[:, 0] - nx * pm[:, 1]
+            C = np.einsum('ij,ij->i', nrm, self.map.points[jm])
+            J = np.empty((3, n_in))
+            J[0], J[1] = nx, ny
             step = np.zeros(3)
             for _ in range(p.inner_iterations):
-                R = rot2(x[2])
-                qm = pm @ R.T + x[:2]
-                r = np.sum(nrm * (qm - mp), axis=1)
-                # d(R p)/d yaw = (q - t) rotated by 90 deg
-                dq = np.stack([-(qm[:, 1] - x[1]), qm[:, 0] - x[0]], axis=1)
-                J = np.column_stack([nrm, np.sum(nrm * dq, axis=1)])
+                c, s = math.cos(x[2]), math.sin(x[2])
+                r = c * A + s * B + nx * x[0] + ny * x[1] - C
+                # d r / d yaw
+                J[2] = c * B - s * A
                 a = np.abs(r)
                 w = np.where(a <= p.huber, 1.0, p.huber / np.maximum(a, 1e-12))
-                Jw = J * w[:, None]
-                H = Jw.T @ J
-                g = Jw.T @ r
+                Jw = J * w
+                H = Jw @ J.T
+                g = Jw @ r
                 try:
                     dx = -np.linalg.solve(H + 1e-9 * np.eye(3), g)
                 except np.linalg.LinAlgError:
@@ -249,7 +255,7 @@ class ScanMatcher(object):
                 dx = self._observable(H, n_in, dx)
                 x = x + dx
                 step += np.abs(dx)
-                rms = float(np.sqrt(np.sum(w * r * r) / max(np.sum(w), 1e-12)))
+                rms = float(np.sqrt(np.dot(w, r * r) / max(float(w.sum()), 1e-12)))
                 if abs(dx[0]) < 1e-5 and abs(dx[1]) < 1e-5 and abs(dx[2]) < 1e-6:
                     break
             gate = p.min_correspondence

@@ -149,3 +149,21 @@ class Health(object):
         for k, v in values:
             stat.add(k, str(v))
         return stat
+
+
+class StaticTfListener(object):
+    """Fills a tf2_ros.Buffer from /tf_static only: for a node that needs only the sensor
+    mounts (its /tf subscription would deserialize every moving frame of every vehicle,
+    at 100 Hz each, for nothing)."""
+
+    def __init__(self, buffer):
+        from tf2_msgs.msg import TFMessage
+        self.buffer = buffer
+        self.sub = rospy.Subscriber('/tf_static', TFMessage, self.on_tf, queue_size=100)
+
+    def on_tf(self, m):
+        for t in m.transforms:
+            try:
+                self.buffer.set_transform_static(t, 'static_tf_listener')
+            except Exception as e:  # a malformed transform: tf2 refuses it, the rest stays
+                rospy.logwarn_throttle(5.0, 'a /tf_static transform refused: %s' % e)

@@ -3,7 +3,8 @@
 Runs in the tracker's namespace; the logic is vision_tracking.estimation.localizer.
 Subscribes: scan (sensor_msgs/LaserScan), raw_imu (sensor_msgs/Imu: roll and pitch),
             pressure_height (geometry_msgs/PointStamped), sonar_height (sensor_msgs/Range),
-            tf: ~base_frame -> the scan's frame (static; taken from tf, not assumed)
+            tf: ~base_frame -> the scan's frame (static, from /tf_static only; taken from
+            tf, not assumed; /tf itself only with an ~odom_frame)
             A scan is matched once the IMU has reached its stamp (roll and pitch are
             interpolated at the stamp), or when ~sync_depth - 1 more scans have come.
 Publishes:  tf ~map_frame -> ~base_frame (x, y, yaw from the scan matcher, z from the
@@ -52,8 +53,8 @@ from vision_tracking.estimation.localizer import Localizer
 from vision_tracking.evaluation.trail import Trail
 from vision_tracking.geometry import Transform, rpy_to_quat, yaw_of_quat
 from vision_tracking.health import ERROR, OK, WARN
-from vision_tracking.nodes.common import (HEALTH, STAMPS, Health, Warnings, node_params,
-                                          quiet_at_shutdown, start)
+from vision_tracking.nodes.common import (HEALTH, STAMPS, Health, StaticTfListener,
+                                          Warnings, node_params, quiet_at_shutdown, start)
 
 SCHEMA = P.Schema('scan_matcher', [
     P.text('map_frame', 'map', 'the frame of the poses (REP-105)'),
@@ -101,7 +102,9 @@ class ScanMatcherNode(object):
         self.path = Path()
         self.path.header.frame_id = self.map_frame
         self.tf = tf2_ros.Buffer()
-        self.listener = tf2_ros.TransformListener(self.tf)
+        # the laser's mount is static; /tf (every moving frame) only for an odom frame
+        self.listener = tf2_ros.TransformListener(self.tf) if self.odom_frame else \
+            StaticTfListener(self.tf)
         self.br = tf2_ros.TransformBroadcaster()
         self.pose_pub = rospy.Publisher('slam_out_pose', PoseStamped, queue_size=10)
         self.cov_pub = rospy.Publisher('poseupdate', PoseWithCovarianceStamped, queue_size=10)

@@ -20,9 +20,11 @@ Diagnostics: /diagnostics, the commands' rate and age, drops, the sim time and
 Params: SCHEMA below (the README's table is made from it); values in config/sim.yaml.
 """
 import math
+import struct
 import sys
 import threading
 import time
+import warnings
 
 import genpy
 import rospy
@@ -30,6 +32,7 @@ import tf2_ros
 from geometry_msgs.msg import Twist
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import Image
+from tf2_msgs.msg import TFMessage
 
 from vision_tracking import conversions as conv
 from vision_tracking import params as P
@@ -44,6 +47,18 @@ SCHEMA = P.Schema('sim_bridge', [
     P.nonneg('max_rtf', 0.0, 'cap on the real-time factor (0: as fast as possible)', '-'),
     P.nonneg('duration', 0.0, 'sim time after which the node exits (0: never)', 's'),
     P.pos('clock_rate', 50.0, 'rate of /clock (each message is a write to every node)', 'Hz'),
+    P.flag('synchronous', True, "publish every topic but the images in the loop's own thread "
+           "(rospy's queued publishing hands each message to a writer thread per subscriber, "
+           'with a time.sleep(0) each: a third of the bridge\'s time); a subscriber that '
+           'freezes (SIGSTOP) then stalls the clock once its socket buffer is full'),
+    P.items('lag_topics', [], 'stamped outputs of the pipeline (e.g. tracker/slam_out_pose, '
+            'tracker/target_detection) that the clock waits for: it holds while the latest '
+            'one is more than ~max_lag behind (as fast as possible, never faster than the '
+            'nodes keep up)'),
+    P.nonneg('max_lag', 0.075, 'sim time a ~lag_topics stream may fall behind the clock', 's'),
+    P.pos('max_hold', 0.05, 'wall time the clock holds for them at most per step', 's'),
+    P.pos('lag_silence', 0.5, 'a ~lag_topics stream silent this long (wall) holds nothing '
+          '(its node died)', 's'),
     P.items('wait_for', [], "topics ('topic' or 'topic:n') whose nodes must be up before the "
             "clock starts (n live connections for the sim's own topics, /tf_static included)"),
     P.nonneg('wait_timeout', 60.0, 'wall time to wait for them at most', 's'),
@@ -66,16 +81,27 @@ class SimBridge(object):
         self._lock = threading.Lock()
         self._pending = {}
         self._pubs = {}
-        self.tf = tf2_ros.TransformBroadcaster()
-        self.out = Publishers(self.cfg, self._publish, self.tf.sendTransform)
+        # queue_size None: rospy's synchronous publishing (it warns that it is not asked for)
+        warnings.filterwarnings('ignore', message='.*queue_size.*')
+        small = None if params.synchronous else 100
+        self.tf_pub = rospy.Publisher('/tf', TFMessage, queue_size=small)
+        self.out = Publishers(self.cfg, self._publish,
+                              lambda t: self.tf_pub.publish(TFMessage([t])))
         for topic, cls in self.out.topics():
-            big = cls is Image
-            self._pubs[topic] = rospy.Publisher(topic, cls, queue_size=2 if big else 100)
-        self.clock = rospy.Publisher('/clock', Clock, queue_size=20)
+            # an image is written by a thread of its own: a slow reader never stalls the loop
+            self._pubs[topic] = rospy.Publisher(topic, cls, queue_size=2 if cls is Image
+                                                else small)
+        self.clock = rospy.Publisher('/clock', Clock, queue_size=None if params.synchronous
+                                     else 20)
         self.clock_count = 0
         self.static_tf = tf2_ros.StaticTransformBroadcaster()
         self.static_tf.sendTransform(self.out.static_transforms())
         self.health = Health('sim_bridge', params, self.warn, self.state)
+        self.gate = pacing.LagGate(params.max_lag, params.lag_silence)
+        self.max_hold = params.max_hold
+        self.held = 0.0                  # wall s the clock was held for the pipeline
+        self._lag_subs = [rospy.Subscriber(t, rospy.AnyMsg, lambda m, t=t: self._on_lag(m, t),
+                                           queue_size=5) for t in params.lag_topics]
         self._subs = [self.health.subscribe('%s/cmd_vel' % v['ns'], Twist,
                                             lambda m, r=r: self._on_cmd(m, r), queue_size=5,
                                             required=False)
@@ -125,6 +151,15 @@ class SimBridge(object):
     def _publish(self, topic, msg):
         self._pubs[topic].publish(msg)
 
+    def _on_lag(self, msg, topic):
+        """A ~lag_topics message: only its header's stamp is read (the first 12 bytes
+        after seq of a serialized Header-first message)."""
+        buf = msg._buff
+        if buf is None or len(buf) < 12:
+            return
+        secs, nsecs = struct.unpack_from('<II', buf, 4)
+        self.gate.heard(topic, secs + 1e-9 * nsecs, time.perf_counter())
+
     def _on_cmd(self, msg, role):
         try:
             cmd = (float(msg.linear.x), float(msg.linear.y), float(msg.linear.z),
@@ -165,6 +200,12 @@ class SimBridge(object):
                 self.out.handle(r)
             self.sim.profile.add('publishing', time.perf_counter() - t0)
             t = self.sim.time
+            if self.gate.latest and self.gate.max_lag > 0:
+                t_hold = time.perf_counter()
+                while self.gate.lagging(t, time.perf_counter()) and \
+                        time.perf_counter() - t_hold < self.max_hold:
+                    rospy.rostime.wallsleep(0.0005)
+                self.held += time.perf_counter() - t_hold
             ahead = pacer.sleep_for(t, time.perf_counter() - wall0)
             if ahead > 0:
                 # the simulator is the clock source: only wall time can pace it
@@ -182,8 +223,8 @@ class SimBridge(object):
 
     def summary(self, wall):
         t = self.sim.time
-        lines = ['sim_bridge: %.2f s simulated in %.2f s wall (real-time factor %.2f)'
-                 % (t, wall, t / max(wall, 1e-9))]
+        lines = ['sim_bridge: %.2f s simulated in %.2f s wall (real-time factor %.2f; %.2f s '
+                 'held for the pipeline)' % (t, wall, t / max(wall, 1e-9), self.held)]
         for topic, n in sorted(self.out.counts.items()):
             lines.append('  %-44s %6d msgs  %6.1f Hz (sim)' % (topic, n, n / max(t, 1e-9)))
         lines.append('  %-44s %6d msgs  %6.1f Hz (sim)' % ('/clock', self.clock_count,

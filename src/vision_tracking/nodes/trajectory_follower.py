@@ -200,15 +200,19 @@ class FollowerNode(object):
                 self.ctl.target(t, xyz[:2])
                 self.target_z = float(xyz[2])
             if self.act_on_target:
-                self.tick(None, on_target=True)
+                self.tick(None, on_target=t)
 
-    def tick(self, event, on_target=False):
+    def tick(self, event, on_target=None):
+        """One command: at the timer (``event``), or on a target estimate stamped
+        ``on_target`` (s; the command's time is then not before it: /clock comes at 50 Hz
+        and may lag the estimate's stamp)."""
         with self.lock:
             now = rospy.get_time()
-            if on_target:
+            if on_target is not None:
+                now = max(now, on_target)
                 self.target_cmd_t = now
             elif self.act_on_target and self.target_cmd_t is not None and \
-                    0.0 <= now - self.target_cmd_t < 0.75 * self.period:
+                    -self.period <= now - self.target_cmd_t < 0.75 * self.period:
                 return                   # an estimate just made the command
             cmd = self.ctl.step(now)
             live = self.ctl.live if self.ctl.state == 'live' else None

@@ -39,6 +39,9 @@ class Publishers(object):
         self.send_tf = send_tf
         self.ns = {role: v['ns'] for role, v in cfg.vehicles.items()}
         self.counts = {}
+        # the ground-truth tf at ~ground_truth/tf_rate: the stamp (ns) it is next due at
+        self.tf_period_ns = int(round(1e9 / cfg.gt_tf_rate))
+        self.tf_due = {}
 
     def frame(self, role, name):
         return '%s/%s' % (self.ns[role], name)
@@ -96,7 +99,11 @@ class Publishers(object):
             m.twist.twist.linear.x, m.twist.twist.linear.y, m.twist.twist.linear.z = v
             m.twist.twist.angular.x, m.twist.twist.angular.y, m.twist.twist.angular.z = w
             self._pub(self.topic(role, 'ground_truth/state'), m)
-            if cfg.vehicles[role]['ground_truth_tf']:
+            due = self.tf_due.get(role, 0)
+            if cfg.vehicles[role]['ground_truth_tf'] and reading.stamp_ns >= due:
+                # on the tf grid (a 100 Hz reading's stamp may fall a little before it)
+                self.tf_due[role] = (reading.stamp_ns + self.tf_period_ns // 2) // \
+                    self.tf_period_ns * self.tf_period_ns + self.tf_period_ns
                 self.send_tf(conv.transform_msg('world', self.frame(role, 'base_link'),
                                                 stamp, gt.pos, gt.quat))
 

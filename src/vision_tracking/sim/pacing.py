@@ -55,3 +55,23 @@ class Pacer(object):
             return 0.0
         ahead = sim_s / self.max_rtf - wall_elapsed_s
         return ahead if ahead > self.min_sleep else 0.0
+
+
+class LagGate(object):
+    """Holds the simulator while the pipeline lags: for each followed topic the stamp
+    (sim s) of its latest message and when it came (wall s). ``lagging(sim_s, wall_s)``
+    names the topics whose latest stamp is more than ``max_lag`` s of sim time behind
+    ``sim_s``; a topic silent for ``silence`` s of wall time (its node died, or it never
+    publishes in this run) holds nothing."""
+
+    def __init__(self, max_lag, silence=0.5):
+        self.max_lag = float(max_lag)
+        self.silence = float(silence)
+        self.latest = {}
+
+    def heard(self, topic, stamp_s, wall_s):
+        self.latest[topic] = (stamp_s, wall_s)
+
+    def lagging(self, sim_s, wall_s):
+        return [t for t, (s, w) in self.latest.items()
+                if wall_s - w < self.silence and sim_s - s > self.max_lag]

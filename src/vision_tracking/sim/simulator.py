@@ -97,7 +97,10 @@ SCHEMA = P.Schema('simulator', [
     _vec('imu/accel_noise', [0.35, 0.35, 0.3], 'accelerometer sigma per axis', 'm/s²', 0.0),
     _vec('imu/gyro_noise', [0.05, 0.05, 0.015], 'gyro sigma per axis', 'rad/s', 0.0),
     P.nonneg('imu/orientation_noise', 0.002, 'orientation sigma per axis', 'rad'),
-    P.pos('ground_truth/rate', 100.0, 'ground_truth/state and ground-truth tf rate', 'Hz'),
+    P.pos('ground_truth/rate', 100.0, 'ground_truth/state rate (hector\'s)', 'Hz'),
+    P.pos('ground_truth/tf_rate', 20.0, 'rate of the ground-truth tf (world -> <ns>/base_link, '
+          'for rviz and the ground-truth mode): every tf listener receives each one; at '
+          'most ~ground_truth/rate', 'Hz'),
 ] + quad.SCHEMA.prefixed('quadrotor/'))
 
 
@@ -181,6 +184,7 @@ class SimConfig(object):
         self.imu = ImuModel(list(d['imu/accel_noise']), list(d['imu/gyro_noise']),
                             d['imu/orientation_noise'])
         self.gt_rate = d['ground_truth/rate']
+        self.gt_tf_rate = min(d['ground_truth/tf_rate'], self.gt_rate)
         self.quad_params = quad.validate_params(d.section('quadrotor/'))
         self.world = load_world(self.world_file, param='~world_file')
 

@@ -23,6 +23,8 @@ from vision_tracking.sim.sensors import (R_BASE_OPTICAL, BaroModel, CameraEffect
 from vision_tracking.sim.world import WORLD_GROUP, load_world
 
 SENSORS = ('camera', 'lidar', 'baro', 'sonar', 'imu')
+PUBLISH_ORDER = ('imu', 'lidar', 'baro', 'sonar', 'camera')
+"""The order of the readings due at one step (after ground truth)."""
 ROLES = ('tracker', 'target')
 """The two vehicles every configuration has; ``~vehicles`` adds more."""
 MAX_VEHICLES = 14        # each has a collision-filter bit of 16 (the world has one)
@@ -275,8 +277,12 @@ class Simulator(object):
                                         b['drift_tau'], self.rngs[role, 'baro'])
         self._due = {}
         for role, v in self.cfg.vehicles.items():
-            # ground truth first: its tf then precedes the images of the same stamp
-            for s in ['ground_truth'] + v['sensors']:
+            # ground truth first: its tf then precedes the images of the same stamp; then
+            # the IMU and the lidar: the scan matcher (which waits for the IMU sample at its
+            # scan's stamp) starts before the image is out, and the target localizer, which
+            # needs that scan's pose for the image, waits less
+            order = ['ground_truth'] + sorted(v['sensors'], key=PUBLISH_ORDER.index)
+            for s in order:
                 # step index at which it is next due: one period after the start
                 self._due[role, s] = self.cfg.physics_rate / self.cfg.rate(s)
 

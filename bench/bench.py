@@ -345,7 +345,7 @@ def section_localization(args, results):
     ours = out[rows[0][0]]
     best_kiss = min(v['ate_m'] for k, v in out.items() if k.startswith('kiss'))
     ok = ours['median_ms'] <= TARGETS['scan_median_ms'] and ours['ate_m'] <= best_kiss
-    print('  target: median <= %.0f ms and ATE no worse than kiss-icp\'s: %s (%.2f ms, '
+    print('  target: median <= %.1f ms and ATE no worse than kiss-icp\'s: %s (%.2f ms, '
           '%.3f cm vs %.3f cm)' % (TARGETS['scan_median_ms'], 'MET' if ok else 'NOT MET',
                                   ours['median_ms'], ours['ate_m'] * 100, best_kiss * 100))
     results['localization'] = out

@@ -55,7 +55,7 @@ SCHEMA = P.Schema('sim_bridge', [
             'tracker/target_detection) that the clock waits for: it holds while the latest '
             'one is more than ~max_lag behind (as fast as possible, never faster than the '
             'nodes keep up)'),
-    P.nonneg('max_lag', 0.075, 'sim time a ~lag_topics stream may fall behind the clock', 's'),
+    P.nonneg('max_lag', 0.05, 'sim time a ~lag_topics stream may fall behind the clock', 's'),
     P.pos('max_hold', 0.05, 'wall time the clock holds for them at most per step', 's'),
     P.pos('lag_silence', 0.5, 'a ~lag_topics stream silent this long (wall) holds nothing '
           '(its node died)', 's'),

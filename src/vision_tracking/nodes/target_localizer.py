@@ -16,6 +16,7 @@ Params: SCHEMA below (the README's table is made from it); values in config/pape
 config/live.yaml, section target_localizer.
 """
 import threading
+import time
 
 import rospy
 import tf2_ros
@@ -50,7 +51,7 @@ class LocalizerNode(object):
         self.warn = Warnings('target_localizer')
         self.loc = TargetLocalizer(p.section(''), on_reset=self.on_reset)
         self.map_frame = p.map_frame
-        self.tf_timeout = rospy.Duration(p.tf_timeout)
+        self.tf_timeout = p.tf_timeout
         self.max_len = p.max_path_length
         self.path_every = p.path_every
         self.count = 0
@@ -104,16 +105,27 @@ class LocalizerNode(object):
 
     def camera_pose(self, frame, stamp):
         """map -> ``frame`` at ``stamp`` (after the bounded wait) as a Transform, or None."""
+        self.wait_for_tf(frame, stamp)
         try:
-            if self.tf.can_transform(self.map_frame, frame, stamp):
-                t = self.tf.lookup_transform(self.map_frame, frame, stamp)
-            else:
-                t = self.tf.lookup_transform(self.map_frame, frame, stamp, self.tf_timeout)
+            t = self.tf.lookup_transform(self.map_frame, frame, stamp)
             return Transform.from_quat(*conv.transform_arrays(t))
         except (tf2_ros.TransformException, ValueError) as e:
             self.warn('no tf %s -> %s at %.3f, detection dropped (%s)'
                       % (self.map_frame, frame, stamp.to_sec(), e))
             return None
+
+    def wait_for_tf(self, frame, stamp):
+        """Until tf has map -> ``frame`` at ``stamp``, at most ~tf_timeout of sim time (and
+        as much wall time, should the clock stop). Polled every 0.5 ms of wall time: tf2's
+        own wait sleeps in ROS time, i.e. until the next /clock (20 ms of sim time at 50
+        Hz), which was most of an image's latency to its target_position."""
+        t_sim, t_wall = rospy.get_time(), time.monotonic()
+        while not self.tf.can_transform(self.map_frame, frame, stamp):
+            if rospy.get_time() - t_sim > self.tf_timeout or \
+                    time.monotonic() - t_wall > self.tf_timeout or rospy.is_shutdown():
+                return False
+            rospy.rostime.wallsleep(0.0005)
+        return True
 
     def latest_pose(self, frame):
         try:

@@ -3,7 +3,7 @@
 SHELL := /bin/bash
 OUTPUT_DIR ?= $(CURDIR)/output/demo
 
-.PHONY: all setup build demo test unit lint install bench soak sweep clean
+.PHONY: all setup build demo test unit lint install bench profile soak sweep clean
 
 all: build
 
@@ -35,6 +35,11 @@ unit: build
 bench: build
 	tools/setup.sh bench-deps
 	./env.sh python bench/bench.py
+
+# py-spy on the nodes of a live demo: the top functions of each (tools/profile.sh)
+profile: build
+	tools/setup.sh bench-deps
+	tools/profile.sh
 
 # the live demo for 30 simulated minutes: memory of every node, evaluation cost, error per lap
 soak: build

@@ -5,8 +5,9 @@ CPU (psutil, user + system, each process of the launch sampled every 0.1 s): onc
 (from the clock's start, the bridge's "starting the clock", to the evaluator's results)
 and over the whole launch (start-up included), divided by the simulated time.
 Latencies (wall, one extra subscriber in the bench process, a separate run): an image's
-arrival to its target_position's, to the first cmd_vel after it, and a scan's arrival to
-its slam_out_pose's.
+arrival to its target_position's, to the command made on it (the follower's ~setpoint,
+published with each cmd_vel and stamped with the estimate's stamp when it acts on one),
+and a scan's arrival to its slam_out_pose's.
 """
 import json
 import os
@@ -158,7 +159,7 @@ def _latency_probe(out, *launch_args, timeout=900):
             time.sleep(0.2)
         rospy.init_node('bench_system_latency', disable_signals=True)
         lock = threading.Lock()
-        arr = {k: {} for k in ('image', 'target', 'scan', 'pose')}
+        arr = {k: {} for k in ('image', 'target', 'scan', 'pose', 'setpoint')}
         cmds = []
 
         def stamp_cb(kind):
@@ -180,7 +181,11 @@ def _latency_probe(out, *launch_args, timeout=900):
                                  buff_size=2 ** 22),
                 rospy.Subscriber('/tracker/slam_out_pose', PoseStamped, stamp_cb('pose'),
                                  queue_size=50),
-                rospy.Subscriber('/tracker/cmd_vel', Twist, on_cmd, queue_size=50)]
+                rospy.Subscriber('/tracker/cmd_vel', Twist, on_cmd, queue_size=50),
+                # published with each command, stamped with the estimate's stamp when the
+                # follower acts on an estimate: which image a command was made on
+                rospy.Subscriber('/tracker/trajectory_follower/setpoint', PointStamped,
+                                 stamp_cb('setpoint'), queue_size=50)]
         proc.wait(timeout)
         del subs                 # not unregistered: the master is gone with the launch
     finally:
@@ -191,9 +196,17 @@ def _latency_probe(out, *launch_args, timeout=900):
         img, tgt, scan, pose = arr['image'], arr['target'], arr['scan'], arr['pose']
         c = np.array(sorted(cmds))
     pos = [1e3 * (tgt[k] - img[k]) for k in tgt if k in img]
+    # image -> the command made on its estimate: the setpoint stamped with the image's stamp
+    # (to the microsecond: the follower's stamp went through a float); an image whose
+    # estimate made no command of its own (the follower ticking) -> the first cmd_vel
+    # after its target_position reached this probe
+    sp = {int(round(k / 1000.0)): t for k, t in arr['setpoint'].items()}
     to_cmd = []
     for k in tgt:
         if k in img:
+            if int(round(k / 1000.0)) in sp:
+                to_cmd.append(1e3 * (sp[int(round(k / 1000.0))] - img[k]))
+                continue
             i = np.searchsorted(c, tgt[k])
             if i < len(c):
                 to_cmd.append(1e3 * (c[i] - img[k]))

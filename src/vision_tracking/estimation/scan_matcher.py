@@ -214,7 +214,12 @@ class ScanMatcher(object):
                               n_valid)
         x = self.predict(t)
         H = np.zeros((3, 3))
-        rms, n_in, gate = float('inf'), 0, p.max_correspondence
+        # tracking (the scan before matched, the prediction has its velocity): the narrow
+        # gate from the first look-up, which may then be the last; else (a start, a
+        # recovery) the wide one first
+        tracking = self.ok and self.prev is not None
+        rms, n_in = float('inf'), 0
+        gate = p.min_correspondence if tracking else p.max_correspondence
         # Correspondences are looked up (the costly part) p.max_iterations times at most;
         # between look-ups a few Gauss-Newton steps run on fixed correspondences, which
         # point-to-line residuals tolerate (sliding along a wall changes nothing).
@@ -259,7 +264,7 @@ class ScanMatcher(object):
                 if abs(dx[0]) < 1e-5 and abs(dx[1]) < 1e-5 and abs(dx[2]) < 1e-6:
                     break
             gate = p.min_correspondence
-            if it >= 1 and step[0] < 1e-4 and step[1] < 1e-4 and step[2] < 1e-5:
+            if (it >= 1 or tracking) and step[0] < 1e-4 and step[1] < 1e-4 and step[2] < 1e-5:
                 break
         x[2] = wrap_angle(x[2])
         degeneracy = self._degeneracy(H, n_in)

@@ -44,6 +44,7 @@ from nav_msgs.msg import Path
 from sensor_msgs import point_cloud2
 from sensor_msgs.msg import Imu, LaserScan, PointCloud2, Range
 from std_msgs.msg import Bool, String
+from tf2_msgs.msg import TFMessage
 
 from vision_tracking import conversions as conv
 from vision_tracking import params as P
@@ -54,7 +55,8 @@ from vision_tracking.evaluation.trail import Trail
 from vision_tracking.geometry import Transform, rpy_to_quat, yaw_of_quat
 from vision_tracking.health import ERROR, OK, WARN
 from vision_tracking.nodes.common import (HEALTH, STAMPS, Health, StaticTfListener,
-                                          Warnings, node_params, quiet_at_shutdown, start)
+                                          Warnings, node_params, quiet_at_shutdown, start,
+                                          sync_publisher)
 
 SCHEMA = P.Schema('scan_matcher', [
     P.text('map_frame', 'map', 'the frame of the poses (REP-105)'),
@@ -105,11 +107,12 @@ class ScanMatcherNode(object):
         # the laser's mount is static; /tf (every moving frame) only for an odom frame
         self.listener = tf2_ros.TransformListener(self.tf) if self.odom_frame else \
             StaticTfListener(self.tf)
-        self.br = tf2_ros.TransformBroadcaster()
-        self.pose_pub = rospy.Publisher('slam_out_pose', PoseStamped, queue_size=10)
-        self.cov_pub = rospy.Publisher('poseupdate', PoseWithCovarianceStamped, queue_size=10)
+        # per scan (40 Hz): written in this thread (sync_publisher), no hand-over
+        self.tf_pub = sync_publisher('/tf', TFMessage)
+        self.pose_pub = sync_publisher('slam_out_pose', PoseStamped)
+        self.cov_pub = sync_publisher('poseupdate', PoseWithCovarianceStamped)
         self.path_pub = rospy.Publisher('trajectory', Path, queue_size=1, latch=True)
-        self.ok_pub = rospy.Publisher('localization_ok', Bool, queue_size=10, latch=True)
+        self.ok_pub = sync_publisher('localization_ok', Bool, latch=True)
         self.map_pub = rospy.Publisher('map_points', PointCloud2, queue_size=1, latch=True)
         self.map_height = None           # m: the lidar's height at the latest pose
         if p.map_period > 0:
@@ -227,8 +230,8 @@ class ScanMatcherNode(object):
         mount = next(iter(self.laser_T.values()), None)
         self.map_height = float(e.xyz[2]) + (float(mount.t[2]) if mount is not None else 0.0)
         if not self.odom_frame:
-            self.br.sendTransform(conv.transform_msg(self.map_frame, self.base_frame, stamp,
-                                                     e.xyz, q))
+            self.tf_pub.publish(TFMessage([conv.transform_msg(self.map_frame, self.base_frame,
+                                                              stamp, e.xyz, q)]))
         else:
             self.publish_map_to_odom(Transform.from_quat(e.xyz, q), stamp)
         ps = conv.pose_stamped_msg(self.map_frame, stamp, e.xyz, q)
@@ -267,8 +270,8 @@ class ScanMatcherNode(object):
             return self.warn('no tf %s -> %s: map -> %s not published (%s)'
                              % (self.odom_frame, self.base_frame, self.odom_frame, e))
         T = T_map_base * T_odom_base.inverse()
-        self.br.sendTransform(conv.transform_msg(self.map_frame, self.odom_frame, stamp, T.t,
-                                                 T.quat()))
+        self.tf_pub.publish(TFMessage([conv.transform_msg(self.map_frame, self.odom_frame,
+                                                          stamp, T.t, T.quat())]))
 
     def state(self):
         res = self.loc.last

@@ -24,7 +24,6 @@ import struct
 import sys
 import threading
 import time
-import warnings
 
 import genpy
 import rospy
@@ -38,7 +37,7 @@ from vision_tracking import conversions as conv
 from vision_tracking import params as P
 from vision_tracking.config import ConfigError
 from vision_tracking.health import OK
-from vision_tracking.nodes.common import HEALTH, Health, Warnings
+from vision_tracking.nodes.common import HEALTH, Health, Warnings, sync_publisher
 from vision_tracking.sim import pacing, simulator
 from vision_tracking.sim.messages import Publishers
 from vision_tracking.sim.simulator import SimConfig, Simulator
@@ -81,18 +80,17 @@ class SimBridge(object):
         self._lock = threading.Lock()
         self._pending = {}
         self._pubs = {}
-        # queue_size None: rospy's synchronous publishing (it warns that it is not asked for)
-        warnings.filterwarnings('ignore', message='.*queue_size.*')
-        small = None if params.synchronous else 100
-        self.tf_pub = rospy.Publisher('/tf', TFMessage, queue_size=small)
+        def small(topic, cls, queue_size):
+            return sync_publisher(topic, cls) if params.synchronous else \
+                rospy.Publisher(topic, cls, queue_size=queue_size)
+        self.tf_pub = small('/tf', TFMessage, 100)
         self.out = Publishers(self.cfg, self._publish,
                               lambda t: self.tf_pub.publish(TFMessage([t])))
         for topic, cls in self.out.topics():
             # an image is written by a thread of its own: a slow reader never stalls the loop
-            self._pubs[topic] = rospy.Publisher(topic, cls, queue_size=2 if cls is Image
-                                                else small)
-        self.clock = rospy.Publisher('/clock', Clock, queue_size=None if params.synchronous
-                                     else 20)
+            self._pubs[topic] = rospy.Publisher(topic, cls, queue_size=2) if cls is Image \
+                else small(topic, cls, 100)
+        self.clock = small('/clock', Clock, 20)
         self.clock_count = 0
         self.static_tf = tf2_ros.StaticTransformBroadcaster()
         self.static_tf.sendTransform(self.out.static_transforms())

@@ -491,8 +491,8 @@ def section_system(args, results):
          worst('image -> target_position') <= TARGETS['image_to_target_p95_ms'],
          '%.2f' % worst('image -> target_position')),
         ('image -> cmd_vel p95 <= %.0f ms' % TARGETS['image_to_cmd_p95_ms'],
-         worst('image -> cmd_vel') <= TARGETS['image_to_cmd_p95_ms'],
-         '%.2f' % worst('image -> cmd_vel')),
+         worst('image -> cmd_vel (following)') <= TARGETS['image_to_cmd_p95_ms'],
+         '%.2f' % worst('image -> cmd_vel (following)')),
         ('scan -> slam_out_pose p95 <= %.0f ms in every world' % TARGETS['scan_to_pose_p95_ms'],
          worst('scan -> slam_out_pose') <= TARGETS['scan_to_pose_p95_ms'],
          '%.2f' % worst('scan -> slam_out_pose'))]

@@ -194,28 +194,23 @@ def _latency_probe(out, *launch_args, timeout=900):
             proc.wait(30)
     with lock:
         img, tgt, scan, pose = arr['image'], arr['target'], arr['scan'], arr['pose']
-        c = np.array(sorted(cmds))
     pos = [1e3 * (tgt[k] - img[k]) for k in tgt if k in img]
-    # image -> the command made on its estimate: the setpoint stamped with the image's stamp
-    # (to the microsecond: the follower's stamp went through a float); an image whose
-    # estimate made no command of its own (the follower ticking) -> the first cmd_vel
-    # after its target_position reached this probe
+    # image -> the command made on its estimate while the follower follows: the setpoint
+    # stamped with the image's stamp (to the microsecond: the follower's stamp went through
+    # a float). Pairing an estimate with the first cmd_vel to reach this probe after it
+    # was wrong 5 % of the time (the command came before the estimate did: its next one
+    # was paired, 50 ms later); images without such a setpoint (before the first
+    # acquisition, while holding) are not counted (their number is in the row's n)
     sp = {int(round(k / 1000.0)): t for k, t in arr['setpoint'].items()}
-    to_cmd = []
-    for k in tgt:
-        if k in img:
-            if int(round(k / 1000.0)) in sp:
-                to_cmd.append(1e3 * (sp[int(round(k / 1000.0))] - img[k]))
-                continue
-            i = np.searchsorted(c, tgt[k])
-            if i < len(c):
-                to_cmd.append(1e3 * (c[i] - img[k]))
+    to_cmd = [1e3 * (sp[int(round(k / 1000.0))] - img[k]) for k in tgt
+              if k in img and int(round(k / 1000.0)) in sp]
     sc = [1e3 * (pose[k] - scan[k]) for k in pose if k in scan]
 
     def stats(v):
         return (float(np.median(v)), float(np.percentile(v, 95)), len(v)) if v else \
             (float('nan'), float('nan'), 0)
-    return {'image -> target_position': stats(pos), 'image -> cmd_vel': stats(to_cmd),
+    return {'image -> target_position': stats(pos),
+            'image -> cmd_vel (following)': stats(to_cmd),
             'scan -> slam_out_pose': stats(sc)}
 
 

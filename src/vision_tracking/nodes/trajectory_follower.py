@@ -16,7 +16,8 @@ Publishes:  cmd_vel (geometry_msgs/Twist, yaw-aligned frame) at ~rate; live, wit
             ~reached (std_msgs/Int32, latched): waypoints reached so far
             live, for live plots (rqt_plot, PlotJuggler), each tick while it follows:
             ~setpoint (geometry_msgs/PointStamped, map): where it aims (the target
-            filter's prediction, at the altitude it holds), ~reference (geometry_msgs/Vector3Stamped, map, m/s):
+            filter's prediction, at the altitude it holds; stamped with the estimate's
+            stamp when made on one, else the tick's time), ~reference (geometry_msgs/Vector3Stamped, map, m/s):
             the reference velocity before the lag compensation; ~target
             (geometry_msgs/PoseWithCovarianceStamped, map): the target filter's position
             and its covariance (xy), for rviz
@@ -225,7 +226,9 @@ class FollowerNode(object):
         if cmd is not None:
             self.cmd_pub.publish(conv.twist_msg(*cmd))
         if aim is not None and ref is not None:
-            stamp = rospy.Time.from_sec(now)
+            # made on an estimate: its stamp (which image the command came from: a latency
+            # can be traced); else the tick's time
+            stamp = rospy.Time.from_sec(on_target if on_target is not None else now)
             self.setpoint_pub.publish(conv.point_stamped_msg(
                 self.frame_id, stamp, (aim[0], aim[1], alt)))
             r = Vector3Stamped()

@@ -192,18 +192,11 @@ def bench_latency(seconds=20.0):
                                'perception_bench.launch'], env=env,
                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     try:
-        import rosgraph
         import rospy
         from geometry_msgs.msg import PointStamped
         from sensor_msgs.msg import Image
-        deadline = time.time() + 60
-        while time.time() < deadline:     # the launch must have set use_sim_time first
-            try:
-                if rosgraph.Master('/bench').hasParam('/use_sim_time'):
-                    break
-            except Exception:
-                pass
-            time.sleep(0.2)
+        from system import wait_for_sim_time_param
+        wait_for_sim_time_param()
         rospy.init_node('bench_latency', disable_signals=True)
         lock = threading.Lock()
         img_t, pos_t = {}, {}

@@ -122,6 +122,21 @@ def cpu_run(out, *launch_args, timeout=900):
     return m, nodes, wall
 
 
+def wait_for_sim_time_param(timeout=60.0):
+    """Until the launch has set /use_sim_time (a node that joins before would use wall
+    time), at most ``timeout`` s."""
+    import rosgraph
+    deadline = time.time() + timeout
+    while time.time() < deadline:
+        try:
+            if rosgraph.Master('/bench').hasParam('/use_sim_time'):
+                return True
+        except Exception:  # the master is not up yet
+            pass
+        time.sleep(0.2)
+    return False
+
+
 def latency_run(out, *launch_args, timeout=900):
     """A demo.launch run with a probe subscribed to the image, target_position, cmd_vel,
     scan and slam_out_pose: {name: (median, p95, n)} in ms (wall). The probe is a process
@@ -137,7 +152,6 @@ def latency_run(out, *launch_args, timeout=900):
 
 def _latency_probe(out, *launch_args, timeout=900):
     """latency_run's body, in its own process."""
-    import rosgraph
     import rospy
     from geometry_msgs.msg import PointStamped, PoseStamped, Twist
     from sensor_msgs.msg import Image, LaserScan
@@ -149,14 +163,7 @@ def _latency_probe(out, *launch_args, timeout=900):
                              'output_dir:=%s' % out] + list(launch_args), env=env,
                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     try:
-        deadline = time.time() + 60
-        while time.time() < deadline:      # the launch sets use_sim_time first
-            try:
-                if rosgraph.Master('/bench').hasParam('/use_sim_time'):
-                    break
-            except Exception:
-                pass
-            time.sleep(0.2)
+        wait_for_sim_time_param()
         rospy.init_node('bench_system_latency', disable_signals=True)
         lock = threading.Lock()
         arr = {k: {} for k in ('image', 'target', 'scan', 'pose', 'setpoint')}

@@ -49,17 +49,21 @@ step_venv() {
   fi
 }
 
-step_bench_deps() {
+pip_requirements() {   # pip_requirements NAME: requirements-NAME.txt, once per content
   step_venv
-  local want have=""
-  want=$(cat requirements.txt requirements-bench.txt | sha1sum | cut -c1-40)
-  [ -f "$VENV/.requirements-bench.sha1" ] && have=$(cat "$VENV/.requirements-bench.sha1")
+  local want have="" stamp="$VENV/.requirements-$1.sha1"
+  want=$(cat requirements.txt "requirements-$1.txt" | sha1sum | cut -c1-40)
+  [ -f "$stamp" ] && have=$(cat "$stamp")
   if [ "$want" != "$have" ]; then
-    # requirements.txt as constraints: a benchmark tool must not move the pinned numpy
+    # requirements.txt as constraints: a test or benchmark tool must not move the pinned numpy
     "$VENV/bin/python" -m pip install -q --disable-pip-version-check \
-      -r requirements-bench.txt -c requirements.txt
-    echo "$want" > "$VENV/.requirements-bench.sha1"
+      -r "requirements-$1.txt" -c requirements.txt
+    echo "$want" > "$stamp"
   fi
+}
+
+step_bench_deps() {
+  pip_requirements bench
 }
 
 step_build() {
@@ -81,16 +85,7 @@ step_build() {
 }
 
 step_test_deps() {
-  step_venv
-  local want have=""
-  want=$(cat requirements.txt requirements-test.txt | sha1sum | cut -c1-40)
-  [ -f "$VENV/.requirements-test.sha1" ] && have=$(cat "$VENV/.requirements-test.sha1")
-  if [ "$want" != "$have" ]; then
-    # requirements.txt as constraints: a test tool must not move the pinned numpy
-    "$VENV/bin/python" -m pip install -q --disable-pip-version-check \
-      -r requirements-test.txt -c requirements.txt
-    echo "$want" > "$VENV/.requirements-test.sha1"
-  fi
+  pip_requirements test
 }
 
 step_install() {

@@ -5,6 +5,11 @@ Subscribes: target_detection (vision_tracking/TargetDetection)
             downward_cam/camera/camera_info (sensor_msgs/CameraInfo; pinhole mode)
             tf: map -> <camera frame of the detection> (pinhole mode; scale mode takes the
             latest once, to anchor Eq. (1) under the image centre)
+            raw_imu (sensor_msgs/Imu; pinhole mode with ~predict_pose): roll and pitch at
+            a detection's stamp, when the scan's pose of that stamp is not in tf yet:
+            the base pose is then predicted (vision_tracking.estimation.prediction: the
+            latest map -> ~base_frame moved on at its velocity, the IMU's roll and pitch)
+            rather than waited for
 Publishes:  target_position (geometry_msgs/PointStamped, frame ~map_frame), per detection
             desired_point (geometry_msgs/PointStamped, ~map_frame): the tracker's desired
             position for each detection
@@ -22,11 +27,12 @@ import rospy
 import tf2_ros
 from nav_msgs.msg import Path
 from geometry_msgs.msg import PointStamped
-from sensor_msgs.msg import CameraInfo
+from sensor_msgs.msg import CameraInfo, Imu
 from visualization_msgs.msg import Marker
 
 from vision_tracking import conversions as conv
 from vision_tracking import params as P
+from vision_tracking.estimation.prediction import PosePredictor
 from vision_tracking.geometry import Transform
 from vision_tracking.msg import TargetDetection
 from vision_tracking.health import OK, WARN, Steady
@@ -38,6 +44,13 @@ SCHEMA = P.Schema('target_localizer', localizer.SCHEMA.prefixed('') + [
     P.text('map_frame', 'map', 'the frame of the positions'),
     P.pos('tf_timeout', 0.2, "how long to wait for tf at a detection's stamp before dropping "
           'it', 's'),
+    P.flag('predict_pose', True, "pinhole: when tf has no pose at a detection's stamp yet, "
+           'predict it (the latest pose at its velocity, roll and pitch from raw_imu) '
+           'instead of waiting for it'),
+    P.nonneg('max_prediction', 0.06, 'the furthest ahead of the latest pose in tf a pose '
+             'is predicted (beyond: wait for tf)', 's'),
+    P.text('base_frame', '', "the tracker's base frame, the child of ~map_frame in tf "
+           "('': <ns>/base_link)"),
     P.integer('max_path_length', 5000, lo=1, unit='-', doc='poses kept in desired_path'),
     P.integer('path_every', 10, lo=1, unit='-', doc='publish desired_path every n detections'),
     P.pos('detection_timeout', 0.5, 'no detection for this long is reported stale', 's'),
@@ -51,7 +64,13 @@ class LocalizerNode(object):
         self.warn = Warnings('target_localizer')
         self.loc = TargetLocalizer(p.section(''), on_reset=self.on_reset)
         self.map_frame = p.map_frame
+        ns = rospy.get_namespace().strip('/')
+        self.base_frame = p.base_frame or ('%s/base_link' % ns if ns else 'base_link')
         self.tf_timeout = p.tf_timeout
+        self.predictor = PosePredictor(p.max_prediction) \
+            if p.predict_pose and p.transform == 'pinhole' else None
+        self.predicted = 0
+        self.imu_lock = threading.Lock()
         self.max_len = p.max_path_length
         self.path_every = p.path_every
         self.count = 0
@@ -74,18 +93,32 @@ class LocalizerNode(object):
         self.det_sub = self.health.subscribe('target_detection', TargetDetection,
                                              self.on_detection, queue_size=20,
                                              timeout=p.detection_timeout)
+        if self.predictor is not None:
+            self.imu_sub = self.health.subscribe('raw_imu', Imu, self.on_imu, queue_size=50,
+                                                 timeout=0.5, required=False)
 
     def state(self):
         if self.last_target is None:
             return WARN, 'no target position yet', [('detections dropped', self.dropped)]
         t, xyz = self.last_target
         return OK, 'locating', [('positions', self.count), ('detections dropped', self.dropped),
+                                ('camera poses predicted', self.predicted),
                                 ('last position [m]', '(%.3f, %.3f, %.3f)' % tuple(xyz)),
                                 ('last stamp [s]', '%.3f' % t)]
 
     def on_reset(self):
         rospy.logwarn('target_localizer: time went backwards, trajectory reset')
         self.path.poses = []
+        if self.predictor is not None:
+            self.predictor.clear()
+
+    def on_imu(self, m):
+        if not self.health.fresh(m.header.stamp.to_sec(), 'IMU sample'):
+            return
+        q = m.orientation
+        with self.imu_lock:              # not self.lock: a detection waiting holds it
+            if not self.predictor.imu(m.header.stamp.to_sec(), (q.x, q.y, q.z, q.w)):
+                self.warn('IMU sample dropped: its orientation is not a unit quaternion')
 
     def on_info(self, msg):
         try:
@@ -104,8 +137,22 @@ class LocalizerNode(object):
                     self.warn('camera_info dropped: %s' % e)
 
     def camera_pose(self, frame, stamp):
-        """map -> ``frame`` at ``stamp`` (after the bounded wait) as a Transform, or None."""
-        self.wait_for_tf(frame, stamp)
+        """map -> ``frame`` at ``stamp`` as a Transform, or None: tf's when it has it;
+        else, with ~predict_pose, the predicted base pose times tf's base -> ``frame``;
+        else what tf has after waiting for it, at most ~tf_timeout of sim time (and as
+        much wall time, should the clock stop). Polled every 0.5 ms of wall time: tf2's
+        own wait sleeps in ROS time, i.e. until the next /clock (20 ms of sim time at 50
+        Hz), which was most of an image's latency to its target_position."""
+        t_sim, t_wall = rospy.get_time(), time.monotonic()
+        while not self.tf.can_transform(self.map_frame, frame, stamp):
+            predicted = self.predict(frame, stamp)
+            if predicted is not None:
+                self.predicted += 1
+                return predicted
+            if rospy.get_time() - t_sim > self.tf_timeout or \
+                    time.monotonic() - t_wall > self.tf_timeout or rospy.is_shutdown():
+                break
+            rospy.rostime.wallsleep(0.0005)
         try:
             t = self.tf.lookup_transform(self.map_frame, frame, stamp)
             return Transform.from_quat(*conv.transform_arrays(t))
@@ -114,18 +161,25 @@ class LocalizerNode(object):
                       % (self.map_frame, frame, stamp.to_sec(), e))
             return None
 
-    def wait_for_tf(self, frame, stamp):
-        """Until tf has map -> ``frame`` at ``stamp``, at most ~tf_timeout of sim time (and
-        as much wall time, should the clock stop). Polled every 0.5 ms of wall time: tf2's
-        own wait sleeps in ROS time, i.e. until the next /clock (20 ms of sim time at 50
-        Hz), which was most of an image's latency to its target_position."""
-        t_sim, t_wall = rospy.get_time(), time.monotonic()
-        while not self.tf.can_transform(self.map_frame, frame, stamp):
-            if rospy.get_time() - t_sim > self.tf_timeout or \
-                    time.monotonic() - t_wall > self.tf_timeout or rospy.is_shutdown():
-                return False
-            rospy.rostime.wallsleep(0.0005)
-        return True
+    def predict(self, frame, stamp):
+        """map -> ``frame`` at ``stamp`` from the predicted base pose (None: cannot)."""
+        if self.predictor is None:
+            return None
+        try:
+            latest = self.tf.lookup_transform(self.map_frame, self.base_frame, rospy.Time(0))
+            t1 = latest.header.stamp
+            t0 = t1 - rospy.Duration(0.01)   # tf interpolates: the last segment's velocity
+            before = self.tf.lookup_transform(self.map_frame, self.base_frame, t0)
+            mount = self.tf.lookup_transform(self.base_frame, frame, rospy.Time(0))
+            pose1 = Transform.from_quat(*conv.transform_arrays(latest))
+            pose0 = Transform.from_quat(*conv.transform_arrays(before))
+            with self.imu_lock:
+                base = self.predictor.predict(stamp.to_sec(), t1.to_sec(), pose1, t0.to_sec(),
+                                              pose0)
+        except (tf2_ros.TransformException, ValueError):
+            return None
+        return None if base is None else base * Transform.from_quat(
+            *conv.transform_arrays(mount))
 
     def latest_pose(self, frame):
         try:

@@ -50,6 +50,11 @@ SCHEMA = P.Schema('sim_bridge', [
            "(rospy's queued publishing hands each message to a writer thread per subscriber, "
            'with a time.sleep(0) each: a third of the bridge\'s time); a subscriber that '
            'freezes (SIGSTOP) then stalls the clock once its socket buffer is full'),
+    P.pos('switch_interval', 0.0005, "the bridge's Python thread switch interval "
+          "(sys.setswitchinterval; Python's default 0.005): rospy's writer threads hand the "
+          'images to their subscribers, and while the loop runs they waited up to this long '
+          'for the interpreter (an image reached its target_position at p95 3.6 ms with '
+          "the default, 2.5 ms with 0.0005)", 's'),
     P.items('lag_topics', [], 'stamped outputs of the pipeline (e.g. tracker/slam_out_pose, '
             'tracker/target_detection) that the clock waits for: it holds while the latest '
             'one is more than ~max_lag behind (as fast as possible, never faster than the '
@@ -69,6 +74,7 @@ class SimBridge(object):
     def __init__(self, params):
         params = SCHEMA.resolve(params)
         self.max_rtf = params.max_rtf
+        sys.setswitchinterval(params.switch_interval)
         self.duration = params.duration
         self.clock_rate = params.clock_rate
         self.wait_for = pacing.parse_wait_for(params.wait_for, rospy.resolve_name)
@@ -185,7 +191,7 @@ class SimBridge(object):
                 pending, self._pending = self._pending, {}
             for role, cmd in pending.items():
                 self.sim.set_command(role, *cmd)
-            readings = self.sim.step()
+            self.sim.step_physics()
             t0 = time.perf_counter()
             now_ns = self.sim.time_ns
             # /clock at ~clock_rate: every node subscribes to it, so each message costs a
@@ -194,9 +200,14 @@ class SimBridge(object):
                 clock.clock = genpy.Time(*conv.stamp_from_ns(now_ns))
                 self.clock.publish(clock)
                 self.clock_count += 1
-            for r in readings:
+            publishing = time.perf_counter() - t0
+            # each reading published as soon as it is read: the scan (read before the
+            # image) is out while the image is drawn, and its pose comes sooner
+            for r in self.sim.readings():
+                t0 = time.perf_counter()
                 self.out.handle(r)
-            self.sim.profile.add('publishing', time.perf_counter() - t0)
+                publishing += time.perf_counter() - t0
+            self.sim.profile.add('publishing', publishing)
             t = self.sim.time
             if self.gate.latest and self.gate.max_lag > 0:
                 t_hold = time.perf_counter()

@@ -279,8 +279,9 @@ class Simulator(object):
         for role, v in self.cfg.vehicles.items():
             # ground truth first: its tf then precedes the images of the same stamp; then
             # the IMU and the lidar: the scan matcher (which waits for the IMU sample at its
-            # scan's stamp) starts before the image is out, and the target localizer, which
-            # needs that scan's pose for the image, waits less
+            # scan's stamp) starts before the image is out (the bridge publishes each reading
+            # as it is read: the scan goes while the image is drawn), and the target
+            # localizer, which needs that scan's pose for the image, waits less
             order = ['ground_truth'] + sorted(v['sensors'], key=PUBLISH_ORDER.index)
             for s in order:
                 # step index at which it is next due: one period after the start
@@ -315,6 +316,11 @@ class Simulator(object):
     # -- stepping --------------------------------------------------------------
     def step(self):
         """Advance one physics step; the readings due at the new time (list of Reading)."""
+        self.step_physics()
+        return list(self.readings())
+
+    def step_physics(self):
+        """Advance one physics step; then :meth:`readings` has the readings due."""
         t0 = time.perf_counter()
         now = self.time
         for d in self.drones.values():
@@ -324,7 +330,11 @@ class Simulator(object):
         for d in self.drones.values():
             d.read_state()
         self.profile.add('physics', time.perf_counter() - t0)
-        out = []
+
+    def readings(self):
+        """The readings due at the time now (a generator of Reading), each read when it
+        is asked for: a caller that publishes each as it comes gets the scan out while
+        the image is still being drawn."""
         stamp = self.time_ns
         for (role, sensor), due in self._due.items():
             if self.steps + 1e-9 < due:
@@ -333,8 +343,7 @@ class Simulator(object):
             t0 = time.perf_counter()
             data = getattr(self, '_read_' + sensor)(role)
             self.profile.add(sensor, time.perf_counter() - t0)
-            out.append(Reading(role, sensor, stamp, data))
-        return out
+            yield Reading(role, sensor, stamp, data)
 
     def body_transform(self, role):
         """world -> ``role``'s base_link as a Transform (true pose)."""

@@ -424,7 +424,8 @@ def section_system(args, results):
           '40 Hz 1081 beams, IMU 100 Hz), as fast as it goes; paper rectangle, live 3 laps '
           'at 0.5 m/s')
     print('  CPU seconds per simulated second (psutil, user + system): once running '
-          '(clock start .. evaluated) | whole launch')
+          '(clock start .. the run is over) | whole launch (start-up and final evaluation '
+          'included)')
     names = sorted(set(runs['paper'][1]) | set(runs['live'][1]),
                    key=lambda n: -runs['live'][1].get(n, (0, 0))[0])
     print('  %-40s%22s%22s' % ('node', 'paper', 'live'))
@@ -445,6 +446,9 @@ def section_system(args, results):
     print('  %-40s%22s%22s' % ('real-time factor (evaluator)',
                                '%.2f' % runs['paper'][0]['real_time_factor'],
                                '%.2f' % runs['live'][0]['real_time_factor']))
+    print('  %-40s%22s%22s' % ('final evaluation (figures), CPU s',
+                               '%.2f' % runs['paper'][0]['evaluation_cpu_s'],
+                               '%.2f' % runs['live'][0]['evaluation_cpu_s']))
     print('  %-40s%22s%22s' % ('sim s, launch wall s',
                                '%.1f, %.1f' % (sim['paper'], runs['paper'][2]),
                                '%.1f, %.1f' % (sim['live'], runs['live'][2])))

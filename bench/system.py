@@ -2,8 +2,11 @@
 the latencies through the pipeline, measured on demo.launch runs.
 
 CPU (psutil, user + system, each process of the launch sampled every 0.1 s): once running
-(from the clock's start, the bridge's "starting the clock", to the evaluator's results)
-and over the whole launch (start-up included), divided by the simulated time.
+(from the clock's start, the bridge's "starting the clock", to the end of the run, the
+evaluator's "the run is over") and over the whole launch (start-up and the final
+evaluation, metrics and figures, included), divided by the simulated time; the final
+evaluation's CPU seconds (all processes, from the end of the run to the evaluator's
+results) on their own.
 Latencies (wall, one extra subscriber in the bench process, a separate run): an image's
 arrival to its target_position's, to the command made on it (the follower's ~setpoint,
 published with each cmd_vel and stamped with the estimate's stamp when it acts on one),
@@ -105,20 +108,24 @@ def cpu_run(out, *launch_args, timeout=900):
         tail = (tail + [line])[-50:]
         if 'starting the clock' in line and 'start' not in mon.marks:
             mon.mark('start')
-        elif 'evaluator: results in' in line and 'end' not in mon.marks:
+        elif 'evaluator: the run is over' in line and 'end' not in mon.marks:
             mon.mark('end')
+        elif 'evaluator: results in' in line and 'evaluated' not in mon.marks:
+            mon.mark('evaluated')
     proc.wait(timeout)
     mon.sample()
     mon.stop()
     wall = time.time() - t0
     path = os.path.join(out, 'metrics.json')
-    if not os.path.exists(path) or 'start' not in mon.marks or 'end' not in mon.marks:
+    if not os.path.exists(path) or any(k not in mon.marks for k in ('start', 'end',
+                                                                     'evaluated')):
         raise RuntimeError('the demo did not finish:\n' + ''.join(tail))
     with open(path) as f:
         m = json.load(f)
     final = mon.totals()
-    s, e = mon.marks['start'], mon.marks['end']
+    s, e, ev = mon.marks['start'], mon.marks['end'], mon.marks['evaluated']
     nodes = {n: (e.get(n, 0.0) - s.get(n, 0.0), final.get(n, 0.0)) for n in final}
+    m['evaluation_cpu_s'] = sum(ev.values()) - sum(e.values())
     return m, nodes, wall
 
 

@@ -208,6 +208,7 @@ class Evaluator(object):
         if self.windows.over(now):
             timed_out = self.windows.timed_out(now)
             self.finished = True
+            rospy.loginfo('evaluator: the run is over at %.2f s (sim), evaluating' % now)
             if timed_out:
                 rospy.logwarn('evaluator: the run did not finish within %.0f s of sim time'
                               % self.p.max_duration)

@@ -30,7 +30,7 @@ from vision_tracking import params as P
 from vision_tracking.msg import TargetDetection
 from vision_tracking.health import OK, WARN, Steady
 from vision_tracking.nodes.common import (HEALTH, STAMPS, Health, Warnings, node_params,
-                                          start)
+                                          start, sync_publisher)
 from vision_tracking.perception import detector
 from vision_tracking.perception import localizer
 from vision_tracking.perception.detector import (TargetDetector, draw_cross, expected_area,
@@ -62,7 +62,7 @@ class DetectorNode(object):
         self.target_height = p.target_height
         self.target_area = p.target_area
         self.counts = [0, 0]             # images, detections
-        self.pub = rospy.Publisher('target_detection', TargetDetection, queue_size=10)
+        self.pub = sync_publisher('target_detection', TargetDetection)
         self.debug = rospy.Publisher('~debug_image', Image, queue_size=1)
         self.health = Health('target_detector', p, self.warn, self.state)
         self.info_sub = self.health.subscribe('downward_cam/camera/camera_info', CameraInfo,

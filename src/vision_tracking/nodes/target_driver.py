@@ -28,7 +28,7 @@ from vision_tracking.control.driver import TargetDriver
 from vision_tracking.geometry import yaw_of_quat
 from vision_tracking.health import OK, WARN
 from vision_tracking.nodes.common import (HEALTH, STAMPS, Health, Warnings, node_params,
-                                          quiet_at_shutdown, start)
+                                          quiet_at_shutdown, start, sync_publisher)
 
 SCHEMA = P.Schema('target_driver', driver.SCHEMA.prefixed('') + [
     P.pos('pose_timeout', 0.5, 'no pose for this long: no cmd_vel (the vehicle holds)', 's'),
@@ -44,7 +44,7 @@ class DriverNode(object):
         self.pose_t = None
         self.state = None
         self.warn = Warnings('target_driver')
-        self.cmd_pub = rospy.Publisher('cmd_vel', Twist, queue_size=10)
+        self.cmd_pub = sync_publisher('cmd_vel', Twist)
         self.state_pub = rospy.Publisher('~state', String, queue_size=1, latch=True)
         self.publish_state()
         self.health = Health('target_driver', p, self.warn, self.diagnose)

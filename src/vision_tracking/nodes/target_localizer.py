@@ -36,7 +36,8 @@ from vision_tracking.estimation.prediction import PosePredictor
 from vision_tracking.geometry import Transform
 from vision_tracking.msg import TargetDetection
 from vision_tracking.health import OK, WARN, Steady
-from vision_tracking.nodes.common import HEALTH, STAMPS, Health, Warnings, node_params, start
+from vision_tracking.nodes.common import (HEALTH, STAMPS, Health, Warnings, node_params, start,
+                                          sync_publisher)
 from vision_tracking.perception import localizer
 from vision_tracking.perception.localizer import LocateError, TargetLocalizer
 
@@ -82,9 +83,9 @@ class LocalizerNode(object):
         self.path.header.frame_id = self.map_frame
         self.tf = tf2_ros.Buffer(cache_time=rospy.Duration(30.0))
         self.listener = tf2_ros.TransformListener(self.tf)
-        self.pos_pub = rospy.Publisher('target_position', PointStamped, queue_size=20)
+        self.pos_pub = sync_publisher('target_position', PointStamped)
         self.path_pub = rospy.Publisher('desired_path', Path, queue_size=2, latch=True)
-        self.point_pub = rospy.Publisher('desired_point', PointStamped, queue_size=20)
+        self.point_pub = sync_publisher('desired_point', PointStamped)
         self.marker_pub = rospy.Publisher('target_marker', Marker, queue_size=20)
         self.health = Health('target_localizer', p, self.warn, self.state)
         self.info_sub = self.health.subscribe(

@@ -56,7 +56,7 @@ from vision_tracking.control.tracker import TrackerController
 from vision_tracking.geometry import yaw_of_quat
 from vision_tracking.health import OK, WARN
 from vision_tracking.nodes.common import (HEALTH, STAMPS, Health, Warnings, node_params,
-                                          quiet_at_shutdown, start)
+                                          quiet_at_shutdown, start, sync_publisher)
 
 SCHEMA = P.Schema('trajectory_follower', [
     P.num('rate', 20.0, 'command rate', 'Hz', lo=20.0),
@@ -71,13 +71,13 @@ class FollowerNode(object):
         p = node_params(SCHEMA)
         self.warn = Warnings('trajectory_follower')
         self.frame_id = 'map'
-        self.cmd_pub = rospy.Publisher('cmd_vel', Twist, queue_size=10)
+        self.cmd_pub = sync_publisher('cmd_vel', Twist)
         self.state_pub = rospy.Publisher('~state', String, queue_size=2, latch=True)
         self.wp_pub = rospy.Publisher('~waypoints', Path, queue_size=1, latch=True)
         self.reached_pub = rospy.Publisher('~reached', Int32, queue_size=5, latch=True)
-        self.setpoint_pub = rospy.Publisher('~setpoint', PointStamped, queue_size=10)
-        self.reference_pub = rospy.Publisher('~reference', Vector3Stamped, queue_size=10)
-        self.target_pub = rospy.Publisher('~target', PoseWithCovarianceStamped, queue_size=10)
+        self.setpoint_pub = sync_publisher('~setpoint', PointStamped)
+        self.reference_pub = sync_publisher('~reference', Vector3Stamped)
+        self.target_pub = sync_publisher('~target', PoseWithCovarianceStamped)
         self.marker_pub = rospy.Publisher('~state_marker', Marker, queue_size=2, latch=True)
         ns = rospy.get_namespace().strip('/')
         self.base_frame = '%s/base_link' % ns if ns else 'base_link'

@@ -196,66 +196,96 @@ class Quadrotor(object):
 
     # -- control and physics ---------------------------------------------------
     def apply_controls(self, now, dt):
-        """Compute and apply this step's thrust, torque and drag (before stepSimulation)."""
+        """Compute and apply this step's thrust, torque and drag (before stepSimulation).
+
+        In plain floats, component by component (numpy on 3-vectors cost ~35 us a call,
+        at 400 Hz per vehicle a tenth of the bridge's time): velocity PI -> desired
+        acceleration and thrust direction (tilt-limited), geometric attitude control to it
+        with the commanded yaw rate, quadratic drag; world frame unless said."""
         prm = self.params
         if not self.holding and (self.last_cmd_t is None
                                  or now - self.last_cmd_t > prm['cmd_timeout']):
             self.holding = True
             self.hold_pos = self.pos.copy()
             self.yaw_des = self.yaw
+        px, py, pz = self.pos.tolist()
+        vx, vy, vz = self.vel.tolist()
+        (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = self.R.tolist()
+        yaw = math.atan2(r10, r00)
         if self.holding:
-            e = self.hold_pos - self.pos
-            v_des = prm['hold_kp'] * e
-            n = np.linalg.norm(v_des)
+            hx, hy, hz = self.hold_pos.tolist()
+            k = prm['hold_kp']
+            dx, dy, dz = k * (hx - px), k * (hy - py), k * (hz - pz)
+            n = math.sqrt(dx * dx + dy * dy + dz * dz)
             if n > prm['hold_max_vel']:
-                v_des *= prm['hold_max_vel'] / n
-            yaw_rate = 0.0
+                g = prm['hold_max_vel'] / n
+                dx, dy, dz = dx * g, dy * g, dz * g
+            yaw_rate = prm['yaw_kp'] * wrap_angle(self.yaw_des - yaw)
         else:
-            c, s = math.cos(self.yaw), math.sin(self.yaw)
-            vx, vy, vz, yaw_rate = self.cmd
-            v_des = np.array([c * vx - s * vy, s * vx + c * vy, vz])
-        # velocity PI -> desired acceleration (world)
-        ev = v_des - self.vel
-        self._vi += ev * dt
-        kp = np.array([prm['vel_kp_xy'], prm['vel_kp_xy'], prm['vel_kp_z']])
-        ki = np.array([prm['vel_ki_xy'], prm['vel_ki_xy'], prm['vel_ki_z']])
-        # anti-windup: bound the integral's share of the acceleration to 3 m/s^2
-        lim = np.where(ki > 0, 3.0 / np.maximum(ki, 1e-9), 0.0)
-        self._vi = np.clip(self._vi, -lim, lim)
-        a_des = kp * ev + ki * self._vi
-        f = self.mass * (a_des + np.array([0.0, 0.0, GRAVITY]))
-        f[2] = max(f[2], 0.1 * self.mass * GRAVITY)
+            c, s = math.cos(yaw), math.sin(yaw)
+            cx, cy, cz, yaw_rate = self.cmd.tolist()
+            dx, dy, dz = c * cx - s * cy, s * cx + c * cy, cz
+        # velocity PI -> desired acceleration; anti-windup: the integral's share of the
+        # acceleration bounded to 3 m/s^2
+        ex, ey, ez = dx - vx, dy - vy, dz - vz
+        kxy, kz = prm['vel_kp_xy'], prm['vel_kp_z']
+        ixy, iz = prm['vel_ki_xy'], prm['vel_ki_z']
+        lxy = 3.0 / max(ixy, 1e-9) if ixy > 0 else 0.0
+        lz = 3.0 / max(iz, 1e-9) if iz > 0 else 0.0
+        ix, iy, izz = self._vi.tolist()
+        ix = min(max(ix + ex * dt, -lxy), lxy)
+        iy = min(max(iy + ey * dt, -lxy), lxy)
+        izz = min(max(izz + ez * dt, -lz), lz)
+        self._vi = np.array([ix, iy, izz])
+        m = self.mass
+        fx = m * (kxy * ex + ixy * ix)
+        fy = m * (kxy * ey + ixy * iy)
+        fz = max(m * (kz * ez + iz * izz + GRAVITY), 0.1 * m * GRAVITY)
         # tilt limit
-        fxy = math.hypot(f[0], f[1])
+        fxy = math.hypot(fx, fy)
         tmax = math.tan(prm['max_tilt'])
-        if fxy > f[2] * tmax:
-            f[0] *= f[2] * tmax / fxy
-            f[1] *= f[2] * tmax / fxy
-        zb_des = f / np.linalg.norm(f)
-        # desired yaw: track the commanded rate around the measured yaw
-        if self.holding:
-            yaw_err = wrap_angle(self.yaw_des - self.yaw)
-            yaw_rate = prm['yaw_kp'] * yaw_err
-        psi = self.yaw
-        xc = np.array([math.cos(psi), math.sin(psi), 0.0])
-        yb = _cross(zb_des, xc)
-        yb /= np.linalg.norm(yb)
-        xb = _cross(yb, zb_des)
-        R_des = np.array([xb, yb, zb_des]).T
-        R = self.R
-        E = R_des.T @ R - R.T @ R_des
-        e_r = 0.5 * np.array([E[2, 1], E[0, 2], E[1, 0]])
-        w_body = R.T @ self.omega
-        w_des = np.array([0.0, 0.0, yaw_rate])
-        tau_body = self.inertia * (-self._kr * e_r - self._kw * (w_body - w_des))
-        tau_body += _cross(w_body, self.inertia * w_body)
-        thrust = float(np.clip(f @ R[:, 2], 0.0, prm['max_thrust']))
-        v = self.vel
-        drag = -np.array([prm['drag_xy'], prm['drag_xy'], prm['drag_z']]) * v * np.abs(v)
+        if fxy > fz * tmax:
+            fx *= fz * tmax / fxy
+            fy *= fz * tmax / fxy
+        nf = math.sqrt(fx * fx + fy * fy + fz * fz)
+        zx, zy, zz = fx / nf, fy / nf, fz / nf           # the desired body z
+        # desired body y: z x (cos yaw, sin yaw, 0), normalized; body x = y x z
+        c, s = math.cos(yaw), math.sin(yaw)
+        yx, yy, yz = -zz * s, zz * c, zx * s - zy * c
+        n = math.sqrt(yx * yx + yy * yy + yz * yz)
+        yx, yy, yz = yx / n, yy / n, yz / n
+        xx, xy, xz = yy * zz - yz * zy, yz * zx - yx * zz, yx * zy - yy * zx
+        # attitude error e_r = vee(R_des^T R - R^T R_des) / 2 (columns of R: body axes)
+        er0 = 0.5 * ((zx * r01 + zy * r11 + zz * r21) - (r02 * yx + r12 * yy + r22 * yz))
+        er1 = 0.5 * ((xx * r02 + xy * r12 + xz * r22) - (r00 * zx + r10 * zy + r20 * zz))
+        er2 = 0.5 * ((yx * r00 + yy * r10 + yz * r20) - (r01 * xx + r11 * xy + r21 * xz))
+        ox, oy, oz = self.omega.tolist()
+        w0 = r00 * ox + r10 * oy + r20 * oz                 # body rates: R^T omega
+        w1 = r01 * ox + r11 * oy + r21 * oz
+        w2 = r02 * ox + r12 * oy + r22 * oz
+        j0, j1, j2 = self.inertia.tolist()
+        kr, kw = self._kr, self._kw
+        t0 = j0 * (-kr * er0 - kw * w0)
+        t1 = j1 * (-kr * er1 - kw * w1)
+        t2 = j2 * (-kr * er2 - kw * (w2 - yaw_rate))
+        # gyroscopic term w x (J w)
+        h0, h1, h2 = j0 * w0, j1 * w1, j2 * w2
+        t0 += w1 * h2 - w2 * h1
+        t1 += w2 * h0 - w0 * h2
+        t2 += w0 * h1 - w1 * h0
+        thrust = min(max(fx * r02 + fy * r12 + fz * r22, 0.0), prm['max_thrust'])
+        cxy, cz = prm['drag_xy'], prm['drag_z']
+        gx = r02 * thrust - cxy * vx * abs(vx)
+        gy = r12 * thrust - cxy * vy * abs(vy)
+        gz = r22 * thrust - cz * vz * abs(vz)
         p = self._p
-        force_world = R[:, 2] * thrust + drag
-        p.applyExternalForce(self.body, -1, force_world.tolist(), self.pos.tolist(),
-                             p.WORLD_FRAME, physicsClientId=self.client)
-        p.applyExternalTorque(self.body, -1, (R @ tau_body).tolist(), p.WORLD_FRAME,
-                              physicsClientId=self.client)
-        self.specific_force = R.T @ (force_world / self.mass)
+        p.applyExternalForce(self.body, -1, [gx, gy, gz], [px, py, pz], p.WORLD_FRAME,
+                             physicsClientId=self.client)
+        p.applyExternalTorque(self.body, -1, [r00 * t0 + r01 * t1 + r02 * t2,
+                                              r10 * t0 + r11 * t1 + r12 * t2,
+                                              r20 * t0 + r21 * t1 + r22 * t2],
+                              p.WORLD_FRAME, physicsClientId=self.client)
+        ax, ay, az = gx / m, gy / m, gz / m                  # body: R^T force / m
+        self.specific_force = np.array([r00 * ax + r10 * ay + r20 * az,
+                                        r01 * ax + r11 * ay + r21 * az,
+                                        r02 * ax + r12 * ay + r22 * az])

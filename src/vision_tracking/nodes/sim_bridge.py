@@ -53,8 +53,8 @@ SCHEMA = P.Schema('sim_bridge', [
     P.pos('switch_interval', 0.0005, "the bridge's Python thread switch interval "
           "(sys.setswitchinterval; Python's default 0.005): rospy's writer threads hand the "
           'images to their subscribers, and while the loop runs they waited up to this long '
-          'for the interpreter (an image reached its target_position at p95 3.6 ms with '
-          "the default, 2.5 ms with 0.0005)", 's'),
+          'for the interpreter (one pair of runs: an image reached its target_position at p95 '
+          "3.6 ms with the default, 2.5 ms with 0.0005; runs spread by 1-2 ms)", 's'),
     P.items('lag_topics', [], 'stamped outputs of the pipeline (e.g. tracker/slam_out_pose, '
             'tracker/target_detection) that the clock waits for: it holds while the latest '
             'one is more than ~max_lag behind (as fast as possible, never faster than the '

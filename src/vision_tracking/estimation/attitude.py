@@ -9,6 +9,19 @@ Times in s; angles in rad (REP-103 roll about x, pitch about y of the base frame
 """
 import bisect
 import collections
+import math
+
+from vision_tracking.geometry import matrix_to_rpy, quat_to_matrix
+
+
+def roll_pitch_of_quat(quat):
+    """(roll, pitch) rad of an IMU orientation ``quat`` (x, y, z, w); None when it is not
+    finite or its norm is more than 0.1 from 1 (not a unit quaternion: never kept)."""
+    if not all(math.isfinite(v) for v in quat) or \
+            abs(math.sqrt(sum(v * v for v in quat)) - 1.0) > 0.1:
+        return None
+    roll, pitch, _ = matrix_to_rpy(quat_to_matrix(quat))
+    return roll, pitch
 
 
 class AttitudeHistory(object):

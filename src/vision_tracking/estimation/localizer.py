@@ -12,8 +12,7 @@ from vision_tracking import constants
 from vision_tracking import params as P
 from vision_tracking.estimation import scan_matcher as sm
 from vision_tracking.estimation.altitude import AltitudeFilter
-from vision_tracking.estimation.attitude import AttitudeHistory
-from vision_tracking.geometry import matrix_to_rpy, quat_to_matrix
+from vision_tracking.estimation.attitude import AttitudeHistory, roll_pitch_of_quat
 from vision_tracking.params import configure
 
 SCHEMA = P.Schema('localizer', [
@@ -87,12 +86,11 @@ class Localizer(object):
     def imu(self, t, quat, var):
         """An IMU orientation ``quat`` (x, y, z, w) with variance ``var`` (rad^2) at ``t``:
         the scans it releases, as Estimates (a list). A non-unit quaternion is dropped."""
-        n = math.sqrt(sum(v * v for v in quat)) if all(math.isfinite(v) for v in quat) \
-            else 0.0
-        if abs(n - 1.0) > 0.1:
+        rp = roll_pitch_of_quat(quat)
+        if rp is None:
             self.warn('IMU orientation is not a unit quaternion, dropped')
             return []
-        roll, pitch, _ = matrix_to_rpy(quat_to_matrix(quat))
+        roll, pitch = rp
         var = var if math.isfinite(var) and var > 0 else 1e-4
         self.rp = (roll, pitch, var)
         self.attitude.add(t, roll, pitch, var)

@@ -18,9 +18,8 @@ import math
 
 import numpy as np
 
-from vision_tracking.estimation.attitude import AttitudeHistory
-from vision_tracking.geometry import (Transform, matrix_to_rpy, quat_to_matrix,
-                                      rpy_to_matrix, wrap_angle)
+from vision_tracking.estimation.attitude import AttitudeHistory, roll_pitch_of_quat
+from vision_tracking.geometry import Transform, matrix_to_rpy, rpy_to_matrix, wrap_angle
 
 
 class PosePredictor(object):
@@ -36,11 +35,10 @@ class PosePredictor(object):
     def imu(self, t, quat):
         """The IMU's orientation ``quat`` (x, y, z, w) at ``t`` (s); False (and nothing
         kept) when it is not a finite unit quaternion."""
-        if not all(math.isfinite(v) for v in quat) or \
-                abs(math.sqrt(sum(v * v for v in quat)) - 1.0) > 0.1:
+        rp = roll_pitch_of_quat(quat)
+        if rp is None:
             return False
-        roll, pitch, _ = matrix_to_rpy(quat_to_matrix(quat))
-        self.attitude.add(t, roll, pitch, 0.0)
+        self.attitude.add(t, rp[0], rp[1], 0.0)
         return True
 
     def clear(self):

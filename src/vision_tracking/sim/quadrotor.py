@@ -66,12 +66,6 @@ def validate_params(params, prefix='~quadrotor/'):
                     p.prefix)
 
 
-def _cross(a, b):
-    """Cross product of two 3-vectors (np.cross is slow on tiny arrays)."""
-    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
-                     a[0] * b[1] - a[1] * b[0]])
-
-
 def visual_mesh(params):
     """The quadrotor's render mesh in ``base_link``: hub, '+' arms and four rotor discs."""
     arm = params['arm_length']

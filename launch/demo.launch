@@ -103,7 +103,7 @@
     <param name="max_duration" value="$(arg max_duration)"/>
   </node>
   <node if="$(arg record)" pkg="rosbag" type="record" name="record"
-        args="--lz4 -O $(arg output_dir)/run.bag
+        args="--lz4 --tcpnodelay -O $(arg output_dir)/run.bag
               /tf /tf_static
               /tracker/downward_cam/camera/image /tracker/downward_cam/camera/camera_info
               /tracker/scan /tracker/cmd_vel /target/cmd_vel

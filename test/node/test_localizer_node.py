@@ -1,6 +1,7 @@
 """target_localizer (pinhole) before the scan's pose of a detection's stamp is in tf: with
-~predict_pose it places the target at once from the latest pose at its velocity and the
-IMU's roll and pitch at the stamp, within 0.1 mm of where the true pose puts it; without,
+~predict_pose it places the target at once from the latest pose at its velocity, turned
+by the gyro, and the IMU's roll and pitch at the stamp, within 0.1 mm of where the true
+pose puts it; without,
 or too far ahead of the latest pose, it waits for tf and drops the detection. Each test
 runs its own node."""
 import math
@@ -18,11 +19,20 @@ T_IMAGE = 20.05                              # the detection's stamp (s)
 
 
 def truth(t, roll=None):
-    """The tracker at ``t``: 0.5 m/s along x, -0.2 along y, turning at 0.3 rad/s, 2 m up;
-    roll 0.4 rad/s ramp (the IMU's), pitch 0.05 rad. (xyz, rpy)."""
+    """The tracker at ``t``: 0.5 m/s along x, -0.2 along y, 2 m up; turning at 0.3 rad/s
+    at 20 s, 2 rad/s^2 faster each second (a yaw carried on at the last poses' rate is
+    then 1.25 mrad off 25 ms ahead: the target 0.4 mm off here); roll 0.4 rad/s ramp (the
+    IMU's), pitch 0.05 rad. (xyz, rpy)."""
     dt = t - 20.0
     return ((1.0 + 0.5 * dt, -0.5 - 0.2 * dt, 2.0),
-            (0.4 * dt if roll is None else roll, 0.05, 0.2 + 0.3 * dt))
+            (0.4 * dt if roll is None else roll, 0.05, 0.2 + 0.3 * dt + dt * dt))
+
+
+def body_rates(t):
+    """The gyro's (x, y, z) rad/s at ``t``: truth's Euler rates in base_link's axes."""
+    (_, (roll, pitch, _)), droll, dyaw = truth(t), 0.4, 0.3 + 2.0 * (t - 20.0)
+    return (droll - dyaw * math.sin(pitch), dyaw * math.sin(roll) * math.cos(pitch),
+            dyaw * math.cos(roll) * math.cos(pitch))
 
 
 def _run(master, ns, *args):
@@ -84,6 +94,7 @@ def _feed(ns, stamps_tf, detections, imu_heard=True):
         # the IMU's yaw is its own (drifting): only roll and pitch are taken from it
         (m.orientation.x, m.orientation.y, m.orientation.z,
          m.orientation.w) = rpy_to_quat(rpy[0], rpy[1], 1.3)
+        m.angular_velocity.x, m.angular_velocity.y, m.angular_velocity.z = body_rates(t)
         imu.publish(m)
     rospy.rostime.wallsleep(0.5)             # the node has them all
     for t, u, v in detections:

@@ -4,10 +4,12 @@ cmd_vel, pose and ground-truth topics in it; replay.launch on that bag (its own 
 at ~replay_rate x) re-runs localization and perception and scores them as the live run
 was scored: slam_ate_m and target_estimate_rmse_m within ~replay_agree m of the live
 run's metrics.json (next to the bag), every key of it in the replay's, at least
-~min_detections of the live run's detections.
+~min_detections of the live run's detections; each sensor's messages recorded at most
+~max_record_lag s after their stamps (p95; the recorder's clock is /clock at 50 Hz).
 
 Params: ~bag (the bag's path), ~recorder (node name, /record), ~timeout (wall s),
-        ~path (the run's target path), ~replay_rate, ~replay_agree (m), ~min_detections."""
+        ~path (the run's target path), ~replay_rate, ~replay_agree (m), ~min_detections,
+        ~max_record_lag (s)."""
 import json
 import os
 import signal
@@ -27,6 +29,9 @@ from demo_metrics import wait_for_metrics
 TOPICS = ['/tracker/downward_cam/camera/image', '/tracker/downward_cam/camera/camera_info',
           '/tracker/scan', '/tracker/cmd_vel', '/target/cmd_vel', '/tracker/slam_out_pose',
           '/tracker/ground_truth/state', '/target/ground_truth/state', '/tf']
+
+SENSORS = ['/tracker/scan', '/tracker/downward_cam/camera/image', '/tracker/raw_imu',
+           '/tracker/ground_truth/state', '/target/ground_truth/state']
 
 
 class Record(unittest.TestCase):
@@ -61,6 +66,18 @@ class Record(unittest.TestCase):
             self.assertGreater(n, 400)                 # 40 Hz over a run of 20 s and more
             _, m, _ = next(b.read_messages(topics=['/tracker/downward_cam/camera/image']))
             self.assertEqual((m.width, m.height), (640, 480))
+            # recorded as they were sent: a replay plays a bag in the order and at the
+            # times the recorder got its messages (without TCP_NODELAY the scans and
+            # ground truth came in bursts up to 0.2 s late, p95 0.12 s: the replay then
+            # dropped scans and its images ran ahead of their poses)
+            max_lag = rospy.get_param('~max_record_lag', 0.03)
+            for t in SENSORS:
+                lags = sorted(rec.to_sec() - msg.header.stamp.to_sec()
+                              for _, msg, rec in b.read_messages(topics=[t]))
+                p95 = lags[int(0.95 * (len(lags) - 1))]
+                rospy.loginfo('record metric: %s recorded %.4f s after its stamp (p95)',
+                              t, p95)
+                self.assertLess(p95, max_lag, t)
             rospy.loginfo('record metric: %d topics, %d scans, %.1f s in %s',
                           len(info), n, b.get_end_time() - b.get_start_time(), path)
         self.replay(path)

@@ -6,9 +6,10 @@ Subscribes: target_detection (vision_tracking/TargetDetection)
             tf: map -> <camera frame of the detection> (pinhole mode; scale mode takes the
             latest once, to anchor Eq. (1) under the image centre)
             raw_imu (sensor_msgs/Imu; pinhole mode with ~predict_pose): roll and pitch at
-            a detection's stamp, when the scan's pose of that stamp is not in tf yet:
-            the base pose is then predicted (vision_tracking.estimation.prediction: the
-            latest map -> ~base_frame moved on at its velocity, the IMU's roll and pitch)
+            a detection's stamp and the body rates, when the scan's pose of that stamp
+            is not in tf yet: the base pose is then predicted
+            (vision_tracking.estimation.prediction: the latest map -> ~base_frame moved
+            on at its velocity, turned by the gyro's yaw rate, the IMU's roll and pitch)
             rather than waited for
 Publishes:  target_position (geometry_msgs/PointStamped, frame ~map_frame), per detection
             desired_point (geometry_msgs/PointStamped, ~map_frame): the tracker's desired
@@ -32,6 +33,7 @@ from visualization_msgs.msg import Marker
 
 from vision_tracking import conversions as conv
 from vision_tracking import params as P
+from vision_tracking.estimation import prediction
 from vision_tracking.estimation.prediction import PosePredictor
 from vision_tracking.geometry import Transform
 from vision_tracking.msg import TargetDetection
@@ -46,7 +48,8 @@ SCHEMA = P.Schema('target_localizer', localizer.SCHEMA.prefixed('') + [
     P.pos('tf_timeout', 0.2, "how long to wait for tf at a detection's stamp before dropping "
           'it', 's'),
     P.flag('predict_pose', True, "pinhole: when tf has no pose at a detection's stamp yet, "
-           'predict it (the latest pose at its velocity, roll and pitch from raw_imu) '
+           'predict it (the latest pose at its velocity, turned by the gyro, roll and pitch '
+           'from raw_imu) '
            'instead of waiting for it'),
     P.nonneg('max_prediction', 0.06, 'the furthest ahead of the latest pose in tf a pose '
              'is predicted (beyond: wait for tf)', 's'),
@@ -116,10 +119,13 @@ class LocalizerNode(object):
     def on_imu(self, m):
         if not self.health.fresh(m.header.stamp.to_sec(), 'IMU sample'):
             return
-        q = m.orientation
+        q, w = m.orientation, m.angular_velocity
         with self.imu_lock:              # not self.lock: a detection waiting holds it
-            if not self.predictor.imu(m.header.stamp.to_sec(), (q.x, q.y, q.z, q.w)):
-                self.warn('IMU sample dropped: its orientation is not a unit quaternion')
+            if not self.predictor.imu(m.header.stamp.to_sec(), (q.x, q.y, q.z, q.w),
+                                      (w.x, w.y, w.z)):
+                self.warn('IMU sample dropped: its orientation is not a unit quaternion or '
+                          'its angular velocity not finite or beyond %.0f rad/s'
+                          % prediction.MAX_RATE)
 
     def on_info(self, msg):
         try:

@@ -117,7 +117,9 @@ class PosePredictor(object):
 
     def predict(self, t, t1, pose1, t0, pose0):
         """map -> base_link at ``t`` (s), from the matched ``pose1`` at ``t1`` and
-        ``pose0`` at ``t0`` < ``t1`` (Transforms); None when ``t`` is not in
+        ``pose0`` at ``t0`` < ``t1`` (Transforms): x, y, z at their velocity between the
+        two, yaw turned by the gyro when its samples span [t1, t] (else at the poses'
+        rate), roll and pitch the IMU's at ``t``; None when ``t`` is not in
         [t1, t1 + max_ahead] or the IMU has not reached ``t``."""
         dt = t - t1
         if not (0.0 <= dt <= self.max_ahead) or not t0 < t1 or \

@@ -50,11 +50,19 @@ SCHEMA = P.Schema('sim_bridge', [
            "(rospy's queued publishing hands each message to a writer thread per subscriber, "
            'with a time.sleep(0) each: a third of the bridge\'s time); a subscriber that '
            'freezes (SIGSTOP) then stalls the clock once its socket buffer is full'),
+    P.flag('synchronous_images', True, "publish the images in the loop's own thread too: "
+           'each subscriber has its copy as the image is made (with a writer thread per '
+           'subscriber the copies waited for the interpreter: image -> target_position p95 '
+           'over 16 runs of each, 1.93-2.82 ms synchronous, 1.99-3.99 ms queued); a subscriber '
+           'that stops reading then stalls the clock once its socket buffer (some 20-30 '
+           'images) is full; false: a writer thread per subscriber, a slow reader only '
+           'loses images'),
     P.pos('switch_interval', 0.0005, "the bridge's Python thread switch interval "
-          "(sys.setswitchinterval; Python's default 0.005): rospy's writer threads hand the "
-          'images to their subscribers, and while the loop runs they waited up to this long '
-          'for the interpreter (one pair of runs: an image reached its target_position at p95 '
-          "3.6 ms with the default, 2.5 ms with 0.0005; runs spread by 1-2 ms)", 's'),
+          "(sys.setswitchinterval; Python's default 0.005): its other threads (the "
+          "subscribers' callbacks; with ~synchronous_images false the images' writer "
+          'threads) wait up to this long for the interpreter while the loop runs (writer '
+          'threads, one pair of runs: an image reached its target_position at p95 3.6 ms '
+          "with the default, 2.5 ms with 0.0005; runs spread by 1-2 ms)", 's'),
     P.items('lag_topics', [], 'stamped outputs of the pipeline (e.g. tracker/slam_out_pose, '
             'tracker/target_detection) that the clock waits for: it holds while the latest '
             'one is more than ~max_lag behind (as fast as possible, never faster than the '
@@ -93,9 +101,13 @@ class SimBridge(object):
         self.out = Publishers(self.cfg, self._publish,
                               lambda t: self.tf_pub.publish(TFMessage([t])))
         for topic, cls in self.out.topics():
-            # an image is written by a thread of its own: a slow reader never stalls the loop
-            self._pubs[topic] = rospy.Publisher(topic, cls, queue_size=2) if cls is Image \
-                else small(topic, cls, 100)
+            # ~synchronous_images false: an image is written by a thread of its own per
+            # subscriber, a slow reader never stalls the loop
+            if cls is Image:
+                self._pubs[topic] = sync_publisher(topic, cls) if params.synchronous_images \
+                    else rospy.Publisher(topic, cls, queue_size=2)
+            else:
+                self._pubs[topic] = small(topic, cls, 100)
         self.clock = small('/clock', Clock, 20)
         self.clock_count = 0
         self.static_tf = tf2_ros.StaticTransformBroadcaster()

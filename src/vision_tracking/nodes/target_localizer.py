@@ -33,8 +33,7 @@ from visualization_msgs.msg import Marker
 
 from vision_tracking import conversions as conv
 from vision_tracking import params as P
-from vision_tracking.estimation import prediction
-from vision_tracking.estimation.prediction import PosePredictor
+from vision_tracking.estimation.prediction import MAX_RATE, PosePredictor
 from vision_tracking.geometry import Transform
 from vision_tracking.msg import TargetDetection
 from vision_tracking.health import OK, WARN, Steady
@@ -49,8 +48,7 @@ SCHEMA = P.Schema('target_localizer', localizer.SCHEMA.prefixed('') + [
           'it', 's'),
     P.flag('predict_pose', True, "pinhole: when tf has no pose at a detection's stamp yet, "
            'predict it (the latest pose at its velocity, turned by the gyro, roll and pitch '
-           'from raw_imu) '
-           'instead of waiting for it'),
+           'from raw_imu) instead of waiting for it'),
     P.nonneg('max_prediction', 0.06, 'the furthest ahead of the latest pose in tf a pose '
              'is predicted (beyond: wait for tf)', 's'),
     P.text('base_frame', '', "the tracker's base frame, the child of ~map_frame in tf "
@@ -125,7 +123,7 @@ class LocalizerNode(object):
                                       (w.x, w.y, w.z)):
                 self.warn('IMU sample dropped: its orientation is not a unit quaternion or '
                           'its angular velocity not finite or beyond %.0f rad/s'
-                          % prediction.MAX_RATE)
+                          % MAX_RATE)
 
     def on_info(self, msg):
         try:

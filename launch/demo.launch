@@ -55,11 +55,16 @@
     <arg name="camera_k1" value="$(arg camera_k1)"/>
     <!-- every node up before the clock starts: none misses the target's start, and the
          scan matcher has its IMU (levelling) and barometer from the first scan, and the
-         tf listeners (scan matcher, target localizer) have the sensor frames -->
+         tf listeners (scan matcher, target localizer) have the sensor frames. The counts
+         are the subscribers each topic has in every mode (raw_imu: the scan matcher; the
+         target localizer too with the pinhole transform; /clock: the seven rospy nodes,
+         the bridge's own subscription one of them); beyond them the bridge waits for every
+         node registered at the topic's other end to be connected (one that has registered
+         but not yet connected would miss the start) -->
     <!-- as fast as it goes, but never faster than the scan matcher and the detector keep
          up (beyond about 3x on 2 cores they fell behind and tracking failed) -->
     <arg name="lag_topics" value="[tracker/slam_out_pose, tracker/target_detection]"/>
-    <arg name="wait_for" value="$(eval '[tracker/cmd_vel, target/cmd_vel, tracker/scan:%d, tracker/downward_cam/camera/image:%d, tracker/downward_cam/camera/camera_info:%d, target/ground_truth/state:%d, tracker/ground_truth/state:%d, tracker/raw_imu:%d, tracker/pressure_height:%d, tracker/sonar_height:%d, /tf_static:%d, /clock:%d]' % (1 + int(arg('record')), 1 + int(arg('record')), 1 + int(arg('record')), 2 + int(arg('ground_truth_paths')) + int(arg('record')) + int(arg('ground_truth_listeners')), 1 + int(arg('ground_truth_paths')) + int(arg('record')) + int(arg('ground_truth_listeners')), 1 + int(arg('record')), 1 + int(arg('record')), 1 + int(arg('record')), 2 + int(arg('record')), 6 + 2 * int(arg('ground_truth_paths'))))"/>
+    <arg name="wait_for" value="$(eval '[tracker/cmd_vel, target/cmd_vel, tracker/scan:%d, tracker/downward_cam/camera/image:%d, tracker/downward_cam/camera/camera_info:%d, target/ground_truth/state:%d, tracker/ground_truth/state:%d, tracker/raw_imu:%d, tracker/pressure_height:%d, tracker/sonar_height:%d, /tf_static:%d, /clock:%d]' % (1 + int(arg('record')), 1 + int(arg('record')), 1 + int(arg('record')), 2 + int(arg('ground_truth_paths')) + int(arg('record')) + int(arg('ground_truth_listeners')), 1 + int(arg('ground_truth_paths')) + int(arg('record')) + int(arg('ground_truth_listeners')), 1 + int(arg('record')), 1 + int(arg('record')), 1 + int(arg('record')), 2 + int(arg('record')), 7 + 2 * int(arg('ground_truth_paths'))))"/>
   </include>
   <include file="$(find vision_tracking)/launch/localization.launch">
     <arg name="x" value="$(arg tracker_x)"/>

@@ -27,9 +27,30 @@ def test_parse_wait_for():
 def test_missing_counts_connections_for_own_topics_and_nodes_for_others():
     wait = [('/scan', 2), ('/pose', 2), ('/cmd', 1)]
     assert pacing.missing(wait, {'/scan': 2, '/cmd': 0}, {'/pose': {'a', 'b'}}) == \
-        [('/cmd', 1)]
+        [('/cmd', 1, [])]
     assert pacing.missing(wait, {'/scan': 1, '/cmd': 1}, {'/pose': {'a'}}) == \
-        [('/scan', 2), ('/pose', 2)]
+        [('/scan', 2, []), ('/pose', 2, [])]
+
+
+def test_missing_waits_for_every_registered_node_to_be_connected():
+    # the case seen in a sweep: /clock had its 6 connections (the bridge's own among them)
+    # while the scan matcher, registered, was not yet connected: it lost the first second
+    names = {'/sim_bridge', '/driver', '/evaluator', '/detector', '/localizer', '/follower'}
+    subs = names - {'/sim_bridge'} | {'/scan_matcher'}
+    wait = [('/clock', 6), ('/raw_imu', 1)]
+    got = pacing.missing(wait, {'/clock': names, '/raw_imu': {'/localizer'}}, {},
+                         {'/clock': subs, '/raw_imu': {'/localizer', '/scan_matcher'}})
+    assert got == [('/clock', 6, ['/scan_matcher']), ('/raw_imu', 1, ['/scan_matcher'])]
+    assert pacing.missing(wait, {'/clock': names | {'/scan_matcher'},
+                                 '/raw_imu': {'/localizer', '/scan_matcher'}}, {},
+                          {'/clock': subs, '/raw_imu': {'/localizer', '/scan_matcher'}}) == []
+    # the count still bounds from below: nodes that have not even registered yet
+    assert pacing.missing([('/clock', 8)], {'/clock': names}, {}, {'/clock': subs}) == \
+        [('/clock', 8, ['/scan_matcher'])]
+    # a subscription's connections are only counted: as many as the publishers registered
+    assert pacing.missing([('/cmd', 1)], {'/cmd': 1}, {}, {'/cmd': {'/a', '/b'}}) == \
+        [('/cmd', 1, [])]
+    assert pacing.missing([('/cmd', 1)], {'/cmd': 2}, {}, {'/cmd': {'/a', '/b'}}) == []
 
 
 def test_pacer_clock_and_real_time_factor():

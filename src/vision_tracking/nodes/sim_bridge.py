@@ -72,7 +72,8 @@ SCHEMA = P.Schema('sim_bridge', [
     P.pos('lag_silence', 0.5, 'a ~lag_topics stream silent this long (wall) holds nothing '
           '(its node died)', 's'),
     P.items('wait_for', [], "topics ('topic' or 'topic:n') whose nodes must be up before the "
-            "clock starts (n live connections for the sim's own topics, /tf_static included)"),
+            "clock starts (n live connections for the sim's own topics, /tf_static included, and "
+            'every node registered at their other end connected; for the others n nodes)'),
     P.nonneg('wait_timeout', 60.0, 'wall time to wait for them at most', 's'),
 ] + simulator.SCHEMA.prefixed('') + HEALTH)
 
@@ -145,24 +146,33 @@ class SimBridge(object):
                 pubs, subs, _ = master.getSystemState()
             except Exception:  # the master is busy: ask again
                 pubs, subs = [], []
-            nodes = {}
-            for topic, names in list(pubs) + list(subs):
-                nodes.setdefault(topic, set()).update(x for x in names if x != me)
+            def others(entries):
+                return {topic: set(x for x in names if x != me) for topic, names in entries}
+            pub_nodes, sub_nodes = others(pubs), others(subs)
+            nodes = {t: pub_nodes.get(t, set()) | sub_nodes.get(t, set())
+                     for t in set(pub_nodes) | set(sub_nodes)}
             # registered with the master is not enough: count live connections where this
-            # node is one end, so that no message of the start is lost
-            mine = {p.resolved_name: p for p in self._pubs.values()}
-            mine.update({s.resolved_name: s for s in self._subs})
-            mine['/tf_static'] = self.static_tf.pub_tf
-            mine['/clock'] = self.clock
-            missing = pacing.missing(self.wait_for, {t: x.get_num_connections()
-                                                     for t, x in mine.items()}, nodes)
+            # node is one end, and every node registered at the other end must be one of
+            # them (a node registers before it connects), so that no message of the start
+            # is lost
+            connected, peers = {}, {}
+            for p in list(self._pubs.values()) + [self.static_tf.pub_tf, self.clock]:
+                # a publisher's connections name their subscribers
+                connected[p.resolved_name] = set(c.endpoint_id for c in list(p.impl.connections))
+                peers[p.resolved_name] = sub_nodes.get(p.resolved_name, set())
+            for s in self._subs:
+                # a subscription's name their publishers' URIs: a count
+                connected[s.resolved_name] = s.get_num_connections()
+                peers[s.resolved_name] = pub_nodes.get(s.resolved_name, set())
+            missing = pacing.missing(self.wait_for, connected, nodes, peers)
             if not missing:
                 rospy.loginfo('sim_bridge: all nodes are up, starting the clock')
                 return
             rospy.rostime.wallsleep(0.1)
         if missing:
-            rospy.logwarn('sim_bridge: starting although %s still lack nodes'
-                          % ', '.join('%s (%d)' % m for m in missing))
+            rospy.logwarn('sim_bridge: starting although %s still lack nodes' % ', '.join(
+                '%s (%d%s)' % (t, n, ': %s not connected' % ' '.join(a) if a else '')
+                for t, n, a in missing))
 
     def _publish(self, topic, msg):
         self._pubs[topic].publish(msg)

@@ -24,12 +24,37 @@ def parse_wait_for(items, resolve=lambda name: name):
     return out
 
 
-def missing(wait_for, connections, registered):
-    """The (topic, n) of ``wait_for`` that do not have their n yet: for the simulator's own
-    topics ``connections`` (topic -> live connections where it is one end), for the others
-    ``registered`` (topic -> set of other nodes publishing or subscribing)."""
-    return [(t, n) for t, n in wait_for
-            if (connections[t] if t in connections else len(registered.get(t, ()))) < n]
+def missing(wait_for, connected, registered, peers=None):
+    """The (topic, n, absent) of ``wait_for`` that are not ready yet, ``absent`` the sorted
+    names of the nodes still missing (empty when only the count is short).
+
+    For the simulator's own topics, ``connected`` (topic -> its live connections: the set
+    of the node names at their other ends, or only their count) must hold n, and every node
+    of ``peers`` (topic -> the other nodes registered with the master at the other end:
+    the subscribers of what it publishes, the publishers of what it subscribes to) must be
+    connected: a node registers before it connects, and one that is registered but not
+    yet connected would miss the start (with only a count, a node connected twice, or the
+    simulator's own subscription to its /clock, stands in for it). For the other topics,
+    ``registered`` (topic -> the set of other nodes publishing or subscribing) must hold
+    n."""
+    peers = peers or {}
+    out = []
+    for t, n in wait_for:
+        want = set(peers.get(t, ()))
+        if t in connected:
+            have = connected[t]
+            if isinstance(have, int):
+                absent = []
+                ready = have >= max(n, len(want))
+            else:
+                absent = sorted(want - set(have))
+                ready = len(have) >= n and not absent
+        else:
+            absent = []
+            ready = len(registered.get(t, ())) >= n
+        if not ready:
+            out.append((t, n, absent))
+    return out
 
 
 class Pacer(object):

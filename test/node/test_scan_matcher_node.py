@@ -14,15 +14,16 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), '..', 'unit'))
 from scan_helpers import ANGLES, cast, room  # noqa: E402
 
 
-def _run_matcher(master, ns):
+def _run_matcher(master, ns, *args):
     """A scan_matcher in namespace ``ns``, started at (0, 0, 1); stopped afterwards."""
     yield from node_process(master, 'scan_matcher', '__ns:=' + ns,
-                            '_initial_pose:=[0, 0, 1, 0]', *OPEN_GATE)
+                            '_initial_pose:=[0, 0, 1, 0]', *OPEN_GATE, *args)
 
 
 @pytest.fixture
 def matcher(master, ros_node):
-    yield from _run_matcher(master, '/sm_test')
+    # scans alone (a 2D lidar without an IMU, as hector_mapping)
+    yield from _run_matcher(master, '/sm_test', '_imu_required:=false')
 
 
 def _scan(ranges, stamp, n=None):
@@ -142,13 +143,22 @@ def test_a_scan_waits_for_the_imu_and_is_levelled_at_its_own_stamp(imu_matcher):
     assert wait_for(at_10, 10)
     assert len(at_10()) == 1
     assert at_10()[0][1] == pytest.approx(0.01, abs=1e-4)  # halfway: interpolated
+    # the IMU stops: a scan 0.14 s after its last sample is not matched (the pose held,
+    # localization lost) once sync_depth scans wait
+    for k in range(3):
+        scan(10.15 + 0.025 * k)
+    assert wait_for(lambda: [r for r in rolls if abs(r[0] - 10.15) < 1e-6], 10)
+    imu_matcher.terminate()
+    out = imu_matcher.communicate(timeout=10)[0]
+    assert 'no IMU attitude within 0.10 s of the scan (the nearest 0.14 s away)' in out, out
+    assert 'localization lost' in out, out
 
 
 @pytest.fixture
 def odom_matcher(master, ros_node):
     yield from node_process(master, 'scan_matcher', '__ns:=/sm_odom',
                             '_initial_pose:=[0, 0, 1, 0]', '_map_frame:=sm_odom/map',
-                            '_odom_frame:=sm_odom/odom', *OPEN_GATE)
+                            '_odom_frame:=sm_odom/odom', '_imu_required:=false', *OPEN_GATE)
 
 
 def test_with_an_odom_frame_it_publishes_map_to_odom_and_the_chain_is_the_pose(odom_matcher):

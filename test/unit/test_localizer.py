@@ -45,14 +45,43 @@ def test_a_scan_waits_at_most_sync_depth_scans():
     assert len(_scan(now, 0.025)) == 1             # depth 1: nothing waits
 
 
-def test_without_an_imu_scans_are_matched_at_once():
-    loc, _, _ = _loc()
-    assert len(_scan(loc, 0.0)) == 1
+def test_without_imu_required_and_no_imu_scans_are_matched_at_once():
+    loc, _, _ = _loc(imu_required=False)
+    out = _scan(loc, 0.0)
+    assert len(out) == 1 and out[0].result.ok and out[0].rpy[:2] == (0.0, 0.0)
+
+
+def test_no_scan_is_matched_without_an_imu_attitude_near_its_stamp():
+    """No IMU yet: a scan waits sync_depth scans, then is not matched (localization lost,
+    the pose held, the map untouched) rather than levelled as if level."""
+    loc, warnings, _ = _loc(sync_depth=3)
+    assert _scan(loc, 0.025) == [] and _scan(loc, 0.05) == []
+    out = _scan(loc, 0.075, (0.1, 0.0, 0.0))
+    assert [e.stamp[1] for e in out] == [0.025]
+    assert not out[0].result.ok and 'no IMU attitude' in out[0].result.reason
+    assert out[0].xyz[:2] == (0.0, 0.0) and len(loc.matcher.map) == 0
+    assert any('none yet' in w for w in warnings)
+    # the IMU comes: the waiting scans are matched at their stamps, ok again
+    out = loc.imu(0.08, rpy_to_quat(0.0, 0.0, 0.0), 1e-4)
+    assert [e.stamp[1] for e in out] == [0.05, 0.075] and all(e.result.ok for e in out)
+    assert out[-1].xyz[0] == pytest.approx(0.1, abs=0.005)
+
+
+def test_a_stalled_imu_stops_the_matching_after_max_attitude_age():
+    loc, warnings, _ = _loc(sync_depth=2, max_attitude_age=0.1)
+    loc.imu(0.0, rpy_to_quat(0, 0, 0), 1e-4)                  # and then the IMU stalls
+    got = []
+    for k in range(1, 9):                                     # scans at 25 ms
+        got += _scan(loc, 0.025 * k)
+    ok = {round(e.stamp[1], 3): e.result.ok for e in got}
+    assert ok == {0.025: True, 0.05: True, 0.075: True, 0.1: True,    # within 0.1 s
+                  0.125: False, 0.15: False, 0.175: False}
+    assert any('the nearest 0.12 s away' in w for w in warnings)
 
 
 def test_the_pose_follows_a_motion_and_z_comes_from_the_altitude_filter():
     rng = np.random.default_rng(1)
-    loc, _, _ = _loc()
+    loc, _, _ = _loc(imu_required=False)
     for k in range(20):                            # the barometer: 2.5 m + a 1.3 m bias
         loc.baro(0.1 * k, 2.5 + 1.3 + rng.normal(0, 0.05))
     est = []
@@ -73,7 +102,7 @@ def test_a_bad_imu_sample_is_dropped():
 
 
 def test_time_going_back_resets():
-    loc, warnings, resets = _loc()
+    loc, warnings, resets = _loc(imu_required=False)
     _scan(loc, 10.0, (0.0, 0.0, 0.0))
     _scan(loc, 10.025, (0.2, 0.0, 0.0))
     out = _scan(loc, 1.0, (0.0, 0.0, 0.0))         # a bag looped
@@ -83,7 +112,7 @@ def test_time_going_back_resets():
 
 
 def test_set_pose_starts_again_there():
-    loc, _, _ = _loc()
+    loc, _, _ = _loc(imu_required=False)
     _scan(loc, 0.0, (0.0, 0.0, 0.0))
     loc.set_pose(0.5, 0.2, 0.1)                     # rviz's 2D Pose Estimate
     out = _scan(loc, 0.025, (0.5, 0.2, 0.1))

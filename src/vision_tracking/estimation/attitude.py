@@ -53,6 +53,15 @@ class AttitudeHistory(object):
             self.t.popleft()
             self.rp.popleft()
 
+    def age(self, t):
+        """s from ``t`` to the nearest sample (how far ``at(t)`` reaches); inf while there
+        is no sample."""
+        if not self.t:
+            return math.inf
+        i = bisect.bisect_left(self.t, t)
+        near = [abs(self.t[k] - t) for k in (i - 1, i) if 0 <= k < len(self.t)]
+        return min(near)
+
     def at(self, t):
         """(roll, pitch, var) at ``t`` (s): linear between the samples around it, the
         nearest one outside them; None while there is no sample."""

@@ -2,8 +2,11 @@
 
 What ``scan_matcher`` runs. A scan is matched once the IMU has reached its stamp (roll
 and pitch are interpolated there), or when ``sync_depth - 1`` more scans have come (the
-IMU is behind; the latest attitude is used), or at once while there is no IMU. Time
-going back (a bag looping) resets everything. Poses in ``map`` (m, rad), times in s.
+IMU is behind; the latest attitude is used if it is within ``max_attitude_age``). With
+``imu_required`` (the default) a scan without an IMU attitude that near is not matched:
+localization is lost until the IMU is back; without it, such a scan is levelled with
+the nearest attitude, or as if level (and at once) while there is no IMU at all. Time going back (a bag looping) resets
+everything. Poses in ``map`` (m, rad), times in s.
 """
 import collections
 import math
@@ -29,6 +32,13 @@ SCHEMA = P.Schema('localizer', [
               'row after which its bias is re-anchored (the barometer jumped)'),
     P.integer('sync_depth', 3, lo=1, unit='-', doc='scans waiting for the IMU at most '
               '(1: none waits)'),
+    P.flag('imu_required', True, 'a scan is matched only with an IMU attitude within '
+           '~max_attitude_age of its stamp, else localization is lost (the follower holds): '
+           'a tilted scan levelled as if level can be 20 cm off; false: such a scan is '
+           'levelled with the nearest attitude, or as if level while there is none (a 2D '
+           'lidar alone, as hector_mapping)'),
+    P.pos('max_attitude_age', 0.1, 'the IMU sample nearest a scan may be this far from its '
+          'stamp', 's'),
     P.pos('time_jump_back', 0.5, 'a stamp this much older than the last scan resets '
           'localization (a bag looped)', 's'),
 ] + sm.SCHEMA.prefixed(''))
@@ -122,17 +132,29 @@ class Localizer(object):
 
     def _drain(self):
         out = []
+        p = self.p
         while self.pending:
             t = self.pending[0][0]
-            behind = len(self.attitude) > 0 and not self.attitude.covers(t)
-            if behind and len(self.pending) < self.p.sync_depth:
+            behind = not self.attitude.covers(t) and (len(self.attitude) > 0 or p.imu_required)
+            if behind and len(self.pending) < p.sync_depth:
                 break
             t, stamp, angles, ranges, rmin, rmax, T = self.pending.popleft()
-            if behind:
-                self.warn('the IMU is behind the scans; levelling with its latest attitude')
-            roll, pitch, rp_var = self.attitude.at(t) or (0.0, 0.0, 1e-2)
-            pts = sm.level_points(angles, ranges, rmin, rmax, T.R, T.t, roll, pitch)
-            res = self.matcher.process(t, pts)
+            fresh = self.attitude.age(t) <= p.max_attitude_age
+            if p.imu_required and not fresh:
+                # what the tilt was is not known: no scan levelled on a guess enters the map
+                why = ('no IMU attitude within %.2f s of the scan (%s)' % (
+                    p.max_attitude_age, 'none yet' if not len(self.attitude) else
+                    'the nearest %.2f s away' % self.attitude.age(t)))
+                self.warn(why + ': not matched')
+                res = self.matcher.hold(t, why)
+                roll, pitch, rp_var = self.rp or (0.0, 0.0, 1e-2)
+                rp_var = max(rp_var, 1e-2)
+            else:
+                if behind:
+                    self.warn('the IMU is behind the scans; levelling with its latest attitude')
+                roll, pitch, rp_var = self.attitude.at(t) or (0.0, 0.0, 1e-2)
+                pts = sm.level_points(angles, ranges, rmin, rmax, T.R, T.t, roll, pitch)
+                res = self.matcher.process(t, pts)
             self.last = res
             x, y, yaw = res.pose
             out.append(Estimate(stamp, res, (x, y, self.alt.z), (roll, pitch, yaw), rp_var,

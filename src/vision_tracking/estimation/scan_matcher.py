@@ -321,6 +321,11 @@ class ScanMatcher(object):
         self.pose = np.asarray(x, dtype=float)
         self.last_t = t
 
+    def hold(self, t, reason):
+        """A scan at ``t`` (s) that cannot be matched (``reason``): failed, the pose held,
+        the map untouched (as :meth:`process` on a failing scan)."""
+        return self._fail(t, reason, 0)
+
     def _fail(self, t, reason, n_valid, n_in=0, rms=float('nan'), degeneracy=0.0):
         """A failed scan: the pose is held (no silent jump) and the map is not touched."""
         self.ok = False

@@ -5,8 +5,8 @@ and pitch are interpolated there), or when ``sync_depth - 1`` more scans have co
 IMU is behind; the latest attitude is used if it is within ``max_attitude_age``). With
 ``imu_required`` (the default) a scan without an IMU attitude that near is not matched:
 localization is lost until the IMU is back; without it, such a scan is levelled with
-the nearest attitude, or as if level (and at once) while there is no IMU at all. Time going back (a bag looping) resets
-everything. Poses in ``map`` (m, rad), times in s.
+the nearest attitude, or as if level (and at once) while there is no IMU at all. Time
+going back (a bag looping) resets everything. Poses in ``map`` (m, rad), times in s.
 """
 import collections
 import math
@@ -139,12 +139,12 @@ class Localizer(object):
             if behind and len(self.pending) < p.sync_depth:
                 break
             t, stamp, angles, ranges, rmin, rmax, T = self.pending.popleft()
-            fresh = self.attitude.age(t) <= p.max_attitude_age
-            if p.imu_required and not fresh:
+            age = self.attitude.age(t)
+            if p.imu_required and age > p.max_attitude_age:
                 # what the tilt was is not known: no scan levelled on a guess enters the map
-                why = ('no IMU attitude within %.2f s of the scan (%s)' % (
-                    p.max_attitude_age, 'none yet' if not len(self.attitude) else
-                    'the nearest %.2f s away' % self.attitude.age(t)))
+                why = 'no IMU attitude within %.2f s of the scan (%s)' % (
+                    p.max_attitude_age, 'none yet' if math.isinf(age) else
+                    'the nearest %.2f s away' % age)
                 self.warn(why + ': not matched')
                 res = self.matcher.hold(t, why)
                 roll, pitch, rp_var = self.rp or (0.0, 0.0, 1e-2)

@@ -140,14 +140,16 @@ class SimBridge(object):
         clock = Clock()
         t_end = time.time() + self.wait_timeout
         missing = self.wait_for
+
+        def others(entries):
+            """topic -> the set of the nodes of a getSystemState list other than this one"""
+            return {topic: set(x for x in names if x != me) for topic, names in entries}
         while not rospy.is_shutdown() and time.time() < t_end:
             self.clock.publish(clock)
             try:
                 pubs, subs, _ = master.getSystemState()
             except Exception:  # the master is busy: ask again
                 pubs, subs = [], []
-            def others(entries):
-                return {topic: set(x for x in names if x != me) for topic, names in entries}
             pub_nodes, sub_nodes = others(pubs), others(subs)
             nodes = {t: pub_nodes.get(t, set()) | sub_nodes.get(t, set())
                      for t in set(pub_nodes) | set(sub_nodes)}

@@ -22,6 +22,8 @@ catkin_install_python(PROGRAMS
   scripts/ground_truth_path
   scripts/sweep
   scripts/reconfigure
+  scripts/pose_fusion
+  scripts/slam_stand_in
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # the data files (parameters, worlds, rviz configs): found through rospkg at run time

@@ -15,6 +15,12 @@
   <arg name="target_x" default="-3.4" doc="m, the target's start (its path starts at the rectangle's corner)"/>
   <arg name="target_y" default="-1.0"/>
   <arg name="world" default="indoor" doc="a world of config/worlds: indoor | hall"/>
+  <arg name="world_file" default="$(find vision_tracking)/config/worlds/$(arg world).yaml"
+       doc="a world file of your own (the format of config/worlds/*.yaml); overrides world"/>
+  <arg name="localization" default="scan_matcher"
+       doc="scan_matcher (this package's) | external_2d (another SLAM's 2D pose + pose_fusion) | tf (the pose from tf: here the testbed's ground truth)"/>
+  <arg name="external_pose" default="stand_in"
+       doc="external_2d: stand_in (the testbed's 2D pose, ground truth with noise) | none (a 2D SLAM of yours publishes tracker/slam_out_pose)"/>
   <arg name="camera_noise" default="0.0" doc="grey levels"/>
   <arg name="camera_exposure" default="0.0" doc="s, motion blur"/>
   <arg name="camera_brightness" default="0.0" doc="std of the gain per image"/>
@@ -48,7 +54,8 @@
     <arg name="tracker_yaw" value="$(arg tracker_yaw)"/>
     <arg name="target_x" value="$(arg target_x)"/>
     <arg name="target_y" value="$(arg target_y)"/>
-    <arg name="world_file" value="$(find vision_tracking)/config/worlds/$(arg world).yaml"/>
+    <arg name="world_file" value="$(arg world_file)"/>
+    <arg name="tracker_tf" value="$(eval 'ground_truth' if arg('localization') == 'tf' else 'none')"/>
     <arg name="camera_noise" value="$(arg camera_noise)"/>
     <arg name="camera_exposure" value="$(arg camera_exposure)"/>
     <arg name="camera_brightness" value="$(arg camera_brightness)"/>
@@ -63,10 +70,15 @@
          but not yet connected would miss the start) -->
     <!-- as fast as it goes, but never faster than the scan matcher and the detector keep
          up (beyond about 3x on 2 cores they fell behind and tracking failed) -->
-    <arg name="lag_topics" value="[tracker/slam_out_pose, tracker/target_detection]"/>
-    <arg name="wait_for" value="$(eval '[tracker/cmd_vel, target/cmd_vel, tracker/scan:%d, tracker/downward_cam/camera/image:%d, tracker/downward_cam/camera/camera_info:%d, target/ground_truth/state:%d, tracker/ground_truth/state:%d, tracker/raw_imu:%d, tracker/pressure_height:%d, tracker/sonar_height:%d, /tf_static:%d, /clock:%d]' % (1 + int(arg('record')), 1 + int(arg('record')), 1 + int(arg('record')), 2 + int(arg('ground_truth_paths')) + int(arg('record')) + int(arg('ground_truth_listeners')), 1 + int(arg('ground_truth_paths')) + int(arg('record')) + int(arg('ground_truth_listeners')), 1 + int(arg('record')), 1 + int(arg('record')), 1 + int(arg('record')), 2 + int(arg('record')), 7 + 2 * int(arg('ground_truth_paths'))))"/>
+    <arg name="lag_topics" value="$(eval '[%starget_detection]' % {'scan_matcher': 'tracker/slam_out_pose, ', 'external_2d': 'tracker/pose, '}.get(arg('localization'), ''))"/>
+    <arg name="wait_for" value="$(eval '[tracker/cmd_vel, target/cmd_vel, tracker/scan:%d, tracker/downward_cam/camera/image:%d, tracker/downward_cam/camera/camera_info:%d, target/ground_truth/state:%d, tracker/ground_truth/state:%d, tracker/raw_imu:%d, tracker/pressure_height:%d, tracker/sonar_height:%d, /tf_static:%d, /clock:%d]' % (int(arg('localization') == 'scan_matcher') + int(arg('record')), 1 + int(arg('record')), 1 + int(arg('record')), 2 + int(arg('ground_truth_paths')) + int(arg('record')) + int(arg('ground_truth_listeners')), 1 + int(arg('ground_truth_paths')) + int(arg('record')) + int(arg('ground_truth_listeners')) + int(arg('localization') == 'external_2d' and arg('external_pose') == 'stand_in'), int(arg('localization') != 'tf') + int(arg('record')), int(arg('localization') != 'tf') + int(arg('record')), int(arg('localization') != 'tf') + int(arg('record')), 2 + int(arg('record')), 6 + int(arg('localization') != 'tf') + int(arg('localization') == 'external_2d' and arg('external_pose') == 'stand_in') + 2 * int(arg('ground_truth_paths'))))"/>
   </include>
   <include file="$(find vision_tracking)/launch/localization.launch">
+    <arg name="localization" value="$(arg localization)"/>
+    <arg name="external_pose" value="$(arg external_pose)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <!-- tf: the testbed's ground truth publishes world -> map itself -->
+    <arg name="world_to_map" value="$(eval arg('localization') != 'tf')"/>
     <arg name="x" value="$(arg tracker_x)"/>
     <arg name="y" value="$(arg tracker_y)"/>
     <arg name="z" value="$(arg tracker_z)"/>
@@ -92,6 +104,7 @@
           output="screen" respawn="$(eval arg('respawn') in (True, 'true', 'True', '1') and arg('mode') == 'live')"
           respawn_delay="$(arg respawn_delay)">
       <param name="mode" value="$(arg mode)"/>
+      <param name="world_file" value="$(arg world_file)"/>
       <remap from="target_state" to="/target/target_driver/state"/>
     </node>
   </group>

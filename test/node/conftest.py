@@ -100,18 +100,25 @@ def ros_node(master):
     return rospy
 
 
-def feed_follower(pose_pub, target_pub, target_x, poses=True):
-    """Publish, stamped now in map, a tracker pose at the origin 2.5 m up (unless not
-    ``poses``) and a target position ``target_x`` m ahead at 0.3 m; returns False (for
-    wait_for conditions: ``feed() or condition``)."""
+def tf_pose(stamp, child, z=2.5, parent='map'):
+    """A /tf message (tf2_msgs/TFMessage): ``parent`` -> ``child`` at (0, 0, ``z``), level."""
+    from geometry_msgs.msg import TransformStamped
+    from tf2_msgs.msg import TFMessage
+    t = TransformStamped()
+    t.header.stamp, t.header.frame_id, t.child_frame_id = stamp, parent, child
+    t.transform.translation.z, t.transform.rotation.w = z, 1.0
+    return TFMessage([t])
+
+
+def feed_follower(tf_pub, target_pub, target_x, poses=True, base='fw_test/base_link'):
+    """Publish, stamped now in map, a tracker pose at the origin 2.5 m up on /tf (``base``
+    its frame; unless not ``poses``) and a target position ``target_x`` m ahead at 0.3 m;
+    returns False (for wait_for conditions: ``feed() or condition``)."""
     import rospy
-    from geometry_msgs.msg import PointStamped, PoseStamped
+    from geometry_msgs.msg import PointStamped
     now = rospy.Time.now()
     if poses:
-        p = PoseStamped()
-        p.header.stamp, p.header.frame_id = now, 'map'
-        p.pose.position.z, p.pose.orientation.w = 2.5, 1.0
-        pose_pub.publish(p)
+        tf_pub.publish(tf_pose(now, base))
     t = PointStamped()
     t.header.stamp, t.header.frame_id = now, 'map'
     t.point.x, t.point.z = target_x, 0.3

@@ -1,9 +1,10 @@
 """trajectory_follower as a node: its watchdog brakes when the poses stop, /diagnostics
 says so and counts a dropped pose, and its services stop, start and reset it
-(std_srvs/Trigger). Wall clock here (no /clock)."""
+(std_srvs/Trigger). The pose comes from tf (map -> fw_test/base_link, as any pose source
+would publish it). Wall clock here (no /clock)."""
 import pytest
 
-from conftest import feed_follower, node_process, wait_for
+from conftest import feed_follower, node_process, tf_pose, wait_for
 
 
 @pytest.fixture
@@ -14,7 +15,8 @@ def follower(master, ros_node):
 
 def test_watchdog_and_services(follower):
     import rospy
-    from geometry_msgs.msg import PointStamped, PoseStamped, Twist
+    from geometry_msgs.msg import PointStamped, Twist
+    from tf2_msgs.msg import TFMessage
     from std_msgs.msg import String
     from std_srvs.srv import Trigger
     from diagnostic_msgs.msg import DiagnosticArray
@@ -29,7 +31,7 @@ def test_watchdog_and_services(follower):
             rospy.Subscriber('/diagnostics', DiagnosticArray, on_diag, queue_size=20),
             rospy.Subscriber('/fw_test/cmd_vel', Twist, lambda m: cmds.append(m.linear.x),
                              queue_size=100)]
-    pose = rospy.Publisher('/fw_test/slam_out_pose', PoseStamped, queue_size=10)
+    pose = rospy.Publisher('/tf', TFMessage, queue_size=10)
     target = rospy.Publisher('/fw_test/target_position', PointStamped, queue_size=10)
 
     def feed(poses=True):
@@ -44,13 +46,10 @@ def test_watchdog_and_services(follower):
     assert wait_for(lambda: feed(poses=False) or (states[-1] == 'holding' and cmds[-1] == 0.0),
                     5, 0.05), (states, cmds[-5:])
     assert wait_for(lambda: feed(poses=False) or (diags and diags[-1][0] == 1 and
-                                                   diags[-1][1] == 'stale: slam_out_pose'),
+                                                   diags[-1][1] == 'stale: tf map -> fw_test/base_link'),
                     5, 0.05), diags[-3:]
     # a pose that cannot be true is dropped and counted
-    bad = PoseStamped()
-    bad.header.stamp, bad.header.frame_id = rospy.Time.now(), 'map'
-    bad.pose.position.z, bad.pose.orientation.w = float('nan'), 1.0
-    pose.publish(bad)
+    pose.publish(tf_pose(rospy.Time.now(), 'fw_test/base_link', z=float('nan')))
     # back: live again; then the services
     assert wait_for(lambda: feed() or states[-1] == 'live', 5, 0.05)
     assert wait_for(lambda: feed() or (diags and diags[-1][0] == 0 and

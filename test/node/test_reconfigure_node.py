@@ -19,15 +19,16 @@ def follower(master, ros_node):
 def test_a_live_gain_changed_by_dynamic_reconfigure_is_used(follower):
     import rospy
     from dynamic_reconfigure.client import Client
-    from geometry_msgs.msg import PointStamped, PoseStamped, Twist
+    from geometry_msgs.msg import PointStamped, Twist
+    from tf2_msgs.msg import TFMessage
     cmds = []
     sub = rospy.Subscriber('/rc_test/cmd_vel', Twist, lambda m: cmds.append(m.linear.x),
                            queue_size=100)
-    pose = rospy.Publisher('/rc_test/slam_out_pose', PoseStamped, queue_size=10)
+    pose = rospy.Publisher('/tf', TFMessage, queue_size=10)
     target = rospy.Publisher('/rc_test/target_position', PointStamped, queue_size=10)
 
     def feed():
-        return feed_follower(pose, target, 0.2)          # 0.2 m ahead, still
+        return feed_follower(pose, target, 0.2, base='rc_test/base_link')          # 0.2 m ahead, still
     assert wait_for(lambda: pose.get_num_connections() and target.get_num_connections() and
                     sub.get_num_connections(), 30)
     # kp 3 on 0.2 m: 0.6 m/s

@@ -16,9 +16,9 @@ K = [268.5, 0, 319.5, 0, 268.5, 239.5, 0, 0, 1]
 
 
 def test_parse_wait_for():
-    assert pacing.parse_wait_for(['a', 'b:3'], lambda n: '/ns/' + n) == \
-        [('/ns/a', 1), ('/ns/b', 3)]
-    for bad in ('a', ['a:x'], ['a:0'], [':2']):
+    assert pacing.parse_wait_for(['a', 'b:3', 'c:0'], lambda n: '/ns/' + n) == \
+        [('/ns/a', 1), ('/ns/b', 3), ('/ns/c', 0)]
+    for bad in ('a', ['a:x'], ['a:-1'], [':2']):
         with pytest.raises(ConfigError) as e:
             pacing.parse_wait_for(bad)
         assert '~wait_for' in str(e.value)

@@ -16,6 +16,27 @@ import math
 
 import numpy as np
 
+from vision_tracking import params as P
+
+#: the altitude filter's ~params (the scan matcher's and pose_fusion's)
+ALTITUDE = [
+    P.pos('baro_noise', 0.1, 'barometer white noise sigma', 'm'),
+    P.pos('sonar_noise', 0.01, 'sonar sigma (fused when within range and gate)', 'm'),
+    P.pos('altitude_q', 0.001, 'random walk of the altitude in the filter', 'm²/s'),
+    P.pos('baro_gate', 1.0, 'a barometer innovation beyond this + 5 sigma is dropped', 'm'),
+    P.num('baro_min', -100.0, 'a barometer reading below this cannot be true', 'm'),
+    P.num('baro_max', 1000.0, 'nor above this', 'm'),
+    P.integer('baro_reanchor_after', 20, lo=1, unit='-', doc='gated barometer readings in a '
+              'row after which its bias is re-anchored (the barometer jumped)'),
+]
+
+
+def altitude_filter(p, z0):
+    """An :class:`AltitudeFilter` at ``z0`` (m) from checked params ``p`` (:data:`ALTITUDE`)."""
+    return AltitudeFilter(z0, p.baro_noise, p.sonar_noise, q_z=p.altitude_q,
+                          baro_gate=p.baro_gate, z_min=p.baro_min, z_max=p.baro_max,
+                          reanchor_after=p.baro_reanchor_after)
+
 
 class AltitudeFilter(object):
     """z (m) in map. ``z0`` initial altitude; noise sigmas in m; ``q_z`` (m^2/s) random

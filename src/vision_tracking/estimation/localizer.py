@@ -14,7 +14,7 @@ import math
 from vision_tracking import constants
 from vision_tracking import params as P
 from vision_tracking.estimation import scan_matcher as sm
-from vision_tracking.estimation.altitude import AltitudeFilter
+from vision_tracking.estimation.altitude import ALTITUDE, altitude_filter
 from vision_tracking.estimation.attitude import AttitudeHistory, roll_pitch_of_quat
 from vision_tracking.params import configure
 
@@ -22,14 +22,7 @@ SCHEMA = P.Schema('localizer', [
     P.vector('initial_pose', constants.PAPER_START, 4,
              'x, y, z, yaw of the tracker at the start (the first scan is placed there)',
              'm, rad'),
-    P.pos('baro_noise', 0.1, 'barometer white noise sigma', 'm'),
-    P.pos('sonar_noise', 0.01, 'sonar sigma (fused when within range and gate)', 'm'),
-    P.pos('altitude_q', 0.001, 'random walk of the altitude in the filter', 'm²/s'),
-    P.pos('baro_gate', 1.0, 'a barometer innovation beyond this + 5 sigma is dropped', 'm'),
-    P.num('baro_min', -100.0, 'a barometer reading below this cannot be true', 'm'),
-    P.num('baro_max', 1000.0, 'nor above this', 'm'),
-    P.integer('baro_reanchor_after', 20, lo=1, unit='-', doc='gated barometer readings in a '
-              'row after which its bias is re-anchored (the barometer jumped)'),
+] + ALTITUDE + [
     P.integer('sync_depth', 3, lo=1, unit='-', doc='scans waiting for the IMU at most '
               '(1: none waits)'),
     P.flag('imu_required', True, 'a scan is matched only with an IMU attitude within '
@@ -60,9 +53,7 @@ class Localizer(object):
         self.on_reset = on_reset or (lambda: None)
         x, y, z, yaw = p.initial_pose
         self.matcher = sm.ScanMatcher({k: p[k] for k in sm.SCHEMA.defaults()}, (x, y, yaw))
-        self.alt = AltitudeFilter(z, p.baro_noise, p.sonar_noise, q_z=p.altitude_q,
-                                  baro_gate=p.baro_gate, z_min=p.baro_min, z_max=p.baro_max,
-                                  reanchor_after=p.baro_reanchor_after)
+        self.alt = altitude_filter(p, z)
         self.attitude = AttitudeHistory(1.0)
         self.pending = collections.deque()
         self.rp = None                   # (roll, pitch, var), the latest IMU sample

@@ -176,6 +176,7 @@ class ScanMatcher(object):
         self.prev = None            # (t, pose) of the scan before
         self.last_t = None
         self.key_pose = None
+        self.last_insert = None
         self.ok = True
 
     def predict(self, t):
@@ -194,6 +195,7 @@ class ScanMatcher(object):
         n = normals_body[good] @ R.T
         added = self.map.add(w, n, self.p.map_resolution)
         self.key_pose = pose.copy()
+        self.last_insert = (pose.copy(), w)   # the keyframe's pose and its points in map
         return added
 
     def process(self, t, points):

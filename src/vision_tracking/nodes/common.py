@@ -4,7 +4,9 @@ import sys
 import time
 
 import rospy
+import tf2_ros
 
+from vision_tracking import conversions as conv
 from vision_tracking import health
 from vision_tracking import params as P
 from vision_tracking.config import ConfigError
@@ -178,3 +180,91 @@ def sync_publisher(topic, data_class, latch=False):
     with warnings.catch_warnings():
         warnings.simplefilter('ignore')         # rospy warns that no queue_size was asked
         return rospy.Publisher(topic, data_class, queue_size=None, latch=latch)
+
+
+class TfPoses(object):
+    """The tracker's pose ``map_frame -> base_frame`` from tf, whoever publishes it: this
+    package's scan_matcher or pose_fusion, mocap, VIO, another SLAM (directly or through
+    an odom frame). Fills its own tf2_ros.Buffer from /tf and /tf_static (``buffer``).
+
+    ``on_pose(t, pos, quat)`` (s, m, (x, y, z, w)) is called for each new pose: whenever a
+    transform whose child is ``base_frame`` arrives, at its stamp (or, through a chain whose
+    other links have not reached that stamp yet, at the latest time all of them have).
+    ``health`` (a :class:`Health`) gets the pose as an input named 'tf <map> -> <base>'
+    (its age judged against ``timeout`` s). ``latest(frame)`` is the latest map -> frame."""
+
+    def __init__(self, map_frame, base_frame, on_pose=None, health=None, timeout=0.5,
+                 required=True, cache_time=10.0):
+        from tf2_msgs.msg import TFMessage
+        self.map_frame, self.base_frame = map_frame.strip('/'), base_frame.strip('/')
+        self.on_pose, self.health = on_pose, health
+        self.name = 'tf %s -> %s' % (self.map_frame, self.base_frame)
+        if health is not None:
+            health.streams.add(self.name, timeout, required, False)
+        self.buffer = tf2_ros.Buffer(cache_time=rospy.Duration(cache_time))
+        self.last_t = None               # stamp of the last pose handed on (s)
+        self.count = 0
+        self.subs = [rospy.Subscriber('/tf', TFMessage, quiet_at_shutdown(self.on_tf),
+                                      queue_size=100),
+                     rospy.Subscriber('/tf_static', TFMessage,
+                                      quiet_at_shutdown(lambda m: self.on_tf(m, True)),
+                                      queue_size=100)]
+
+    def on_tf(self, m, static=False):
+        stamp = None
+        for t in m.transforms:
+            if not static and self.last_t is not None and \
+                    t.header.stamp.to_sec() < self.last_t - 1.0:
+                self.buffer.clear()      # time went back (a bag looped): start over
+                self.last_t = None
+            try:
+                if static:
+                    self.buffer.set_transform_static(t, 'tf_poses')
+                else:
+                    self.buffer.set_transform(t, 'tf_poses')
+            except Exception as e:  # a malformed transform: tf2 refuses it, the rest stays
+                if self.health is not None:
+                    self.health.warn('a tf transform %s -> %s refused: %s'
+                                     % (t.header.frame_id, t.child_frame_id, e))
+                else:
+                    rospy.logwarn_throttle(5.0, 'a tf transform refused: %s' % e)
+                continue
+            if t.child_frame_id.strip('/') == self.base_frame:
+                stamp = t.header.stamp
+        if stamp is None:
+            return
+        if self.on_pose is not None:
+            self._hand_on(stamp)
+        elif self.health is not None:
+            self.health.streams.heard(self.name, rospy.get_time())
+
+    def _hand_on(self, stamp):
+        try:
+            at = stamp if self.buffer.can_transform(self.map_frame, self.base_frame, stamp) \
+                else rospy.Time(0)
+            tr = self.buffer.lookup_transform(self.map_frame, self.base_frame, at)
+        except tf2_ros.TransformException:
+            return
+        t = tr.header.stamp.to_sec()
+        if self.last_t is not None and t <= self.last_t and t > self.last_t - 0.5:
+            return                       # not newer (time going back far: a bag looped)
+        try:
+            pos, quat = conv.transform_arrays(tr)
+        except ValueError:
+            return
+        self.last_t = t
+        self.count += 1
+        if self.health is not None:
+            self.health.streams.heard(self.name, rospy.get_time())
+        self.on_pose(t, pos, quat)
+
+    def latest(self, frame=None):
+        """(stamp s, pos, quat) of the latest ``map_frame -> frame`` (``base_frame`` by
+        default), or None (tf has no such chain)."""
+        try:
+            tr = self.buffer.lookup_transform(self.map_frame, (frame or self.base_frame).strip('/'),
+                                              rospy.Time(0))
+            pos, quat = conv.transform_arrays(tr)
+        except (tf2_ros.TransformException, ValueError):
+            return None
+        return (tr.header.stamp.to_sec(), pos, quat)

@@ -1,7 +1,8 @@
 """evaluator: records a run and, when it is over, writes its metrics and figures.
 
 Subscribes: target/ground_truth/state, tracker/ground_truth/state (nav_msgs/Odometry)
-            tracker/slam_out_pose (PoseStamped), tracker/target_position (PointStamped)
+            tf ~map_frame -> <tracker>/base_link: the tracker's pose estimate, whoever
+            publishes it; tracker/target_position (PointStamped)
             tracker/trajectory_follower/{state, waypoints, reached}
             target/target_driver/state
 The run is over when the follower is done (paper mode) or the target's path is done
@@ -33,7 +34,7 @@ from array import array
 
 import numpy as np
 import rospy
-from geometry_msgs.msg import PointStamped, PoseStamped
+from geometry_msgs.msg import PointStamped
 from nav_msgs.msg import Odometry, Path
 from std_msgs.msg import Float64, Int32, String
 
@@ -42,7 +43,7 @@ from vision_tracking import evaluation as ev
 from vision_tracking import params as P
 from vision_tracking.health import OK
 from vision_tracking.nodes.common import (HEALTH, STAMPS, Health, Warnings, node_params,
-                                          quiet_at_shutdown, start)
+                                          TfPoses, quiet_at_shutdown, start)
 
 SCHEMA = P.Schema('evaluator', [
     P.text('output_dir', '/tmp/vision_tracking', 'where the results go'),
@@ -52,6 +53,8 @@ SCHEMA = P.Schema('evaluator', [
           's'),
     P.text('tracker_ns', 'tracker', "the tracker's namespace"),
     P.text('target_ns', 'target', "the target's namespace"),
+    P.text('map_frame', 'map', "the frame of the tracker's pose estimate in tf (world -> it: "
+           'identity)'),
     P.pos('max_abs_position', 1000.0, 'a position farther than this from the origin cannot be '
           'true: dropped', 'm'),
     P.nonneg('error_rate', 20.0, 'rate of ~tracking_error, the live distance to the target '
@@ -89,8 +92,6 @@ class Evaluator(object):
                         lambda m: self.on_odom(m, 'tracker'), queue_size=200, timeout=0.5),
             h.subscribe('%s/ground_truth/state' % gn, Odometry,
                         lambda m: self.on_odom(m, 'target'), queue_size=200, timeout=0.5),
-            h.subscribe('%s/slam_out_pose' % tn, PoseStamped, self.on_est, queue_size=100,
-                        required=False),
             h.subscribe('%s/target_position' % tn, PointStamped, self.on_tpos,
                         queue_size=100, required=False),
             h.subscribe('%s/trajectory_follower/state' % tn, String, self.on_follow,
@@ -102,6 +103,7 @@ class Evaluator(object):
             h.subscribe('%s/target_driver/state' % gn, String, self.on_driver,
                         queue_size=10, required=False),
         ]
+        self.poses = TfPoses(p.map_frame, '%s/base_link' % tn, self.on_est, h, required=False)
         self.metrics_pub = rospy.Publisher('~metrics', String, queue_size=1, latch=True)
         self.error_pub = rospy.Publisher('~tracking_error', Float64, queue_size=10)
         self.est_error_pub = rospy.Publisher('~target_estimate_error', Float64, queue_size=10)
@@ -155,11 +157,8 @@ class Evaluator(object):
                 return None
             return float(np.hypot(a[-3] - b[-3], a[-2] - b[-2]))
 
-    def on_est(self, m):
-        try:
-            self._add('estimate', *conv.pose_stamped_arrays(m))
-        except ValueError as e:
-            self._drop('pose estimate', e)
+    def on_est(self, t, pos, quat):
+        self._add('estimate', t, pos, quat)
 
     def on_tpos(self, m):
         try:

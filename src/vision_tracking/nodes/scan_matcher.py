@@ -20,11 +20,17 @@ Publishes:  tf ~map_frame -> ~base_frame (x, y, yaw from the scan matcher, z fro
             map_points (sensor_msgs/PointCloud2 in ~map_frame, every ~map_period while
             someone subscribes): the matcher's map as it grows (x, y of its points, z
             the lidar's height), for rviz
+            map (nav_msgs/OccupancyGrid, latched), map_metadata (nav_msgs/MapMetaData,
+            latched), every ~grid_period when it changed: the keyframes' beams cast into
+            an occupancy grid (hector_mapping's; map_server's map_saver and rviz's Map
+            display take it)
             /diagnostics (diagnostic_updater, every ~diagnostic_period): the inputs' rate
             and age, dropped messages by kind, and the localization's state
 Also subscribes: initialpose (geometry_msgs/PoseWithCovarianceStamped in ~map_frame, as
             rviz's 2D Pose Estimate sends): start again there; syscommand (std_msgs/String,
             hector_mapping's): "reset" starts again at ~initial_pose
+Services:   reset_map (std_srvs/Trigger, hector_mapping's): the map and the grid
+            forgotten, start again at ~initial_pose
 Params: SCHEMA below (the README's table is made from it); values in
 config/localization.yaml.
 Bad input is dropped, logged (throttled) and counted: scans whose range count does not
@@ -40,16 +46,17 @@ import numpy as np
 import rospy
 import tf2_ros
 from geometry_msgs.msg import PointStamped, PoseStamped, PoseWithCovarianceStamped
-from nav_msgs.msg import Path
+from nav_msgs.msg import MapMetaData, OccupancyGrid, Path
 from sensor_msgs import point_cloud2
 from sensor_msgs.msg import Imu, LaserScan, PointCloud2, Range
 from std_msgs.msg import Bool, String
+from std_srvs.srv import Trigger, TriggerResponse
 from tf2_msgs.msg import TFMessage
 
 from vision_tracking import conversions as conv
 from vision_tracking import params as P
 from vision_tracking.config import ConfigError
-from vision_tracking.estimation import localizer
+from vision_tracking.estimation import grid, localizer
 from vision_tracking.estimation.localizer import Localizer
 from vision_tracking.evaluation.trail import Trail
 from vision_tracking.geometry import Transform, rpy_to_quat, yaw_of_quat
@@ -70,7 +77,7 @@ SCHEMA = P.Schema('scan_matcher', [
              'from the last kept one', 'm'),
     P.nonneg('map_period', 2.0, 'period of map_points while subscribed (0: never)', 's'),
     P.pos('scan_timeout', 0.5, 'no scan (or IMU) for this long is reported stale', 's'),
-] + localizer.SCHEMA.prefixed('') + HEALTH + STAMPS)
+] + grid.SCHEMA.prefixed('') + localizer.SCHEMA.prefixed('') + HEALTH + STAMPS)
 
 
 def pose_covariance(res_cov, z_var, rp_var):
@@ -118,6 +125,17 @@ class ScanMatcherNode(object):
         if p.map_period > 0:
             self.map_timer = rospy.Timer(rospy.Duration(p.map_period),
                                          quiet_at_shutdown(self.publish_map))
+        x0, y0 = p.initial_pose[:2]
+        self.grid = grid.OccupancyGrid(p.grid_resolution, p.grid_size, (x0, y0))
+        self.grid_pending = []           # (lidar xy, points (N, 2)) of keyframes not cast yet
+        self.grid_pub = rospy.Publisher('map', OccupancyGrid, queue_size=1, latch=True)
+        self.meta_pub = rospy.Publisher('map_metadata', MapMetaData, queue_size=1, latch=True)
+        self.grid_stamp = None
+        self.grid_on = p.grid_period > 0
+        if p.grid_period > 0:
+            self.grid_timer = rospy.Timer(rospy.Duration(p.grid_period),
+                                          quiet_at_shutdown(self.publish_grid))
+        self.reset_srv = rospy.Service('reset_map', Trigger, self.on_reset_map)
         self.health = h = Health('scan_matcher', p, self.warn, self.state)
         self.subs = [
             h.subscribe('raw_imu', Imu, self.on_imu, queue_size=20, timeout=p.scan_timeout),
@@ -133,6 +151,15 @@ class ScanMatcherNode(object):
 
     def on_reset(self):
         self.trail.items, self.trail.last = [], None
+        self.grid.reset()
+        self.grid_pending = []
+
+    def on_reset_map(self, req):
+        with self.lock:
+            self.loc.reset()
+            self.on_reset()
+        rospy.loginfo('scan_matcher: map reset (reset_map)')
+        return TriggerResponse(True, 'map reset: starting again at ~initial_pose')
 
     # -- inputs ------------------------------------------------------------------
     def on_imu(self, m):
@@ -160,7 +187,7 @@ class ScanMatcherNode(object):
             return self.warn('initialpose dropped: %s' % e)
         with self.lock:
             self.loc.set_pose(pos[0], pos[1], yaw_of_quat(quat))
-            self.trail.items, self.trail.last = [], None
+            self.on_reset()
         rospy.loginfo('scan_matcher: started again at (%.2f, %.2f), yaw %.2f (initialpose)'
                       % (pos[0], pos[1], yaw_of_quat(quat)))
 
@@ -168,7 +195,7 @@ class ScanMatcherNode(object):
         if m.data == 'reset':
             with self.lock:
                 self.loc.reset()
-                self.trail.items, self.trail.last = [], None
+                self.on_reset()
             rospy.loginfo('scan_matcher: reset (syscommand)')
 
     def on_sonar(self, m):
@@ -220,6 +247,28 @@ class ScanMatcherNode(object):
         xyz = np.column_stack([pts[:, 0], pts[:, 1], np.full(len(pts), z, np.float32)])
         self.map_pub.publish(point_cloud2.create_cloud_xyz32(header, xyz.tolist()))
 
+    def publish_grid(self, event):
+        with self.lock:
+            pending, self.grid_pending = self.grid_pending, []
+        for origin, pts in pending:
+            self.grid.insert(origin, pts)
+        if not pending and self.grid_stamp is not None:
+            return
+        if not self.grid.inserts:
+            return
+        m = OccupancyGrid()
+        m.header = conv.header(self.map_frame, rospy.Time.now())
+        info = m.info
+        info.map_load_time = m.header.stamp
+        info.resolution = self.grid.resolution
+        info.width = info.height = self.grid.n
+        info.origin.position.x, info.origin.position.y = self.grid.origin
+        info.origin.orientation.w = 1.0
+        m.data = self.grid.values().tolist()   # int8[]: -1, 0, 100
+        self.grid_stamp = m.header.stamp
+        self.grid_pub.publish(m)
+        self.meta_pub.publish(info)
+
     def publish(self, estimates):
         for e in estimates:
             self.publish_one(e)
@@ -228,6 +277,12 @@ class ScanMatcherNode(object):
         res, stamp = e.result, e.stamp
         q = rpy_to_quat(*e.rpy)
         mount = next(iter(self.laser_T.values()), None)
+        if res.keyframe and self.grid_on and self.loc.matcher.last_insert is not None:
+            pose, pts = self.loc.matcher.last_insert
+            off = mount.t[:2] if mount is not None else np.zeros(2)
+            c, s = np.cos(pose[2]), np.sin(pose[2])
+            lidar = (pose[0] + c * off[0] - s * off[1], pose[1] + s * off[0] + c * off[1])
+            self.grid_pending.append((lidar, pts))
         self.map_height = float(e.xyz[2]) + (float(mount.t[2]) if mount is not None else 0.0)
         if not self.odom_frame:
             self.tf_pub.publish(TFMessage([conv.transform_msg(self.map_frame, self.base_frame,

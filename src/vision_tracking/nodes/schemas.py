@@ -3,9 +3,9 @@
 The README's parameter tables are made from these (``tools/readme_params.py``); a test
 checks that the README and config/*.yaml agree with them.
 """
-from vision_tracking.nodes import (evaluator, ground_truth_path, scan_matcher, sim_bridge,
-                                   target_detector, target_driver, target_localizer,
-                                   trajectory_follower)
+from vision_tracking.nodes import (evaluator, ground_truth_path, pose_fusion, scan_matcher,
+                                   sim_bridge, slam_stand_in, target_detector, target_driver,
+                                   target_localizer, trajectory_follower)
 
 NODES = {
     'sim_bridge': sim_bridge.SCHEMA,
@@ -13,6 +13,8 @@ NODES = {
     'target_localizer': target_localizer.SCHEMA,
     'target_driver': target_driver.SCHEMA,
     'scan_matcher': scan_matcher.SCHEMA,
+    'pose_fusion': pose_fusion.SCHEMA,
+    'slam_stand_in': slam_stand_in.SCHEMA,
     'trajectory_follower': trajectory_follower.SCHEMA,
     'evaluator': evaluator.SCHEMA,
     'ground_truth_path': ground_truth_path.SCHEMA,

@@ -5,8 +5,10 @@ Subscribes: downward_cam/camera/image (sensor_msgs/Image: rgb8, bgr8 or mono8), 
             CompressedImage, jpeg or png: image_transport's, as a real drone's bag has)
             downward_cam/camera/camera_info (sensor_msgs/CameraInfo): the image size (an
             image of another size than the camera's is dropped) and fx, fy
-            slam_out_pose (geometry_msgs/PoseStamped; selection expected): the camera's
-            height, for the target's expected size
+            tf ~map_frame -> the image's frame (selection expected): the camera's height
+            above the floor, for the target's expected size, whoever publishes the pose
+            (the scan matcher, pose_fusion, mocap); without it no target can be expected:
+            a throttled warning and the diagnostics say so
 Publishes:  target_detection (vision_tracking/TargetDetection), the image's stamp, frame
             and size
             ~debug_image (sensor_msgs/Image rgb8): the image with a red cross on the
@@ -22,15 +24,14 @@ stamp that cannot be now) is logged (throttled), counted and dropped; no target 
 found = false.
 """
 import rospy
-from geometry_msgs.msg import PoseStamped
 from sensor_msgs.msg import CameraInfo, CompressedImage, Image
 
 from vision_tracking import conversions as conv
 from vision_tracking import params as P
 from vision_tracking.msg import TargetDetection
 from vision_tracking.health import OK, WARN, Steady
-from vision_tracking.nodes.common import (HEALTH, STAMPS, Health, Warnings, node_params,
-                                          start, sync_publisher)
+from vision_tracking.nodes.common import (HEALTH, STAMPS, Health, TfPoses, Warnings,
+                                          node_params, start, sync_publisher)
 from vision_tracking.perception import detector
 from vision_tracking.perception import localizer
 from vision_tracking.perception.detector import (TargetDetector, draw_cross, expected_area,
@@ -44,6 +45,12 @@ SCHEMA = P.Schema('target_detector', detector.SCHEMA.prefixed('') + [
     P.choice('image_transport', 'raw', ('raw', 'compressed'), "raw: sensor_msgs/Image on "
              "downward_cam/camera/image | compressed: CompressedImage on its /compressed"),
     localizer.TARGET_HEIGHT,
+    P.text('map_frame', 'map', "selection expected: the frame whose z = 0 is the floor, the "
+           "tracker's pose's parent in tf"),
+    P.text('base_frame', '', "selection expected: the tracker's base frame ('': "
+           '<ns>/base_link)'),
+    P.pos('pose_timeout', 0.5, 'selection expected: a camera pose in tf older than this '
+          '(sim time) is not used (no target expected)', 's'),
 ] + HEALTH + STAMPS)
 
 
@@ -58,7 +65,7 @@ class DetectorNode(object):
         self.size = None                 # (width, height) px of camera_info
         self.camera_size = Steady(3)     # taken when three camera_infos in a row agree
         self.focal = None                # (fx, fy) px of camera_info
-        self.height = None               # the camera's altitude (m, from slam_out_pose)
+        self.pose_timeout = p.pose_timeout
         self.target_height = p.target_height
         self.target_area = p.target_area
         self.counts = [0, 0]             # images, detections
@@ -67,9 +74,11 @@ class DetectorNode(object):
         self.health = Health('target_detector', p, self.warn, self.state)
         self.info_sub = self.health.subscribe('downward_cam/camera/camera_info', CameraInfo,
                                               self.on_info, queue_size=1, required=False)
+        self.poses = None
         if p.selection == 'expected':
-            self.pose_sub = self.health.subscribe('slam_out_pose', PoseStamped, self.on_pose,
-                                                  queue_size=5, required=False)
+            ns = rospy.get_namespace().strip('/')
+            self.poses = TfPoses(p.map_frame, p.base_frame or (
+                '%s/base_link' % ns if ns else 'base_link'), None, self.health, p.pose_timeout)
         raw = p.image_transport == 'raw'
         self.sub = self.health.subscribe(
             'downward_cam/camera/image' + ('' if raw else '/compressed'),
@@ -100,17 +109,28 @@ class DetectorNode(object):
         else:
             self.warn('camera_info with an empty image size or a bad K dropped')
 
-    def on_pose(self, msg):
-        z = msg.pose.position.z
-        if -100.0 < z < 100.0:           # (also not NaN)
-            self.height = z
-
-    def expected(self):
-        """The target's expected area (px) in the next image, or None (not known yet)."""
-        if self.focal is None or self.height is None:
+    def expected(self, frame):
+        """The target's expected area (px) in an image of the camera ``frame``, or None (no
+        camera_info or no recent camera pose in tf yet: said, throttled)."""
+        if self.poses is None:
+            return None
+        if self.focal is None:
+            self.warn('no camera_info yet: no target size to expect')
+            return None
+        pose = self.poses.latest(frame)
+        age = None if pose is None else rospy.get_time() - pose[0]
+        if pose is None or age > self.pose_timeout:
+            self.warn('no camera pose: tf %s -> %s %s; no target size to expect, nothing '
+                      'detected (is a localization running?)' % (
+                          self.poses.map_frame, frame,
+                          'not known' if pose is None else '%.2f s old' % age))
+            return None
+        height = float(pose[1][2])
+        if not -100.0 < height < 100.0:
+            self.warn('camera height %.1f m cannot be true: no target size to expect' % height)
             return None
         return expected_area(self.target_area, self.focal[0], self.focal[1],
-                             self.height - self.target_height)
+                             height - self.target_height)
 
     def on_image(self, msg):
         try:
@@ -128,7 +148,7 @@ class DetectorNode(object):
             return
         self.counts[0] += 1
         det, back = self.detector.step(msg.header.stamp.to_sec(), to_gray(img, enc),
-                                       self.expected())
+                                       self.expected(msg.header.frame_id))
         self.counts[1] += int(det.found)
         if back:
             rospy.logwarn('target_detector: time went backwards, detector reset')

@@ -1,8 +1,10 @@
 """trajectory_follower: the tracker's cmd_vel, in the paper's mode or live.
 
 Runs in the tracker's namespace; the logic is vision_tracking.control.tracker.
-Subscribes: slam_out_pose (geometry_msgs/PoseStamped): the current pose cp (from the
-            scan matcher); localization_ok (std_msgs/Bool)
+Subscribes: tf ~map_frame -> ~base_frame: the current pose cp, whoever publishes it (the
+            scan matcher, pose_fusion, mocap; each new pose as it arrives);
+            localization_ok (std_msgs/Bool, once heard: a pose source that has none, e.g.
+            mocap, is judged by its age alone)
             desired_point (geometry_msgs/PointStamped, paper mode), target_position
             (geometry_msgs/PointStamped, live mode)
             target_state (std_msgs/String; remap to the target driver's ~state): the
@@ -42,8 +44,7 @@ and config/live.yaml, section trajectory_follower.
 import threading
 
 import rospy
-from geometry_msgs.msg import (PointStamped, PoseStamped, PoseWithCovarianceStamped, Twist,
-                               Vector3Stamped)
+from geometry_msgs.msg import PointStamped, PoseWithCovarianceStamped, Twist, Vector3Stamped
 from nav_msgs.msg import Path
 from std_msgs.msg import Bool, Int32, String
 from std_srvs.srv import Trigger, TriggerResponse
@@ -56,10 +57,17 @@ from vision_tracking.control.tracker import TrackerController
 from vision_tracking.geometry import yaw_of_quat
 from vision_tracking.health import OK, WARN
 from vision_tracking.nodes.common import (HEALTH, STAMPS, Health, Warnings, node_params,
-                                          quiet_at_shutdown, start, sync_publisher)
+                                          TfPoses, quiet_at_shutdown, start, sync_publisher)
 
 SCHEMA = P.Schema('trajectory_follower', [
     P.num('rate', 20.0, 'command rate', 'Hz', lo=20.0),
+    P.text('map_frame', 'map', 'the frame of the pose and of the targets (REP-105)'),
+    P.text('base_frame', '', "the tracker's base frame, the pose's child frame in tf ('': "
+           '<ns>/base_link)'),
+    P.text('world_file', '', "a world file (config/worlds/*.yaml format): unless ~geofence "
+           "is given, the geofence is its outer walls' inside, ~geofence_margin in ('': none)"),
+    P.nonneg('geofence_margin', 0.2, "the geofence from ~world_file: this far inside the outer "
+             "walls' inner faces", 'm'),
     P.flag('act_on_target', True, 'live: a command on each new target estimate, at once '
            '(the ~rate tick then fills in only when none came for 0.75 of its period)'),
 ] + tracker.SCHEMA.prefixed('') + HEALTH + STAMPS)
@@ -69,8 +77,13 @@ class FollowerNode(object):
 
     def __init__(self):
         p = node_params(SCHEMA)
+        if p.world_file and not rospy.has_param('~geofence'):
+            from vision_tracking.sim.world import load_world
+            p['geofence'] = load_world(p.world_file, '~world_file').interior(p.geofence_margin)
+            rospy.loginfo('trajectory_follower: geofence %s from %s'
+                          % (', '.join('%.2f' % v for v in p.geofence), p.world_file))
         self.warn = Warnings('trajectory_follower')
-        self.frame_id = 'map'
+        self.frame_id = p.map_frame
         self.cmd_pub = sync_publisher('cmd_vel', Twist)
         self.state_pub = rospy.Publisher('~state', String, queue_size=2, latch=True)
         self.wp_pub = rospy.Publisher('~waypoints', Path, queue_size=1, latch=True)
@@ -80,7 +93,7 @@ class FollowerNode(object):
         self.target_pub = sync_publisher('~target', PoseWithCovarianceStamped)
         self.marker_pub = rospy.Publisher('~state_marker', Marker, queue_size=2, latch=True)
         ns = rospy.get_namespace().strip('/')
-        self.base_frame = '%s/base_link' % ns if ns else 'base_link'
+        self.base_frame = p.base_frame or ('%s/base_link' % ns if ns else 'base_link')
         self.target_z = 0.0              # m: the latest target position's height
         self.act_on_target = p.act_on_target and p.mode == 'live'
         self.period = 1.0 / p.rate
@@ -90,9 +103,8 @@ class FollowerNode(object):
                                      on_reached=self.on_reached, warn=self.warn)
         self.lock = threading.Lock()
         self.health = h = Health('trajectory_follower', p, self.warn, self.state)
-        self.subs = [h.subscribe('slam_out_pose', PoseStamped, self.on_pose, queue_size=5,
-                                 timeout=p.pose_timeout),
-                     h.subscribe('localization_ok', Bool, self.on_ok, queue_size=5,
+        self.poses = TfPoses(p.map_frame, self.base_frame, self.on_pose, h, p.pose_timeout)
+        self.subs = [h.subscribe('localization_ok', Bool, self.on_ok, queue_size=5,
                                  timeout=p.localization_timeout, once_heard=True)]
         if p.mode == 'paper':
             self.subs += [h.subscribe('desired_point', PointStamped, self.on_point,
@@ -159,11 +171,7 @@ class FollowerNode(object):
         self.reached_pub.publish(Int32(i))
 
     # -- inputs ----------------------------------------------------------------
-    def on_pose(self, m):
-        try:
-            t, pos, quat = conv.pose_stamped_arrays(m)
-        except ValueError as e:
-            return self.warn('pose dropped: %s' % e)
+    def on_pose(self, t, pos, quat):
         if self.health.fresh(t, 'pose'):
             with self.lock:
                 self.ctl.pose(t, pos, yaw_of_quat(quat))

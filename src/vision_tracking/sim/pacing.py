@@ -7,7 +7,8 @@ from vision_tracking.config import ConfigError
 
 
 def parse_wait_for(items, resolve=lambda name: name):
-    """[(resolved topic, n)] from ``items`` ['topic' | 'topic:n', ...] (n >= 1, default 1);
+    """[(resolved topic, n)] from ``items`` ['topic' | 'topic:n', ...] (n >= 0, default 1;
+    0: no count, only the registered nodes connected);
     ``resolve`` turns a relative name into a global one (rospy.resolve_name)."""
     if not isinstance(items, (list, tuple)):
         raise ConfigError('~wait_for must be a list of "topic" or "topic:n", got %r' % (items,))
@@ -18,7 +19,7 @@ def parse_wait_for(items, resolve=lambda name: name):
             n = int(n) if n else 1
         except ValueError:
             raise ConfigError('~wait_for: bad entry %r (want "topic" or "topic:n")' % it)
-        if not name or n < 1:
+        if not name or n < 0:
             raise ConfigError('~wait_for: bad entry %r (want "topic" or "topic:n")' % it)
         out.append((resolve(name), n))
     return out

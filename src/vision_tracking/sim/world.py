@@ -54,6 +54,37 @@ class World(object):
         """Top of the highest box, m."""
         return max([b.center[2] + b.size[2] / 2 for b in self.boxes] or [0.0])
 
+    def footprints(self):
+        """(N, 4) x_min, y_min, x_max, y_max (m) of each box seen from above (yaw included)."""
+        out = []
+        for b in self.boxes:
+            c, s = abs(math.cos(b.yaw)), abs(math.sin(b.yaw))
+            hx = (c * b.size[0] + s * b.size[1]) / 2
+            hy = (s * b.size[0] + c * b.size[1]) / 2
+            out.append((b.center[0] - hx, b.center[1] - hy, b.center[0] + hx, b.center[1] + hy))
+        return np.array(out, dtype=float).reshape(-1, 4)
+
+    def interior(self, margin=0.0):
+        """x_min, y_min, x_max, y_max (m) inside the outer walls, ``margin`` m in from their
+        inner faces: on each side, the thinnest of the boxes that reach the world's outermost
+        extent there is its outer wall (a world without boxes: the ground's extent)."""
+        f = self.footprints()
+        if not len(f):
+            sx, sy = self.ground_size
+            box = [-sx / 2, -sy / 2, sx / 2, sy / 2]
+        else:
+            tol = 0.01
+            x0, y0 = f[:, 0].min(), f[:, 1].min()
+            x1, y1 = f[:, 2].max(), f[:, 3].max()
+            # of the boxes reaching a side, the thinnest across it is that side's wall
+            box = [f[f[:, 0] < x0 + tol, 2].min(), f[f[:, 1] < y0 + tol, 3].min(),
+                   f[f[:, 2] > x1 - tol, 0].max(), f[f[:, 3] > y1 - tol, 1].max()]
+        box = [box[0] + margin, box[1] + margin, box[2] - margin, box[3] - margin]
+        if box[0] >= box[2] or box[1] >= box[3]:
+            raise ConfigError('world %s: nothing is left inside its outer walls %g m in'
+                              % (self.name, margin))
+        return tuple(float(v) for v in box)
+
     def meshes(self):
         """Render meshes in the world frame: the ground first, then every box."""
         sx, sy = self.ground_size

@@ -1,0 +1,155 @@
+"""pose_fusion: another SLAM's 2D pose + barometer, sonar and IMU = the tracker's full pose.
+
+For ``localization:=external_2d``: hector_mapping (or any 2D SLAM) gives x, y, yaw; this
+node adds the altitude (the scan matcher's barometer + sonar filter) and roll and pitch
+(the IMU at the 2D pose's stamp), as hector_quadrotor's pose estimation does. Runs in the
+tracker's namespace; the logic is vision_tracking.estimation.pose_fusion.
+Subscribes: slam_out_pose (geometry_msgs/PoseStamped in ~map_frame: x, y and yaw used; its
+            z, roll and pitch are ignored); remap it to your SLAM's topic
+            poseupdate (geometry_msgs/PoseWithCovarianceStamped, optional): its x, y, yaw
+            covariance
+            raw_imu (sensor_msgs/Imu: roll and pitch), pressure_height
+            (geometry_msgs/PointStamped), sonar_height (sensor_msgs/Range)
+Publishes:  tf ~map_frame -> ~base_frame at each 2D pose's stamp
+            pose (geometry_msgs/PoseStamped, ~map_frame), pose_with_covariance
+            (geometry_msgs/PoseWithCovarianceStamped): the full pose
+            localization_ok (std_msgs/Bool, latched): with each pose, and false every
+            ~check_period while no 2D pose came for ~pose_timeout (a stale or absent 2D
+            pose is localization lost; the follower holds)
+            /diagnostics: the inputs' rate and age, dropped messages, the state
+A 2D pose without an IMU attitude near its stamp is not published (localization_ok false); bad input is logged (throttled),
+counted and dropped. Params: SCHEMA below.
+"""
+import threading
+
+import rospy
+from geometry_msgs.msg import PointStamped, PoseStamped, PoseWithCovarianceStamped
+from sensor_msgs.msg import Imu, Range
+from std_msgs.msg import Bool
+from tf2_msgs.msg import TFMessage
+
+from vision_tracking import conversions as conv
+from vision_tracking import params as P
+from vision_tracking.estimation import pose_fusion
+from vision_tracking.estimation.pose_fusion import PoseFusion
+from vision_tracking.geometry import rpy_to_quat
+from vision_tracking.health import ERROR, OK, WARN
+from vision_tracking.nodes.common import (HEALTH, STAMPS, Health, Warnings, node_params,
+                                          quiet_at_shutdown, start, sync_publisher)
+
+SCHEMA = P.Schema('pose_fusion', [
+    P.text('map_frame', 'map', 'the frame of the 2D pose and of the full pose (REP-105)'),
+    P.text('base_frame', '', "the tracker's base frame ('': <ns>/base_link)"),
+    P.pos('check_period', 0.1, 'how often the 2D pose stream is checked for staleness', 's'),
+] + pose_fusion.SCHEMA.prefixed('') + HEALTH + STAMPS)
+
+
+class PoseFusionNode(object):
+
+    def __init__(self):
+        p = node_params(SCHEMA)
+        self.warn = Warnings('pose_fusion')
+        self.fusion = PoseFusion(p.section(''), warn=self.warn)
+        ns = rospy.get_namespace().strip('/')
+        self.map_frame = p.map_frame.strip('/')
+        self.base_frame = p.base_frame or ('%s/base_link' % ns if ns else 'base_link')
+        self.lock = threading.Lock()
+        self.ok = None                   # the last localization_ok published
+        self.reason = 'no 2D pose yet'
+        self.tf_pub = sync_publisher('/tf', TFMessage)
+        self.pose_pub = sync_publisher('pose', PoseStamped)
+        self.cov_pub = sync_publisher('pose_with_covariance', PoseWithCovarianceStamped)
+        self.ok_pub = sync_publisher('localization_ok', Bool, latch=True)
+        self.health = h = Health('pose_fusion', p, self.warn, self.state)
+        self.subs = [
+            h.subscribe('raw_imu', Imu, self.on_imu, queue_size=20, timeout=0.5),
+            h.subscribe('pressure_height', PointStamped, self.on_baro, queue_size=20,
+                        timeout=1.0),
+            h.subscribe('sonar_height', Range, self.on_sonar, queue_size=20, required=False),
+            h.subscribe('poseupdate', PoseWithCovarianceStamped, self.on_cov, queue_size=5,
+                        required=False),
+            h.subscribe('slam_out_pose', PoseStamped, self.on_pose2d, queue_size=5,
+                        timeout=p.pose_timeout),
+        ]
+        self.timer = rospy.Timer(rospy.Duration(p.check_period), quiet_at_shutdown(self.check))
+
+    def on_imu(self, m):
+        q = m.orientation
+        if self.health.fresh(m.header.stamp.to_sec(), 'IMU sample'):
+            with self.lock:
+                self.fusion.imu(m.header.stamp.to_sec(), (q.x, q.y, q.z, q.w),
+                                m.orientation_covariance[0])
+
+    def on_baro(self, m):
+        if self.health.fresh(m.header.stamp.to_sec(), 'pressure_height'):
+            with self.lock:
+                self.fusion.baro(m.header.stamp.to_sec(), m.point.z)
+
+    def on_sonar(self, m):
+        if self.health.fresh(m.header.stamp.to_sec(), 'sonar_height'):
+            with self.lock:
+                self.fusion.sonar(m.header.stamp.to_sec(), m.range, m.min_range, m.max_range)
+
+    def on_cov(self, m):
+        if self.frame_ok(m.header.frame_id, 'poseupdate') and \
+                self.health.fresh(m.header.stamp.to_sec(), 'poseupdate'):
+            with self.lock:
+                self.fusion.covariance(m.header.stamp.to_sec(), list(m.pose.covariance))
+
+    def frame_ok(self, frame, what):
+        if frame and frame.strip('/') != self.map_frame:
+            self.warn('%s in %s dropped (want %s)' % (what, frame, self.map_frame))
+            return False
+        return True
+
+    def on_pose2d(self, m):
+        if not self.frame_ok(m.header.frame_id, '2D pose'):
+            return
+        try:
+            t, pos, quat = conv.pose_stamped_arrays(m)
+        except ValueError as e:
+            return self.warn('2D pose dropped: %s' % e)
+        if not self.health.fresh(t, '2D pose'):
+            return
+        with self.lock:
+            f = self.fusion.pose2d(t, pos, quat, m.header.stamp)
+        if f is None:
+            return
+        if not f.ok:
+            return self.set_ok(False, f.reason)
+        q = rpy_to_quat(*f.rpy)
+        self.tf_pub.publish(TFMessage([conv.transform_msg(self.map_frame, self.base_frame,
+                                                          f.stamp, f.xyz, q)]))
+        ps = conv.pose_stamped_msg(self.map_frame, f.stamp, f.xyz, q)
+        self.pose_pub.publish(ps)
+        pc = PoseWithCovarianceStamped()
+        pc.header, pc.pose.pose, pc.pose.covariance = ps.header, ps.pose, f.cov
+        self.cov_pub.publish(pc)
+        self.set_ok(True, '')
+
+    def set_ok(self, ok, reason):
+        if ok != self.ok:
+            if ok:
+                rospy.loginfo('pose_fusion: localization ok')
+            else:
+                rospy.logwarn('pose_fusion: localization lost: %s' % reason)
+        self.ok, self.reason = ok, reason
+        self.ok_pub.publish(Bool(ok))
+
+    def check(self, event):
+        with self.lock:
+            ok, reason = self.fusion.status(rospy.get_time())
+        if not ok:
+            self.set_ok(False, reason)
+
+    def state(self):
+        if self.ok is None:
+            return WARN, self.reason, []
+        level, text = (OK, 'ok') if self.ok else (ERROR, self.reason)
+        return level, text, [
+            ('2D poses', self.fusion.count), ('altitude [m]', '%.3f' % self.fusion.alt.z),
+            ('frame', self.base_frame)]
+
+
+def main():
+    start('pose_fusion', PoseFusionNode)

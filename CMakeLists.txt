@@ -1,14 +1,16 @@
 cmake_minimum_required(VERSION 3.0.2)
 project(vision_tracking)
 
-find_package(catkin REQUIRED COMPONENTS message_generation std_msgs)
+find_package(catkin REQUIRED COMPONENTS message_generation std_msgs actionlib_msgs nav_msgs)
 
 catkin_python_setup()
 
 add_message_files(FILES TargetDetection.msg)
-generate_messages(DEPENDENCIES std_msgs)
+# trajectory_follower's actions (actionlib): track_target, follow_path
+add_action_files(FILES TrackTarget.action FollowPath.action)
+generate_messages(DEPENDENCIES std_msgs actionlib_msgs nav_msgs)
 
-catkin_package(CATKIN_DEPENDS message_runtime std_msgs)
+catkin_package(CATKIN_DEPENDS message_runtime std_msgs actionlib_msgs nav_msgs)
 
 catkin_install_python(PROGRAMS
   scripts/sim_bridge
@@ -46,6 +48,7 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
   add_rostest(test/rostest/sim_topics.test)
   add_rostest(test/rostest/perception.test)
+  add_rostest(test/rostest/perception_live.test)
   add_rostest(test/rostest/localization.test)
   add_rostest(test/rostest/demo_paper_rectangle.test)
   add_rostest(test/rostest/demo_paper_circle.test)

@@ -15,19 +15,23 @@
   <build_depend>message_generation</build_depend>
   <!-- TargetDetection.msg holds a std_msgs/Header -->
   <depend>std_msgs</depend>
+  <!-- the follower's actions (action/*.action): actionlib_msgs, and nav_msgs/Path -->
+  <depend>actionlib_msgs</depend>
+  <depend>nav_msgs</depend>
+  <exec_depend>actionlib</exec_depend>
   <exec_depend>message_runtime</exec_depend>
 
   <exec_depend>genpy</exec_depend>
   <exec_depend>rosgraph</exec_depend>
   <exec_depend>rospy</exec_depend>
-  <exec_depend>rospkg</exec_depend>
+  <exec_depend>python3-rospkg</exec_depend>
   <exec_depend>roslaunch</exec_depend>
   <exec_depend>rosbag</exec_depend>
   <!-- tf2_ros's static_transform_publisher comes with Debian's tf2-tools -->
   <exec_depend>tf2_ros</exec_depend>
+  <exec_depend>tf2_msgs</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>sensor_msgs</exec_depend>
-  <exec_depend>nav_msgs</exec_depend>
   <exec_depend>visualization_msgs</exec_depend>
   <exec_depend>rosgraph_msgs</exec_depend>
   <exec_depend>diagnostic_msgs</exec_depend>
@@ -43,6 +47,8 @@
   <exec_depend>python3-pybullet-pip</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-scipy</exec_depend>
+  <!-- sweeps (make sweep): Dask distributed -->
+  <exec_depend>python3-dask</exec_depend>
 
   <test_depend>rostest</test_depend>
   <test_depend>roslaunch</test_depend>
@@ -50,5 +56,6 @@
   <test_depend>python3-xlib</test_depend>
   <test_depend>python3-catkin-lint</test_depend>
   <test_depend>rosnode</test_depend>
+  <test_depend>roslib</test_depend>
   <test_depend>python3-psutil</test_depend>
 </package>

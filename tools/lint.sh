@@ -18,5 +18,7 @@ else    # a copy of a checkout (tools/mutants.py): everything but what is built
 fi
 out=$(./env.sh catkin_lint -W2 --strict --ignore uninstalled_script \
       "$tmp/vision_tracking" 2>&1) || { echo "$out"; echo "lint: catkin_lint failed"; exit 1; }
-echo "$out" | grep -v 'rosdep' || true
+# rosdep findings are shown: here catkin_lint has no rosdep database (it says so), and
+# test/unit/test_package_xml.py checks the keys against test/rosdep_keys.yaml instead
+echo "$out"
 echo "lint: catkin_lint -W2 clean"

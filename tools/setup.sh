@@ -16,6 +16,7 @@ APT_PKGS=(
   python3-visualization-msgs
   python3-diagnostic-msgs python3-diagnostic-updater rosdiagnostic python3-rosgraph-msgs
   python3-std-srvs python3-dynamic-reconfigure
+  python3-actionlib python3-actionlib-msgs libactionlib-msgs-dev
   rosbash python3-yaml python3-venv python3-pip rviz xvfb xauth python3-xlib libegl1
   libgl1-mesa-dri
   cmake g++ make

@@ -218,6 +218,22 @@ class TrackerController(object):
         self._set_state('following', '%d frames, %d waypoints'
                         % (len(self.frames), len(waypoints)))
 
+    def follow(self, points):
+        """Paper mode: follow ``points`` [(x, y), ...] m in map point to point (a given
+        desired path, e.g. an action's goal) instead of capturing the target's lap; from
+        the current pose. False (nothing changed) before the first pose, or with no point."""
+        pts = [(float(x), float(y)) for x, y in points]
+        if self.pose_ is None or not pts or \
+                not all(math.isfinite(v) for p in pts for v in p):
+            return False
+        self.stopped = False
+        self.frames = [self.pose_[1:3]] + pts
+        self.ptp = PointToPoint(pts, self.ptp_params, on_reached=self.on_reached)
+        self.on_waypoints(self.frames, self.altitude)
+        self.resume_state = 'following'
+        self._set_state('following', '%d waypoints given' % len(pts))
+        return True
+
     def hold(self, xy):
         """Velocity (2,) back to where the hold started."""
         if self.hold_xy is None:

@@ -218,11 +218,12 @@ class TfPoses(object):
                 self.buffer.clear()      # time went back (a bag looped): start over
                 self.last_t = None
             try:
+                conv.transform_arrays(t)         # finite, a unit quaternion (tf2 only logs)
                 if static:
                     self.buffer.set_transform_static(t, 'tf_poses')
                 else:
                     self.buffer.set_transform(t, 'tf_poses')
-            except Exception as e:  # a malformed transform: tf2 refuses it, the rest stays
+            except Exception as e:  # a malformed transform: refused, the rest stays
                 if self.health is not None:
                     self.health.warn('a tf transform %s -> %s refused: %s'
                                      % (t.header.frame_id, t.child_frame_id, e))

@@ -8,7 +8,8 @@ Subscribes: tf ~map_frame -> ~base_frame: the current pose cp, whoever publishes
             desired_point (geometry_msgs/PointStamped, paper mode), target_position
             (geometry_msgs/PointStamped, live mode)
             target_state (std_msgs/String; remap to the target driver's ~state): the
-            paper mode's capture window (running .. done), with ~capture = driver
+            paper mode's capture window (running .. done), with ~capture = driver; live,
+            the end of a track_target goal of duration 0
 Publishes:  cmd_vel (geometry_msgs/Twist, yaw-aligned frame) at ~rate; live, with
             ~act_on_target, on each new target estimate (the ~rate tick then only when
             none came for 0.75 of its period: while the target is lost, or holding)
@@ -30,6 +31,8 @@ dynamic_reconfigure (live): the live loop's gains and limits (live_kp, live_ki, 
             live_max_speed, live_feedforward, live_lead, live_approach_accel,
             live_max_accel, live_vehicle_lag, live_velocity_gain), checked by the schema
             (rqt_reconfigure, or `rosrun vision_tracking reconfigure`)
+Actions:    ~track_target (live mode), ~follow_path (paper mode): see
+            vision_tracking.nodes.follower_actions (action/*.action)
 Services:   ~stop (std_srvs/Trigger): hover and hold where it is; ~start: go on;
             ~reset: paper mode captures the target's lap again (live: forgets the target)
             /diagnostics: the inputs' rate and age, dropped inputs, the state
@@ -66,6 +69,7 @@ SCHEMA = P.Schema('trajectory_follower', [
            '<ns>/base_link)'),
     P.text('world_file', '', "a world file (config/worlds/*.yaml format): unless ~geofence "
            "is given, the geofence is its outer walls' inside, ~geofence_margin in ('': none)"),
+    P.pos('action_feedback_period', 0.2, 'period of the actions\' feedback (sim time)', 's'),
     P.nonneg('geofence_margin', 0.2, "the geofence from ~world_file: this far inside the outer "
              "walls' inner faces", 'm'),
     P.flag('act_on_target', True, 'live: a command on each new target estimate, at once '
@@ -95,6 +99,7 @@ class FollowerNode(object):
         ns = rospy.get_namespace().strip('/')
         self.base_frame = p.base_frame or ('%s/base_link' % ns if ns else 'base_link')
         self.target_z = 0.0              # m: the latest target position's height
+        self.estimates = 0               # target estimates taken (live)
         self.act_on_target = p.act_on_target and p.mode == 'live'
         self.period = 1.0 / p.rate
         self.target_cmd_t = None         # sim time of the last command made on an estimate
@@ -106,11 +111,11 @@ class FollowerNode(object):
         self.poses = TfPoses(p.map_frame, self.base_frame, self.on_pose, h, p.pose_timeout)
         self.subs = [h.subscribe('localization_ok', Bool, self.on_ok, queue_size=5,
                                  timeout=p.localization_timeout, once_heard=True)]
+        self.subs.append(h.subscribe('target_state', String, self.on_target_state,
+                                     queue_size=5, required=False))
         if p.mode == 'paper':
-            self.subs += [h.subscribe('desired_point', PointStamped, self.on_point,
-                                      queue_size=50, required=False),
-                          h.subscribe('target_state', String, self.on_target_state,
-                                      queue_size=5, required=False)]
+            self.subs.append(h.subscribe('desired_point', PointStamped, self.on_point,
+                                         queue_size=50, required=False))
         else:
             self.subs.append(h.subscribe('target_position', PointStamped, self.on_target,
                                          queue_size=5, timeout=p.live_timeout,
@@ -125,6 +130,8 @@ class FollowerNode(object):
             self.reconfigure = Reconfigure(SCHEMA, names, {n: p[n] for n in names},
                                            self.on_reconfigure)
         self.timer = rospy.Timer(rospy.Duration(1.0 / p.rate), quiet_at_shutdown(self.tick))
+        from vision_tracking.nodes.follower_actions import FollowerActions
+        self.actions = FollowerActions(self, p.action_feedback_period)
         rospy.on_shutdown(self.on_shutdown)
 
     def on_reconfigure(self, changes):
@@ -197,7 +204,9 @@ class FollowerNode(object):
         return max(rospy.get_time(), pose[0] if pose else 0.0)
 
     def on_target_state(self, m):
-        self.ctl.target_state(m.data, self.now())
+        self.actions.target_state(m.data)
+        if self.ctl.mode == 'paper':
+            self.ctl.target_state(m.data, self.now())
 
     def on_target(self, m):
         try:
@@ -206,7 +215,7 @@ class FollowerNode(object):
             return self.warn('target position dropped: %s' % e)
         if self.health.fresh(t, 'target position'):
             with self.lock:
-                self.ctl.target(t, xyz[:2])
+                self.estimates += int(bool(self.ctl.target(t, xyz[:2])))
                 self.target_z = float(xyz[2])
             if self.act_on_target:
                 self.tick(None, on_target=t)

@@ -26,6 +26,7 @@ catkin_install_python(PROGRAMS
   scripts/reconfigure
   scripts/pose_fusion
   scripts/slam_stand_in
+  scripts/rviz_namespaces
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # the data files (parameters, worlds, rviz configs): found through rospkg at run time

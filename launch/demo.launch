@@ -132,6 +132,7 @@
               /tracker/trajectory_follower/reached
               /tracker/pressure_height /tracker/sonar_height /tracker/raw_imu
               /target/target_driver/state"/>
-  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
+  <!-- in the tracker's namespace: the config's topics are relative -->
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" ns="tracker"
         args="-d $(find vision_tracking)/rviz/tracking.rviz"/>
 </launch>

@@ -18,6 +18,7 @@
     <node pkg="vision_tracking" type="target_detector" name="target_detector" output="screen"
           respawn="$(arg respawn)" respawn_delay="$(arg respawn_delay)">
       <param if="$(eval arg('selection') != '')" name="selection" value="$(arg selection)"/>
+      <param name="map_frame" value="$(arg map_frame)"/>
     </node>
     <node pkg="vision_tracking" type="target_localizer" name="target_localizer" output="screen"
           respawn="$(arg respawn)" respawn_delay="$(arg respawn_delay)">

@@ -61,7 +61,8 @@
   <group if="$(arg rviz)">
     <node pkg="vision_tracking" type="ground_truth_path" name="ground_truth_path" ns="target"/>
     <node pkg="vision_tracking" type="ground_truth_path" name="ground_truth_path" ns="tracker"/>
-    <node pkg="rviz" type="rviz" name="rviz" args="-d $(find vision_tracking)/rviz/tracking.rviz"/>
+    <!-- in the tracker's namespace: the config's topics are relative -->
+    <node pkg="rviz" type="rviz" name="rviz" ns="tracker" args="-d $(find vision_tracking)/rviz/tracking.rviz"/>
   </group>
   <node pkg="vision_tracking" type="evaluator" name="evaluator" output="screen" required="true">
     <param name="mode" value="$(arg mode)"/>

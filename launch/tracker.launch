@@ -18,9 +18,13 @@
   <arg name="evaluator_required" default="false" doc="end the launch when it has evaluated"/>
   <arg name="end_with" default="[]" doc="YAML list: other evaluators' metrics topics its evaluator waits for before ending"/>
   <arg name="config" default="$(find vision_tracking)/config/live.yaml"/>
+  <arg name="localization" default="scan_matcher" doc="scan_matcher | external_2d | tf (see localization.launch)"/>
+  <arg name="external_pose" default="stand_in" doc="external_2d: stand_in | none"/>
 
   <include file="$(find vision_tracking)/launch/localization.launch">
     <arg name="ns" value="$(arg ns)"/>
+    <arg name="localization" value="$(arg localization)"/>
+    <arg name="external_pose" value="$(arg external_pose)"/>
     <arg name="x" value="$(arg x)"/>
     <arg name="y" value="$(arg y)"/>
     <arg name="z" value="$(arg z)"/>
@@ -39,6 +43,7 @@
     <node pkg="vision_tracking" type="trajectory_follower" name="trajectory_follower"
           output="screen" respawn="true" respawn_delay="2.0">
       <param name="mode" value="live"/>
+      <param name="map_frame" value="$(arg map_frame)"/>
       <rosparam param="live_offset" subst_value="true">[$(arg offset_x), $(arg offset_y)]</rosparam>
       <remap from="target_state" to="/$(arg target_ns)/target_driver/state"/>
     </node>
@@ -50,6 +55,7 @@
     <param name="path" value="$(arg path)"/>
     <param name="transform" value="pinhole"/>
     <param name="tracker_ns" value="$(arg ns)"/>
+    <param name="map_frame" value="$(arg map_frame)"/>
     <param name="target_ns" value="$(arg target_ns)"/>
     <param name="output_dir" value="$(arg output_dir)"/>
     <param name="max_duration" value="$(arg max_duration)"/>

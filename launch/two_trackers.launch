@@ -19,6 +19,7 @@
   <arg name="output_dir" default="$(optenv VT_OUTPUT_DIR /tmp/vision_tracking)/two_trackers"/>
   <arg name="evaluator_required" default="true" doc="end the launch when both are evaluated"/>
   <arg name="gui" default="false"/>
+  <arg name="rviz" default="false" doc="one rviz showing both trackers (rviz_namespaces)"/>
   <arg name="_x1" value="$(eval float(arg('target_x')) - float(arg('offset')))"/>
   <arg name="_x2" value="$(eval float(arg('target_x')) + float(arg('offset')))"/>
   <arg name="_t" value="[camera, lidar, baro, sonar, imu]"/>
@@ -45,6 +46,9 @@
     <arg name="repeats" value="$(arg repeats)"/>
   </include>
   <node pkg="vision_tracking" type="ground_truth_path" name="ground_truth_path" ns="target"/>
+  <!-- rviz/tracking.rviz's displays once per tracker, each estimated trajectory its colour -->
+  <node if="$(arg rviz)" pkg="vision_tracking" type="rviz_namespaces" name="rviz"
+        args="tracker1 tracker2"/>
   <include file="$(find vision_tracking)/launch/tracker.launch">
     <arg name="ns" value="tracker1"/>
     <arg name="x" value="$(arg _x1)"/>

@@ -18,5 +18,6 @@
       <remap from="target_detection" to="target_detection_replay"/>
     </node>
   </group>
-  <node pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config)"/>
+  <!-- in the tracker's namespace: the config's topics are relative -->
+  <node pkg="rviz" type="rviz" name="rviz" ns="tracker" args="-d $(arg rviz_config)"/>
 </launch>

@@ -144,3 +144,28 @@ def test_a_replay_in_rviz_shows_the_estimates_the_target_marker_and_the_map(bag,
     _save(best[2], tmp_path / 'replay_rviz.png')
     for k, (_, n) in REPLAY_SHOWS.items():
         assert best[1][k] >= n, '%s: %d px (screenshot %s)' % (k, best[1][k], tmp_path)
+
+
+#: two_trackers.launch rviz:=true must show each tracker's estimated trajectory in its
+#: colour (rviz_config.COLOURS: tracker1 blue 0, 60, 255: hue 113; tracker2 magenta
+#: 255, 0, 200: hue 157) and the target estimate markers (orange: hue 15); px each
+TWO_SHOWS = {'tracker1 estimate': (113, 300), 'tracker2 estimate': (157, 300),
+             'target estimate markers': (15, 300)}
+
+
+def test_two_trackers_in_one_rviz_show_both_estimates(tmp_path):
+    """two_trackers.launch rviz:=true under Xvfb (rviz_namespaces: rviz/tracking.rviz's
+    relative topics once per namespace): a screenshot finds both trackers' estimated
+    trajectories, each by its colour."""
+    def score(got):
+        s = min(got[k] / float(n) for k, (_, n) in TWO_SHOWS.items())
+        return s, s >= 1.0
+    best = _watch_rviz(
+        ['two_trackers.launch', 'rviz:=true', 'max_rtf:=1.0',
+         'output_dir:=%s' % (tmp_path / 'two')],
+        lambda rgb: {k: int(_hue_pixels(rgb, hue).sum()) for k, (hue, _) in TWO_SHOWS.items()},
+        score, 150)
+    assert best is not None, 'rviz did not come up'
+    _save(best[2], tmp_path / 'two_trackers_rviz.png')
+    for k, (_, n) in TWO_SHOWS.items():
+        assert best[1][k] >= n, '%s: %d px (screenshot %s)' % (k, best[1][k], tmp_path)

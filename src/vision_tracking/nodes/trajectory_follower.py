@@ -107,6 +107,8 @@ class FollowerNode(object):
                                      on_waypoints=self.on_waypoints,
                                      on_reached=self.on_reached, warn=self.warn)
         self.lock = threading.Lock()
+        from vision_tracking.nodes.follower_actions import FollowerActions
+        self.actions = FollowerActions(self, p.action_feedback_period)
         self.health = h = Health('trajectory_follower', p, self.warn, self.state)
         self.poses = TfPoses(p.map_frame, self.base_frame, self.on_pose, h, p.pose_timeout)
         self.subs = [h.subscribe('localization_ok', Bool, self.on_ok, queue_size=5,
@@ -130,8 +132,6 @@ class FollowerNode(object):
             self.reconfigure = Reconfigure(SCHEMA, names, {n: p[n] for n in names},
                                            self.on_reconfigure)
         self.timer = rospy.Timer(rospy.Duration(1.0 / p.rate), quiet_at_shutdown(self.tick))
-        from vision_tracking.nodes.follower_actions import FollowerActions
-        self.actions = FollowerActions(self, p.action_feedback_period)
         rospy.on_shutdown(self.on_shutdown)
 
     def on_reconfigure(self, changes):

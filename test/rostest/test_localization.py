@@ -10,13 +10,15 @@ import numpy as np
 import rospy
 import rostest
 from geometry_msgs.msg import PoseStamped, Twist
-from nav_msgs.msg import Odometry
+from nav_msgs.msg import OccupancyGrid, Odometry
 from std_msgs.msg import Bool
 
 from vision_tracking.geometry import wrap_angle, yaw_of_quat
 from vision_tracking.control.driver import PathDriver
 from vision_tracking.control.paths import Path2D
+from vision_tracking.resources import data_path
 from vision_tracking.sim.recording import tracker_square
+from vision_tracking.sim.world import load_world
 
 WALL_TOP = 3.0
 LASER_BELOW_BASE = 0.097
@@ -33,6 +35,11 @@ class Localization(unittest.TestCase):
         rospy.Subscriber('/tracker/ground_truth/state', Odometry, self.on_gt, queue_size=500)
         rospy.Subscriber('/tracker/slam_out_pose', PoseStamped, self.on_est, queue_size=500)
         rospy.Subscriber('/tracker/localization_ok', Bool, self.on_ok, queue_size=500)
+        self.grid = None
+        rospy.Subscriber('/tracker/map', OccupancyGrid, self.on_grid, queue_size=1)
+
+    def on_grid(self, m):
+        self.grid = m
 
     def on_gt(self, m):
         p, q = m.pose.pose.position, m.pose.pose.orientation
@@ -116,6 +123,7 @@ class Localization(unittest.TestCase):
         self.assertLessEqual(abs(yaw_err[-1]), rospy.get_param('~max_yaw_error_deg'))
         with self.lock:
             self.assertTrue(all(ok for t, ok in self.ok if t <= t_flight_end))
+        self.check_grid([(g[1], g[2]) for g in gt if g[0] <= t_flight_end])
         # climb above the wall tops: localization_ok must go false within 1 s
         t_above = None
         t_end = rospy.get_time() + 20.0
@@ -135,6 +143,58 @@ class Localization(unittest.TestCase):
         rospy.loginfo('localization metric: localization_ok false %.3f s after the laser '
                       'passed the wall tops', delay)
         self.assertLessEqual(delay, rospy.get_param('~max_fail_delay'))
+
+    def check_grid(self, flown):
+        """The occupancy grid against the world: its occupied cells on the walls the lidar
+        sees (within 2 cells of a box reaching above the lidar), the cells the tracker flew
+        over free, hardly a free cell more than a cell inside a box."""
+        t_end = rospy.get_time() + 5.0
+        while self.grid is None and rospy.get_time() < t_end:
+            rospy.sleep(0.1)
+        m = self.grid
+        self.assertIsNotNone(m, 'no map (OccupancyGrid) published')
+        res, w, h = m.info.resolution, m.info.width, m.info.height
+        v = np.array(m.data, dtype=np.int8).reshape(h, w)
+        ox, oy = m.info.origin.position.x, m.info.origin.position.y
+        world = load_world(data_path('config', 'worlds', 'indoor.yaml'))
+        lidar_z = rospy.get_param('~lidar_height', 2.59)     # m: the start's 2.69 - 0.097
+        f = world.footprints()
+        tall = np.array([b.center[2] + b.size[2] / 2 > lidar_z for b in world.boxes])
+        f = f[tall]
+
+        def dist(xy):        # (N, 2) -> distance to the nearest tall box footprint (m)
+            dx = np.maximum(np.maximum(f[None, :, 0] - xy[:, None, 0], 0),
+                            xy[:, None, 0] - f[None, :, 2])
+            dy = np.maximum(np.maximum(f[None, :, 1] - xy[:, None, 1], 0),
+                            xy[:, None, 1] - f[None, :, 3])
+            return np.hypot(np.maximum(dx, 0), np.maximum(dy, 0)).min(axis=1)
+        rows, cols = np.nonzero(v == 100)
+        occ = np.column_stack([ox + (cols + 0.5) * res, oy + (rows + 0.5) * res])
+        near = float((dist(occ) <= 2 * res).mean()) if len(occ) else 0.0
+        rows, cols = np.nonzero(v == 0)
+        free = np.column_stack([ox + (cols + 0.5) * res, oy + (rows + 0.5) * res])
+        # inside a box by more than a cell (a cell its face cuts may be either)
+        walls, f = f, f + np.array([res, res, -res, -res])
+        f = f[(f[:, 2] > f[:, 0]) & (f[:, 3] > f[:, 1])]
+        inside = float((dist(free) == 0).mean()) if len(free) else 1.0
+        names = [b.name for b, t in zip(world.boxes, tall) if t]
+        per = sorted(((int(((free[:, 0] > b[0]) & (free[:, 0] < b[2]) & (free[:, 1] > b[1]) &
+                            (free[:, 1] < b[3])).sum()), n) for b, n in zip(f, names)),
+                     reverse=True)[:3]
+        rospy.loginfo('localization metric: free cells inside boxes, the most: %s', per)
+        f = walls
+        path = np.array(flown[::10])
+        c = np.floor((path - (ox, oy)) / res).astype(int)
+        on_path = float((v[c[:, 1], c[:, 0]] == 0).mean())
+        rospy.loginfo('localization metric: grid %d occupied cells, %.4f within 2 cells of a '
+                      'wall; %d free cells, %.4f more than a cell inside a box; the flown cells %.3f '
+                      'free',
+                      len(occ), near, len(free), inside, on_path)
+        self.assertGreater(len(occ), 500)
+        self.assertGreater(len(free), 20000)
+        self.assertGreaterEqual(near, rospy.get_param('~min_grid_on_walls', 0.98))
+        self.assertLessEqual(inside, rospy.get_param('~max_grid_free_inside', 0.002))
+        self.assertGreaterEqual(on_path, 0.95)
 
 
 if __name__ == '__main__':

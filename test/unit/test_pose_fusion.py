@@ -147,3 +147,23 @@ def test_a_worlds_interior_is_inside_its_outer_walls():
     assert parse_world({}).interior() == pytest.approx((-20, -20, 20, 20))
     with pytest.raises(ConfigError):
         w.interior(3.0)
+
+
+def test_the_grid_does_not_see_free_behind_a_pillars_edge():
+    """Beams on a pillar 1 m ahead, the next ones on a wall 4 m ahead: the corner between
+    them (behind the pillar's edge, inside the pillar's shadow) is not seen free."""
+    g = OccupancyGrid(0.05, 12.0, (0.0, 0.0))
+    ang = np.linspace(-0.5, 0.5, 201)
+    pillar = np.abs(ang) < 0.1                        # a 0.2 m wide pillar at x = 1
+    r = np.where(pillar, 1.0 / np.cos(ang), 4.0 / np.cos(ang))
+    g.insert((0.0, 0.0), np.column_stack([r * np.cos(ang), r * np.sin(ang)]))
+    v = g.values().reshape(g.n, g.n)
+
+    def at(x, y):
+        c = g.cells([[x, y]])[0]
+        return v[c[1], c[0]]
+    assert at(0.5, 0.0) == 0 and at(3.0, 0.8) == 0          # in front, beside: free
+    assert at(1.0, 0.0) == 100 and at(4.0, 1.0) == 100      # the returns
+    # the pillar's shadow, near its edge: unknown, not free
+    assert all(at(x, 0.0) == -1 for x in (1.5, 2.5, 3.5))
+    assert all(at(x, 0.09 * x) == -1 for x in (1.5, 2.5, 3.5))

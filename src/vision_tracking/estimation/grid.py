@@ -1,12 +1,13 @@
 """An occupancy grid from the scan matcher's keyframes, as hector_mapping's ``map``.
 
-Each keyframe's points (in ``map``) are cast from the lidar's position: the cells along a
-beam are seen free, the cell at its end occupied (log-odds, clamped). ``values()`` is
+Each keyframe's points (in ``map``) are cast from the lidar's position: the area the beams
+sweep is seen free, the cells at their ends occupied (log-odds, clamped). ``values()`` is
 nav_msgs/OccupancyGrid's data: -1 unknown, 0 free, 100 occupied, row-major from the
 grid's origin (its lower left corner in ``map``), x along a row. Metres, cells.
 """
 import math
 
+import cv2
 import numpy as np
 
 from vision_tracking import params as P
@@ -43,44 +44,50 @@ class OccupancyGrid(object):
         return c
 
     def insert(self, origin, points):
-        """A keyframe: beams from ``origin`` (x, y) m to ``points`` (N, 2) m in map."""
+        """A keyframe: beams from ``origin`` (x, y) m to ``points`` (N, 2) m in map, in beam
+        order. The polygons they sweep (origin, then the points in turn, cut where the
+        range jumps), a cell in from their edges, and the beams at the cuts are seen free,
+        the points' cells occupied. cv2 draws it (about a millisecond for 1081 beams)."""
         pts = np.asarray(points, float).reshape(-1, 2)
-        if not len(pts) or not np.all(np.isfinite(pts)) or \
+        if len(pts) < 2 or not np.all(np.isfinite(pts)) or \
                 not all(math.isfinite(v) for v in origin):
             return
-        o = np.asarray(origin, float)
-        d = pts - o
-        length = np.hypot(d[:, 0], d[:, 1])
-        step = self.resolution / 2
-        n = np.maximum((length / step).astype(np.int64), 1)
-        # samples along each beam, short of its end cell by one cell
-        ray = np.repeat(np.arange(len(pts)), n)
-        k = np.arange(n.sum()) - np.repeat(np.cumsum(n) - n, n)
-        f = k / np.repeat(n, n)
-        free_xy = o + d[ray] * f[:, None]
-        keep = np.repeat(length, n) * (1 - f) > self.resolution
-        free = self._unique(self.cells(free_xy[keep]))
-        hit = self._unique(self.cells(pts))
-        if len(free):
-            self.logodds[free[:, 1], free[:, 0]] += MISS
-        if len(hit):
-            self.logodds[hit[:, 1], hit[:, 0]] += HIT - (MISS if len(free) else 0.0) * \
-                self._in(hit, free)
-        np.clip(self.logodds, -LIMIT, LIMIT, out=self.logodds)
+        xy = np.vstack([np.asarray(origin, float)[None, :], pts])
+        px = (xy - self.origin) / self.resolution              # cell units (col, row)
+        lo = np.maximum(np.floor(px.min(axis=0)).astype(int) - 1, 0)
+        hi = np.minimum(np.ceil(px.max(axis=0)).astype(int) + 2, self.n)
+        if np.any(hi <= lo):
+            return
+        shape = (hi[1] - lo[1], hi[0] - lo[0])
+        free = np.zeros(shape, np.uint8)
+        q = px - lo                                               # cells, in the crop
+        o, ends = q[0], q[1:]
+        r = np.hypot(*(ends - o).T)
+        # the sweep between two neighbouring beams is seen only where their ranges agree
+        # (else the corner between a near and a far return, behind the near one's edge)
+        jump = np.abs(np.diff(r)) > np.maximum(2.0, 0.05 * r[:-1])
+        cuts = np.flatnonzero(jump) + 1
+        polys = [np.round(np.vstack([o, run]) * 16).astype(np.int32)   # 4 bits of sub-cell
+                 for run in np.split(ends, cuts) if len(run) >= 2]
+        cv2.fillPoly(free, polys, 1, lineType=cv2.LINE_8, shift=4)
+        # a cell in from its edge: the cells the walls' faces cut are not seen free
+        free = cv2.erode(free, np.ones((3, 3), np.uint8))
+        # the beams at the cuts: free along them up to 1.5 cells short of their ends
+        for i in np.unique(np.concatenate([cuts - 1, cuts])):
+            d = ends[i] - o
+            k = max(0.0, 1.0 - 1.5 / max(r[i], 1e-9))
+            a, b = np.round(o * 16).astype(int), np.round((o + k * d) * 16).astype(int)
+            cv2.line(free, (int(a[0]), int(a[1])), (int(b[0]), int(b[1])), 1, 1,
+                     cv2.LINE_8, 4)
+        hit = np.zeros(shape, bool)
+        c = np.floor(px[1:] - lo).astype(int)
+        ok = (c[:, 0] >= 0) & (c[:, 0] < shape[1]) & (c[:, 1] >= 0) & (c[:, 1] < shape[0])
+        hit[c[ok, 1], c[ok, 0]] = True
+        view = self.logodds[lo[1]:hi[1], lo[0]:hi[0]]
+        view[(free > 0) & ~hit] += MISS
+        view[hit] += HIT
+        np.clip(view, -LIMIT, LIMIT, out=view)
         self.inserts += 1
-
-    @staticmethod
-    def _unique(c):
-        c = c[c[:, 0] >= 0]
-        return np.unique(c, axis=0) if len(c) else c
-
-    @staticmethod
-    def _in(a, b):
-        """1.0 for each row of ``a`` that is also in ``b`` (the free pass undone), else 0."""
-        if not len(b):
-            return np.zeros(len(a), np.float32)
-        key = lambda c: c[:, 0] * 1000003 + c[:, 1]   # noqa: E731
-        return np.isin(key(a), key(b)).astype(np.float32)
 
     def values(self):
         """(n * n,) int8: -1 unknown, 0 free, 100 occupied, row-major."""

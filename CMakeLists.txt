@@ -1,16 +1,16 @@
 cmake_minimum_required(VERSION 3.0.2)
 project(vision_tracking)
 
-find_package(catkin REQUIRED COMPONENTS message_generation std_msgs actionlib_msgs nav_msgs)
+find_package(catkin REQUIRED COMPONENTS actionlib_msgs message_generation nav_msgs std_msgs)
 
 catkin_python_setup()
 
 add_message_files(FILES TargetDetection.msg)
 # trajectory_follower's actions (actionlib): track_target, follow_path
-add_action_files(FILES TrackTarget.action FollowPath.action)
-generate_messages(DEPENDENCIES std_msgs actionlib_msgs nav_msgs)
+add_action_files(FILES FollowPath.action TrackTarget.action)
+generate_messages(DEPENDENCIES actionlib_msgs nav_msgs std_msgs)
 
-catkin_package(CATKIN_DEPENDS message_runtime std_msgs actionlib_msgs nav_msgs)
+catkin_package(CATKIN_DEPENDS actionlib_msgs message_runtime nav_msgs std_msgs)
 
 catkin_install_python(PROGRAMS
   scripts/sim_bridge
@@ -54,6 +54,8 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rostest/demo_paper_rectangle.test)
   add_rostest(test/rostest/demo_paper_circle.test)
   add_rostest(test/rostest/demo_live_rectangle.test)
+  add_rostest(test/rostest/demo_live_external.test)
+  add_rostest(test/rostest/demo_live_action.test)
   add_rostest(test/rostest/demo_record.test)
   add_rostest(test/rostest/demo_live_z22.test)
   add_rostest(test/rostest/demo_live_search.test)

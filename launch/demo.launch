@@ -65,7 +65,8 @@
          tf listeners (scan matcher, target localizer) have the sensor frames. The counts
          are the subscribers each topic has in every mode (raw_imu: the scan matcher; the
          target localizer too with the pinhole transform; /clock: the seven rospy nodes,
-         the bridge's own subscription one of them); beyond them the bridge waits for every
+         the bridge's own subscription one of them; with localization:=external_2d
+         pose_fusion (and the stand-in) in the scan matcher's place, with tf neither); beyond them the bridge waits for every
          node registered at the topic's other end to be connected (one that has registered
          but not yet connected would miss the start) -->
     <!-- as fast as it goes, but never faster than the scan matcher and the detector keep
@@ -126,6 +127,7 @@
               /tracker/downward_cam/camera/image /tracker/downward_cam/camera/camera_info
               /tracker/scan /tracker/cmd_vel /target/cmd_vel
               /tracker/slam_out_pose /tracker/poseupdate /tracker/localization_ok
+              /tracker/pose /tracker/pose_with_covariance
               /tracker/ground_truth/state /target/ground_truth/state
               /tracker/target_detection /tracker/target_position /tracker/desired_path
               /tracker/trajectory_follower/waypoints /tracker/trajectory_follower/state

@@ -197,6 +197,17 @@ def mutations(template, now):
     return out
 
 
+def message_class(name):
+    """The message class of a type name, or None (no type known to the master yet: a
+    topic only subscribed to, e.g. an action server's goal before any client)."""
+    if not name or '/' not in name:
+        return None
+    try:
+        return roslib.message.get_message_class(name)
+    except ValueError:
+        return None
+
+
 class Fuzz(unittest.TestCase):
 
     def setUp(self):
@@ -255,7 +266,7 @@ class Fuzz(unittest.TestCase):
         pids0 = {n: _pid(n) for n in nodes0}
         # monitor every float of what the nodes publish
         for topic, names in pubs:
-            cls = roslib.message.get_message_class(types.get(topic, ''))
+            cls = message_class(types.get(topic, ''))
             if topic in SKIP or cls is None or set(names) == {ME}:
                 continue
             if has_floats(cls) or any(topic == t for t, _ in subs):
@@ -263,7 +274,7 @@ class Fuzz(unittest.TestCase):
                                                   queue_size=200, buff_size=2 ** 24))
         targets = {}
         for topic, names in subs:
-            cls = roslib.message.get_message_class(types.get(topic, ''))
+            cls = message_class(types.get(topic, ''))
             if topic in SKIP or cls is None or not (set(names) - {ME}):
                 continue
             targets[topic] = (cls, rospy.Publisher(topic, cls, queue_size=20,

@@ -140,7 +140,11 @@ def scan_to_arrays(msg):
     if not (math.isfinite(msg.angle_min) and math.isfinite(msg.angle_increment)
             and msg.angle_increment != 0.0):
         raise ValueError('scan angles are not finite')
-    expected = int(round((msg.angle_max - msg.angle_min) / msg.angle_increment)) + 1
+    span = (msg.angle_max - msg.angle_min) / msg.angle_increment
+    if not math.isfinite(span) or abs(span) > 1e7:      # (angle_max inf, a denormal step)
+        raise ValueError('scan angles give no beam count (angle_max %r, increment %r)'
+                         % (msg.angle_max, msg.angle_increment))
+    expected = int(round(span)) + 1
     if expected != n:
         raise ValueError('scan has %d ranges but its angles give %d' % (n, expected))
     angles = msg.angle_min + msg.angle_increment * np.arange(n)

@@ -57,17 +57,26 @@ class Actions(unittest.TestCase):
                       '%.3f m/s', moving, within, within + 2, max(after))
         self.assertGreater(len(after), 50)
         self.assertLess(max(after), rospy.get_param('~max_hover_speed', 0.1))
-        # a goal of 4 s: tracking again, a result with figures
-        client.send_goal(TrackTargetGoal(duration=4.0))
+        # a goal of 8 s: tracking again (from where it hovered, behind the target), a
+        # result with figures
+        feedback = []
+        client.send_goal(TrackTargetGoal(duration=8.0), feedback_cb=feedback.append)
         self.assertTrue(client.wait_for_result(rospy.Duration(60)))
         self.assertEqual(client.get_state(), actionlib.GoalStatus.SUCCEEDED)
         r = client.get_result()
         rospy.loginfo('actions metric: result %s', str(r).replace('\n', ', '))
         self.assertTrue(r.success)
-        self.assertGreaterEqual(r.duration, 4.0)
+        self.assertGreaterEqual(r.duration, 8.0)
         self.assertGreater(r.in_view_fraction, 0.9)
-        self.assertGreater(r.estimates, 40)
-        self.assertLess(r.tracking_error_rms_m, rospy.get_param('~max_error_rms', 0.3))
+        self.assertGreater(r.estimates, 120)
+        self.assertGreaterEqual(r.tracking_error_max_m, r.tracking_error_rms_m)
+        self.assertLess(r.tracking_error_rms_m, rospy.get_param('~max_error_rms', 0.4))
+        # caught up: the last second's error estimates small
+        last = [f.tracking_error_m for f in feedback if f.elapsed >= 7.0]
+        rospy.loginfo('actions metric: the last second\'s tracking error estimates %s',
+                      ['%.3f' % e for e in last])
+        self.assertTrue(last)
+        self.assertLess(max(last), rospy.get_param('~max_final_error', 0.15))
 
 
 if __name__ == '__main__':

@@ -54,6 +54,13 @@ def test_scan_round_trip_and_mismatch():
                     angle_increment=m.angle_increment, ranges=list(r[:1000]))
     with pytest.raises(ValueError):
         conv.scan_to_arrays(bad)
+    # angles whose beam count is infinite or absurd: a ValueError too (not an OverflowError)
+    for amax, inc in ((float('inf'), m.angle_increment), (m.angle_max, 1e-310),
+                      (float('nan'), m.angle_increment)):
+        bad = LaserScan(angle_min=m.angle_min, angle_max=amax, angle_increment=inc,
+                        ranges=list(r))
+        with pytest.raises(ValueError):
+            conv.scan_to_arrays(bad)
 
 
 def test_compressed_images_decode_and_bad_ones_raise():

@@ -9,6 +9,7 @@ tree, a script): the job with feedback and a result, not a latched JSON string.
 ~follow_path (vision_tracking/FollowPathAction, paper mode): the goal's path point to
             point (empty: capture the target's lap again, as the paper); feedback:
             waypoint i of N; result: waypoints reached
+An error not known (no pose or no target estimate yet) is -1 (never a non-finite value).
 A preempted (or cancelled) goal stops the follower: it brakes and hovers where it is
 (state stopped) until a new goal or ~start. Only one goal at a time (a new one preempts).
 """
@@ -73,7 +74,7 @@ class FollowerActions(object):
             if err is not None:
                 errors.append(err)
             self.server.publish_feedback(TrackTargetFeedback(
-                state=ctl.state, tracking_error_m=err if err is not None else float('nan'),
+                state=ctl.state, tracking_error_m=err if err is not None else -1.0,
                 target_in_view=view, elapsed=now - t0))
             if (goal.duration > 0 and now - t0 >= goal.duration) or \
                     (goal.duration == 0 and self.target_done):
@@ -92,7 +93,7 @@ class FollowerActions(object):
             result.tracking_error_rms_m = math.sqrt(sum(e * e for e in errors) / len(errors))
             result.tracking_error_max_m = max(errors)
         else:
-            result.tracking_error_rms_m = result.tracking_error_max_m = float('nan')
+            result.tracking_error_rms_m = result.tracking_error_max_m = -1.0   # none
         result.in_view_fraction = in_view / ticks if ticks else 0.0
         result.estimates = seen
 

@@ -31,6 +31,23 @@ ALTITUDE = [
 ]
 
 
+def take_baro(alt, t, z, warn):
+    """``alt.baro(t, z)``, with the warning a user should see when the reading is dropped
+    (``warn(text)``); False then."""
+    if not alt.baro(t, z):
+        warn('pressure_height %r dropped: not finite, implausible or beyond the gate '
+             '(%d so far)' % (z, alt.rejected))
+        return False
+    return True
+
+
+def take_sonar(alt, t, r, rp, r_min, r_max):
+    """``alt.sonar`` of a range ``r`` (m; valid in (r_min, r_max)) at ``t``, tilted by the
+    latest attitude ``rp`` ((roll, pitch, ...) rad, or None: level); True when fused."""
+    tilt = math.cos(rp[0]) * math.cos(rp[1]) if rp else 1.0
+    return alt.sonar(t, r, tilt, r_min, r_max)
+
+
 def altitude_filter(p, z0):
     """An :class:`AltitudeFilter` at ``z0`` (m) from checked params ``p`` (:data:`ALTITUDE`)."""
     return AltitudeFilter(z0, p.baro_noise, p.sonar_noise, q_z=p.altitude_q,

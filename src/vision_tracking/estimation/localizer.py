@@ -14,7 +14,8 @@ import math
 from vision_tracking import constants
 from vision_tracking import params as P
 from vision_tracking.estimation import scan_matcher as sm
-from vision_tracking.estimation.altitude import ALTITUDE, altitude_filter
+from vision_tracking.estimation.altitude import (ALTITUDE, altitude_filter, take_baro,
+                                                take_sonar)
 from vision_tracking.estimation.attitude import AttitudeHistory, roll_pitch_of_quat
 from vision_tracking.params import configure
 
@@ -100,16 +101,11 @@ class Localizer(object):
     def baro(self, t, z):
         """A barometer altitude ``z`` (m) at ``t``; False when it was dropped."""
         self._check_time(t)
-        if not self.alt.baro(t, z):
-            self.warn('pressure_height %r dropped: not finite, implausible or beyond the gate '
-                      '(%d so far)' % (z, self.alt.rejected))
-            return False
-        return True
+        return take_baro(self.alt, t, z, self.warn)
 
     def sonar(self, t, r, r_min, r_max):
         """A sonar range ``r`` (m; valid in (r_min, r_max)) at ``t``; True when fused."""
-        tilt = math.cos(self.rp[0]) * math.cos(self.rp[1]) if self.rp else 1.0
-        return self.alt.sonar(t, r, tilt, r_min, r_max)
+        return take_sonar(self.alt, t, r, self.rp, r_min, r_max)
 
     def scan(self, t, angles, ranges, range_min, range_max, laser, stamp=None):
         """A scan at ``t`` (s): beam ``angles`` and ``ranges`` (N,), the lidar's range

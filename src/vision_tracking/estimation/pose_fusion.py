@@ -15,7 +15,8 @@ import math
 
 from vision_tracking import constants
 from vision_tracking import params as P
-from vision_tracking.estimation.altitude import ALTITUDE, altitude_filter
+from vision_tracking.estimation.altitude import (ALTITUDE, altitude_filter, take_baro,
+                                                take_sonar)
 from vision_tracking.estimation.attitude import AttitudeHistory, roll_pitch_of_quat
 from vision_tracking.geometry import yaw_of_quat
 from vision_tracking.params import configure
@@ -79,16 +80,11 @@ class PoseFusion(object):
 
     def baro(self, t, z):
         """A barometer altitude ``z`` (m) at ``t``; False when dropped."""
-        if not self.alt.baro(t, z):
-            self.warn('pressure_height %r dropped: not finite, implausible or beyond the gate '
-                      '(%d so far)' % (z, self.alt.rejected))
-            return False
-        return True
+        return take_baro(self.alt, t, z, self.warn)
 
     def sonar(self, t, r, r_min, r_max):
         """A sonar range ``r`` (m; valid in (r_min, r_max)) at ``t``; True when fused."""
-        tilt = math.cos(self.rp[0]) * math.cos(self.rp[1]) if self.rp else 1.0
-        return self.alt.sonar(t, r, tilt, r_min, r_max)
+        return take_sonar(self.alt, t, r, self.rp, r_min, r_max)
 
     def covariance(self, t, cov36):
         """A 2D pose's covariance (poseupdate: 36 floats, x, y, yaw used) stamped ``t``;

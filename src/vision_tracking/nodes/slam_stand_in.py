@@ -8,7 +8,6 @@ Publishes:  slam_out_pose (geometry_msgs/PoseStamped in ~map_frame: x, y, yaw; z
             PoseWithCovarianceStamped: the same pose with the noise's covariance), at ~rate
 Params: SCHEMA below. A ground truth that is not finite or not a unit quaternion is dropped.
 """
-import rospy
 from geometry_msgs.msg import PoseStamped, PoseWithCovarianceStamped
 from nav_msgs.msg import Odometry
 

@@ -68,3 +68,31 @@ def test_watchdog_and_services(follower):
     follower.terminate()
     out = follower.communicate(timeout=10)[0]
     assert 'holding (pose' in out, out
+
+
+def test_the_geofence_comes_from_a_world_file(master, ros_node, tmp_path):
+    """~world_file: the geofence is its outer walls' inside, ~geofence_margin in; a world
+    file that is not there stops the node at start with a message naming ~world_file."""
+    import subprocess
+    from conftest import node_cmd
+    world = tmp_path / 'room.yaml'
+    wall = "{name: %s, center: [%g, %g, 1.5], size: [%g, %g, 3.0]}"
+    world.write_text('boxes:\n' + ''.join('- %s\n' % w for w in (
+        wall % ('w', -2.1, 0, 0.2, 6.0), wall % ('e', 3.1, 0, 0.2, 6.0),
+        wall % ('s', 0.5, -3.1, 5.4, 0.2), wall % ('n', 0.5, 3.1, 5.4, 0.2))))
+    proc = subprocess.Popen(node_cmd('trajectory_follower', '__ns:=/fence_test',
+                                     '_world_file:=%s' % world, '_geofence_margin:=0.5'),
+                            env=master, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                            text=True)
+    try:
+        lines = []
+        assert wait_for(lambda: lines.append(proc.stdout.readline()) or
+                        'geofence' in lines[-1], 30), lines
+        assert 'geofence -1.50, -2.50, 2.50, 2.50 from %s' % world in lines[-1], lines[-1]
+    finally:
+        proc.terminate()
+        proc.communicate(timeout=10)
+    out = subprocess.run(node_cmd('trajectory_follower', '__ns:=/fence_test2',
+                                  '_world_file:=/nonexistent/world.yaml'), env=master,
+                         capture_output=True, text=True, timeout=60)
+    assert out.returncode == 2 and '~world_file' in out.stdout + out.stderr

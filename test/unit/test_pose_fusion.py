@@ -142,11 +142,20 @@ def test_a_worlds_interior_is_inside_its_outer_walls():
         dict(box, name='w', center=[-2.1, 0, 1]), dict(box, name='e', center=[2.1, 0, 1]),
         dict(box, name='s', center=[0, -3.1, 1], size=[4.4, 0.2, 2]),
         dict(box, name='n', center=[0, 3.1, 1], size=[4.4, 0.2, 2]),
-        dict(box, name='pillar', center=[0.0, 0.0, 1], size=[0.3, 0.3, 2])]})
+        dict(box, name='pillar', center=[1.0, 1.0, 1], size=[0.3, 0.3, 2])]})
     assert w.interior(0.5) == pytest.approx((-1.5, -2.5, 1.5, 2.5))
+    # the south and north walls run on past the east one (an edited world): the room is
+    # still what the walls enclose around the seed
+    w = parse_world({'boxes': [
+        dict(box, name='w', center=[-2.1, 0, 1]), dict(box, name='e', center=[2.1, 0, 1]),
+        dict(box, name='s', center=[2.0, -3.1, 1], size=[8.4, 0.2, 2]),
+        dict(box, name='n', center=[2.0, 3.1, 1], size=[8.4, 0.2, 2])]})
+    assert w.interior(0.5, seed=(0.0, 0.0)) == pytest.approx((-1.5, -2.5, 1.5, 2.5))
     assert parse_world({}).interior() == pytest.approx((-20, -20, 20, 20))
     with pytest.raises(ConfigError):
-        w.interior(3.0)
+        w.interior(3.0, seed=(0.0, 0.0))
+    with pytest.raises(ConfigError):                      # the seed inside a wall
+        w.interior(0.5, seed=(2.1, 0.0))
 
 
 def test_the_grid_does_not_see_free_behind_a_pillars_edge():

@@ -68,9 +68,10 @@ SCHEMA = P.Schema('trajectory_follower', [
     P.text('base_frame', '', "the tracker's base frame, the pose's child frame in tf ('': "
            '<ns>/base_link)'),
     P.text('world_file', '', "a world file (config/worlds/*.yaml format): unless ~geofence "
-           "is given, the geofence is its outer walls' inside, ~geofence_margin in ('': none)"),
+           "is given, the geofence is the room its walls enclose around the middle of its "
+           "boxes' extent, ~geofence_margin in ('': none)"),
     P.pos('action_feedback_period', 0.2, 'period of the actions\' feedback (sim time)', 's'),
-    P.nonneg('geofence_margin', 0.2, "the geofence from ~world_file: this far inside the outer "
+    P.nonneg('geofence_margin', 0.2, "the geofence from ~world_file: this far inside the "
              "walls' inner faces", 'm'),
     P.flag('act_on_target', True, 'live: a command on each new target estimate, at once '
            '(the ~rate tick then fills in only when none came for 0.75 of its period)'),

@@ -12,6 +12,7 @@ Box ``center`` is the centre of the box, ``size`` its full extents, ``yaw`` in r
 """
 import math
 
+import cv2
 import numpy as np
 import yaml
 
@@ -64,24 +65,45 @@ class World(object):
             out.append((b.center[0] - hx, b.center[1] - hy, b.center[0] + hx, b.center[1] + hy))
         return np.array(out, dtype=float).reshape(-1, 4)
 
-    def interior(self, margin=0.0):
-        """x_min, y_min, x_max, y_max (m) inside the outer walls, ``margin`` m in from their
-        inner faces: on each side, the thinnest of the boxes that reach the world's outermost
-        extent there is its outer wall (a world without boxes: the ground's extent)."""
+    def interior(self, margin=0.0, seed=None, resolution=0.05):
+        """x_min, y_min, x_max, y_max (m) of the room around ``seed`` (x, y; default: the
+        middle of the boxes' extent), ``margin`` m in from its walls: the boxes' footprints
+        drawn on a ``resolution`` m grid over the ground, the free cells flood-filled from
+        the seed, their extent's sides snapped to the box faces within two cells. A world
+        without walls around the seed: the ground's extent."""
+        sx, sy = self.ground_size
+        x0, y0 = -sx / 2.0, -sy / 2.0
+        n = (int(math.ceil(sy / resolution)), int(math.ceil(sx / resolution)))
+        grid = np.zeros(n, np.uint8)
+        for b in self.boxes:
+            c, s_ = math.cos(b.yaw), math.sin(b.yaw)
+            hx, hy = b.size[0] / 2, b.size[1] / 2
+            corners = [(b.center[0] + c * u - s_ * v, b.center[1] + s_ * u + c * v)
+                       for u, v in ((-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy))]
+            px = np.round((np.array(corners) - (x0, y0)) / resolution * 16).astype(np.int32)
+            cv2.fillPoly(grid, [px], 1, lineType=cv2.LINE_8, shift=4)
         f = self.footprints()
-        if not len(f):
-            sx, sy = self.ground_size
-            box = [-sx / 2, -sy / 2, sx / 2, sy / 2]
-        else:
-            tol = 0.01
-            x0, y0 = f[:, 0].min(), f[:, 1].min()
-            x1, y1 = f[:, 2].max(), f[:, 3].max()
-            # of the boxes reaching a side, the thinnest across it is that side's wall
-            box = [f[f[:, 0] < x0 + tol, 2].min(), f[f[:, 1] < y0 + tol, 3].min(),
-                   f[f[:, 2] > x1 - tol, 0].max(), f[f[:, 3] > y1 - tol, 1].max()]
+        if seed is None:
+            seed = ((f[:, 0].min() + f[:, 2].max()) / 2, (f[:, 1].min() + f[:, 3].max()) / 2) \
+                if len(f) else (0.0, 0.0)
+        col, row = (int((seed[0] - x0) / resolution), int((seed[1] - y0) / resolution))
+        if not (0 <= row < n[0] and 0 <= col < n[1]) or grid[row, col]:
+            raise ConfigError('world %s: the point (%.2f, %.2f) is not free ground inside it'
+                              % (self.name, seed[0], seed[1]))
+        mask = np.zeros((n[0] + 2, n[1] + 2), np.uint8)
+        cv2.floodFill(grid, mask, (col, row), 2, flags=4)
+        rows, cols = np.nonzero(grid == 2)
+        box = [x0 + cols.min() * resolution, y0 + rows.min() * resolution,
+               x0 + (cols.max() + 1) * resolution, y0 + (rows.max() + 1) * resolution]
+        # snap each side to the nearest box face (the walls' inner faces) within two cells
+        faces = ([f[:, 2]], [f[:, 3]], [f[:, 0]], [f[:, 1]])
+        for i, (vals,) in enumerate(faces):
+            near = vals[np.abs(vals - box[i]) <= 2 * resolution] if len(vals) else vals
+            if len(near):
+                box[i] = float(near[np.argmin(np.abs(near - box[i]))])
         box = [box[0] + margin, box[1] + margin, box[2] - margin, box[3] - margin]
         if box[0] >= box[2] or box[1] >= box[3]:
-            raise ConfigError('world %s: nothing is left inside its outer walls %g m in'
+            raise ConfigError('world %s: nothing is left inside its walls %g m in'
                               % (self.name, margin))
         return tuple(float(v) for v in box)
 

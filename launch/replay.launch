@@ -4,8 +4,9 @@
        truth: the same metrics.json, TUM files and figures as a live run, in output_dir.
        Only the sensors, the ground truths and the run's state topics are played: the
        recorded estimates (slam_out_pose, its map -> tracker/base_link on /tf, the
-       detections, target positions) are made again here. /tf is not played at all
-       (the target's world -> target/base_link there is for rviz only); /tf_static is
+       detections, target positions) are made again here. /tf is not played (the
+       target's world -> target/base_link there is for rviz only) but with
+       localization:=tf, where the recorded pose is the one used; /tf_static is
        (world -> map and the sensor mounts). The player waits until every topic it plays
        has a subscriber, so that no node misses the start. -->
   <arg name="bag" doc="the bag file (absolute path)"/>
@@ -18,6 +19,8 @@
        doc="scale (Eq. 1) | pinhole"/>
   <arg name="selection" default="$(eval 'rank' if arg('mode') == 'paper' and arg('transform') == 'scale' else 'expected')"
        doc="the detector's selection"/>
+  <arg name="localization" default="scan_matcher"
+       doc="scan_matcher (matched again on the bag's scans) | external_2d (pose_fusion on the bag's 2D pose, slam_out_pose and poseupdate) | tf (the bag's /tf played: the recorded pose)"/>
   <arg name="tracker_x" default="-2.3744" doc="the recorded run's start pose (the scan matcher's initial pose)"/>
   <arg name="tracker_y" default="-0.6065"/>
   <arg name="tracker_z" default="2.68734"/>
@@ -32,9 +35,11 @@
   <arg name="_sensors" value="/tf_static /tracker/downward_cam/camera/image /tracker/downward_cam/camera/camera_info /tracker/scan /tracker/raw_imu /tracker/pressure_height /tracker/sonar_height /tracker/ground_truth/state /target/ground_truth/state /target/target_driver/state"/>
   <arg name="_follower" value="/tracker/trajectory_follower/state /tracker/trajectory_follower/waypoints /tracker/trajectory_follower/reached"/>
   <node pkg="rosbag" type="play" name="play"
-        args="$(eval '%s --clock -q -r %s --wait-for-subscribers --topics %s %s' % (arg('bag'), arg('rate'), arg('_sensors'), '' if arg('follower') else arg('_follower')))"/>
+        args="$(eval '%s --clock -q -r %s --wait-for-subscribers --topics %s %s %s' % (arg('bag'), arg('rate'), arg('_sensors'), '' if arg('follower') else arg('_follower'), {'external_2d': '/tracker/slam_out_pose /tracker/poseupdate', 'tf': '/tf'}.get(arg('localization'), '')))"/>
 
   <include file="$(find vision_tracking)/launch/localization.launch">
+    <arg name="localization" value="$(arg localization)"/>
+    <arg name="external_pose" value="none"/>
     <arg name="x" value="$(arg tracker_x)"/>
     <arg name="y" value="$(arg tracker_y)"/>
     <arg name="z" value="$(arg tracker_z)"/>

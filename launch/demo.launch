@@ -56,6 +56,8 @@
     <arg name="target_y" value="$(arg target_y)"/>
     <arg name="world_file" value="$(arg world_file)"/>
     <arg name="tracker_tf" value="$(eval 'ground_truth' if arg('localization') == 'tf' else 'none')"/>
+    <!-- tf: the pose at a motion capture's rate (the ground-truth tf's 20 Hz is for rviz) -->
+    <arg name="ground_truth_tf_rate" value="$(eval 100.0 if arg('localization') == 'tf' else 20.0)"/>
     <arg name="camera_noise" value="$(arg camera_noise)"/>
     <arg name="camera_exposure" value="$(arg camera_exposure)"/>
     <arg name="camera_brightness" value="$(arg camera_brightness)"/>

@@ -29,6 +29,7 @@
   <arg name="baro_rate" default="10.0"/>
   <arg name="sonar_rate" default="10.0"/>
   <arg name="ground_truth_rate" default="100.0"/>
+  <arg name="ground_truth_tf_rate" default="20.0" doc="Hz of the ground-truth tf (world -> ns/base_link; as a pose source with tracker_tf:=ground_truth, mocap's rate)"/>
   <arg name="camera_noise" default="0.0" doc="sensor noise, grey levels (normal)"/>
   <arg name="camera_exposure" default="0.0" doc="s: motion blur of a moving camera (0: none)"/>
   <arg name="camera_brightness" default="0.0" doc="std of the brightness gain per image"/>
@@ -69,6 +70,7 @@
     <param name="baro/rate" value="$(arg baro_rate)"/>
     <param name="sonar/rate" value="$(arg sonar_rate)"/>
     <param name="ground_truth/rate" value="$(arg ground_truth_rate)"/>
+    <param name="ground_truth/tf_rate" value="$(arg ground_truth_tf_rate)"/>
     <rosparam param="wait_for" subst_value="true">$(arg wait_for)</rosparam>
     <rosparam param="lag_topics" subst_value="true">$(arg lag_topics)</rosparam>
   </node>

@@ -25,10 +25,15 @@ def fed(z=2.0, baro_bias=5.0, n=12, roll=0.05, pitch=-0.03):
     return f
 
 
+def one(fused):
+    assert len(fused) == 1, fused
+    return fused[0]
+
+
 def test_a_2d_pose_gets_the_altitude_and_the_attitude_at_its_stamp():
     f = fed()
     # hector_mapping's 2D pose: z = 0, level; its yaw kept, its z and tilt ignored
-    out = f.pose2d(0.5, (1.0, -2.0, 0.0), rpy_to_quat(0.0, 0.0, 1.2))
+    out = one(f.pose2d(0.5, (1.0, -2.0, 0.0), rpy_to_quat(0.0, 0.0, 1.2)))
     assert out.ok, out.reason
     assert out.xyz[:2] == (1.0, -2.0)
     assert out.xyz[2] == pytest.approx(2.0, abs=0.01)      # the filter's, not the 2D pose's 0
@@ -45,7 +50,7 @@ def test_the_barometer_climb_moves_z_and_poseupdate_sets_the_covariance():
                               for i in range(36)])
     for i in range(101, 400):
         f.imu(0.01 * i, rpy_to_quat(0.0, 0.0, 0.0), 1e-4)
-    out = f.pose2d(3.95, (0.0, 0.0, 0.0), (0, 0, 0, 1))
+    out = one(f.pose2d(3.95, (0.0, 0.0, 0.0), (0, 0, 0, 1)))
     assert out.ok and 2.2 < out.xyz[2] < 2.55
     C = np.array(out.cov).reshape(6, 6)
     assert (C[0, 0], C[1, 1], C[5, 5]) == (0.04, 0.04, 0.01)
@@ -55,28 +60,50 @@ def test_the_barometer_climb_moves_z_and_poseupdate_sets_the_covariance():
 
 def test_no_imu_near_the_stamp_is_not_ok_and_what_cannot_be_true_is_dropped():
     warned = []
-    f = PoseFusion(initial_z=2.0, warn=warned.append)
-    out = f.pose2d(0.1, (0.0, 0.0), (0, 0, 0, 1))
+    f = PoseFusion(initial_z=2.0, warn=warned.append, sync_depth=1)
+    out = one(f.pose2d(0.1, (0.0, 0.0), (0, 0, 0, 1)))
     assert not out.ok and 'none yet' in out.reason
     f.imu(0.2, (0, 0, 0, 1), 1e-4)
-    out = f.pose2d(0.5, (0.0, 0.0), (0, 0, 0, 1))
+    out = one(f.pose2d(0.5, (0.0, 0.0), (0, 0, 0, 1)))
     assert not out.ok and 'the nearest 0.30 s away' in out.reason
-    out = f.pose2d(0.25, (0.0, 0.0), (0, 0, 0, 1))          # before the last one: dropped
-    assert out is None
+    assert f.pose2d(0.25, (0.0, 0.0), (0, 0, 0, 1)) == []      # before the last: dropped
     f.imu(0.6, (0, 0, 0, 1), 1e-4)
-    assert f.pose2d(0.62, (0.0, 0.0), (0, 0, 0, 1)).ok
+    assert one(f.pose2d(0.62, (0.0, 0.0), (0, 0, 0, 1))).ok
     n = f.count
-    assert f.pose2d(0.7, (float('nan'), 0.0), (0, 0, 0, 1)) is None
-    assert f.pose2d(0.7, (2000.0, 0.0), (0, 0, 0, 1)) is None
-    assert f.pose2d(0.7, (0.0, 0.0), (0, 0, 0, 2.0)) is None
+    assert f.pose2d(0.7, (float('nan'), 0.0), (0, 0, 0, 1)) == []
+    assert f.pose2d(0.7, (2000.0, 0.0), (0, 0, 0, 1)) == []
+    assert f.pose2d(0.7, (0.0, 0.0), (0, 0, 0, 2.0)) == []
     assert f.count == n and len(warned) >= 3
-    assert not f.imu(0.7, (0, 0, 0, 3.0), 1e-4)
+    assert f.imu(0.7, (0, 0, 0, 3.0), 1e-4) is None
+
+
+def test_a_2d_pose_waits_for_the_imu_at_its_stamp():
+    """The 2D pose comes before the IMU sample of its stamp (the tracker pitching): it is
+    fused once that sample is in, with the attitude interpolated at its stamp, not the
+    sample 10 ms before."""
+    f = PoseFusion(initial_z=2.0)
+    for i in range(11):                                   # pitch at 1 rad/s, up to 0.10 s
+        f.imu(0.01 * i, rpy_to_quat(0.0, 0.01 * i, 0.0), 1e-4)
+    assert f.pose2d(0.105, (0.0, 0.0), (0, 0, 0, 1)) == []          # waits
+    out = one(f.imu(0.11, rpy_to_quat(0.0, 0.11, 0.0), 1e-4))
+    assert out.ok and out.rpy[1] == pytest.approx(0.105, abs=1e-6)    # not 0.10
+    # the IMU stops: at most sync_depth 2D poses wait, the oldest then goes with the
+    # nearest attitude (within max_attitude_age), and later ones are not ok
+    assert f.pose2d(0.13, (0.0, 0.0), (0, 0, 0, 1)) == []
+    assert f.pose2d(0.15, (0.0, 0.0), (0, 0, 0, 1)) == []
+    out = one(f.pose2d(0.17, (0.0, 0.0), (0, 0, 0, 1)))
+    assert out.stamp == 0.13 and out.ok and out.rpy[1] == pytest.approx(0.11)
+    assert [o.stamp for o in f.pose2d(0.3, (0.0, 0.0), (0, 0, 0, 1))] == [0.15]
+    late = f.pose2d(0.32, (0.0, 0.0), (0, 0, 0, 1))
+    assert [(o.stamp, o.ok) for o in late] == [(0.17, True)]
+    late = f.pose2d(0.34, (0.0, 0.0), (0, 0, 0, 1))
+    assert [(o.stamp, o.ok) for o in late] == [(0.3, False)]
 
 
 def test_a_stale_2d_pose_is_localization_lost():
     f = fed()
     assert f.status(0.0) == (False, 'no 2D pose yet')
-    f.pose2d(0.5, (0.0, 0.0), (0, 0, 0, 1))
+    one(f.pose2d(0.5, (0.0, 0.0), (0, 0, 0, 1)))
     assert f.status(0.7)[0]
     ok, why = f.status(0.81)
     assert not ok and 'no 2D pose for 0.31 s' in why
@@ -84,13 +111,13 @@ def test_a_stale_2d_pose_is_localization_lost():
 
 def test_time_going_back_resets():
     f = fed()
-    assert f.pose2d(0.9, (0.0, 0.0), (0, 0, 0, 1)).ok
-    out = f.pose2d(0.1, (0.0, 0.0), (0, 0, 0, 1))
-    assert out is not None and not out.ok        # the IMU history went with the reset
+    assert one(f.pose2d(0.9, (0.0, 0.0), (0, 0, 0, 1))).ok
+    out = one(f.pose2d(0.1, (0.0, 0.0), (0, 0, 0, 1)))
+    assert not out.ok                            # the IMU history went with the reset
     assert f.alt.x is None                       # the altitude filter starts again
 
 
-def test_the_stand_in_publishes_at_its_rate_with_its_seeded_noise():
+def test_the_stand_in_publishes_at_its_rate_with_its_seeded_errors():
     a, b = SlamStandIn(seed=3), SlamStandIn(seed=3)
     out = [a.pose(0.0025 * i, 1.0, 2.0, 3.1) for i in range(400)]     # 400 Hz for 1 s
     got = [o for o in out if o is not None]
@@ -98,13 +125,21 @@ def test_the_stand_in_publishes_at_its_rate_with_its_seeded_noise():
     assert got == [o for o in (b.pose(0.0025 * i, 1.0, 2.0, 3.1) for i in range(400))
                    if o is not None]
     xy = np.array([g[:2] for g in got])
-    assert np.all(np.abs(xy - (1.0, 2.0)) < 0.03) and np.all((0.002 < xy.std(axis=0)) &
-                                                             (xy.std(axis=0) < 0.01))
+    assert np.all(np.abs(xy - (1.0, 2.0)) < 0.06)
+    # the jitter: pose to pose about sqrt(2) * 2 mm; the offset wanders slowly
+    step = np.diff(xy, axis=0)
+    assert 0.0015 < step.std() < 0.005
     assert all(-math.pi <= g[2] <= math.pi for g in got)
+    # over a long run the offset's spread is drift_xy (1 cm), its steps small
+    c = SlamStandIn(seed=1, xy_noise=0.0, yaw_noise=0.0)
+    long = np.array([c.pose(0.025 * i, 0.0, 0.0, 0.0)[:2] for i in range(40 * 600)])
+    assert 0.006 < long.std() < 0.014
+    assert np.diff(long, axis=0).std() < 0.0015         # 1 cm * sqrt(2 * 0.025 / 5)
     # time going back (a bag looped): due at once
     assert a.pose(0.0, 1.0, 2.0, 0.0) is not None
     C = a.covariance()
-    assert C[0] == C[7] == pytest.approx(0.005 ** 2) and C[35] == pytest.approx(0.002 ** 2)
+    assert C[0] == C[7] == pytest.approx(0.002 ** 2 + 0.01 ** 2)
+    assert C[35] == pytest.approx(0.001 ** 2 + 0.002 ** 2)
 
 
 def test_the_grid_sees_walls_occupied_and_the_beams_free():

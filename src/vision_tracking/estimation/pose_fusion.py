@@ -3,7 +3,9 @@
 hector_mapping (and any 2D lidar SLAM) gives x, y and yaw in ``map`` (its
 ``slam_out_pose``: z = 0, roll = pitch = 0). The altitude comes from the same barometer +
 sonar filter the scan matcher uses (:mod:`.altitude`), roll and pitch from the IMU at the
-2D pose's stamp (:class:`.attitude.AttitudeHistory`). A 2D pose whose values cannot be
+2D pose's stamp (:class:`.attitude.AttitudeHistory`): a 2D pose waits for the IMU to
+reach its stamp (as the scan matcher's scans do: the attitude of 10 ms before, while
+the tracker pitches to accelerate, put the target 1 cm off). A 2D pose whose values cannot be
 true (not finite, a non-unit quaternion) never enters; a 2D pose with no IMU attitude
 within ``max_attitude_age`` of its stamp gives a pose marked not ok (the attitude is not
 known); until the barometer has anchored its bias the altitude is ``initial_z`` (as the
@@ -25,6 +27,9 @@ SCHEMA = P.Schema('pose_fusion', [
     P.num('initial_z', constants.PAPER_START[2], "the tracker's altitude at the start (the "
           "barometer's bias is anchored there)", 'm'),
 ] + ALTITUDE + [
+    P.integer('sync_depth', 3, lo=1, unit='-', doc='2D poses waiting for the IMU to reach '
+              'their stamp at most (1: none waits; the oldest is then fused with the '
+              'nearest attitude)'),
     P.pos('max_attitude_age', 0.1, 'the IMU sample nearest a 2D pose may be this far from '
           'its stamp (else the pose is not ok: its tilt is not known)', 's'),
     P.pos('pose_timeout', 0.3, 'no 2D pose for this long (sim time): localization lost',
@@ -56,27 +61,30 @@ class PoseFusion(object):
         self.rp = None                   # the latest IMU sample's (roll, pitch, var)
         self.last_t = None               # stamp of the last 2D pose (s)
         self.cov2d = None                # (t, 3x3 x, y, yaw) of the latest poseupdate
+        self.pending = collections.deque()   # 2D poses waiting for the IMU
         self.count = 0
 
     def reset(self):
         self.alt.reset()
         self.attitude.clear()
+        self.pending.clear()
         self.rp = None
         self.last_t = None
         self.cov2d = None
 
     # -- inputs --------------------------------------------------------------------
     def imu(self, t, quat, var):
-        """An IMU orientation ``quat`` (x, y, z, w), variance ``var`` (rad^2) at ``t``;
-        False when dropped (not a unit quaternion)."""
+        """An IMU orientation ``quat`` (x, y, z, w), variance ``var`` (rad^2) at ``t``: the
+        :class:`Fused` poses it releases (a list); None when dropped (not a unit
+        quaternion)."""
         rp = roll_pitch_of_quat(quat)
         if rp is None:
             self.warn('IMU orientation is not a unit quaternion, dropped')
-            return False
+            return None
         var = var if math.isfinite(var) and var > 0 else 1e-4
         self.rp = (rp[0], rp[1], var)
         self.attitude.add(t, rp[0], rp[1], var)
-        return True
+        return self._drain()
 
     def baro(self, t, z):
         """A barometer altitude ``z`` (m) at ``t``; False when dropped."""
@@ -102,25 +110,40 @@ class PoseFusion(object):
 
     def pose2d(self, t, position, quat, stamp=None):
         """A 2D pose at ``t`` (s): ``position`` (x, y[, z ignored]) m and orientation
-        ``quat`` (x, y, z, w; only its yaw is used) in map. The :class:`Fused` pose, or None
-        when the 2D pose cannot be true (dropped, with a warning)."""
+        ``quat`` (x, y, z, w; only its yaw is used) in map. It waits for the IMU to reach
+        its stamp (roll and pitch interpolated there), or for ``sync_depth`` - 1 more 2D
+        poses. Returns the :class:`Fused` poses made now (a list: empty while it waits, or
+        when the 2D pose cannot be true: dropped, with a warning)."""
         x, y = float(position[0]), float(position[1])
         if not all(math.isfinite(v) for v in (t, x, y)) or \
                 math.hypot(x, y) > self.p.max_abs_position:
             self.warn('2D pose not finite or farther than %g m, dropped' % self.p.max_abs_position)
-            return None
+            return []
         if not all(math.isfinite(v) for v in quat) or \
                 abs(math.sqrt(sum(v * v for v in quat)) - 1.0) > 0.1:
             self.warn('2D pose orientation is not a unit quaternion, dropped')
-            return None
+            return []
         if self.last_t is not None and t < self.last_t - self.p.time_jump_back:
             self.warn('time went backwards (%.3f -> %.3f s): reset' % (self.last_t, t))
             self.reset()
         if self.last_t is not None and t <= self.last_t:
-            return None                  # a copy or out of order: the last one stands
+            return []                    # a copy or out of order: the last one stands
         self.last_t = t
         self.count += 1
-        yaw = yaw_of_quat(quat)
+        self.pending.append((t, x, y, yaw_of_quat(quat), stamp if stamp is not None else t))
+        return self._drain()
+
+    def _drain(self):
+        out = []
+        while self.pending:
+            t = self.pending[0][0]
+            if not self.attitude.covers(t) and len(self.pending) < self.p.sync_depth and \
+                    len(self.attitude) > 0:
+                break                    # the IMU has not reached it yet: wait
+            out.append(self._fuse(*self.pending.popleft()))
+        return out
+
+    def _fuse(self, t, x, y, yaw, stamp):
         age = self.attitude.age(t)
         ok, reason = True, ''
         if age > self.p.max_attitude_age:
@@ -141,8 +164,7 @@ class PoseFusion(object):
                 C[6 * i + j] = float(c2[a][b])
         C[14] = self.alt.variance
         C[21] = C[28] = rp_var
-        return Fused(stamp if stamp is not None else t, (x, y, self.alt.z), (roll, pitch, yaw),
-                     ok, reason, C)
+        return Fused(stamp, (x, y, self.alt.z), (roll, pitch, yaw), ok, reason, C)
 
     def status(self, now):
         """(ok, reason) of the 2D pose stream at ``now`` (s): lost while no 2D pose came

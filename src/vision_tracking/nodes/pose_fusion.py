@@ -17,7 +17,8 @@ Publishes:  tf ~map_frame -> ~base_frame at each 2D pose's stamp
             ~check_period while no 2D pose came for ~pose_timeout (a stale or absent 2D
             pose is localization lost; the follower holds)
             /diagnostics: the inputs' rate and age, dropped messages, the state
-A 2D pose without an IMU attitude near its stamp is not published (localization_ok false); bad input is logged (throttled),
+A 2D pose waits for the IMU to reach its stamp (at most ~sync_depth 2D poses); one
+without an IMU attitude near its stamp is not published (localization_ok false); bad input is logged (throttled),
 counted and dropped. Params: SCHEMA below.
 """
 import threading
@@ -77,8 +78,8 @@ class PoseFusionNode(object):
         q = m.orientation
         if self.health.fresh(m.header.stamp.to_sec(), 'IMU sample'):
             with self.lock:
-                self.fusion.imu(m.header.stamp.to_sec(), (q.x, q.y, q.z, q.w),
-                                m.orientation_covariance[0])
+                self.publish(self.fusion.imu(m.header.stamp.to_sec(), (q.x, q.y, q.z, q.w),
+                                             m.orientation_covariance[0]) or [])
 
     def on_baro(self, m):
         if self.health.fresh(m.header.stamp.to_sec(), 'pressure_height'):
@@ -111,10 +112,14 @@ class PoseFusionNode(object):
             return self.warn('2D pose dropped: %s' % e)
         if not self.health.fresh(t, '2D pose'):
             return
-        with self.lock:
-            f = self.fusion.pose2d(t, pos, quat, m.header.stamp)
-        if f is None:
-            return
+        with self.lock:                  # published in order, under the lock
+            self.publish(self.fusion.pose2d(t, pos, quat, m.header.stamp))
+
+    def publish(self, fused):
+        for f in fused:
+            self.publish_one(f)
+
+    def publish_one(self, f):
         if not f.ok:
             return self.set_ok(False, f.reason)
         q = rpy_to_quat(*f.rpy)

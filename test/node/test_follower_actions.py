@@ -70,6 +70,16 @@ def test_track_target_succeeds_and_a_preempted_goal_hovers(live_follower):
     client = actionlib.SimpleActionClient('/act_live/trajectory_follower/track_target',
                                           TrackTargetAction)
     assert client.wait_for_server(timeout=__import__('rospy').Duration(30))
+    # a goal whose duration is not a time is refused, and the goal it preempted does not
+    # stop the follower (only a cancel does)
+    client.send_goal(TrackTargetGoal(duration=0.0))
+    time.sleep(0.5)
+    client.send_goal(TrackTargetGoal(duration=float('nan')))
+    assert client.wait_for_result(__import__('rospy').Duration(10))
+    assert client.get_state() == actionlib.GoalStatus.ABORTED
+    assert client.get_result().state == 'live', client.get_result()
+    v.target = (v.xy[0] + 0.5, v.xy[1])
+    time.sleep(0.2)
     feedback = []
     client.send_goal(TrackTargetGoal(duration=3.0), feedback_cb=feedback.append)
     assert client.wait_for_result(__import__('rospy').Duration(20))

@@ -43,6 +43,10 @@ from std_msgs.msg import String
 
 ME = None
 SKIP = ('/clock', '/rosout', '/rosout_agg')
+#: an action's goal and cancel topics are commands (a goal, a cancel: whatever its stamp,
+#: a cancel stops the follower, as the ~stop service does), not data: not fuzzed here
+#: (the follower's action tests send it bad goals)
+COMMANDS = ('/goal', '/cancel')
 FLOATS = ('float32', 'float64')
 HUGE = 1e12
 
@@ -275,7 +279,8 @@ class Fuzz(unittest.TestCase):
         targets = {}
         for topic, names in subs:
             cls = message_class(types.get(topic, ''))
-            if topic in SKIP or cls is None or not (set(names) - {ME}):
+            if topic in SKIP or topic.endswith(COMMANDS) or cls is None or \
+                    not (set(names) - {ME}):
                 continue
             targets[topic] = (cls, rospy.Publisher(topic, cls, queue_size=20,
                                                    latch=topic == '/tf_static'))

@@ -10,8 +10,9 @@ tree, a script): the job with feedback and a result, not a latched JSON string.
             point (empty: capture the target's lap again, as the paper); feedback:
             waypoint i of N; result: waypoints reached
 An error not known (no pose or no target estimate yet) is -1 (never a non-finite value).
-A preempted (or cancelled) goal stops the follower: it brakes and hovers where it is
-(state stopped) until a new goal or ~start. Only one goal at a time (a new one preempts).
+A cancelled goal stops the follower: it brakes and hovers where it is (state stopped)
+until a new goal or ~start. Only one goal at a time: a new one preempts the current
+without stopping (a new goal with a duration that is not a time is refused: aborted).
 """
 import math
 
@@ -40,11 +41,17 @@ class FollowerActions(object):
         self.target_done = state == 'done'
 
     def _wait(self):
-        """One feedback period (sim time); False when the goal is preempted or ROS ends."""
-        rospy.sleep(self.period)
+        """One feedback period (sim time); False when the goal is preempted or ROS ends.
+        A cancel stops the follower (it hovers); a new goal preempting this one does not
+        (the new goal takes over, or, refused, leaves the follower as it was)."""
+        try:
+            rospy.sleep(self.period)
+        except rospy.ROSInterruptException:      # shutdown, or time went back (a bag)
+            return False
         if self.server.is_preempt_requested() or rospy.is_shutdown():
-            with self.node.lock:
-                self.node.ctl.stop()
+            if not self.server.is_new_goal_available():
+                with self.node.lock:
+                    self.node.ctl.stop()
             return False
         return True
 

@@ -90,7 +90,9 @@ def test_the_geofence_comes_from_a_world_file(master, ros_node, tmp_path):
                         'geofence' in lines[-1], 30), lines
         assert 'geofence -1.50, -2.50, 2.50, 2.50 from %s' % world in lines[-1], lines[-1]
     finally:
-        proc.terminate()
+        # killed, not terminated: a SIGTERM this early (its start-up still logging) can
+        # deadlock rospy (its signal handler waits for the XML-RPC lock the log call holds)
+        proc.kill()
         proc.communicate(timeout=10)
     out = subprocess.run(node_cmd('trajectory_follower', '__ns:=/fence_test2',
                                   '_world_file:=/nonexistent/world.yaml'), env=master,

@@ -21,7 +21,7 @@ Publishes:  tf ~map_frame -> ~base_frame (x, y, yaw from the scan matcher, z fro
             someone subscribes): the matcher's map as it grows (x, y of its points, z
             the lidar's height), for rviz
             map (nav_msgs/OccupancyGrid, latched), map_metadata (nav_msgs/MapMetaData,
-            latched), every ~grid_period when it changed: the keyframes' beams cast into
+            latched), every ~grid_period when it changed, while someone subscribes: the keyframes' beams cast into
             an occupancy grid (hector_mapping's; map_server's map_saver and rviz's Map
             display take it)
             /diagnostics (diagnostic_updater, every ~diagnostic_period): the inputs' rate
@@ -131,6 +131,7 @@ class ScanMatcherNode(object):
         self.grid_pub = rospy.Publisher('map', OccupancyGrid, queue_size=1, latch=True)
         self.meta_pub = rospy.Publisher('map_metadata', MapMetaData, queue_size=1, latch=True)
         self.grid_stamp = None
+        self.grid_subscribers = 0        # map's subscribers when it was last published
         self.grid_on = p.grid_period > 0
         if p.grid_period > 0:
             self.grid_timer = rospy.Timer(rospy.Duration(p.grid_period),
@@ -252,10 +253,14 @@ class ScanMatcherNode(object):
             pending, self.grid_pending = self.grid_pending, []
         for origin, pts in pending:
             self.grid.insert(origin, pts)
-        if not pending and self.grid_stamp is not None:
+        # made only while someone subscribes (map_server, rviz): 640 000 cells take some
+        # 20 ms to serialize, held from the scans; a new subscriber has it within a period
+        subscribers = self.grid_pub.get_num_connections()
+        if not subscribers or not self.grid.inserts or \
+                (not pending and subscribers == self.grid_subscribers):
+            self.grid_subscribers = subscribers
             return
-        if not self.grid.inserts:
-            return
+        self.grid_subscribers = subscribers
         m = OccupancyGrid()
         m.header = conv.header(self.map_frame, rospy.Time.now())
         info = m.info

@@ -130,7 +130,6 @@ class ScanMatcherNode(object):
         self.grid_pending = []           # (lidar xy, points (N, 2)) of keyframes not cast yet
         self.grid_pub = rospy.Publisher('map', OccupancyGrid, queue_size=1, latch=True)
         self.meta_pub = rospy.Publisher('map_metadata', MapMetaData, queue_size=1, latch=True)
-        self.grid_stamp = None
         self.grid_subscribers = 0        # map's subscribers when it was last published
         self.grid_on = p.grid_period > 0
         if p.grid_period > 0:
@@ -270,7 +269,6 @@ class ScanMatcherNode(object):
         info.origin.position.x, info.origin.position.y = self.grid.origin
         info.origin.orientation.w = 1.0
         m.data = self.grid.values().tolist()   # int8[]: -1, 0, 100
-        self.grid_stamp = m.header.stamp
         self.grid_pub.publish(m)
         self.meta_pub.publish(info)
 

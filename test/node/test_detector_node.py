@@ -109,3 +109,100 @@ def test_bad_images_are_dropped_and_good_ones_detected(detector):
     for reason in ("unsupported encoding 'rgba8'", "unsupported encoding '32FC1'",
                    'data has 100 bytes', 'step 10 is less', 'empty image'):
         assert reason in out, (reason, out)
+
+
+@pytest.fixture
+def expecting(master, ros_node):
+    """A target_detector with selection expected, on a /tf of its own: a 500 px '+' is
+    what it expects at 2 m (target_area 500 * 4 / 268.5^2 m², target plane at z = 0)."""
+    ns = '/cam_exp'
+    for proc in node_process(master, 'target_detector', '__ns:=' + ns, '/tf:=/cam_exp_tf',
+                             '_selection:=expected', '_target_height:=0.0',
+                             '_target_area:=%r' % (500 * 4 / 268.5 ** 2),
+                             '_border_completion:=false', *OPEN_GATE):
+        yield ns, proc
+
+
+def test_expected_selection_publishes_the_targets_spread(expecting):
+    """The detection carries the area's second central moments (the localizer takes the
+    centroid on the target's plane with them): those of the '+' it found."""
+    import rospy
+    from sensor_msgs.msg import CameraInfo, Image
+    from tf2_msgs.msg import TFMessage
+    from conftest import tf_pose
+    from vision_tracking.msg import TargetDetection
+    ns, proc = expecting
+    got = []
+    sub = rospy.Subscriber(ns + '/target_detection', TargetDetection, got.append,
+                           queue_size=50)
+    pub = rospy.Publisher(ns + '/downward_cam/camera/image', Image, queue_size=5)
+    info = rospy.Publisher(ns + '/downward_cam/camera/camera_info', CameraInfo, queue_size=5)
+    tf = rospy.Publisher('/cam_exp_tf', TFMessage, queue_size=5)
+    _connect(pub, sub)
+    assert wait_for(lambda: info.get_num_connections() and tf.get_num_connections(), 30)
+    img = np.full((48, 64), 220, np.uint8)
+    img[10:40, 25:35] = 10                        # a '+': 30 x 10 and 10 x 30, 500 px
+    img[20:30, 15:45] = 10
+    rows, cols = np.nonzero(img == 10)
+    want = [np.mean((cols - cols.mean()) ** 2), np.mean((cols - cols.mean()) *
+            (rows - rows.mean())), np.mean((rows - rows.mean()) ** 2)]
+    ci = CameraInfo(width=64, height=48)
+    ci.K = [268.5, 0, 31.5, 0, 268.5, 23.5, 0, 0, 1]
+
+    def feed():
+        info.publish(ci)
+        tf.publish(tf_pose(rospy.Time.now(), 'cam_exp/cam', z=2.0))
+        m = _image('mono8', 48, 64, img.tobytes(), len(got))
+        m.header.frame_id = 'cam_exp/cam'
+        pub.publish(m)
+        return [d for d in got if d.found]
+    assert wait_for(feed, 20, 0.1), 'no target found: %r' % got[-1:]
+    d = [d for d in got if d.found][0]
+    assert d.area == 500 and abs(d.u - cols.mean()) < 1e-6 and abs(d.v - rows.mean()) < 1e-6
+    assert list(d.spread) == pytest.approx(want, abs=1e-3)
+    assert want[0] > 40 and want[2] > 40          # not zeros: a spread that says something
+
+
+def test_a_camera_info_with_an_absurd_focal_length_is_dropped(expecting):
+    """Three camera_infos with fx = fy = 2e6 px (a driver's unset or corrupted K): each
+    dropped with a warning; the K before them stays, and the target is still expected and
+    found (taken, the expected size would be 10^8 times the target's)."""
+    import rospy
+    from sensor_msgs.msg import CameraInfo, Image
+    from tf2_msgs.msg import TFMessage
+    from conftest import tf_pose
+    from vision_tracking.msg import TargetDetection
+    ns, proc = expecting
+    got = []
+    sub = rospy.Subscriber(ns + '/target_detection', TargetDetection, got.append,
+                           queue_size=50)
+    pub = rospy.Publisher(ns + '/downward_cam/camera/image', Image, queue_size=5)
+    info = rospy.Publisher(ns + '/downward_cam/camera/camera_info', CameraInfo, queue_size=5)
+    tf = rospy.Publisher('/cam_exp_tf', TFMessage, queue_size=5)
+    _connect(pub, sub)
+    assert wait_for(lambda: info.get_num_connections() and tf.get_num_connections(), 30)
+    img = np.full((48, 64), 220, np.uint8)
+    img[10:40, 25:35] = 10
+    img[20:30, 15:45] = 10
+    good, bad = CameraInfo(width=64, height=48), CameraInfo(width=64, height=48)
+    good.K = [268.5, 0, 31.5, 0, 268.5, 23.5, 0, 0, 1]
+    bad.K = [2e6, 0, 31.5, 0, 2e6, 23.5, 0, 0, 1]
+    seq = [0]
+
+    def feed(ci):
+        info.publish(ci)
+        tf.publish(tf_pose(rospy.Time.now(), 'cam_exp/cam', z=2.0))
+        seq[0] += 1
+        m = _image('mono8', 48, 64, img.tobytes(), seq[0])
+        m.header.frame_id = 'cam_exp/cam'
+        pub.publish(m)
+        return [d for d in got if d.header.stamp.secs - 1000 == seq[0]]
+    assert wait_for(lambda: feed(good) and got[-1].found, 20, 0.1), got[-1:]
+    for _ in range(5):
+        n = seq[0] + 1
+        assert wait_for(lambda: feed(bad), 10, 0.1)
+        answer = [d for d in got if d.header.stamp.secs - 1000 >= n]
+        assert answer and answer[-1].found, 'the target lost after a bad camera_info'
+    proc.terminate()
+    out = proc.communicate(timeout=10)[0]
+    assert 'camera_info with an empty image size or a bad K dropped' in out, out[-2000:]

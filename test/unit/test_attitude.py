@@ -27,3 +27,22 @@ def test_forgets_beyond_the_horizon_and_restarts_when_time_goes_back():
     assert len(h) == 51                       # 1.49 .. 1.99 s
     h.add(0.2, 0.3, 0.1, 1e-4)                # a bag looped
     assert len(h) == 1 and h.at(1.0)[:2] == (0.3, 0.1)
+
+
+def test_an_orientation_that_is_no_unit_quaternion_gives_no_attitude():
+    from vision_tracking.estimation.attitude import roll_pitch_of_quat
+    from vision_tracking.estimation.localizer import Localizer
+    from vision_tracking.geometry import rpy_to_quat
+    q = rpy_to_quat(0.1, -0.05, 0.3)
+    r, p = roll_pitch_of_quat(q)
+    assert r == pytest.approx(0.1) and p == pytest.approx(-0.05)
+    # a driver's rounding (norm 1.05) is taken; an unset (0, 0, 0, 0), a doubled or a
+    # half quaternion is not: it would level the scans by a made-up attitude
+    assert roll_pitch_of_quat([1.05 * v for v in q]) is not None
+    for bad in ([0.0, 0.0, 0.0, 0.0], [2.0 * v for v in q], [0.5 * v for v in q],
+                [float('nan'), 0.0, 0.0, 1.0]):
+        assert roll_pitch_of_quat(bad) is None, bad
+    warnings = []
+    loc = Localizer(initial_pose=(0.0, 0.0, 2.5, 0.0), warn=warnings.append)
+    assert loc.imu(0.0, [0.0, 0.0, 0.0, 2.0], 1e-4) == []
+    assert len(loc.attitude) == 0 and any('unit quaternion' in w for w in warnings)

@@ -473,3 +473,17 @@ def test_live_tuning_changes_the_gains_and_keeps_the_state():
     assert v1[0] == pytest.approx(0.6, abs=1e-6) and v2[0] == pytest.approx(0.2, abs=1e-6)
     with pytest.raises(KeyError):
         c.tune({'timeout': 2.0})
+
+
+def test_point_to_point_passes_every_waypoint_already_within_the_radius_at_once():
+    """Frames closer together than the tolerant radius (a slow target's lap): all those
+    the tracker is already within are passed in the same step, and it heads for the first
+    one outside (one per step would stall on each for a control period)."""
+    reached = []
+    f = PointToPoint([[0.05, 0.0], [0.1, 0.0], [1.0, 0.0]], kp=0.5, ki=0.0, kd=0.0,
+                     tolerant_radius=0.2, max_speed=1.0,
+                     on_reached=lambda i, n: reached.append((i, n)))
+    v = f.step(0.0, (0.0, 0.0))
+    assert reached == [(1, 3), (2, 3)] and f.index == 2
+    assert v == pytest.approx([0.5, 0.0])        # kp x the 1 m to the third
+    assert f.step(0.05, (0.9, 0.0)) == pytest.approx([0.0, 0.0]) and f.done

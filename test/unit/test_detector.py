@@ -269,3 +269,20 @@ def test_detector_tuning_is_checked_as_a_whole():
     assert d.p.area_max == 20000
     with pytest.raises(KeyError):
         d.tune({'selection': 'rank'})
+
+
+@pytest.mark.parametrize('first', ['small', 'large'])
+def test_acquisition_takes_the_candidate_nearest_the_expected_size(first):
+    """Two '+' within the size tolerance of what is expected, one 1.6x its area: the one
+    whose size is nearest is acquired, whichever comes first in the image."""
+    from vision_tracking.perception.detector import TargetDetector, dark_areas
+    g = np.full((240, 320), 210, np.uint8)
+    w_small, w_large = 40, 51                     # areas about 1:1.6
+    left = {'small': 20, 'large': 200} if first == 'small' else {'small': 200, 'large': 20}
+    u_s, v_s = _plus(g, 100, left['small'], w_small, t=10)
+    _plus(g, 90, left['large'], w_large, t=13)
+    areas = sorted(int(a) for a in dark_areas(g, 0.5, 8)[0])
+    expected = float(areas[0])                    # exactly the small one's area
+    assert areas[1] > 1.4 * areas[0]
+    d = TargetDetector(selection='expected').detect(g, expected)
+    assert d.found and abs(d.u - u_s) < 0.6 and abs(d.v - v_s) < 0.6, (d, u_s, v_s)

@@ -296,3 +296,68 @@ def test_the_indexed_path_distance_is_within_half_a_millimetre_of_the_exact_one(
     assert np.all(fast >= brute - 1e-12)
     assert np.all(fast <= np.sqrt(brute ** 2 + (metrics.PATH_SPACING / 2) ** 2) + 1e-12)
 
+
+
+def test_altitude_errors_against_the_starting_altitude_over_the_run():
+    t = np.arange(0.0, 10.0, 0.1)
+    z = np.full_like(t, 2.0)
+    z[(t >= 4.0) & (t < 5.0)] = 2.3              # a 0.3 m bump for 1 s of the run
+    z[t < 1.0] = 2.6                             # before the run: not counted
+    z[0] = 2.0                                   # the start
+    trk = np.stack([t, 0 * t, 0 * t, z], 1)
+    e = metrics.altitude_errors(trk, 1.0, 9.0)
+    assert e['altitude_error_max_m'] == pytest.approx(0.3)
+    n = np.sum((t >= 1.0) & (t <= 9.0))
+    assert e['altitude_rmse_m'] == pytest.approx(math.sqrt(10 * 0.09 / n))
+    assert math.isnan(metrics.altitude_errors(trk, 20.0, 30.0)['altitude_rmse_m'])
+    m = ev.evaluate(ev.Series(tracker=trk, target=trk, run=(1.0, 9.0), end=10.0), mode='live')
+    assert m['altitude_error_max_m'] == pytest.approx(0.3)
+
+
+def test_waypoints_count_only_in_order():
+    wp = np.array([[0.0, 0.0], [1.0, 0.0], [2.0, 0.0]])
+    # A, then C, then back to B: B comes after A, C not after B
+    path = np.vstack([np.linspace([0.0, 0.0], [2.0, 0.0], 41),
+                      np.linspace([2.0, 0.0], [1.0, 0.0], 21)])
+    path[10:30, 1] += 0.5                        # B not passed on the way out
+    assert metrics.waypoints_reached(path, wp, 0.1) == 2
+    assert metrics.waypoints_reached(path[::-1], wp, 0.1) == 1   # B, C, then A last
+    assert metrics.waypoints_reached(np.linspace([0.0, 0.0], [2.0, 0.0], 41), wp, 0.1) == 3
+
+
+def test_live_tracking_counts_from_the_acquisition_after_the_target_starts():
+    """Acquired 1.1 s after the target started (within max_acquisition_delay): the approach
+    until then is approach_rmse_m, not tracking_rmse_m (3 cm behind from then on)."""
+    start = np.array([-1.0, -1.8])
+
+    def slow(t, p):
+        return start + (p - start) * (t / 4.0) if t < 4.0 else p + [0.03, 0.0]
+    m = ev.evaluate(_live_series(slow), mode='live')
+    assert m['acquired'] and m['acquisition_delay_s'] > 0.8
+    assert m['approach_rmse_m'] > 0.2
+    # from the acquisition: within 0.25 m on its way in, then 3 cm behind
+    assert m['tracking_rmse_m'] < 0.06
+
+
+def test_live_success_needs_the_tracked_fraction():
+    """Acquired late but allowed to (max_acquisition_delay 20 s): tracking from then on is
+    good, but the tracker was near the target for only half of the run: no success."""
+    start = np.array([-1.0, -1.8])
+    t_half = 0.5 * _rect_path()[-1, 0]
+
+    def late(t, p):
+        return start + (p - start) * (t / t_half) if t < t_half else p + [0.03, 0.0]
+    m = ev.evaluate(_live_series(late), mode='live', max_acquisition_delay=20.0)
+    assert m['acquired'] and m['tracking_rmse_m'] < 0.06
+    assert m['tracked_fraction'] < 0.7
+    assert not m['success']
+
+
+def test_paper_success_needs_the_followers_own_count():
+    """The ground truth passed every waypoint, but the follower says it reached 21 of 22
+    (it is still on its way, or it lost count): no success."""
+    s = _paper_series(lambda xy: xy + 0.02)
+    s.reached = 21
+    m = ev.evaluate(s, mode='paper')
+    assert m['waypoints_reached_truth'] == 22 and m['waypoints_reached'] == 21
+    assert not m['success']

@@ -177,3 +177,31 @@ def test_altitude_filter_follows_a_fast_climb_and_reanchors_a_jumped_barometer()
         f.baro(k * 0.1, 4.13 + 1.7 + 4.0 + rng.normal(0, 0.1))
     assert f.rejected == 20 and abs(f.z - 4.13) < 0.15          # z kept, bias re-anchored
     assert f.baro(26.1, 4.13 + 1.7 + 4.0)
+
+
+@pytest.mark.parametrize('truth', [(1.5, 0.5, 0.6), (-2.0, 2.0, 2.5)])
+def test_a_scan_from_elsewhere_is_a_poor_match_and_no_pose(truth):
+    """The tracker is not where the prediction says (a kidnapping, a wrong initial pose):
+    only 5 % of the points find a wall near where they should be. Matched anyway, they
+    would give a pose 0.07-0.9 m off that is neither the truth nor the prediction."""
+    m = ScanMatcher(None, initial_pose=(0.5, 0.5, 0.0))
+    assert m.process(0.0, points(cast((0.5, 0.5, 0.0), room()))).ok
+    r = m.process(0.025, points(cast(truth, room())))
+    assert not r.ok and 'poor match' in r.reason and 'points matched' in r.reason, r.reason
+    assert r.n_matched < 0.35 * r.n_valid
+    assert r.pose == pytest.approx((0.5, 0.5, 0.0), abs=1e-9)      # held
+
+
+def test_a_match_with_a_residual_over_max_rms_fails_and_holds_the_pose():
+    """5 cm of range noise: a residual of about 0.028 m. Over ~max_rms (here 0.02 m) the
+    match is a failure (the pose held), under it (0.05 m, the default) a pose."""
+    rng = np.random.default_rng(1)
+    noisy = cast((0.5, 0.5, 0.0), room()) + rng.normal(0.0, 0.05, 1081)
+    for max_rms, ok in ((0.02, False), (0.05, True)):
+        m = ScanMatcher({'max_rms': max_rms}, initial_pose=(0.5, 0.5, 0.0))
+        assert m.process(0.0, points(cast((0.5, 0.5, 0.0), room()))).ok
+        r = m.process(0.025, points(noisy))
+        assert 0.02 < r.rms < 0.04, r.rms
+        assert r.ok == ok, r.reason
+        if not ok:
+            assert 'residual' in r.reason and r.pose == pytest.approx((0.5, 0.5, 0.0))

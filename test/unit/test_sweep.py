@@ -2,6 +2,7 @@
 hangs recorded, the outputs, on a Dask LocalCluster with a stand-in for demo.launch."""
 import csv
 import json
+import math
 import os
 import sys
 
@@ -104,4 +105,31 @@ def test_a_sweep_records_failures_and_hangs_and_a_rerun_skips_what_is_done(tmp_p
 def test_quantiles_and_cells():
     assert sw._quantile([1, 2, 3, 4, 5], 0.5) == 3 and sw._quantile([1, 2], 0.9) == \
         pytest.approx(1.9)
-    assert sw._quantile([float('nan'), None], 0.5) != sw._quantile([float('nan')], 0.5)
+    # a failed run's metric (NaN, None, a string from the csv) is left out, not sorted in
+    nan = float('nan')
+    assert math.isnan(sw._quantile([nan, None], 0.5))
+    assert sw._quantile([3.0, nan, 1.0, None, 'x', 2.0], 0.5) == 2.0
+    assert sw._quantile([nan, 4.0, nan, 1.0], 0.9) == pytest.approx(3.7)
+
+
+def test_the_summary_counts_successes_not_finished_runs():
+    """Four runs in two cells: three finished (two of them successful, one not: a run that
+    finishes is not a success), one failed (no metrics)."""
+    spec = {'base': {'mode': 'live'}, 'grid': {'path': ['circle', 'rectangle']},
+            'seeds': [0, 1]}
+    table = [
+        {'path': 'circle', 'seed': 0, 'status': 'ok', 'success': True, 'tracking_rmse_m': 0.03,
+         'path_rmse_m': 0.02},
+        {'path': 'circle', 'seed': 1, 'status': 'ok', 'success': 'False',
+         'tracking_rmse_m': 0.2, 'path_rmse_m': 0.1},
+        {'path': 'rectangle', 'seed': 0, 'status': 'ok', 'success': 'True',
+         'tracking_rmse_m': 0.05, 'path_rmse_m': 0.04},
+        {'path': 'rectangle', 'seed': 1, 'status': 'failed', 'reason': 'hung'},
+    ]
+    text = sw.summary_markdown(spec, table)
+    assert '4 runs, 3 ok, 1 failed; success 2/4 (50 %)' in text, text
+    cells = {c[0]['path']: c for c in sw.cells(spec, table)}
+    assert cells['circle'][1:4] == (2, 2, 0.5)
+    assert cells['circle'][4] == pytest.approx(0.115)          # median of 0.03, 0.2
+    assert cells['rectangle'][1:4] == (2, 1, 0.5)
+    assert cells['rectangle'][4] == pytest.approx(0.05)       # the failed run left out

@@ -261,6 +261,7 @@ def evaluate(series, params=None, **overrides):
         m.update(_live(s, p, run0, run1, tgt_run))
     m['slam_ate_m'] = matched_error(s.estimate, s.tracker) if len(s.tracker) > 1 else \
         float('nan')
+    m.update(altitude_errors(s.tracker, run0, end))
     # Eq. (1) knows nothing of the tracker's motion: in paper mode the estimate is
     # judged while the tracker is static (the target's lap)
     tp = window(s.target_estimates, run0, run1) if p.mode == 'paper' else s.target_estimates
@@ -268,6 +269,18 @@ def evaluate(series, params=None, **overrides):
         float('nan')
     m['target_detections'] = int(len(s.target_estimates))
     return m
+
+
+def altitude_errors(tracker, t0, t1):
+    """{'altitude_rmse_m', 'altitude_error_max_m'}: the tracker's true altitude (N, 4)
+    (t, x, y, z) in [t0, t1] s against the altitude it started at (its first sample: the
+    follower holds the altitude of its first pose); NaN without samples. A search climbs
+    on purpose: there it measures the climb."""
+    w = window(tracker, t0, t1)
+    if not len(tracker) or not len(w):
+        return {'altitude_rmse_m': float('nan'), 'altitude_error_max_m': float('nan')}
+    e = w[:, 3] - tracker[0, 3]
+    return {'altitude_rmse_m': rms(e), 'altitude_error_max_m': float(np.max(np.abs(e)))}
 
 
 def _paper(s, p, run0, run1, tgt_run):

@@ -90,7 +90,7 @@ def test_track_target_succeeds_and_a_preempted_goal_hovers(live_follower):
     # the tracker flew to the target 0.5 m ahead: the error shrank from 0.5 m
     assert feedback[0].tracking_error_m > 0.3 and feedback[-1].tracking_error_m < 0.1
     assert r.tracking_error_max_m >= r.tracking_error_rms_m > 0.0
-    assert all(f.target_in_view for f in feedback[3:])
+    assert len(feedback) >= 10 and all(f.target_in_view for f in feedback[3:])
     # a goal preempted while the tracker flies: stopped, zero command within 2 s
     v.target = (v.xy[0] + 1.5, v.xy[1])
     client.send_goal(TrackTargetGoal(duration=0.0))

@@ -52,10 +52,11 @@ def waiting(master, ros_node):
     yield from _run(master, '/loc_wait', '_predict_pose:=false', '_tf_timeout:=0.3')
 
 
-def _feed(ns, stamps_tf, detections, imu_heard=True):
+def _feed(ns, stamps_tf, detections, imu_heard=True, dropped=0):
     """Camera info, the camera's mount, map -> base_link at ``stamps_tf`` (s), the IMU at
     100 Hz up to the last detection, then the detections (stamp, u, v); returns
-    {stamp: (x, y, z)} of the target positions heard within 3 s of the last."""
+    {stamp: (x, y, z)} of the target positions heard once all but ``dropped`` of them
+    are (10 s at most)."""
     import rospy
     import tf2_ros
     from geometry_msgs.msg import PointStamped
@@ -101,9 +102,25 @@ def _feed(ns, stamps_tf, detections, imu_heard=True):
         d = TargetDetection(found=True, u=u, v=v, area=400, width=640, height=480)
         d.header.stamp, d.header.frame_id = rospy.Time.from_sec(t), cam
         det.publish(d)
-    wait_for(lambda: len(got) == len(detections), 3.0)
+    wait_for(lambda: len(got) == len(detections) - dropped, 10.0)
     sub.unregister()
     return got
+
+
+def _dropped(ns):
+    """The localizer's latest 'detections dropped' of /diagnostics (a list: [n] once
+    heard); the evidence that it processed a detection that gave nothing."""
+    import rospy
+    from diagnostic_msgs.msg import DiagnosticArray
+    heard = []
+
+    def on_diag(m):
+        for st in m.status:
+            if st.hardware_id.strip('/') == ns.strip('/') + '/target_localizer':
+                for kv in st.values:
+                    if kv.key == 'detections dropped':
+                        heard[:] = [int(kv.value)]
+    return heard, rospy.Subscriber('/diagnostics', DiagnosticArray, on_diag, queue_size=10)
 
 
 def _expected(t, u, v):
@@ -121,8 +138,12 @@ def _expected(t, u, v):
 def test_predicts_the_pose_before_the_scans_and_not_too_far(predicting):
     # poses in tf at 25 ms steps up to 25 ms before the image; one detection 25 ms ahead
     # of the latest pose, one 150 ms ahead (beyond ~max_prediction 0.06 s: dropped)
+    heard, diag = _dropped('/loc_pred')
     got = _feed('/loc_pred', [19.975, 20.0, 20.025],
-                [(T_IMAGE, 400.0, 180.0), (20.175, 300.0, 200.0)])
+                [(T_IMAGE, 400.0, 180.0), (20.175, 300.0, 200.0)], dropped=1)
+    # the evidence that the second was processed and gave nothing: the drop counted
+    assert wait_for(lambda: heard and heard[0] >= 1, 10), heard
+    diag.unregister()
     assert predicting.poll() is None, 'the localizer died'
     want = _expected(T_IMAGE, 400.0, 180.0)
     assert T_IMAGE in got, 'no target position before the pose of its stamp: %r' % got
@@ -154,7 +175,11 @@ def test_without_prediction_it_waits_for_tf_and_drops(waiting):
     assert T_IMAGE in got
     # between 20.025 and 20.1 tf slerps the rotation (the truth's angles are linear): 0.1 mm
     assert float(np.linalg.norm(np.subtract(got[T_IMAGE], want))) < 1e-3
-    got = _feed('/loc_wait', [], [(20.15, 400.0, 180.0)], imu_heard=False)
+    heard, diag = _dropped('/loc_wait')
+    assert wait_for(lambda: heard, 10) and heard[0] == 0, heard
+    got = _feed('/loc_wait', [], [(20.15, 400.0, 180.0)], imu_heard=False, dropped=1)
+    assert wait_for(lambda: heard[0] >= 1, 10), heard     # processed: dropped, counted
+    diag.unregister()
     assert waiting.poll() is None
     assert 20.15 not in got, 'a target position without a pose at its stamp'
     waiting.terminate()

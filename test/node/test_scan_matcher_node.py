@@ -78,6 +78,8 @@ def test_bad_scans_warn_and_are_dropped_never_crash(matcher):
     send(cast((0.11, 0, 0), room()), t + 0.3)    # and it goes on where it was
     if matcher.poll() is not None:
         pytest.fail('scan_matcher died: ' + matcher.communicate(timeout=5)[0][-3000:])
+    # the scans are taken in order by one callback: the answer at t + 0.3 is the evidence
+    # that the two before it were processed
     assert not answered(t + 0.275)               # the mismatched scan produced nothing
     assert not answered(t - 50.0)                # nor the one from the past
     assert abs(answered(t + 0.225)[0][1] - 0.09) < 0.005
@@ -137,12 +139,13 @@ def test_a_scan_waits_for_the_imu_and_is_levelled_at_its_own_stamp(imu_matcher):
         return [r for r in rolls if abs(r[0] - 10.0) < 1e-6]
     imu(9.99, 0.0)
     scan(10.0)
-    # waiting: no IMU sample after 10.0 s yet (half a second: what a wait looks like)
-    assert not wait_for(at_10, 0.5)
     imu(10.01, 0.02)
     assert wait_for(at_10, 10)
     assert len(at_10()) == 1
-    assert at_10()[0][1] == pytest.approx(0.01, abs=1e-4)  # halfway: interpolated
+    # the evidence that the scan waited for the IMU sample after its stamp: its roll is
+    # the one halfway between 9.99 and 10.01 (matched at once it would have had 0.0, the
+    # latest attitude then)
+    assert at_10()[0][1] == pytest.approx(0.01, abs=1e-4)
     # the IMU stops: a scan 0.14 s after its last sample is not matched (the pose held,
     # localization lost) once sync_depth scans wait
     for k in range(3):

@@ -9,11 +9,19 @@ from std_msgs.msg import String
 def wait_for_metrics(timeout, topic='/evaluator/metrics'):
     """The evaluator's metrics (dict) once the run is evaluated, or None after ``timeout``
     s of wall time."""
-    got = []
-    sub = rospy.Subscriber(topic, String, lambda m: got.append(m.data),
-                           queue_size=1)
+    return wait_for_all_metrics(timeout, [topic])[topic]
+
+
+def wait_for_all_metrics(timeout, topics):
+    """{topic: metrics dict or None} of several evaluators, all subscribed at once (one
+    that finishes first cannot be missed while waiting for another), ``timeout`` s of wall
+    time in all."""
+    got = {t: [] for t in topics}
+    subs = [rospy.Subscriber(t, String, lambda m, t=t: got[t].append(m.data), queue_size=1)
+            for t in topics]
     deadline = time.time() + timeout
-    while not got and time.time() < deadline and not rospy.is_shutdown():
+    while not all(got.values()) and time.time() < deadline and not rospy.is_shutdown():
         time.sleep(0.2)
-    sub.unregister()
-    return json.loads(got[0]) if got else None
+    for s in subs:
+        s.unregister()
+    return {t: json.loads(v[0]) if v else None for t, v in got.items()}

@@ -16,6 +16,10 @@ Params: ~max (dict metric -> upper bound), ~min (dict metric -> lower bound),
         ~seen_states (list): follower states that must have been seen;
         ~agree (m): the evaluator's tracking_rmse_m (live) or path_rmse_target_to_tracker_m
                  (paper) within this of this test's own figure;
+        ~max_latency (dict topic -> s): p95 of the age (sim time at arrival - stamp) of
+                 each stamped topic named (e.g. tracker/target_position, tracker/pose:
+                 the pipeline's latency in simulated time, which the clock's lag hold
+                 keeps a machine's speed out of);
         ~evo_dir (the run's output_dir): evo_ape (evo, a test requirement) on the run's TUM
                  files gives the evaluator's slam_ate_m and (live) target_estimate_rmse_m
                  within ~evo_agree m (default 0.001): xy (--project_to_plane xy), not
@@ -31,6 +35,7 @@ import unittest
 import numpy as np
 import rospy
 import rostest
+import rostopic
 from nav_msgs.msg import Odometry
 from std_msgs.msg import String
 
@@ -53,6 +58,15 @@ class Demo(unittest.TestCase):
                              queue_size=10),
             rospy.Subscriber('/tracker/trajectory_follower/state', String, self.on_follower,
                              queue_size=10)]
+        self.ages = {}
+        for topic in rospy.get_param('~max_latency', {}):
+            self.ages[topic] = []
+            cls, _, _ = rostopic.get_topic_class('/' + topic.lstrip('/'), blocking=True)
+            self.subs.append(rospy.Subscriber('/' + topic.lstrip('/'), cls, self.on_stamped,
+                                              callback_args=topic, queue_size=100))
+
+    def on_stamped(self, m, topic):
+        self.ages[topic].append(rospy.get_time() - m.header.stamp.to_sec())
 
     def on_gt(self, m, who):
         p = m.pose.pose.position
@@ -142,6 +156,14 @@ class Demo(unittest.TestCase):
             self.assertLess(abs(m[key] - mine), agree,
                             'the evaluator (%s %.4f) and this test (%.4f) disagree'
                             % (key, m[key], mine))
+
+        for topic, bound in rospy.get_param('~max_latency', {}).items():
+            ages = np.array(self.ages[topic])
+            self.assertGreater(len(ages), 100, 'too few %s heard' % topic)
+            p95 = float(np.percentile(ages, 95))
+            rospy.loginfo('demo latency: %s p95 %.4f s, max %.4f s (sim time, %d messages)',
+                          topic, p95, ages.max(), len(ages))
+            self.assertLessEqual(p95, bound, '%s p95 age %.4f s > %s' % (topic, p95, bound))
 
         evo_dir = rospy.get_param('~evo_dir', '')
         if evo_dir:

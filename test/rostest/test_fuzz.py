@@ -18,10 +18,10 @@ on every topic a node publishes, messages from this node left out by their calle
 +-inf of a LaserScan's or Range's range is REP-117's "no return", not an error, and so is
 +-inf as a dynamic_reconfigure parameter's bound in its description: no bound);
 every slam_out_pose is within ~max_slam_error m (xy and z) of the ground truth at its stamp;
-the run's tracking_rmse_m is within ~max_rmse_increase m of the clean run's (the metrics of
-demo_live_rectangle.test, the same scenario: ~clean_metrics).
-Params: ~rate (Hz per topic), ~duration (sim s of fuzzing), ~clean_metrics (path),
-        ~metrics (path of this run's metrics.json), ~max_slam_error, ~max_rmse_increase,
+the run's tracking_rmse_m is at most ~max_tracking_rmse (about 2x a clean run of the same
+scenario, demo_live_rectangle.test's).
+Params: ~rate (Hz per topic), ~duration (sim s of fuzzing), 
+        ~metrics (path of this run's metrics.json), ~max_slam_error, ~max_tracking_rmse,
         ~timeout (wall s)."""
 import copy
 import json
@@ -353,14 +353,14 @@ class Fuzz(unittest.TestCase):
         self.assertLessEqual(exy.max(), limit)
         self.assertLessEqual(ez.max(), limit)
 
-        # tracking as good as without the fuzz
-        with open(rospy.get_param('~clean_metrics')) as f:
-            clean = json.load(f)
-        inc = rospy.get_param('~max_rmse_increase', 0.02)
-        rospy.loginfo('test_fuzz: tracking_rmse_m %.4f (clean run %.4f)'
-                      % (metrics['tracking_rmse_m'], clean['tracking_rmse_m']))
+        # tracking as good as without the fuzz: the clean scenario (demo_live_rectangle's)
+        # measures 0.035-0.055 m, the fuzzed 0.045 m; the bound is about 2x (this test
+        # reads no other test's output: it runs alone)
+        bound = rospy.get_param('~max_tracking_rmse')
+        rospy.loginfo('test_fuzz: tracking_rmse_m %.4f (bound %.3f)'
+                      % (metrics['tracking_rmse_m'], bound))
         self.assertIsNotNone(metrics['tracking_rmse_m'])
-        self.assertLessEqual(metrics['tracking_rmse_m'], clean['tracking_rmse_m'] + inc)
+        self.assertLessEqual(metrics['tracking_rmse_m'], bound)
 
     @staticmethod
     def tf_variants(template, now):

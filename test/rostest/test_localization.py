@@ -122,7 +122,10 @@ class Localization(unittest.TestCase):
         self.assertLessEqual(yaw_rms, rospy.get_param('~max_yaw_error_deg'))
         self.assertLessEqual(abs(yaw_err[-1]), rospy.get_param('~max_yaw_error_deg'))
         with self.lock:
-            self.assertTrue(all(ok for t, ok in self.ok if t <= t_flight_end))
+            flight = [ok for t, ok in self.ok if t <= t_flight_end]
+        # localization_ok comes with every pose (40 Hz): at least 10 Hz of it, all true
+        self.assertGreater(len(flight), 10 * t_flight_end)
+        self.assertEqual(flight.count(False), 0)
         self.check_grid([(g[1], g[2]) for g in gt if g[0] <= t_flight_end])
         # climb above the wall tops: localization_ok must go false within 1 s
         t_above = None

@@ -19,7 +19,7 @@ import rospy
 import rostest
 from tf2_msgs.msg import TFMessage
 
-from demo_metrics import wait_for_metrics
+from demo_metrics import wait_for_all_metrics
 
 SHARED = ('/tf', '/tf_static', '/rosout', '/diagnostics')
 
@@ -46,9 +46,9 @@ class TwoTrackers(unittest.TestCase):
         while rospy.get_time() < 5.0 and not rospy.is_shutdown():
             rospy.rostime.wallsleep(0.2)
         pubs, _, _ = rosgraph.Master(rospy.get_name()).getSystemState()
-        metrics = {}
+        got = wait_for_all_metrics(timeout, ['/evaluator_%s/metrics' % ns for ns in trackers])
+        metrics = {ns: got['/evaluator_%s/metrics' % ns] for ns in trackers}
         for ns in trackers:
-            metrics[ns] = wait_for_metrics(timeout, '/evaluator_%s/metrics' % ns)
             self.assertIsNotNone(metrics[ns], 'no metrics from %s\'s evaluator' % ns)
         for ns, m in metrics.items():
             rospy.loginfo('%s: tracking_rmse_m %.4f, slam_ate_m %.4f, tracked %.3f', ns,

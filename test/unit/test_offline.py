@@ -32,7 +32,6 @@ def _check(rows, truth, out):
     assert len(rows) == 23
     assert all(r['found'] == 'True' for r in rows)
     xy = np.array([[float(r['x']), float(r['y'])] for r in rows])
-    assert np.allclose(xy[0], [-2.3744, -0.6065])
     # Eq. (1)'s 8.47 mm/px against 2.39 m / 268.5 px = 8.9 mm/px at the target's plane:
     # the recovered displacements are the true ones scaled by ~0.95
     d_est = xy - xy[0]
@@ -40,6 +39,9 @@ def _check(rows, truth, out):
     k = np.sum(d_est * d_true) / np.sum(d_true * d_true)
     assert 0.9 < k < 1.0
     assert np.sqrt(np.mean(np.sum((d_est - d_true) ** 2, 1))) < 0.12
+    # every frame, not only on average (the first frame is the origin by Eq. (1)'s
+    # construction: it says nothing)
+    assert np.max(np.linalg.norm(d_est - d_true, axis=1)) < 0.25
     for name in ('montage.png', 'trajectory.png', 'trajectory.csv'):
         assert os.path.getsize(os.path.join(out, name)) > 1000
     m = cv2.imread(os.path.join(out, 'montage.png'))

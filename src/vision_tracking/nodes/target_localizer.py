@@ -206,6 +206,7 @@ class LocalizerNode(object):
                 camera = self.camera_pose(frame, stamp) if self.loc.p.transform == 'pinhole' \
                     else self.latest_pose(frame)
                 if camera is None and self.loc.p.transform == 'pinhole':
+                    self.dropped += 1            # (said by camera_pose, throttled)
                     return
             try:
                 target, desired = self.loc.locate(stamp.to_sec(), det.u, det.v, camera,

@@ -3,7 +3,7 @@
 SHELL := /bin/bash
 OUTPUT_DIR ?= $(CURDIR)/output/demo
 
-.PHONY: all setup build demo test unit lint install bench profile soak sweep clean
+.PHONY: all setup build demo test unit lint install bench profile soak sweep mutants test-doc clean
 
 all: build
 
@@ -28,6 +28,16 @@ lint: build
 install:
 	tools/setup.sh apt venv
 	PREFIX="$(PREFIX)" tools/setup.sh install
+
+# the mutation check, every mutant (test/mutants.yaml; the fast tier also runs in make test):
+# the table goes to doc/testing.md
+mutants: build
+	tools/setup.sh test-deps
+	./env.sh python tools/mutants.py --tier all --doc doc/testing.md
+
+# the counts of the last make test (output/tests.md) into doc/testing.md
+test-doc:
+	python3 tools/doc_block.py doc/testing.md tests output/tests.md
 
 unit: build
 	./env.sh python -m pytest -q test/unit

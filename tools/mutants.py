@@ -1,144 +1,342 @@
 #!/usr/bin/env python3
-"""Mutation check: each deliberate breakage must make `make test` fail.
+"""Mutation check: each plausible bug of test/mutants.yaml must fail a test it names.
 
-  python3 tools/mutants.py [--only NAME,...] [--keep] [--readme]
+  ./env.sh python tools/mutants.py [--tier fast|all] [--only NAME,...] [--check]
+                                   [--keep] [--table FILE]
 
-For each mutant: a copy of this checkout's files (git's view: tracked and untracked, not
-ignored) in a temporary folder, the one change applied (the text to replace must be found
-exactly once), then `make test` there with VT_FAIL_FAST=1 (it stops at the first failing
-stage). A mutant that `make test` does not catch is reported and the script exits 1.
-The checkout itself is never changed. Prints a table (name, caught, first failing test,
-wall time) and writes it to output/mutants.md.
+A mutant names its file, the scope it lives in (a function or ``Class.method``; empty: the
+module), the code it changes (``find``: one Python statement or expression, matched on
+the syntax tree, so reformatting, comments and line breaks do not matter) and what it
+becomes (``replace``); or, for a launch file, an element by its tag and attributes
+(optionally inside the ``<node>`` or ``<include>`` with given attributes) to ``delete`` or
+whose attributes to ``set``. ``find`` must match exactly once in its scope, and the
+change must compile and change the syntax tree: a mutant that no longer applies is an
+error with its name (``--check`` only does that, for every mutant, in a second).
+
+The check itself: one copy of this checkout (git's files) with its own catkin build, and
+for each mutant, its change made there, the tests it names run there (pytest node ids or
+``rostest:NAME.test``), the file restored. A mutant counts as caught only when one of its
+own tests fails; before any mutant, the named pytest tests must pass on the unchanged copy
+(a test that fails anyway would catch everything). ``--tier fast`` (what ``make test``
+runs): the mutants whose tests are all pytest; ``all`` (``make mutants``): every mutant,
+those of the fast tier first, stopping at none. Prints one line per mutant and the score
+per component, writes the table (``--table``, default output/mutants.md) and exits 1 if a
+mutant was not caught or does not apply.
 """
 import argparse
+import ast
 import os
 import re
+import shutil
 import subprocess
 import sys
 import tempfile
 import time
 
+import yaml
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-PKG = 'src/vision_tracking/'
+SPEC = os.path.join(ROOT, 'test', 'mutants.yaml')
 
-MUTANTS = [
-    ('detector_fixed_pixel', 'the detector returns a fixed pixel',
-     PKG + 'perception/detector.py',
-     '    def detect(self, gray):\n        p = self.p\n',
-     '    def detect(self, gray):\n        return Detection(True, 320.0, 240.0, 3000, 1)\n'
-     '        p = self.p\n'),
-    ('follower_ignores_target', 'the follower ignores the target',
-     PKG + 'control/tracker.py',
-     '        self.live.target(t, xy)\n', '        pass\n'),
-    ('matcher_initial_pose', 'the scan matcher returns its initial pose',
-     PKG + 'estimation/scan_matcher.py',
-     '        self.pose = np.asarray(x, dtype=float)\n',
-     '        self.pose = np.array(self.initial_pose, dtype=float)\n'),
-    ('localizer_y_flipped', "the localizer's y sign flipped (Eq. (1))",
-     PKG + 'perception/transform.py',
-     'return np.array([du * self.k, -dv * self.k])',
-     'return np.array([du * self.k, dv * self.k])'),
-    ('altitude_frozen', 'the altitude filter frozen',
-     PKG + 'estimation/altitude.py',
-     '        self.x = self.x + K * y\n', '        self.x = self.x + 0.0 * K * y\n'),
-    ('evaluator_window_shifted', "the evaluator's follow window shifted by 5 s",
-     PKG + 'evaluation/metrics.py',
-     'trk = window(s.tracker, f0, f1) if f0 is not None else EMPTY',
-     'trk = window(s.tracker, f0 + 5.0, f1) if f0 is not None else EMPTY'),
-    ('live_window_at_the_end', "live tracking judged only in the run's last second",
-     PKG + 'evaluation/metrics.py',
-     '        t_from = max(run0, t_acq)\n', '        t_from = max(run0, run1 - 1.0)\n'),
-    ('follower_no_brake', 'the follower flies on when localization is lost',
-     PKG + 'control/tracker.py',
-     '        if why:\n            # no trustworthy pose', '        if False:\n            # no trustworthy pose'),
-]
 
+class MutantError(Exception):
+    """A mutant that does not apply (its name is in the message)."""
+
+
+# -- finding and changing code -------------------------------------------------------------
+
+def _scope(tree, scope, name):
+    node = tree
+    for part in [s for s in (scope or '').split('.') if s]:
+        found = [n for n in ast.walk(node) if isinstance(
+            n, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)) and n.name == part]
+        if len(found) != 1:
+            raise MutantError('%s: scope %r: %d definitions of %r' % (name, scope, len(found),
+                                                                     part))
+        node = found[0]
+    return node
+
+
+def _pattern(find, name):
+    try:
+        body = ast.parse(find.strip()).body
+    except SyntaxError as e:
+        raise MutantError('%s: find is not Python: %s' % (name, e))
+    if len(body) != 1:
+        raise MutantError('%s: find must be one statement or expression' % name)
+    stmt = body[0]
+    # an expression statement also matches the same expression inside a statement
+    return [stmt.value, stmt] if isinstance(stmt, ast.Expr) else [stmt]
+
+
+def mutate_python(src, m):
+    """The source ``src`` (str) with mutant ``m`` (dict) applied."""
+    name = m['name']
+    tree = ast.parse(src)
+    scope = _scope(tree, m.get('scope', ''), name)
+    hits = []
+    for pat in _pattern(m['find'], name):
+        key = ast.dump(pat)
+        hits = [n for n in ast.walk(scope) if type(n) is type(pat) and ast.dump(n) == key]
+        if hits:
+            break
+    if len(hits) != 1:
+        raise MutantError('%s: %r found %d times in %s %s' % (
+            name, m['find'].strip(), len(hits), m['file'], m.get('scope') or '(module)'))
+    n = hits[0]
+    # offsets are in UTF-8 bytes
+    lines = src.encode().splitlines(keepends=True)
+    starts = [0]
+    for ln in lines:
+        starts.append(starts[-1] + len(ln))
+    data = src.encode()
+    a = starts[n.lineno - 1] + n.col_offset
+    b = starts[n.end_lineno - 1] + n.end_col_offset
+    indent = ' ' * n.col_offset
+    rep = m['replace'].strip('\n')
+    rep = rep.replace('\n', '\n' + indent)
+    out = (data[:a] + rep.encode() + data[b:]).decode()
+    try:
+        new = ast.parse(out)
+        compile(out, m['file'], 'exec')
+    except SyntaxError as e:
+        raise MutantError('%s: the mutated %s does not compile: %s' % (name, m['file'], e))
+    if ast.dump(new) == ast.dump(tree):
+        raise MutantError('%s: the change leaves %s as it was' % (name, m['file']))
+    return out
+
+
+_TAG = r'<%s\b((?:[^>"]|"[^"]*")*?)(/?)>'
+_ATTR = re.compile(r'([\w:.-]+)\s*=\s*"([^"]*)"')
+
+
+def _elements(text, tag, attrs, lo=0, hi=None):
+    """(start, end, self_closing, attrs) of each ``<tag ...>`` in text[lo:hi] whose
+    attributes include ``attrs``."""
+    out = []
+    for mt in re.finditer(_TAG % re.escape(tag), text[lo:hi]):
+        have = dict(_ATTR.findall(mt.group(1)))
+        if all(have.get(k) == str(v) for k, v in attrs.items()):
+            out.append((lo + mt.start(), lo + mt.end(), mt.group(2) == '/', have))
+    return out
+
+
+def mutate_xml(text, m):
+    """The launch file ``text`` with mutant ``m`` applied (``element``: {tag, attrs},
+    optional ``within``: {tag, attrs}; ``delete: true`` or ``set``: {attr: value})."""
+    name = m['name']
+    lo, hi = 0, None
+    if m.get('within'):
+        w = m['within']
+        outer = _elements(text, w['tag'], w.get('attrs', {}))
+        if len(outer) != 1:
+            raise MutantError('%s: <%s %s> found %d times in %s' % (
+                name, w['tag'], w.get('attrs'), len(outer), m['file']))
+        s, e, closed, _ = outer[0]
+        lo = s
+        hi = e if closed else text.index('</%s>' % w['tag'], e)
+    el = m['element']
+    hits = _elements(text, el['tag'], el.get('attrs', {}), lo, hi)
+    if len(hits) != 1:
+        raise MutantError('%s: <%s %s> found %d times in %s' % (
+            name, el['tag'], el.get('attrs'), len(hits), m['file']))
+    s, e, closed, have = hits[0]
+    if m.get('delete'):
+        if not closed:
+            e = text.index('</%s>' % el['tag'], e) + len('</%s>' % el['tag'])
+        return text[:s] + text[e:]
+    if m.get('set'):
+        have.update({k: str(v) for k, v in m['set'].items()})
+        new = '<%s %s%s>' % (el['tag'], ' '.join('%s="%s"' % kv for kv in have.items()),
+                              '/' if closed else '')
+        out = text[:s] + new + text[e:]
+        if out == text:
+            raise MutantError('%s: the change leaves %s as it was' % (name, m['file']))
+        return out
+    raise MutantError('%s: an xml mutant needs delete or set' % name)
+
+
+def mutate(root, m):
+    """(path, original text, mutated text) of mutant ``m`` in the tree at ``root``."""
+    path = os.path.join(root, m['file'])
+    if not os.path.isfile(path):
+        raise MutantError('%s: no file %s' % (m['name'], m['file']))
+    with open(path) as f:
+        text = f.read()
+    new = mutate_xml(text, m) if 'element' in m else mutate_python(text, m)
+    return path, text, new
+
+
+def load(spec=SPEC):
+    with open(spec) as f:
+        mutants = yaml.safe_load(f)
+    names = [m['name'] for m in mutants]
+    dup = sorted({n for n in names if names.count(n) > 1})
+    if dup:
+        raise MutantError('mutants named twice: %s' % ', '.join(dup))
+    for m in mutants:
+        for k in ('name', 'component', 'what', 'file', 'tests'):
+            if not m.get(k):
+                raise MutantError('%s: no %s' % (m.get('name', '?'), k))
+    return mutants
+
+
+def fast(m):
+    return not any(t.startswith('rostest:') for t in m['tests'])
+
+
+# -- running the tests ---------------------------------------------------------------------
 
 def files():
     out = subprocess.run(['git', 'ls-files', '-co', '--exclude-standard', '-z'], cwd=ROOT,
                          stdout=subprocess.PIPE, check=True).stdout
-    return [f for f in out.decode().split('\0') if f]
+    return [f for f in out.decode().split('\0') if f and os.path.exists(os.path.join(ROOT, f))]
 
 
-def copy_tree(dest):
-    pkg = os.path.join(dest, 'vision_tracking')
-    os.makedirs(pkg)
-    subprocess.run(['cp', '--parents', '-t', pkg] + files(), cwd=ROOT, check=True)
-    # the venv is the checkout's (pinned packages, nothing of the source in it)
-    os.symlink(os.path.join(ROOT, '.venv'), os.path.join(pkg, '.venv'))
-    return pkg
+def make_copy(dest):
+    """A copy of the checkout at ``dest`` with its own catkin build (the venv shared)."""
+    os.makedirs(dest)
+    subprocess.run(['cp', '--parents', '-t', dest] + files(), cwd=ROOT, check=True)
+    os.symlink(os.path.join(ROOT, '.venv'), os.path.join(dest, '.venv'))
+    r = subprocess.run(['tools/setup.sh', 'build'], cwd=dest, stdout=subprocess.PIPE,
+                       stderr=subprocess.STDOUT, text=True)
+    if r.returncode:
+        sys.exit('mutants: the copy does not build:\n' + r.stdout[-3000:])
 
 
-def apply(pkg, path, old, new):
-    full = os.path.join(pkg, path)
-    text = open(full).read()
-    n = text.count(old)
-    if n != 1:
-        raise SystemExit('mutant does not apply: %r found %d times in %s' % (old, n, path))
-    with open(full, 'w') as f:
-        f.write(text.replace(old, new))
+def run_tests(copy, tests, log):
+    """Run ``tests`` in the copy; (passed: bool, the first failing test or '')."""
+    env = dict(os.environ, ROS_HOME=os.path.join(os.path.dirname(copy), 'ros_home'),
+               PYTHONDONTWRITEBYTECODE='1')
+    env.pop('ROS_MASTER_URI', None)
+    py = [t for t in tests if not t.startswith('rostest:')]
+    ros = [t[len('rostest:'):] for t in tests if t.startswith('rostest:')]
+    with open(log, 'a') as f:
+        if py:
+            r = subprocess.run(['./env.sh', 'python', '-m', 'pytest', '-x', '-q', '-p',
+                                'no:cacheprovider'] + py, cwd=copy, env=env,
+                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+            f.write(r.stdout)
+            if r.returncode:
+                mt = re.search(r'^(?:FAILED|ERROR) (\S+)', r.stdout, re.M)
+                return False, mt.group(1) if mt else ' '.join(py)
+        for t in ros:
+            r = subprocess.run(['./env.sh', 'rostest', '--text', 'vision_tracking', t],
+                               cwd=copy, env=env, stdout=subprocess.PIPE,
+                               stderr=subprocess.STDOUT, text=True)
+            f.write(r.stdout)
+            bad = re.search(r'(ERRORS|FAILURES): [1-9]', r.stdout)
+            if r.returncode or bad or not re.search(r'TESTS: [1-9]', r.stdout):
+                return False, 'rostest ' + t
+    return True, ''
 
 
-def first_failure(log):
-    for pat in (r'^FAILED (\S+::\S+)', r'^rostest (\S+) failed', r'^  FAIL  (.+)$'):
-        m = re.search(pat, log, re.M)
-        if m:
-            return m.group(1)
-    return '?'
+def table(rows):
+    out = ['| mutant | component | the bug | caught by | time |',
+           '| --- | --- | --- | --- | --- |']
+    out += ['| %s | %s | %s | %s | %.0f s |' % (r['name'], r['component'], r['what'],
+                                                '`%s`' % r['by'] if r['by'] else '**not caught**',
+                                                r['time']) for r in rows]
+    comps = {}
+    for r in rows:
+        c = comps.setdefault(r['component'], [0, 0])
+        c[0] += bool(r['by'])
+        c[1] += 1
+    out += ['', '| component | caught | mutants |', '| --- | --- | --- |']
+    out += ['| %s | %d | %d |' % (k, v[0], v[1]) for k, v in sorted(comps.items())]
+    n = sum(v[0] for v in comps.values())
+    out += ['', 'mutation score: %d / %d' % (n, len(rows))]
+    return '\n'.join(out) + '\n'
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument('--tier', choices=('fast', 'all'), default='all')
     ap.add_argument('--only', help='comma-separated mutant names')
-    ap.add_argument('--keep', action='store_true', help='keep the copies')
-    ap.add_argument('--readme', action='store_true',
-                    help="write the table into README.md's mutants block")
+    ap.add_argument('--check', action='store_true',
+                    help='only check that every mutant applies to this checkout')
+    ap.add_argument('--keep', action='store_true', help='keep the copy and its logs')
+    ap.add_argument('--table', default=os.path.join(ROOT, 'output', 'mutants.md'))
+    ap.add_argument('--doc', help="also write the table into this file's "
+                    '<!-- mutants --> ... <!-- /mutants --> block (make mutants: '
+                    'doc/testing.md)')
+    ap.add_argument('--no-baseline', action='store_true',
+                    help='skip the run of the named tests without a mutant (make test: '
+                    'pytest has just passed on this tree)')
     args = ap.parse_args()
-    chosen = [m for m in MUTANTS if not args.only or m[0] in args.only.split(',')]
-    rows, missed = [], []
-    for name, what, path, old, new in chosen:
-        tmp = tempfile.mkdtemp(prefix='mutant_%s_' % name)
-        pkg = copy_tree(tmp)
-        apply(pkg, path, old, new)
-        t0 = time.time()
-        env = dict(os.environ, VT_FAIL_FAST='1')
-        r = subprocess.run(['make', 'test'], cwd=pkg, env=env, stdout=subprocess.PIPE,
-                           stderr=subprocess.STDOUT, text=True)
-        dt = time.time() - t0
-        # caught only by a test of the code: a failing lint or launch check would mean the
-        # copy itself is broken, not that the tests saw the breakage
-        setup_broken = re.search(r'^  FAIL  ', r.stdout, re.M) is not None
-        caught = r.returncode != 0 and not setup_broken
-        with open(os.path.join(tmp, 'make_test.log'), 'w') as f:
-            f.write(r.stdout)
-        row = (name, what, 'yes' if caught else 'NO', first_failure(r.stdout) if caught
-               else '-', '%.0f s' % dt)
-        rows.append(row)
-        print('%-26s caught: %-3s first failure: %s (%s)' % (row[0], row[2], row[3], row[4]),
-              flush=True)
-        if not caught:
-            missed.append(name)
-        if not args.keep:
-            subprocess.run(['rm', '-rf', tmp])
-    table = ['| mutant | breakage | make test fails | first failing test | time |',
-             '| --- | --- | --- | --- | --- |'] + ['| %s | %s | %s | `%s` | %s |' % r
-                                                 for r in rows]
-    os.makedirs(os.path.join(ROOT, 'output'), exist_ok=True)
-    with open(os.path.join(ROOT, 'output', 'mutants.md'), 'w') as f:
-        f.write('\n'.join(table) + '\n')
-    print('\n'.join(table))
-    if args.readme:
-        path = os.path.join(ROOT, 'README.md')
-        text = open(path).read()
-        text = re.sub(r'(<!-- mutants -->\n).*?(<!-- /mutants -->)',
-                      lambda m: m.group(1) + '\n'.join(table) + '\n' + m.group(2), text,
-                      flags=re.S)
-        with open(path, 'w') as f:
-            f.write(text)
+    mutants = load()
+    bad = []
+    for m in mutants:
+        try:
+            mutate(ROOT, m)
+        except MutantError as e:
+            bad.append(str(e))
+    if bad:
+        print('mutants that do not apply:\n  ' + '\n  '.join(bad))
+        return 1
+    if args.check:
+        print('mutants: all %d apply' % len(mutants))
+        return 0
+    chosen = [m for m in mutants if (args.tier == 'all' or fast(m)) and
+              (not args.only or m['name'] in args.only.split(','))]
+    chosen.sort(key=lambda m: not fast(m))          # the fast tier first
+    work = tempfile.mkdtemp(prefix='vt_mutants_')
+    copy = os.path.join(work, 'vision_tracking')
+    t0 = time.time()
+    make_copy(copy)
+    print('mutants: %d to run, copy built in %.0f s (%s)' % (len(chosen), time.time() - t0,
+                                                              work), flush=True)
+    base = sorted({t for m in chosen for t in m['tests'] if not t.startswith('rostest:')})
+    ok, first = (True, '') if args.no_baseline else \
+        run_tests(copy, base, os.path.join(work, 'baseline.log'))
+    if not ok:
+        print('mutants: a named test fails without any mutant: %s (log: %s)' % (first, work))
+        return 1
+    rows = []
+    for m in chosen:
+        path, text, new = mutate(copy, m)
+        t1 = time.time()
+        try:
+            with open(path, 'w') as f:
+                f.write(new)
+            passed, first = run_tests(copy, m['tests'], os.path.join(work, m['name'] + '.log'))
+        finally:
+            with open(path, 'w') as f:
+                f.write(text)
+        rows.append(dict(m, by='' if passed else first, time=time.time() - t1))
+        print('%-34s %-11s %s (%.0f s)' % (m['name'], m['component'],
+                                          'caught by ' + first if not passed else 'NOT CAUGHT',
+                                          time.time() - t1), flush=True)
+    out = table(rows)
+    os.makedirs(os.path.dirname(os.path.abspath(args.table)), exist_ok=True)
+    with open(args.table, 'w') as f:
+        f.write(out)
+    print(out)
+    if args.doc:
+        doc = os.path.join(ROOT, args.doc)
+        with open(doc) as f:
+            text = f.read()
+        stamp = '<!-- generated by make mutants (tools/mutants.py) at %s, %s -->\n' % (
+            subprocess.run(['git', 'rev-parse', '--short', 'HEAD'], cwd=ROOT, text=True,
+                           stdout=subprocess.PIPE).stdout.strip(),
+            time.strftime('%Y-%m-%d'))
+        new, n = re.subn(r'(<!-- mutants -->\n).*?(<!-- /mutants -->)',
+                         lambda mt: mt.group(1) + stamp + out + mt.group(2), text, flags=re.S)
+        if n != 1:
+            print('mutants: no <!-- mutants --> block in %s' % args.doc)
+            return 1
+        with open(doc, 'w') as f:
+            f.write(new)
+    missed = [r['name'] for r in rows if not r['by']]
+    if not args.keep and not missed:
+        shutil.rmtree(work, ignore_errors=True)
+    else:
+        print('mutants: logs in %s' % work)
     if missed:
         print('mutants not caught: %s' % ', '.join(missed))
         return 1
+    print('mutants: all %d caught in %.0f s' % (len(rows), time.time() - t0))
     return 0
 
 

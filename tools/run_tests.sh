@@ -62,6 +62,24 @@ fi
 [ "$rc" -ne 0 ] && status=1
 stop_if_failed
 
+# the mutation check's fast tier (test/mutants.yaml: the mutants that unit and node tests
+# catch); only on a tree whose tests pass (a failing test would catch every mutant)
+echo "== mutants (fast tier)"
+if [ "$rc" -eq 0 ]; then
+  ./env.sh python tools/mutants.py --tier fast --no-baseline --table "$log/mutants.md" \
+    > "$log/mutants.txt" 2>&1
+  mrc=$?
+  grep -v '^|' "$log/mutants.txt"
+  if [ "$mrc" -eq 0 ]; then
+    passed=$((passed + 1)); echo "  ok    mutants (fast tier)"
+  else
+    failed=$((failed + 1)); status=1; echo "  FAIL  mutants (fast tier)"
+  fi
+else
+  echo "  (not run: pytest failed)"
+fi
+stop_if_failed
+
 for t in test/rostest/*.test; do
   name=$(basename "$t")
   echo "== rostest $name"
@@ -85,4 +103,11 @@ if [ "$skipped" -gt 0 ] && [ "${VT_ALLOW_SKIPS:-0}" != 1 ]; then
   status=1
 fi
 echo "tests: $passed passed, $failed failed, $skipped skipped"
+# the run's counts, for doc/testing.md (make test-doc): generated, never typed
+mkdir -p "$ROOT/output"
+{
+  echo "Last \`make test\` of this checkout: **$passed passed, $failed failed, $skipped skipped**"
+  echo "in $SECONDS s, at $(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo '?')$(git -C "$ROOT" diff --quiet 2>/dev/null || echo ' (changes not committed)'),"
+  echo "$(date -u +%Y-%m-%d), $(nproc) cores."
+} > "$ROOT/output/tests.md"
 exit $status

@@ -1,0 +1,361 @@
+# The mutation check (tools/mutants.py; `make mutants`, the fast tier in `make test`).
+# Each mutant is a plausible bug: where it is (file, scope: a function or Class.method),
+# what it changes (find -> replace: one Python statement or expression, matched on the
+# syntax tree; or a launch file's element to delete or set), and the tests that must
+# catch it (pytest node ids, or rostest:NAME.test). A mutant whose find no longer matches
+# exactly once fails the check (and test/unit/test_mutants.py) with its name.
+
+# -- perception ----------------------------------------------------------------------------
+- name: detector_rank_off_by_one
+  component: perception
+  what: Algorithm 1 takes the (R+1)-th largest dark area (0-based index of the 1-based R)
+  file: src/vision_tracking/perception/detector.py
+  scope: algorithm1
+  find: i = order[rank - 1]
+  replace: i = order[min(rank, len(order) - 1)]
+  tests: [test/unit/test_detector.py]
+
+- name: detector_expected_size_ignored
+  component: perception
+  what: "selection expected acquires the first candidate, not the one nearest the expected size"
+  file: src/vision_tracking/perception/detector.py
+  scope: TargetDetector._expected
+  find: j = int(np.argmin(score))
+  replace: j = 0
+  tests: [test/unit/test_detector.py]
+
+- name: detector_border_centroid_of_visible_part
+  component: perception
+  what: a target cut by the image border is placed at the centroid of what is in view
+  file: src/vision_tracking/perception/detector.py
+  scope: TargetDetector._expected
+  find: cents[k, a] = b[k, a] + seen - 0.5 - 0.5 * side
+  replace: cents[k, a] = b[k, a] + 0.5 * seen - 0.5
+  tests: [test/unit/test_detector.py]
+
+- name: detector_acquires_cut_areas
+  component: perception
+  what: an area cut by the image border (a wall's corner) may be acquired
+  file: src/vision_tracking/perception/detector.py
+  scope: TargetDetector._expected
+  find: ok &= whole | completed
+  replace: ok &= whole | completed | True
+  tests: [test/unit/test_detector.py]
+
+- name: eq1_y_not_flipped
+  component: perception
+  what: Eq. (1) without the y flip (image rows grow down, map y grows up)
+  file: src/vision_tracking/perception/transform.py
+  scope: ScaleTransform.displacement
+  find: np.array([du * self.k, -dv * self.k])
+  replace: np.array([du * self.k, dv * self.k])
+  tests: [test/unit/test_transform.py]
+
+- name: pinhole_u_v_swapped
+  component: perception
+  what: the pinhole ray of pixel (v, u) instead of (u, v)
+  file: src/vision_tracking/perception/transform.py
+  scope: pixel_ray
+  find: np.array([u, v, 1.0])
+  replace: np.array([v, u, 1.0])
+  tests: [test/unit/test_transform.py]
+
+- name: pinhole_height_of_camera_not_target
+  component: perception
+  what: the ray meets the plane of the target's height counted from the camera
+  file: src/vision_tracking/perception/transform.py
+  scope: intersect_plane
+  find: s = (height - t[2]) / d[2]
+  replace: s = -height / d[2]
+  tests: [test/unit/test_transform.py]
+
+- name: undistortion_skipped
+  component: perception
+  what: the localizer uses the distorted pixel (camera_info's D ignored)
+  file: src/vision_tracking/perception/localizer.py
+  scope: TargetLocalizer.locate
+  find: u, v = self.undistort(u, v, K, known)
+  replace: pass
+  tests: [test/unit/test_transform.py]
+
+# -- estimation ----------------------------------------------------------------------------
+- name: altitude_update_sign
+  component: estimation
+  what: the altitude filter's Kalman update with the innovation's sign flipped
+  file: src/vision_tracking/estimation/altitude.py
+  scope: AltitudeFilter._update
+  find: self.x = self.x + K * y
+  replace: self.x = self.x - K * y
+  tests: [test/unit/test_scan_matcher.py, test/unit/test_pose_fusion.py]
+
+- name: baro_gate_removed
+  component: estimation
+  what: a barometer jump (a door opened, a gust) enters the altitude
+  file: src/vision_tracking/estimation/altitude.py
+  scope: AltitudeFilter.baro
+  find: abs(y) > self.baro_gate + 5.0 * math.sqrt(H @ self.P @ H + self.rb)
+  replace: abs(y) > 1e9
+  tests: [test/unit/test_scan_matcher.py, test/unit/test_pose_fusion.py]
+
+- name: sonar_gate_removed
+  component: estimation
+  what: a sonar range off the floor (a box, the target) enters the altitude
+  file: src/vision_tracking/estimation/altitude.py
+  scope: AltitudeFilter.sonar
+  find: abs(y) > self.gate
+  replace: abs(y) > 1e9
+  tests: [test/unit/test_scan_matcher.py, test/unit/test_pose_fusion.py]
+
+- name: imu_non_unit_quaternion_kept
+  component: estimation
+  what: an IMU orientation that is no unit quaternion gives a roll and pitch
+  file: src/vision_tracking/estimation/attitude.py
+  scope: roll_pitch_of_quat
+  find: abs(math.sqrt(sum(v * v for v in quat)) - 1.0) > 0.1
+  replace: abs(math.sqrt(sum(v * v for v in quat)) - 1.0) > 10.0
+  tests: [test/unit/test_attitude.py, test/unit/test_scan_matcher.py]
+
+- name: scan_matcher_inlier_gate_removed
+  component: estimation
+  what: a match with few inliers becomes a pose
+  file: src/vision_tracking/estimation/scan_matcher.py
+  scope: ScanMatcher.process
+  find: n_in < p.min_inlier_ratio * n_valid or n_in < 6
+  replace: n_in < 6
+  tests: [test/unit/test_scan_matcher.py]
+
+- name: scan_matcher_residual_gate_removed
+  component: estimation
+  what: a match with a large residual becomes a pose
+  file: src/vision_tracking/estimation/scan_matcher.py
+  scope: ScanMatcher.process
+  find: rms > p.max_rms
+  replace: rms > 10.0 * p.max_rms
+  tests: [test/unit/test_scan_matcher.py]
+
+- name: scan_matcher_degeneracy_ignored
+  component: estimation
+  what: a corridor (degenerate geometry) counts as a good match
+  file: src/vision_tracking/estimation/scan_matcher.py
+  scope: ScanMatcher.process
+  find: degeneracy < p.degeneracy_threshold
+  replace: degeneracy < 0.0
+  tests: [test/unit/test_scan_matcher.py]
+
+- name: target_filter_gate_removed
+  component: estimation
+  what: the live target filter blends a jump (another dark area) instead of restarting
+  file: src/vision_tracking/estimation/target_filter.py
+  scope: TargetFilter.update
+  find: np.linalg.norm(xy - x[:2]) > self.gate
+  replace: np.linalg.norm(xy - x[:2]) > 1e9
+  tests: [test/unit/test_control.py, test/unit/test_prediction.py]
+
+# -- control -------------------------------------------------------------------------------
+- name: pid_anti_windup_removed
+  component: control
+  what: the PID integrates while saturated (windup, overshoot after a long approach)
+  file: src/vision_tracking/control/pid.py
+  scope: PID.update
+  find: saturated = abs(u) > self.limit and (u > 0) == (e > 0)
+  replace: saturated = False
+  tests: [test/unit/test_control.py]
+
+- name: pid_derivative_sign
+  component: control
+  what: the PID's derivative term with its sign flipped
+  file: src/vision_tracking/control/pid.py
+  scope: PID.update
+  find: (e - self.prev_e) / dt
+  replace: (self.prev_e - e) / dt
+  tests: [test/unit/test_control.py]
+
+- name: ptp_one_waypoint_per_step
+  component: control
+  what: point to point passes at most one waypoint per control step
+  file: src/vision_tracking/control/waypoints.py
+  scope: PointToPoint.step
+  find: |
+    while np.linalg.norm(e) < self.p.tolerant_radius:
+        self.index += 1
+        self.on_reached(self.index, len(self.waypoints))
+        for c in self.pid:
+            c.reset()
+        if self.done:
+            return np.zeros(2)
+        e = self.waypoints[self.index] - pos
+  replace: |
+    if np.linalg.norm(e) < self.p.tolerant_radius:
+        self.index += 1
+        self.on_reached(self.index, len(self.waypoints))
+        for c in self.pid:
+            c.reset()
+        if self.done:
+            return np.zeros(2)
+        e = self.waypoints[self.index] - pos
+  tests: [test/unit/test_control.py]
+
+- name: capture_window_ignored
+  component: control
+  what: the desired trajectory made of every desired point, not those of the capture window
+  file: src/vision_tracking/control/tracker.py
+  scope: TrackerController.start_following
+  find: "pts = [(x, y) for t, x, y in self.path if (t0 is None or t >= t0 - 1e-06) and (t1 is None or t <= t1 + 1e-06)]"
+  replace: "pts = [(x, y) for t, x, y in self.path]"
+  tests: [test/unit/test_control.py]
+
+- name: live_feedforward_dropped
+  component: control
+  what: live tracking without the target's velocity as a feed-forward (lags behind)
+  file: src/vision_tracking/control/live.py
+  scope: LiveController.step
+  find: limit_norm(c + p.feedforward * vt, p.max_speed)
+  replace: limit_norm(c, p.max_speed)
+  tests: [test/unit/test_control.py]
+
+- name: pose_watchdog_in_ms
+  component: control
+  what: the pose watchdog compares seconds with milliseconds (a stale pose is flown on)
+  file: src/vision_tracking/control/safety.py
+  scope: Envelope.stale
+  find: t - pose_t > self.p.pose_timeout
+  replace: t - pose_t > 1000.0 * self.p.pose_timeout
+  tests: [test/unit/test_control.py]
+
+- name: geofence_brake_distance_sign
+  component: control
+  what: the geofence's braking distance to the high side with a sign error
+  file: src/vision_tracking/control/safety.py
+  scope: Envelope.limit_xy
+  find: v[k] = min(v[k], self._brake_limit(self.hi[k] - xy[k]))
+  replace: v[k] = min(v[k], self._brake_limit(self.hi[k] + xy[k]))
+  tests: [test/unit/test_control.py]
+
+- name: altitude_band_no_ceiling
+  component: control
+  what: an altitude setpoint above the band is not clamped
+  file: src/vision_tracking/control/safety.py
+  scope: Envelope.altitude
+  find: min(max(z, self.p.min_altitude), self.p.max_altitude)
+  replace: max(z, self.p.min_altitude)
+  tests: [test/unit/test_control.py]
+
+- name: search_does_not_climb
+  component: control
+  what: the search says 'searching' but stays at its altitude
+  file: src/vision_tracking/control/tracker.py
+  scope: TrackerController.step
+  find: self.alt_target = self.p.search_altitude
+  replace: pass
+  tests: [test/unit/test_control.py]
+
+# -- evaluation ----------------------------------------------------------------------------
+- name: waypoints_in_any_order
+  component: evaluation
+  what: the evaluator counts waypoints passed in any order
+  file: src/vision_tracking/evaluation/metrics.py
+  scope: waypoints_reached
+  find: d = np.linalg.norm(trk[i:] - w, axis=1)
+  replace: d = np.linalg.norm(trk - w, axis=1)
+  tests: [test/unit/test_evaluation.py]
+
+- name: live_window_includes_approach
+  component: evaluation
+  what: live tracking_rmse_m counts the approach before the acquisition
+  file: src/vision_tracking/evaluation/metrics.py
+  scope: _live
+  find: t_from = max(run0, t_acq)
+  replace: t_from = run0
+  tests: [test/unit/test_evaluation.py]
+
+- name: paper_success_without_own_count
+  component: evaluation
+  what: paper success does not need the follower to have reached every waypoint itself
+  file: src/vision_tracking/evaluation/metrics.py
+  scope: _paper
+  find: s.reached == total
+  replace: "True"
+  tests: [test/unit/test_evaluation.py]
+
+- name: live_success_without_tracked_fraction
+  component: evaluation
+  what: live success does not need the tracker near the target most of the time
+  file: src/vision_tracking/evaluation/metrics.py
+  scope: _live
+  find: m['tracked_fraction'] >= p.success_tracked_fraction
+  replace: "True"
+  tests: [test/unit/test_evaluation.py]
+
+- name: sweep_success_counts_finished_runs
+  component: evaluation
+  what: the sweep's overall success is the number of runs that finished
+  file: src/vision_tracking/sweep.py
+  scope: summary_markdown
+  find: succ = sum((1 for r in ok if r.get('success') in (True, 'True', 'true')))
+  replace: succ = len(ok)
+  tests: [test/unit/test_sweep.py]
+
+- name: sweep_quantile_keeps_nan
+  component: evaluation
+  what: the sweep's medians take failed metrics (NaN) into the sort
+  file: src/vision_tracking/sweep.py
+  scope: _quantile
+  find: isinstance(x, (int, float)) and math.isfinite(x)
+  replace: isinstance(x, (int, float))
+  tests: [test/unit/test_sweep.py]
+
+# -- nodes ---------------------------------------------------------------------------------
+- name: detector_node_drops_spread
+  component: nodes
+  what: the detector node publishes no spread (the localizer falls back to the image centroid)
+  file: src/vision_tracking/nodes/target_detector.py
+  scope: DetectorNode.on_image
+  find: out.spread = list(det.spread)
+  replace: pass
+  tests: [test/node/test_detector_node.py]
+
+- name: detector_node_camera_info_gate
+  component: nodes
+  what: a camera_info with a non-finite or absurd focal length is taken
+  file: src/vision_tracking/nodes/target_detector.py
+  scope: DetectorNode.on_info
+  find: msg.width > 0 and msg.height > 0 and 0 < fx < 1e6 and 0 < fy < 1e6
+  replace: msg.width > 0 and msg.height > 0
+  tests: [test/node/test_detector_node.py]
+
+- name: scan_matcher_node_odom_frame_not_forwarded
+  component: nodes
+  what: the scan matcher node reads ~odom_frame but publishes map -> base_link anyway
+  file: src/vision_tracking/nodes/scan_matcher.py
+  scope: ScanMatcherNode.__init__
+  find: self.odom_frame = p.odom_frame.strip('/')
+  replace: self.odom_frame = ''
+  tests: [test/node/test_scan_matcher_node.py]
+
+- name: follower_world_file_not_forwarded
+  component: nodes
+  what: the follower's ~world_file is read but its geofence is not used
+  file: src/vision_tracking/nodes/trajectory_follower.py
+  scope: FollowerNode.__init__
+  find: p['geofence'] = load_world(p.world_file, '~world_file').interior(p.geofence_margin)
+  replace: load_world(p.world_file, '~world_file').interior(p.geofence_margin)
+  tests: [test/node/test_follower_node.py]
+
+# -- launch --------------------------------------------------------------------------------
+- name: perception_launch_transform_dropped
+  component: launch
+  what: perception.launch does not pass its transform arg to the target localizer
+  file: launch/perception.launch
+  within: {tag: node, attrs: {name: target_localizer}}
+  element: {tag: param, attrs: {name: transform}}
+  delete: true
+  tests: ["rostest:perception.test"]
+
+- name: tracker_launch_follower_not_live
+  component: launch
+  what: tracker.launch's follower left in the paper mode
+  file: launch/tracker.launch
+  within: {tag: node, attrs: {name: trajectory_follower}}
+  element: {tag: param, attrs: {name: mode}}
+  delete: true
+  tests: ["rostest:two_trackers.test"]

@@ -293,7 +293,7 @@
   scope: summary_markdown
   find: succ = sum((1 for r in ok if r.get('success') in (True, 'True', 'true')))
   replace: succ = len(ok)
-  tests: [test/unit/test_sweep.py]
+  tests: [test/unit/test_sweep.py::test_the_summary_counts_successes_not_finished_runs]
 
 - name: sweep_quantile_keeps_nan
   component: evaluation
@@ -302,7 +302,8 @@
   scope: _quantile
   find: isinstance(x, (int, float)) and math.isfinite(x)
   replace: isinstance(x, (int, float))
-  tests: [test/unit/test_sweep.py]
+  tests: ["test/unit/test_sweep.py::test_quantiles_and_cells",
+          "test/unit/test_sweep.py::test_the_summary_counts_successes_not_finished_runs"]
 
 # -- nodes ---------------------------------------------------------------------------------
 - name: detector_node_drops_spread

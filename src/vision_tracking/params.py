@@ -3,8 +3,8 @@
 A :class:`Schema` merges given values over its defaults, rejects unknown keys and checks
 each value; a bad one raises :class:`~vision_tracking.config.ConfigError` naming the
 ``~param`` as the node knows it (a schema composed into a node's schema under a prefix
-names ``~live_kp``, not ``~kp``). The README's parameter tables are made from the schemas
-(``tools/readme_params.py``) and a test checks that they and ``config/*.yaml`` agree.
+names ``~live_kp``, not ``~kp``). The docs' parameter tables are made from the schemas
+(``tools/doc_params.py``, in doc/) and a test checks that they and ``config/*.yaml`` agree.
 
 Nested names (``camera/rate``) stand for ROS's nested private params (``~camera/rate``);
 :meth:`Schema.resolve` accepts them nested or flat.
@@ -92,7 +92,7 @@ class Param(object):
             raise ConfigError('%s must be <= %g, got %r' % (label, self.hi, raw))
 
     def range_text(self):
-        """The allowed values as README text: ``> 0``, ``[0, 1]``, ``rank | nearest``."""
+        """The allowed values as doc text: ``> 0``, ``[0, 1]``, ``rank | nearest``."""
         if self.choices is not None:
             return ' \\| '.join(map(str, self.choices))
         lo = None if self.lo is None else '%g' % self.lo
@@ -191,7 +191,7 @@ class Schema(object):
         return Params(out, prefix)
 
     def markdown(self):
-        """The README's table of these params."""
+        """The docs' table of these params."""
         rows = ['| param | default | unit | range | meaning |', '| --- | --- | --- | --- | --- |']
         for p in self.params:
             rows.append('| `~%s` | %s | %s | %s | %s |' % (

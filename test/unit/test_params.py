@@ -69,13 +69,15 @@ def test_markdown_table():
 
 
 # -- agreement with the rest of the package -----------------------------------------------
-def test_the_readme_tables_are_the_schemas():
-    import readme_params
+def test_the_doc_tables_are_the_schemas():
+    import doc_params
     from vision_tracking.nodes.schemas import NODES
-    text = open(os.path.join(ROOT, 'README.md')).read()
-    assert sorted(readme_params.blocks(text)) == sorted(NODES), 'a node has no README table'
-    assert readme_params.render(text) == text, \
-        'README.md parameter tables disagree with the schemas: run tools/readme_params.py'
+    texts = doc_params.docs()
+    found = [n for t in texts.values() for n in doc_params.blocks(t)]
+    assert sorted(found) == sorted(NODES), 'a node has no table in doc/, or two'
+    for path, text in texts.items():
+        assert doc_params.render(text) == text, \
+            '%s: parameter tables disagree with the schemas: run tools/doc_params.py' % path
 
 
 def test_every_config_file_fits_its_schema():

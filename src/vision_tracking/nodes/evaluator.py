@@ -23,7 +23,7 @@ Gates: a sample that is not finite, farther than ~max_abs_position from the orig
 in the past or future (~max_stamp_age, ~max_stamp_lead) or not after the last of its series
 is dropped, logged (throttled) and counted, as are waypoints that are not finite and a
 reached count beyond the waypoints. /diagnostics: the inputs' rate and age, drops, the run.
-Params: SCHEMA below (the README's table is made from it).
+Params: SCHEMA below (doc/nodes.md's table is made from it).
 """
 import json
 import os

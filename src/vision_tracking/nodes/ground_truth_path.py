@@ -5,7 +5,7 @@ Publishes:  ground_truth/path (nav_msgs/Path, frame of the odometry), at ~rate
             /diagnostics: the input's rate and age, dropped poses
 A pose that is not finite, not a unit quaternion, stamped in the past or future or not after
 the last is dropped and counted.
-Params: SCHEMA below (the README's table is made from it).
+Params: SCHEMA below (doc/nodes.md's table is made from it).
 """
 import rospy
 from geometry_msgs.msg import PoseStamped

@@ -31,7 +31,7 @@ Also subscribes: initialpose (geometry_msgs/PoseWithCovarianceStamped in ~map_fr
             hector_mapping's): "reset" starts again at ~initial_pose
 Services:   reset_map (std_srvs/Trigger, hector_mapping's): the map and the grid
             forgotten, start again at ~initial_pose
-Params: SCHEMA below (the README's table is made from it); values in
+Params: SCHEMA below (doc/nodes.md's table is made from it); values in
 config/localization.yaml.
 Bad input is dropped, logged (throttled) and counted: scans whose range count does not
 match the angles or whose angles are not finite (NaN ranges are ignored), IMU orientations

@@ -1,7 +1,7 @@
 """Every node's parameter schema, by node name, and where its values live in config/.
 
-The README's parameter tables are made from these (``tools/readme_params.py``); a test
-checks that the README and config/*.yaml agree with them.
+The docs' parameter tables are made from these (``tools/doc_params.py``, in doc/); a test
+checks that doc/ and config/*.yaml agree with them.
 """
 from vision_tracking.nodes import (evaluator, ground_truth_path, pose_fusion, scan_matcher,
                                    sim_bridge, slam_stand_in, target_detector, target_driver,

@@ -1,6 +1,6 @@
 """sim_bridge: the PyBullet testbed published as hector_quadrotor's topics, in sim time.
 
-Publishes (relative to each vehicle's namespace ``<ns>``; see the README for the list):
+Publishes (relative to each vehicle's namespace ``<ns>``; see doc/testbed.md for the list):
   /clock (rosgraph_msgs/Clock)                    ~clock_rate (50 Hz)
   <ns>/ground_truth/state (nav_msgs/Odometry)     ~ground_truth/rate, frame world
   <ns>/downward_cam/camera/image (sensor_msgs/Image), .../camera_info   ~camera/rate
@@ -17,7 +17,7 @@ Subscribes: <ns>/cmd_vel (geometry_msgs/Twist, yaw-aligned frame); one that is n
 Diagnostics: /diagnostics, the commands' rate and age, drops, the sim time and
             real-time factor.
 
-Params: SCHEMA below (the README's table is made from it); values in config/sim.yaml.
+Params: SCHEMA below (doc/testbed.md's table is made from it); values in config/sim.yaml.
 """
 import math
 import struct

@@ -17,7 +17,7 @@ Publishes:  target_detection (vision_tracking/TargetDetection), the image's stam
 dynamic_reconfigure: the threshold and the windows (level, min_area, area_min, area_max,
             max_jump, target_area, size_tolerance, max_aspect, max_fill, target_width),
             checked by the schema (rqt_reconfigure, or `rosrun vision_tracking reconfigure`)
-Params: SCHEMA below (the README's table is made from it);
+Params: SCHEMA below (doc/nodes.md's table is made from it);
 values in config/paper.yaml and config/live.yaml, section target_detector.
 A malformed image (other encoding, size not matching the data or the camera_info, empty, a
 stamp that cannot be now) is logged (throttled), counted and dropped; no target gives

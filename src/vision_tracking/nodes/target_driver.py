@@ -8,7 +8,7 @@ Publishes:  cmd_vel (geometry_msgs/Twist, yaw-aligned frame) at ~rate
 A pose that is not finite, not a unit quaternion, stamped in the past or future
 (~max_stamp_age, ~max_stamp_lead) or not after the last is dropped and counted; without a
 pose for ~pose_timeout s the target is stopped (no cmd_vel: the vehicle holds).
-Params: SCHEMA below (driver.SCHEMA and the node's own; the README's table is made from it);
+Params: SCHEMA below (driver.SCHEMA and the node's own; doc/nodes.md's table is made from it);
 values in config/target.yaml.
 Teleop reads keys from the terminal the node runs in (see vision_tracking.control.teleop).
 """

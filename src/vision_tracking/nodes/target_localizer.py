@@ -18,7 +18,7 @@ Publishes:  target_position (geometry_msgs/PointStamped, frame ~map_frame), per 
             far, every ~path_every detections (a growing message: for display)
             target_marker (visualization_msgs/Marker, ~map_frame, while subscribed): an
             orange sphere on the latest target position, for rviz (1 s lifetime)
-Params: SCHEMA below (the README's table is made from it); values in config/paper.yaml and
+Params: SCHEMA below (doc/nodes.md's table is made from it); values in config/paper.yaml and
 config/live.yaml, section target_localizer.
 """
 import threading

@@ -41,7 +41,7 @@ Watchdogs:  a pose older than ~pose_timeout, or a localization_ok not refreshed 
 Gates:      a pose, target position or desired point that is not finite, stamped in the
             past or future (~max_stamp_age, ~max_stamp_lead), or far outside the envelope
             (~pose_margin, ~target_margin) is dropped, logged (throttled) and counted
-Params: SCHEMA below (the README's table is made from it); values in config/paper.yaml
+Params: SCHEMA below (doc/nodes.md's table is made from it); values in config/paper.yaml
 and config/live.yaml, section trajectory_follower.
 """
 import threading

@@ -17,7 +17,8 @@ Params: ~max (dict metric -> upper bound), ~min (dict metric -> lower bound),
         ~agree (m): the evaluator's tracking_rmse_m (live) or path_rmse_target_to_tracker_m
                  (paper) within this of this test's own figure;
         ~max_latency (dict topic -> s): p95 of the age (sim time at arrival - stamp) of
-                 each stamped topic named (e.g. tracker/target_position, tracker/pose:
+                 each stamped topic named (STAMPED: e.g. tracker/target_position,
+                 tracker/slam_out_pose:
                  the pipeline's latency in simulated time, which the clock's lag hold
                  keeps a machine's speed out of);
         ~evo_dir (the run's output_dir): evo_ape (evo, a test requirement) on the run's TUM
@@ -35,11 +36,26 @@ import unittest
 import numpy as np
 import rospy
 import rostest
-import rostopic
+from geometry_msgs.msg import PointStamped, PoseStamped
 from nav_msgs.msg import Odometry
 from std_msgs.msg import String
 
 from demo_metrics import wait_for_metrics
+
+
+#: the stamped topics ~max_latency may name, by their last name: their types
+STAMPED = {'target_position': PointStamped, 'desired_point': PointStamped,
+           'slam_out_pose': PoseStamped, 'pose': PoseStamped}
+
+
+def latency_bounds():
+    """~max_latency as {topic: s} (the param server nests a key with a '/')."""
+    def flat(d, prefix=''):
+        out = {}
+        for k, v in d.items():
+            out.update(flat(v, prefix + k + '/') if isinstance(v, dict) else {prefix + k: v})
+        return out
+    return flat(rospy.get_param('~max_latency', {}))
 
 
 class Demo(unittest.TestCase):
@@ -59,9 +75,9 @@ class Demo(unittest.TestCase):
             rospy.Subscriber('/tracker/trajectory_follower/state', String, self.on_follower,
                              queue_size=10)]
         self.ages = {}
-        for topic in rospy.get_param('~max_latency', {}):
+        for topic in latency_bounds():
             self.ages[topic] = []
-            cls, _, _ = rostopic.get_topic_class('/' + topic.lstrip('/'), blocking=True)
+            cls = STAMPED[topic.split('/')[-1]]
             self.subs.append(rospy.Subscriber('/' + topic.lstrip('/'), cls, self.on_stamped,
                                               callback_args=topic, queue_size=100))
 
@@ -157,7 +173,7 @@ class Demo(unittest.TestCase):
                             'the evaluator (%s %.4f) and this test (%.4f) disagree'
                             % (key, m[key], mine))
 
-        for topic, bound in rospy.get_param('~max_latency', {}).items():
+        for topic, bound in latency_bounds().items():
             ages = np.array(self.ages[topic])
             self.assertGreater(len(ages), 100, 'too few %s heard' % topic)
             p95 = float(np.percentile(ages, 95))

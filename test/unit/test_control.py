@@ -1,5 +1,7 @@
 """The PID, the paper's point-to-point law, the live controller and the tracker's state
 machine (no ROS master)."""
+import math
+
 import numpy as np
 import pytest
 
@@ -165,7 +167,7 @@ def test_the_vehicle_lag_feed_forward_cuts_the_tracking_error_at_a_turn():
 
 
 def test_the_inner_velocity_loop_uses_the_measured_velocity():
-    f = LiveController(kp=1.0, kd=0.0, feedforward=0.0, velocity_gain=1.0, pose_filter=1.0,
+    f = LiveController(kp=1.0, kd=0.0, feedforward=0.0, velocity_gain=1.0, pose_filter=1.0, pose_alpha=1.0,
                        max_accel=0.0)
     f.target(0.0, [1.0, 0.0])
     f.pose(0.0, [0.0, 0.0])
@@ -178,6 +180,7 @@ def test_the_inner_velocity_loop_uses_the_measured_velocity():
     ({'target_noise': 0}, '~target_noise'), ({'target_accel_psd': -1}, '~target_accel_psd'),
     ({'pose_filter': 1.5}, '~pose_filter'), ({'vehicle_lag': -0.1}, '~vehicle_lag'),
     ({'approach_accel': -1}, '~approach_accel'), ({'velocity_gain': -1}, '~velocity_gain'),
+    ({'pose_alpha': 0.0}, '~pose_alpha'), ({'pose_alpha': 1.5}, '~pose_alpha'),
 ])
 def test_bad_live_params_named(kw, name):
     with pytest.raises(ConfigError) as e:
@@ -487,3 +490,31 @@ def test_point_to_point_passes_every_waypoint_already_within_the_radius_at_once(
     assert reached == [(1, 3), (2, 3)] and f.index == 2
     assert v == pytest.approx([0.5, 0.0])        # kp x the 1 m to the third
     assert f.step(0.05, (0.9, 0.0)) == pytest.approx([0.0, 0.0]) and f.done
+
+
+def test_the_pose_alpha_beta_filter_smooths_jitter_without_lagging_a_steady_motion():
+    """Poses at 40 Hz of a tracker flying 0.5 m/s along x with 2 mm of jitter (an external
+    SLAM's): with pose_alpha 0.5 (the default) the position the loop uses is within 1 mm of the truth on
+    average (no lag) and jitters at most 80 % as much as the poses (70 % measured); with pose_alpha 1 it is the pose itself."""
+    rng = np.random.default_rng(0)
+    smooth, raw = LiveController(), LiveController(pose_alpha=1.0)
+    err_s, err_r = [], []
+    for k in range(400):
+        t = 0.025 * k
+        truth = np.array([0.5 * t, 0.0])
+        pose = truth + rng.normal(0.0, 0.002, 2)
+        smooth.pose(t, pose)
+        raw.pose(t, pose)
+        if k > 40:
+            tc = t + 0.01                              # the control step after the pose
+            want = np.array([0.5 * tc, 0.0])
+            err_s.append(smooth.position(tc, pose) - want)
+            err_r.append(raw.position(tc, pose) - pose)
+    err_s = np.array(err_s)
+    assert np.all(np.abs(err_r) < 1e-12)               # alpha 1: the pose as it is
+    assert np.linalg.norm(err_s.mean(axis=0)) < 0.001
+    jitter = np.sqrt(np.mean(np.sum(err_s ** 2, 1)))
+    assert jitter < 0.8 * 0.002 * math.sqrt(2), jitter
+    # a time going back (a bag looped) starts it again at the pose
+    smooth.pose(0.0, [5.0, 5.0])
+    assert smooth.position(0.0, [5.0, 5.0]) == pytest.approx([5.0, 5.0])

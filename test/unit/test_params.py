@@ -94,6 +94,16 @@ def test_every_config_file_fits_its_schema():
             assert sorted(data) == sorted(target), name
 
 
+def test_no_config_file_repeats_a_default():
+    """Every default is written once, in its schema: a config value equal to it says
+    nothing and goes stale when the default changes (tools/config_defaults.py --drop)."""
+    import config_defaults
+    from vision_tracking.nodes.schemas import CONFIGS
+    for name in CONFIGS:
+        data = yaml.safe_load(open(os.path.join(ROOT, 'config', name))) or {}
+        assert config_defaults.redundant(name, data) == [], name
+
+
 def _launch_args(name):
     root = ET.parse(os.path.join(ROOT, 'launch', name)).getroot()
     return {a.get('name'): a.get('default') for a in root.findall('arg')}

@@ -22,6 +22,10 @@ SCHEMA = P.Schema('live', pid.gains(1.2, 0.0, 0.05, 1.5, 'the reference velocity
     P.nonneg('velocity_gain', 0.0, "inner loop on the tracker's own velocity from its poses, "
              'u = v_ref + gain (v_ref - v) (0: off)', '-'),
     P.num('pose_filter', 0.3, 'smoothing of that velocity, per pose', '-', 0.0, 1.0),
+    P.num('pose_alpha', 0.5, "alpha-beta filter of the tracker's position the loop uses: the "
+          "share of a pose's innovation taken, its velocity carrying it between poses (1: "
+          'the pose as it is; less smooths a jittery SLAM pose, which the lag feed-forward '
+          'would amplify)', '-', 0.05, 1.0),
     P.nonneg('approach_accel', 0.0, 'closing speed <= sqrt(2 a |e|): no overshoot (0: off)',
              'm/s²'),
     P.nonneg('max_accel', 1.5, 'rate limit of the reference velocity (0: off)', 'm/s²'),
@@ -43,6 +47,8 @@ class LiveController(object):
     so that the tracker brakes in time and does not overshoot a target it approaches
     (0: no limit); |v_ref| <= ``max_speed``, and v_ref changes by at most ``max_accel``
     (m/s^2, 0: off) per s, which bounds the tilt.
+    The tracker's position in e: its pose, or with ``pose_alpha`` < 1 an alpha-beta filter
+    of its poses (beta = alpha^2 / (2 - alpha)) predicted to t.
     Command: u = v_ref + ``vehicle_lag`` dv_ref/dt, optionally + ``velocity_gain``
     (v_ref - v) with v the tracker's velocity from its poses (``pose(t, xy)``, smoothed by
     ``pose_filter``); |u| <= 2 ``max_speed``.
@@ -57,6 +63,7 @@ class LiveController(object):
         self.last = None          # (t, xy) of the latest target estimate
         self.last_pose = None     # (t, xy) of the latest tracker pose
         self.own_velocity = None  # filtered tracker velocity (m/s, map)
+        self.ab = None            # (t, xy, v) of the alpha-beta filter of the poses
         self.t = None             # time of the last step (s)
         self.reset()
 
@@ -98,6 +105,22 @@ class LiveController(object):
         elif self.last_pose is not None and t < self.last_pose[0]:
             self.own_velocity = None                   # time went back (a bag looped)
         self.last_pose = (t, xy)
+        a = self.p.pose_alpha
+        if self.ab is None or t < self.ab[0] or t - self.ab[0] > 1.0:
+            self.ab = (t, xy, np.zeros(2))             # a start, a loop or a gap: the pose
+        elif t > self.ab[0]:
+            t0, x0, v0 = self.ab
+            dt = t - t0
+            pred = x0 + v0 * dt
+            r = xy - pred
+            self.ab = (t, pred + a * r, v0 + (a * a / (2.0 - a)) / dt * r)
+
+    def position(self, t, pos):
+        """The tracker's position (2,) m the loop uses at ``t``: ``pos`` (its latest pose),
+        or with ``pose_alpha`` < 1 the alpha-beta filter's, predicted to ``t``."""
+        if self.p.pose_alpha >= 1.0 or self.ab is None or not 0.0 <= t - self.ab[0] < 0.5:
+            return np.asarray(pos, dtype=float)[:2]
+        return self.ab[1] + self.ab[2] * (t - self.ab[0])
 
     def lost(self, t):
         return self.last is None or t - self.last[0] > self.p.timeout
@@ -120,7 +143,7 @@ class LiveController(object):
         # where the target is now (the filter's state moved on to t), and ``lead`` s ahead
         xy, vt = self.filter.predict(t)
         self.setpoint = xy + vt * p.lead + np.asarray(p.offset, dtype=float)
-        e = self.setpoint - np.asarray(pos, dtype=float)[:2]
+        e = self.setpoint - self.position(t, pos)
         c = np.array([self.pid[0].update(e[0], dt), self.pid[1].update(e[1], dt)])
         if p.approach_accel > 0:
             c = limit_norm(c, math.sqrt(2.0 * p.approach_accel * float(np.linalg.norm(e))))

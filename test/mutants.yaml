@@ -352,11 +352,11 @@
   delete: true
   tests: ["rostest:perception.test"]
 
-- name: tracker_launch_follower_not_live
+- name: tracker_launch_offset_dropped
   component: launch
-  what: tracker.launch's follower left in the paper mode
+  what: tracker.launch does not give its follower the formation offset (both trackers above the target)
   file: launch/tracker.launch
   within: {tag: node, attrs: {name: trajectory_follower}}
-  element: {tag: param, attrs: {name: mode}}
+  element: {tag: rosparam, attrs: {param: live_offset}}
   delete: true
   tests: ["rostest:two_trackers.test"]

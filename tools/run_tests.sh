@@ -107,7 +107,6 @@ echo "tests: $passed passed, $failed failed, $skipped skipped"
 mkdir -p "$ROOT/output"
 {
   echo "Last \`make test\` of this checkout: **$passed passed, $failed failed, $skipped skipped**"
-  echo "in $SECONDS s, at $(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo '?')$(git -C "$ROOT" diff --quiet 2>/dev/null || echo ' (changes not committed)'),"
-  echo "$(date -u +%Y-%m-%d), $(nproc) cores."
+  echo "in $SECONDS s on $(date -u +%Y-%m-%d), $(nproc) cores$(git -C "$ROOT" diff --quiet 2>/dev/null || echo ', with changes not committed')."
 } > "$ROOT/output/tests.md"
 exit $status

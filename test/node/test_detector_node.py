@@ -123,15 +123,29 @@ def expecting(master, ros_node):
         yield ns, proc
 
 
-def test_expected_selection_publishes_the_targets_spread(expecting):
-    """The detection carries the area's second central moments (the localizer takes the
-    centroid on the target's plane with them): those of the '+' it found."""
+def _plus_image():
+    """A 64 x 48 grey image with a dark '+' of 30 x 10 and 10 x 30 px (500 px)."""
+    img = np.full((48, 64), 220, np.uint8)
+    img[10:40, 25:35] = 10
+    img[20:30, 15:45] = 10
+    return img
+
+
+def _camera_info(f):
+    from sensor_msgs.msg import CameraInfo
+    ci = CameraInfo(width=64, height=48)
+    ci.K = [f, 0, 31.5, 0, f, 23.5, 0, 0, 1]
+    return ci
+
+
+def _expecting_io(ns, img):
+    """(detections heard, send(camera_info, seq)) for the ``expecting`` detector: send
+    publishes the camera_info, the camera's pose 2 m up (now) and ``img`` stamped seq."""
     import rospy
     from sensor_msgs.msg import CameraInfo, Image
     from tf2_msgs.msg import TFMessage
     from conftest import tf_pose
     from vision_tracking.msg import TargetDetection
-    ns, proc = expecting
     got = []
     sub = rospy.Subscriber(ns + '/target_detection', TargetDetection, got.append,
                            queue_size=50)
@@ -140,21 +154,29 @@ def test_expected_selection_publishes_the_targets_spread(expecting):
     tf = rospy.Publisher('/cam_exp_tf', TFMessage, queue_size=5)
     _connect(pub, sub)
     assert wait_for(lambda: info.get_num_connections() and tf.get_num_connections(), 30)
-    img = np.full((48, 64), 220, np.uint8)
-    img[10:40, 25:35] = 10                        # a '+': 30 x 10 and 10 x 30, 500 px
-    img[20:30, 15:45] = 10
+
+    def send(ci, seq):
+        info.publish(ci)
+        tf.publish(tf_pose(rospy.Time.now(), 'cam_exp/cam', z=2.0))
+        m = _image('mono8', 48, 64, img.tobytes(), seq)
+        m.header.frame_id = 'cam_exp/cam'
+        pub.publish(m)
+    return got, send
+
+
+def test_expected_selection_publishes_the_targets_spread(expecting):
+    """The detection carries the area's second central moments (the localizer takes the
+    centroid on the target's plane with them): those of the '+' it found."""
+    ns, proc = expecting
+    img = _plus_image()
+    got, send = _expecting_io(ns, img)
     rows, cols = np.nonzero(img == 10)
     want = [np.mean((cols - cols.mean()) ** 2), np.mean((cols - cols.mean()) *
             (rows - rows.mean())), np.mean((rows - rows.mean()) ** 2)]
-    ci = CameraInfo(width=64, height=48)
-    ci.K = [268.5, 0, 31.5, 0, 268.5, 23.5, 0, 0, 1]
+    ci = _camera_info(268.5)
 
     def feed():
-        info.publish(ci)
-        tf.publish(tf_pose(rospy.Time.now(), 'cam_exp/cam', z=2.0))
-        m = _image('mono8', 48, 64, img.tobytes(), len(got))
-        m.header.frame_id = 'cam_exp/cam'
-        pub.publish(m)
+        send(ci, len(got))
         return [d for d in got if d.found]
     assert wait_for(feed, 20, 0.1), 'no target found: %r' % got[-1:]
     d = [d for d in got if d.found][0]
@@ -167,40 +189,21 @@ def test_a_camera_info_with_an_absurd_focal_length_is_dropped(expecting):
     """Three camera_infos with fx = fy = 2e6 px (a driver's unset or corrupted K): each
     dropped with a warning; the K before them stays, and the target is still expected and
     found (taken, the expected size would be 10^8 times the target's)."""
-    import rospy
-    from sensor_msgs.msg import CameraInfo, Image
-    from tf2_msgs.msg import TFMessage
-    from conftest import tf_pose
-    from vision_tracking.msg import TargetDetection
     ns, proc = expecting
-    got = []
-    sub = rospy.Subscriber(ns + '/target_detection', TargetDetection, got.append,
-                           queue_size=50)
-    pub = rospy.Publisher(ns + '/downward_cam/camera/image', Image, queue_size=5)
-    info = rospy.Publisher(ns + '/downward_cam/camera/camera_info', CameraInfo, queue_size=5)
-    tf = rospy.Publisher('/cam_exp_tf', TFMessage, queue_size=5)
-    _connect(pub, sub)
-    assert wait_for(lambda: info.get_num_connections() and tf.get_num_connections(), 30)
-    img = np.full((48, 64), 220, np.uint8)
-    img[10:40, 25:35] = 10
-    img[20:30, 15:45] = 10
-    good, bad = CameraInfo(width=64, height=48), CameraInfo(width=64, height=48)
-    good.K = [268.5, 0, 31.5, 0, 268.5, 23.5, 0, 0, 1]
-    bad.K = [2e6, 0, 31.5, 0, 2e6, 23.5, 0, 0, 1]
+    got, send = _expecting_io(ns, _plus_image())
+    good, bad = _camera_info(268.5), _camera_info(2e6)
     seq = [0]
 
-    def feed(ci):
-        info.publish(ci)
-        tf.publish(tf_pose(rospy.Time.now(), 'cam_exp/cam', z=2.0))
+    def answers(ci, since):
+        """Send one more image after ``ci``; the answers to those sent from ``since``
+        (a slow detector answers an image after the next is sent: any of them counts)."""
         seq[0] += 1
-        m = _image('mono8', 48, 64, img.tobytes(), seq[0])
-        m.header.frame_id = 'cam_exp/cam'
-        pub.publish(m)
-        return [d for d in got if d.header.stamp.secs - 1000 == seq[0]]
-    assert wait_for(lambda: feed(good) and got[-1].found, 20, 0.1), got[-1:]
+        send(ci, seq[0])
+        return [d for d in got if d.header.stamp.secs - 1000 >= since]
+    assert wait_for(lambda: [d for d in answers(good, 1) if d.found], 20, 0.1), got[-1:]
     for _ in range(5):
         n = seq[0] + 1
-        assert wait_for(lambda: feed(bad), 10, 0.1)
+        assert wait_for(lambda: answers(bad, n), 10, 0.1)
         answer = [d for d in got if d.header.stamp.secs - 1000 >= n]
         assert answer and answer[-1].found, 'the target lost after a bad camera_info'
     proc.terminate()

@@ -56,11 +56,30 @@ def _colour_pixels(rgb, colour, tol=60):
     return d < tol
 
 
-def _watch_rviz(launch_args, count, enough, timeout):
+class Watch(object):
+    """What :func:`_watch_rviz` saw: ``best`` (score, counts, rgb) or None when rviz never
+    came up, ``history`` [(wall s since start, counts)], ``ended`` (wall s at which the
+    launch exited by itself, or None) and ``log`` (the launch's output file)."""
+
+    def __init__(self, log):
+        self.best, self.history, self.ended, self.log = None, [], None, log
+
+    def why(self, tail=2500):
+        """A failure message's evidence: the counts over time, the launch's end, its log."""
+        with open(self.log) as f:
+            out = f.read()[-tail:]
+        seen = '; '.join('%.0f s: %s' % h for h in self.history[-8:])
+        return '\ncounts by time: %s\nlaunch %s\nits output (%s) ends:\n%s' % (
+            seen, 'ended by itself at %.0f s' % self.ended if self.ended is not None
+            else 'was still running', self.log, out)
+
+
+def _watch_rviz(launch_args, count, enough, timeout, out_dir):
     """Run ``roslaunch vision_tracking`` ``launch_args`` (it opens rviz) under its own Xvfb
-    and grab the screen every 3 s until ``enough(count(rgb))`` or ``timeout`` s: the best
-    (score, counts, rgb) by ``enough``'s score, or None when rviz never came up.
-    ``enough(counts)`` -> (score, done)."""
+    and grab the screen every 3 s until ``enough(count(rgb))`` or ``timeout`` s: a
+    :class:`Watch` (its ``best`` by ``enough``'s score). ``enough(counts)`` -> (score, done).
+    The launch's output goes to a file in ``out_dir`` (a pipe nobody reads would block its
+    nodes once full)."""
     # Xvfb comes with `make build` (tools/setup.sh): a missing one fails, not skips
     assert shutil.which('Xvfb'), 'Xvfb is missing: run make build'
     sys.path.insert(0, os.path.join(ROOT, 'tools'))
@@ -68,22 +87,27 @@ def _watch_rviz(launch_args, count, enough, timeout):
     xvfb, disp = _xvfb()
     port = free_port()
     env = dict(os.environ, DISPLAY=disp, ROS_MASTER_URI='http://127.0.0.1:%d' % port)
-    view, best = None, None
+    watch = Watch(os.path.join(str(out_dir), 'roslaunch.log'))
+    view = None
     try:
-        view = subprocess.Popen(['roslaunch', '-p', str(port), 'vision_tracking'] + launch_args,
-                                env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                                text=True)
-        deadline = time.time() + timeout
-        while time.time() < deadline and view.poll() is None:
+        with open(watch.log, 'w') as log:
+            view = subprocess.Popen(['roslaunch', '-p', str(port), 'vision_tracking'] +
+                                    launch_args, env=env, stdout=log, stderr=subprocess.STDOUT)
+        start = time.time()
+        while time.time() < start + timeout:
             time.sleep(3)
+            if view.poll() is not None:
+                watch.ended = time.time() - start
+                break
             rgb = grab(disp)
             got = count(rgb)
+            watch.history.append((time.time() - start, got))
             score, done = enough(got)
-            if best is None or score > best[0]:
-                best = (score, got, rgb)
+            if watch.best is None or score > watch.best[0]:
+                watch.best = (score, got, rgb)
             if done:
                 break
-        return best
+        return watch
     finally:
         if view is not None and view.poll() is None:
             view.terminate()
@@ -101,16 +125,16 @@ def _save(rgb, path):
 
 
 def test_view_bag_shows_red_and_green_trajectories(bag, tmp_path):
-    best = _watch_rviz(
+    w = _watch_rviz(
         ['view_bag.launch', 'bag:=%s' % bag, 'rate:=3'],
-        lambda rgb: (_colour_pixels(rgb, (230, 0, 0)).sum(),
-                     _colour_pixels(rgb, (0, 200, 0)).sum()),
-        lambda rg: (min(rg), rg[0] > 2000 and rg[1] > 2000), 90)
-    assert best is not None, 'rviz did not come up'
-    _save(best[2], tmp_path / 'view_bag.png')
-    red, green = best[1]
+        lambda rgb: (int(_colour_pixels(rgb, (230, 0, 0)).sum()),
+                     int(_colour_pixels(rgb, (0, 200, 0)).sum())),
+        lambda rg: (min(rg), rg[0] > 2000 and rg[1] > 2000), 90, tmp_path)
+    assert w.best is not None, 'rviz did not come up' + w.why()
+    _save(w.best[2], tmp_path / 'view_bag.png')
+    red, green = w.best[1]
     assert red > 2000 and green > 2000, \
-        'red %d, green %d pixels (screenshot %s)' % (red, green, tmp_path)
+        'red %d, green %d pixels (screenshot %s)' % (red, green, tmp_path) + w.why()
 
 
 def _hue_pixels(rgb, hue, tol=6, min_sat=150, min_val=80):
@@ -135,15 +159,22 @@ def test_a_replay_in_rviz_shows_the_estimates_the_target_marker_and_the_map(bag,
     def score(got):
         s = min(got[k] / float(n) for k, (_, n) in REPLAY_SHOWS.items())
         return s, s >= 1.0
-    best = _watch_rviz(
+    w = _watch_rviz(
         ['replay.launch', 'bag:=%s' % bag, 'rviz:=true', 'path:=circle',
          'output_dir:=%s' % (tmp_path / 'replay')],
         lambda rgb: {k: int(_hue_pixels(rgb, hue).sum()) for k, (hue, _) in REPLAY_SHOWS.items()},
-        score, 120)
-    assert best is not None, 'rviz did not come up'
-    _save(best[2], tmp_path / 'replay_rviz.png')
-    for k, (_, n) in REPLAY_SHOWS.items():
-        assert best[1][k] >= n, '%s: %d px (screenshot %s)' % (k, best[1][k], tmp_path)
+        score, 120, tmp_path)
+    _assert_shows(w, REPLAY_SHOWS, tmp_path / 'replay_rviz.png')
+
+
+def _assert_shows(w, shows, png):
+    """Each of ``shows`` {name: (hue, px)} had its px in ``w``'s best screenshot (saved
+    to ``png``)."""
+    assert w.best is not None, 'rviz did not come up' + w.why()
+    _save(w.best[2], png)
+    for k, (_, n) in shows.items():
+        assert w.best[1][k] >= n, \
+            '%s: %d px (screenshot %s)' % (k, w.best[1][k], png) + w.why()
 
 
 #: two_trackers.launch rviz:=true must show each tracker's estimated trajectory in its
@@ -160,12 +191,10 @@ def test_two_trackers_in_one_rviz_show_both_estimates(tmp_path):
     def score(got):
         s = min(got[k] / float(n) for k, (_, n) in TWO_SHOWS.items())
         return s, s >= 1.0
-    best = _watch_rviz(
-        ['two_trackers.launch', 'rviz:=true', 'max_rtf:=1.0',
+    # three laps: the run outlasts a slow rviz start (the watch ends once all are seen)
+    w = _watch_rviz(
+        ['two_trackers.launch', 'rviz:=true', 'max_rtf:=1.0', 'repeats:=3',
          'output_dir:=%s' % (tmp_path / 'two')],
         lambda rgb: {k: int(_hue_pixels(rgb, hue).sum()) for k, (hue, _) in TWO_SHOWS.items()},
-        score, 150)
-    assert best is not None, 'rviz did not come up'
-    _save(best[2], tmp_path / 'two_trackers_rviz.png')
-    for k, (_, n) in TWO_SHOWS.items():
-        assert best[1][k] >= n, '%s: %d px (screenshot %s)' % (k, best[1][k], tmp_path)
+        score, 150, tmp_path)
+    _assert_shows(w, TWO_SHOWS, tmp_path / 'two_trackers_rviz.png')

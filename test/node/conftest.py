@@ -3,6 +3,7 @@ import os
 import socket
 import subprocess
 import sys
+import tempfile
 import time
 
 import pytest
@@ -83,13 +84,39 @@ def node_cmd(script, *args):
 
 def node_process(env, script, *args):
     """A fixture body: the node scripts/<script> with ``args`` running against the master
-    of ``env`` (yielded: its Popen, stdout captured), stopped afterwards."""
-    proc = subprocess.Popen(node_cmd(script, *args), env=env, stdout=subprocess.PIPE,
-                            stderr=subprocess.STDOUT, text=True)
+    of ``env`` (yielded: its Popen, its output in the file ``proc.log``: a pipe nobody reads
+    would block the node once full), stopped afterwards."""
+    log = tempfile.NamedTemporaryFile('w', prefix='%s-' % script, suffix='.log', delete=False)
+    with log:
+        proc = subprocess.Popen(node_cmd(script, *args), env=env, stdout=log,
+                                stderr=subprocess.STDOUT)
+    proc.log = log.name
     yield proc
     if proc.poll() is None:
         proc.terminate()
-        proc.communicate(timeout=10)
+        try:
+            proc.wait(10)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+    os.unlink(log.name)
+
+
+def output(proc):
+    """What a :func:`node_process` node has written so far (stdout and stderr)."""
+    with open(proc.log) as f:
+        return f.read()
+
+
+def stop(proc, timeout=10):
+    """Terminate a :func:`node_process` node, wait for it (``timeout`` s, then kill) and
+    return its whole output."""
+    proc.terminate()
+    try:
+        proc.wait(timeout)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        proc.wait(timeout)
+    return output(proc)
 
 
 @pytest.fixture(scope='session')

@@ -6,7 +6,7 @@ import itertools
 import numpy as np
 import pytest
 
-from conftest import OPEN_GATE, node_process, wait_for
+from conftest import OPEN_GATE, node_process, stop, wait_for
 
 _ns = itertools.count()
 
@@ -104,8 +104,7 @@ def test_bad_images_are_dropped_and_good_ones_detected(detector):
         d = got[k]
         assert d.found and abs(d.u - 24.5) < 1e-6 and abs(d.v - 14.5) < 1e-6 and d.area == 100
     assert not got[seq].found and got[seq].num_areas == 0
-    proc.terminate()
-    out = proc.communicate(timeout=10)[0]
+    out = stop(proc)
     for reason in ("unsupported encoding 'rgba8'", "unsupported encoding '32FC1'",
                    'data has 100 bytes', 'step 10 is less', 'empty image'):
         assert reason in out, (reason, out)
@@ -206,6 +205,5 @@ def test_a_camera_info_with_an_absurd_focal_length_is_dropped(expecting):
         assert wait_for(lambda: answers(bad, n), 10, 0.1)
         answer = [d for d in got if d.header.stamp.secs - 1000 >= n]
         assert answer and answer[-1].found, 'the target lost after a bad camera_info'
-    proc.terminate()
-    out = proc.communicate(timeout=10)[0]
+    out = stop(proc)
     assert 'camera_info with an empty image size or a bad K dropped' in out, out[-2000:]

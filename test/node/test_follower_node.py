@@ -4,7 +4,7 @@ says so and counts a dropped pose, and its services stop, start and reset it
 would publish it). Wall clock here (no /clock)."""
 import pytest
 
-from conftest import feed_follower, node_process, tf_pose, wait_for
+from conftest import feed_follower, node_process, stop, tf_pose, wait_for
 
 
 @pytest.fixture
@@ -65,8 +65,7 @@ def test_watchdog_and_services(follower):
     assert call['start']().success
     assert wait_for(lambda: feed() or states[-1] == 'live', 5, 0.05)
     assert call['reset']().success and follower.poll() is None
-    follower.terminate()
-    out = follower.communicate(timeout=10)[0]
+    out = stop(follower)
     assert 'holding (pose' in out, out
 
 

@@ -9,7 +9,7 @@ import math
 import numpy as np
 import pytest
 
-from conftest import OPEN_GATE, node_process, wait_for
+from conftest import OPEN_GATE, node_process, stop, wait_for
 
 K = (400.0, 0.0, 319.5, 0.0, 400.0, 239.5, 0.0, 0.0, 1.0)
 #: base_link -> the downward camera's optical frame: 10 cm below, looking down, image
@@ -182,6 +182,5 @@ def test_without_prediction_it_waits_for_tf_and_drops(waiting):
     diag.unregister()
     assert waiting.poll() is None
     assert 20.15 not in got, 'a target position without a pose at its stamp'
-    waiting.terminate()
-    out = waiting.communicate(timeout=10)[0]
+    out = stop(waiting)
     assert 'detection dropped' in out and 'extrapolation' in out.lower(), out[-2000:]

@@ -8,7 +8,7 @@ import sys
 import numpy as np
 import pytest
 
-from conftest import OPEN_GATE, node_process, wait_for
+from conftest import OPEN_GATE, node_process, output, stop, wait_for
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), '..', 'unit'))
 from scan_helpers import ANGLES, cast, room  # noqa: E402
@@ -77,7 +77,7 @@ def test_bad_scans_warn_and_are_dropped_never_crash(matcher):
     send(cast((0.0, 0, 0), room()), t - 50.0, answer=False)
     send(cast((0.11, 0, 0), room()), t + 0.3)    # and it goes on where it was
     if matcher.poll() is not None:
-        pytest.fail('scan_matcher died: ' + matcher.communicate(timeout=5)[0][-3000:])
+        pytest.fail('scan_matcher died: ' + output(matcher)[-3000:])
     # the scans are taken in order by one callback: the answer at t + 0.3 is the evidence
     # that the two before it were processed
     assert not answered(t + 0.275)               # the mismatched scan produced nothing
@@ -85,8 +85,7 @@ def test_bad_scans_warn_and_are_dropped_never_crash(matcher):
     assert abs(answered(t + 0.225)[0][1] - 0.09) < 0.005
     assert abs(answered(t + 0.25)[0][1] - 0.10) < 0.005      # the NaN scan still matched
     assert abs(answered(t + 0.3)[0][1] - 0.11) < 0.005
-    matcher.terminate()
-    out = matcher.communicate(timeout=10)[0]
+    out = stop(matcher)
     assert 'NaN ranges' in out and 'scan dropped' in out and 'not after the last' in out, out
 
 
@@ -151,8 +150,7 @@ def test_a_scan_waits_for_the_imu_and_is_levelled_at_its_own_stamp(imu_matcher):
     for k in range(3):
         scan(10.15 + 0.025 * k)
     assert wait_for(lambda: [r for r in rolls if abs(r[0] - 10.15) < 1e-6], 10)
-    imu_matcher.terminate()
-    out = imu_matcher.communicate(timeout=10)[0]
+    out = stop(imu_matcher)
     assert 'no IMU attitude within 0.10 s of the scan (the nearest 0.14 s away)' in out, out
     assert 'localization lost' in out, out
 

@@ -4,6 +4,7 @@ on it in rviz shows what the system believed. (That the bag holds the camera, sc
 cmd_vel, pose and ground-truth topics, and that replay.launch scores it as the live run
 was scored, is the rostest demo_record.test.)"""
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -58,27 +59,53 @@ def _colour_pixels(rgb, colour, tol=60):
 
 class Watch(object):
     """What :func:`_watch_rviz` saw: ``best`` (score, counts, rgb) or None when rviz never
-    came up, ``history`` [(wall s since start, counts)], ``ended`` (wall s at which the
-    launch exited by itself, or None) and ``log`` (the launch's output file)."""
+    came up, ``done`` (``enough`` said so), ``history`` [(wall s since start, counts)],
+    ``ended`` (wall s at which the launch exited by itself, or None), ``log`` (the
+    launch's output file) and ``crashed`` (the logs of earlier attempts whose rviz died)."""
 
-    def __init__(self, log):
-        self.best, self.history, self.ended, self.log = None, [], None, log
+    def __init__(self, log, crashed=()):
+        self.best, self.done, self.history, self.ended = None, False, [], None
+        self.log, self.crashed = log, list(crashed)
+
+    def rviz_died(self):
+        """rviz itself crashed (roslaunch: '[.../rviz-N] process has died')."""
+        with open(self.log) as f:
+            return re.search(r'\[[^\]]*rviz[^\]]*\] process has died', f.read()) is not None
 
     def why(self, tail=2500):
         """A failure message's evidence: the counts over time, the launch's end, its log."""
         with open(self.log) as f:
             out = f.read()[-tail:]
         seen = '; '.join('%.0f s: %s' % h for h in self.history[-8:])
-        return '\ncounts by time: %s\nlaunch %s\nits output (%s) ends:\n%s' % (
+        return '\ncounts by time: %s\nlaunch %s%s\nits output (%s) ends:\n%s' % (
             seen, 'ended by itself at %.0f s' % self.ended if self.ended is not None
-            else 'was still running', self.log, out)
+            else 'was still running', ''.join('\nan earlier attempt\'s rviz crashed: %s' % c
+                                              for c in self.crashed), self.log, out)
+
+
+#: attempts when rviz itself crashes (rviz 1.14 under Xvfb and llvmpipe on a loaded machine
+#: once died in 'free(): invalid next size' before it showed anything of ours)
+RVIZ_ATTEMPTS = 2
 
 
 def _watch_rviz(launch_args, count, enough, timeout, out_dir):
+    """:func:`_watch_once`, again (with a fresh display and master) when rviz crashed before
+    ``enough``: up to :data:`RVIZ_ATTEMPTS`; the last :class:`Watch`."""
+    crashed = []
+    for attempt in range(RVIZ_ATTEMPTS):
+        w = _watch_once(launch_args, count, enough, timeout,
+                        os.path.join(str(out_dir), 'roslaunch-%d.log' % attempt), crashed)
+        if w.done or not w.rviz_died():
+            return w
+        crashed.append(w.log)
+    return w
+
+
+def _watch_once(launch_args, count, enough, timeout, log, crashed=()):
     """Run ``roslaunch vision_tracking`` ``launch_args`` (it opens rviz) under its own Xvfb
     and grab the screen every 3 s until ``enough(count(rgb))`` or ``timeout`` s: a
     :class:`Watch` (its ``best`` by ``enough``'s score). ``enough(counts)`` -> (score, done).
-    The launch's output goes to a file in ``out_dir`` (a pipe nobody reads would block its
+    The launch's output goes to the file ``log`` (a pipe nobody reads would block its
     nodes once full)."""
     # Xvfb comes with `make build` (tools/setup.sh): a missing one fails, not skips
     assert shutil.which('Xvfb'), 'Xvfb is missing: run make build'
@@ -87,7 +114,7 @@ def _watch_rviz(launch_args, count, enough, timeout, out_dir):
     xvfb, disp = _xvfb()
     port = free_port()
     env = dict(os.environ, DISPLAY=disp, ROS_MASTER_URI='http://127.0.0.1:%d' % port)
-    watch = Watch(os.path.join(str(out_dir), 'roslaunch.log'))
+    watch = Watch(log, crashed)
     view = None
     try:
         with open(watch.log, 'w') as log:
@@ -99,6 +126,8 @@ def _watch_rviz(launch_args, count, enough, timeout, out_dir):
             if view.poll() is not None:
                 watch.ended = time.time() - start
                 break
+            if watch.rviz_died():
+                break
             rgb = grab(disp)
             got = count(rgb)
             watch.history.append((time.time() - start, got))
@@ -106,6 +135,7 @@ def _watch_rviz(launch_args, count, enough, timeout, out_dir):
             if watch.best is None or score > watch.best[0]:
                 watch.best = (score, got, rgb)
             if done:
+                watch.done = True
                 break
         return watch
     finally:

@@ -139,20 +139,19 @@ def section_sim(args, results):
 
 def sim_frames(n_seconds=10.0):
     """Camera frames of the target flying its rectangle under the tracker (RGB)."""
-    from vision_tracking.control.driver import PathDriver
-    from vision_tracking.control.paths import make_path
-    from vision_tracking.sim.recording import fly_target
+    from vision_tracking.control.driver import PathDriver, target_path
+    from vision_tracking.recording import fly_target
     from vision_tracking.sim.simulator import SimConfig, Simulator
     sim = Simulator(SimConfig({'tracker': {'sensors': ['camera']},
                                'camera': {'encoding': 'rgb8'}}))
     try:
-        return [f[1] for f in fly_target(sim, PathDriver(make_path('rectangle'), 0.5, 0.3),
-                                         n_seconds)]
+        driver = PathDriver(target_path(path='rectangle'), 0.5, 0.3)
+        return [f[1] for f in fly_target(sim, driver, n_seconds)]
     finally:
         sim.close()
 
 
-def scipy_algorithm1(rgb, level=0.5, rank=2, min_area=1):
+def scipy_algorithm1(rgb, level, rank, min_area):
     """Baseline: the same Algorithm 1 with numpy and scipy.ndimage.label (8-connected)."""
     import numpy as np
     from scipy import ndimage
@@ -225,16 +224,19 @@ def bench_latency(seconds=20.0):
 
 def section_perception(args, results):
     import numpy as np
-    from vision_tracking.perception.detector import algorithm1, to_gray
+    from vision_tracking.perception.detector import SCHEMA, algorithm1, to_gray
     frames = sim_frames()
-    ours = lambda f: algorithm1(to_gray(f, 'rgb8'), 0.5, 8, 2, 1)
+    p = SCHEMA.resolve()             # the paper's level, connectivity, R and min_area
+    ours = lambda f: algorithm1(to_gray(f, 'rgb8'), p.level, p.connectivity, p.rank,
+                                p.min_area)
     agree = 0
     for f in frames:
-        a, b = ours(f), scipy_algorithm1(f)
+        a, b = ours(f), scipy_algorithm1(f, p.level, p.rank, p.min_area)
         agree += bool(a.found and b is not None and abs(a.u - b[0]) < 1e-6
                       and abs(a.v - b[1]) < 1e-6 and a.area == b[2])
     o_med, o_p95 = time_each(ours, frames)
-    s_med, s_p95 = time_each(scipy_algorithm1, frames, repeat=1)
+    s_med, s_p95 = time_each(lambda f: scipy_algorithm1(f, p.level, p.rank, p.min_area),
+                             frames, repeat=1)
     print('\n== perception: Algorithm 1 on %d frames 640x480 rgb8 (level 0.5, 8-connected, '
           'R 2); both agree on %d of %d' % (len(frames), agree, len(frames)))
     print('  %-28s%18s%26s' % ('ms per frame', 'ours (cv2 BBDT)', 'scipy.ndimage (baseline)'))
@@ -258,7 +260,7 @@ def section_perception(args, results):
 def record_flight():
     """The tracker's scans on a 2 m square at 0.5 m/s and a 90 deg yaw turn (sim core)."""
     import math
-    from vision_tracking.sim.recording import fly_tracker, tracker_square
+    from vision_tracking.recording import fly_tracker, tracker_square
     from vision_tracking.sim.simulator import SimConfig, Simulator
     sim = Simulator(SimConfig({'tracker': {'sensors': ['lidar', 'imu']},
                                'target': {'spawn': [-7, 5, 0.3, 0]}}))

@@ -26,8 +26,7 @@ import yaml
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, 'src'))
 
-from vision_tracking.control.driver import PathDriver  # noqa: E402
-from vision_tracking.control.paths import make_path  # noqa: E402
+from vision_tracking.control.driver import PathDriver, target_path  # noqa: E402
 from vision_tracking.control.tracker import TrackerController  # noqa: E402
 from vision_tracking.sim.simulator import SimConfig, Simulator  # noqa: E402
 
@@ -39,7 +38,7 @@ def run(follower_params, path='rectangle', speed=0.5, seed=0, noise=0.008, laten
     sim = Simulator(SimConfig({'tracker': {'sensors': []}, 'target': {'sensors': []},
                                'seed': seed}))
     rng = np.random.default_rng(seed)
-    driver = PathDriver(make_path(path), speed, 0.3, kp=3.0)
+    driver = PathDriver(target_path(path=path), speed, 0.3)
     ctl = TrackerController({k: v for k, v in follower_params.items() if k != 'rate'},
                             mode='live')
     tracker, target = sim.drones['tracker'], sim.drones['target']

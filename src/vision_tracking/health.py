@@ -16,7 +16,7 @@ class StampGate(object):
     nothing. A clock that went back (a bag replay looping) moves the present with it: the
     gate compares with ``now``, never with the stamps it saw before."""
 
-    def __init__(self, max_age=1.0, max_lead=0.5):
+    def __init__(self, max_age, max_lead):
         if not (max_age > 0 and max_lead > 0):
             raise ValueError('max_age and max_lead must be > 0')
         self.max_age, self.max_lead = float(max_age), float(max_lead)

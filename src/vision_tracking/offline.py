@@ -13,7 +13,7 @@ import cv2
 import numpy as np
 
 from vision_tracking.perception.detector import TargetDetector, draw_cross, to_gray, to_rgb
-from vision_tracking.perception.transform import ScaleTransform
+from vision_tracking.perception.localizer import scale_transform
 
 IMAGE_EXTS = ('.png', '.jpg', '.jpeg', '.bmp', '.pgm', '.ppm', '.tif', '.tiff')
 PAPER_MONTAGE = (1, 5, 7, 9, 13, 17, 21, 23)      # the frames of the paper's Fig. 4
@@ -75,9 +75,10 @@ def frames_from_bag(path, topic, n, start=None, end=None):
 
 def run(frames, detector_params, transform=None):
     """Algorithm 1 and Eq. (1) on ``frames``: a list of row dicts (frame, name, stamp,
-    found, u, v, area, num_areas, x, y, z), x/y/z the desired trajectory (m)."""
+    found, u, v, area, num_areas, x, y, z), x/y/z the desired trajectory (m);
+    ``transform`` a ScaleTransform (None: the localizer's defaults, the paper's)."""
     det = TargetDetector(detector_params)
-    tf = transform or ScaleTransform()
+    tf = transform or scale_transform()
     rows = []
     for i, (name, stamp, rgb) in enumerate(frames, 1):
         d = det.detect(to_gray(rgb, 'rgb8'))

@@ -17,7 +17,7 @@ from vision_tracking.geometry import wrap_angle, yaw_of_quat
 from vision_tracking.control.driver import PathDriver
 from vision_tracking.control.paths import Path2D
 from vision_tracking.resources import data_path
-from vision_tracking.sim.recording import tracker_square
+from vision_tracking.recording import tracker_square
 from vision_tracking.sim.world import load_world
 
 WALL_TOP = 3.0
@@ -74,7 +74,7 @@ class Localization(unittest.TestCase):
             r.sleep()
         _, x0, y0, z0, yaw0 = self.latest()
         follower = PathDriver(Path2D(tracker_square(start=(x0, y0)), closed=False),
-                                speed=0.5, altitude=z0)
+                              speed=0.5, altitude=z0, kp=1.5)    # as recording.fly_tracker
         t_end = rospy.get_time() + 60.0
         while not rospy.is_shutdown() and follower.phase != 'done' and rospy.get_time() < t_end:
             _, x, y, z, yaw = self.latest()

@@ -44,7 +44,7 @@ def test_camera_info_matches_the_model():
 
 
 def test_scan_round_trip_and_mismatch():
-    lid = LidarModel(1081, math.radians(-135), math.radians(135), 0.1, 30.0, 0.0)
+    lid = LidarModel(1081, math.radians(-135), math.radians(135), 0.1, 30.0, 0.0, 2)
     r = np.linspace(1, 2, 1081).astype(np.float32)
     m = conv.scan_msg(lid, r, 40.0, conv.header('l', None))
     a, rr = conv.scan_to_arrays(m)

@@ -7,8 +7,15 @@ import pytest
 
 from vision_tracking import constants
 from vision_tracking.config import ConfigError
+from vision_tracking.perception.detector import SCHEMA as DETECTOR
 from vision_tracking.perception.detector import (detector_params, TargetDetector, algorithm1,
                                                  dark_areas, to_gray)
+
+
+def alg1(gray, **given):
+    """algorithm1 with the detector's params (the paper's) but ``given``."""
+    p = DETECTOR.resolve(given)
+    return algorithm1(gray, p.level, p.connectivity, p.rank, p.min_area)
 
 
 def scene(disc=(300.3, 200.7), radius=20.0, wall_rows=80, floor=205, dark=40):
@@ -24,11 +31,11 @@ def scene(disc=(300.3, 200.7), radius=20.0, wall_rows=80, floor=205, dark=40):
 @pytest.mark.parametrize('disc', [(300.3, 200.7), (100.0, 100.0), (512.75, 333.25)])
 def test_rank_2_picks_the_disc_beside_a_larger_wall(disc):
     img = scene(disc=disc)
-    det = algorithm1(img, level=0.5, connectivity=8, rank=2)
+    det = alg1(img, level=0.5, connectivity=8, rank=2)
     assert det.found and det.num_areas == 3
     assert abs(det.u - disc[0]) < 0.5 and abs(det.v - disc[1]) < 0.5
     assert abs(det.area - np.pi * 20 ** 2) < 0.03 * np.pi * 20 ** 2
-    wall = algorithm1(img, rank=1)
+    wall = alg1(img, rank=1)
     assert wall.area == 80 * 640
     assert abs(wall.v - (400 + 479) / 2) < 1e-9
 
@@ -51,10 +58,10 @@ def test_4_vs_8_connectivity_on_diagonal_pixels():
     a8, _ = dark_areas(img, 0.5, 8)
     assert sorted(a4.tolist()) == [1, 1, 1, 1, 1]
     assert a8.tolist() == [5]
-    assert algorithm1(img, connectivity=8, rank=1).area == 5
-    assert algorithm1(img, connectivity=4, rank=1).area == 1
-    assert not algorithm1(img, connectivity=8, rank=2).found
-    assert algorithm1(img, connectivity=4, rank=5).found
+    assert alg1(img, connectivity=8, rank=1).area == 5
+    assert alg1(img, connectivity=4, rank=1).area == 1
+    assert not alg1(img, connectivity=8, rank=2).found
+    assert alg1(img, connectivity=4, rank=5).found
 
 
 def test_level_edge_cases():
@@ -82,12 +89,12 @@ def test_level_edge_cases():
 
 def test_min_area_and_not_found():
     img = scene()
-    det = algorithm1(img, rank=2, min_area=26)     # the 5x5 square no longer qualifies
+    det = alg1(img, rank=2, min_area=26)     # the 5x5 square no longer qualifies
     assert det.num_areas == 2 and det.found
-    det = algorithm1(img, rank=3, min_area=26)
+    det = alg1(img, rank=3, min_area=26)
     assert not det.found and det.num_areas == 2
     blank = np.full((480, 640), 255, np.uint8)
-    det = algorithm1(blank)
+    det = alg1(blank)
     assert not det.found and det.num_areas == 0
 
 
@@ -100,7 +107,7 @@ def test_nearest_selection_survives_a_rank_change():
     assert first.found and abs(first.u - 300) < 0.5
     img = scene(disc=(310, 205))
     img[0:60, :] = 40                                      # a second wall band appears
-    assert algorithm1(img, rank=2).area == 60 * 640        # rank 2 is now a wall
+    assert alg1(img, rank=2).area == 60 * 640        # rank 2 is now a wall
     d = det.detect(img)
     assert d.found and abs(d.u - 310) < 0.5 and abs(d.v - 205) < 0.5
     # a jump beyond max_jump is not followed...
@@ -176,10 +183,10 @@ def test_acquisition_by_the_expected_size_picks_the_target(case, tmp_path):
     assert det.found, case
     assert math.hypot(det.u - u, det.v - v) < 6.0, (case, det, u, v)
     if case == 'no wall':
-        assert not algorithm1(gray, rank=2).found          # why the paper's R fails here
+        assert not alg1(gray, rank=2).found          # why the paper's R fails here
     if case in ('larger distractor', 'box of its size'):
         assert det.num_areas == 2
-        largest = algorithm1(gray, rank=1)
+        largest = alg1(gray, rank=1)
         assert math.hypot(largest.u - u, largest.v - v) > 50    # the rug is the largest
 
 

@@ -31,7 +31,7 @@ def test_stamp_gate(t, now, ok):
 
 def test_stamp_gate_params_checked():
     with pytest.raises(ValueError):
-        StampGate(max_age=0.0)
+        StampGate(max_age=0.0, max_lead=0.5)
 
 
 def test_a_required_stream_goes_stale_and_comes_back():

@@ -77,12 +77,12 @@ def test_the_lag_feed_forward_keeps_a_lagging_vehicle_on_its_path():
 
 def test_bad_paths_named():
     with pytest.raises(ConfigError) as e:
-        make_path('spiral')
+        make_path('spiral', (0.0, 0.0), (2.0, 1.6), 0.8)
     assert '~path' in str(e.value)
     with pytest.raises(ConfigError):
-        make_path('circle', radius=-1)
+        make_path('circle', (0.0, 0.0), (2.0, 1.6), -1)
     with pytest.raises(ConfigError):
-        make_path('waypoints', waypoints_file='/no/such.yaml')
+        make_path('waypoints', (0.0, 0.0), (2.0, 1.6), 0.8, '/no/such.yaml')
 
 
 def test_teleop_keys():

@@ -6,7 +6,7 @@ import pytest
 
 from scan_helpers import ANGLES, cast, corridor, points, room
 from vision_tracking.config import ConfigError
-from vision_tracking.estimation.altitude import AltitudeFilter
+from vision_tracking.estimation.altitude import altitude_filter
 from vision_tracking.estimation.scan_matcher import (SCHEMA, ScanMatcher,
                                                        level_points, normals)
 from vision_tracking.geometry import rpy_to_matrix
@@ -127,7 +127,7 @@ def test_bad_params_named():
 
 def test_altitude_filter_uses_baro_relative_and_sonar():
     rng = np.random.default_rng(0)
-    f = AltitudeFilter(z0=2.68, sonar_offset=0.0)
+    f = altitude_filter(None, 2.68, sonar_offset=0.0)
     bias = 1.7                                        # a per-run bias of metres
     for k in range(100):                              # 10 s at 10 Hz, hovering
         f.baro(k * 0.1, 2.68 + bias + rng.normal(0, 0.1))
@@ -154,7 +154,7 @@ def test_altitude_filter_drops_what_cannot_be_true():
     """One absurd reading (-1e9 m) among others used to drive the altitude to -2.4e8 m for
     good: now it never enters the state."""
     rng = np.random.default_rng(1)
-    f = AltitudeFilter(z0=2.68, sonar_offset=0.0)
+    f = altitude_filter(None, 2.68, sonar_offset=0.0)
     _hover(f, rng)
     for bad in (-1e9, 1e9, float('nan'), float('inf'), 2.68 + 1.7 + 3.0):
         assert not f.baro(10.0, bad)
@@ -165,7 +165,7 @@ def test_altitude_filter_drops_what_cannot_be_true():
 
 def test_altitude_filter_follows_a_fast_climb_and_reanchors_a_jumped_barometer():
     rng = np.random.default_rng(2)
-    f = AltitudeFilter(z0=2.68, sonar_offset=0.0)
+    f = altitude_filter(None, 2.68, sonar_offset=0.0)
     _hover(f, rng)
     for k in range(100, 130):                        # 1.5 m at 0.5 m/s (the max is 5)
         z = 2.68 + 0.05 * (k - 100)

@@ -5,13 +5,20 @@ import numpy as np
 import pytest
 
 from vision_tracking.geometry import Transform, rpy_to_matrix
-from vision_tracking.perception.transform import (PinholeTransform, ScaleTransform,
-                                                  intersect_plane)
+from vision_tracking.perception import localizer
+from vision_tracking.perception.localizer import scale_transform
+from vision_tracking.perception.transform import PinholeTransform, intersect_plane
 from vision_tracking.sim.sensors import R_BASE_OPTICAL, CameraModel
 
 
+def pinhole(**given):
+    """A PinholeTransform from the target localizer's params (its defaults but ``given``)."""
+    p = localizer.SCHEMA.resolve(given)
+    return PinholeTransform(p.target_height, p.initial_position, p.desired_path)
+
+
 def test_scale_mode_reproduces_eq1_worked_by_hand():
-    t = ScaleTransform()
+    t = scale_transform()
     # 32 / 3780 = 0.0084656 m per pixel
     assert t.k == pytest.approx(0.008465608, rel=1e-6)
     # d_p = (10, 20) px -> d_r = (0.084656, -0.169312) m
@@ -25,9 +32,10 @@ def test_scale_mode_reproduces_eq1_worked_by_hand():
     assert p3 == pytest.approx([-2.289744, -0.437188, 2.68734], abs=1e-6)
     p4 = t.desired(195.5, 312)         # -14.5 px, +2 px: -0.122751, -0.016931
     assert p4 == pytest.approx([-2.412495, -0.454119, 2.68734], abs=1e-6)
-    # the target position: offset from the image centre (319.5, 239.5)
+    # the target position: offset from the image centre (319.5, 239.5), on the target's
+    # plane (~target_height: the marker on its top, 0.335 m)
     assert t.target(319.5 + 100, 239.5 - 50) == pytest.approx(
-        [-2.3744 + 0.8465608, -0.6065 + 0.4232804, 0.3], abs=1e-6)
+        [-2.3744 + 0.8465608, -0.6065 + 0.4232804, 0.335], abs=1e-6)
     t.reset()
     assert t.desired(0, 0) == pytest.approx([-2.3744, -0.6065, 2.68734])
 
@@ -50,7 +58,7 @@ def test_pinhole_recovers_a_ground_point_within_1cm(altitude, tilt):
         assert 0 <= u < 640 and 0 <= v < 480
         # detections are reported to 0.01 px at best: round to be realistic
         u, v = round(u, 2), round(v, 2)
-        got = PinholeTransform(target_height=0.0).target(cam.K, R, t, u, v)
+        got = pinhole(target_height=0.0).target(cam.K, R, t, u, v)
         assert np.linalg.norm(got - ground) < 0.01, (got, ground)
 
 
@@ -64,10 +72,10 @@ def test_scale_mode_is_wrong_away_from_its_altitude_pinhole_is_not():
         a, b = np.array([0.5, 0.3, 0.0]), np.array([-0.4, -0.2, 0.0])
         ua, va = cam.project(R.T @ (a - t))
         ub, vb = cam.project(R.T @ (b - t))
-        s = ScaleTransform()
+        s = scale_transform()
         d = s.displacement(ub - ua, vb - va)
         err[altitude] = abs(np.linalg.norm(d) - np.linalg.norm((b - a)[:2]))
-        pin = PinholeTransform(target_height=0.0)
+        pin = pinhole(target_height=0.0)
         dp = pin.target(cam.K, R, t, ub, vb) - pin.target(cam.K, R, t, ua, va)
         assert np.linalg.norm(dp - (b - a)) < 1e-6
     assert err[1.0] > 0.3 and err[5.0] > 0.5
@@ -80,10 +88,10 @@ def test_pinhole_rejects_rays_that_miss_the_plane():
 
 
 def test_pinhole_desired_path_modes():
-    rel = PinholeTransform(desired_path='relative')
+    rel = pinhole(desired_path='relative')
     assert rel.desired([1.0, 2.0, 0.3]) == pytest.approx([-2.3744, -0.6065, 2.68734])
     assert rel.desired([1.5, 1.0, 0.3]) == pytest.approx([-1.8744, -1.6065, 2.68734])
-    above = PinholeTransform(desired_path='above')
+    above = pinhole(desired_path='above')
     assert above.desired([1.5, 1.0, 0.3]) == pytest.approx([1.5, 1.0, 2.68734])
 
 

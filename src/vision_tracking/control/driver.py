@@ -38,6 +38,13 @@ SCHEMA = P.Schema('target_driver', [
 ])
 
 
+def target_path(params=None, **overrides):
+    """The target's path (a Path2D) from :data:`SCHEMA`'s params (``path``, ``center``,
+    ``size``, ``radius``, ``waypoints_file``; the defaults but ``params`` and ``overrides``)."""
+    p = configure(SCHEMA, params, overrides)
+    return make_path(p.path, p.center, p.size, p.radius, p.waypoints_file)
+
+
 class PathDriver(object):
     """Velocity commands that walk a path at constant ``speed`` (m/s).
 
@@ -51,18 +58,20 @@ class PathDriver(object):
     'transit' (to the path's start), 'running' (``repeats`` laps), 'done' (hold the end).
     """
 
-    def __init__(self, path, speed, altitude, repeats=1, kp=1.5, kp_z=1.5, max_speed=None,
-                 start_tolerance=0.1, accel=0.5, corner_angle=0.5, min_speed=0.03, lag=0.0):
+    def __init__(self, path, speed, altitude, repeats=None, kp=None, kp_z=1.5, max_speed=None,
+                 start_tolerance=0.1, accel=None, corner_angle=0.5, min_speed=0.03, lag=None):
+        # repeats, kp, accel and lag None: :data:`SCHEMA`'s defaults (the target driver's)
+        d = SCHEMA.defaults()
         self.path = path
         self.speed = positive('~speed', speed)
         self.altitude = float(altitude)
-        self.repeats = int(positive('~repeats', repeats))
-        self.kp, self.kp_z = float(kp), float(kp_z)
+        self.repeats = int(positive('~repeats', d['repeats'] if repeats is None else repeats))
+        self.kp, self.kp_z = float(d['kp'] if kp is None else kp), float(kp_z)
         self.max_speed = max_speed or 3.0 * self.speed + 0.5
         self.tol = start_tolerance
-        self.accel = positive('~accel', accel)
+        self.accel = positive('~accel', d['accel'] if accel is None else accel)
         self.min_speed = min_speed
-        self.lag = non_negative('~vehicle_lag', lag)
+        self.lag = non_negative('~vehicle_lag', d['vehicle_lag'] if lag is None else lag)
         self.corners = self._corners(corner_angle)
         self.reset()
 
@@ -168,8 +177,7 @@ class TargetDriver(object):
     def __init__(self, params=None, **overrides):
         self.p = p = configure(SCHEMA, params, overrides)
         self.teleop = Teleop(p.speed) if p.path == 'teleop' else None
-        self.path = None if self.teleop else make_path(p.path, p.center, p.size, p.radius,
-                                                       p.waypoints_file)
+        self.path = None if self.teleop else target_path(p)
         self.reset()
 
     def reset(self):

@@ -83,9 +83,10 @@ def load_waypoints(path):
     return pts, bool(data.get('closed', False))
 
 
-def make_path(shape, center=(-2.4, -0.2), size=(2.0, 1.6), radius=0.8,
-              waypoints_file=None):
-    """The named path; a bad shape or size raises ConfigError naming the param."""
+def make_path(shape, center, size, radius, waypoints_file=None):
+    """The named path (``center`` (2,) m, ``size`` (2,) m, ``radius`` m: the target
+    driver's params; :func:`vision_tracking.control.driver.target_path` takes its
+    defaults); a bad shape or size raises ConfigError naming the param."""
     center = vector('~center', center, 2)
     if shape == 'rectangle':
         return rectangle(center, [positive('~size', s) for s in vector('~size', size, 2)])

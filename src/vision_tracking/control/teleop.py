@@ -12,9 +12,10 @@ KEYS = {'i': (1, 0, 0), 'k': (-1, 0, 0), 'j': (0, 1, 0), 'l': (0, -1, 0),
 
 
 class Teleop(object):
-    """Turns key presses into a velocity (m/s); ``speed`` m/s, ``hold`` s."""
+    """Turns key presses into a velocity (m/s); ``speed`` m/s (the target driver's
+    ``~speed``), ``hold`` s."""
 
-    def __init__(self, speed=0.3, hold=0.6):
+    def __init__(self, speed, hold=0.6):
         self.speed = float(speed)
         self.hold = float(hold)
         self.reset()

@@ -48,20 +48,21 @@ def take_sonar(alt, t, r, rp, r_min, r_max):
     return alt.sonar(t, r, tilt, r_min, r_max)
 
 
-def altitude_filter(p, z0):
-    """An :class:`AltitudeFilter` at ``z0`` (m) from checked params ``p`` (:data:`ALTITUDE`)."""
-    return AltitudeFilter(z0, p.baro_noise, p.sonar_noise, q_z=p.altitude_q,
-                          baro_gate=p.baro_gate, z_min=p.baro_min, z_max=p.baro_max,
-                          reanchor_after=p.baro_reanchor_after)
+def altitude_filter(p, z0, **fixed):
+    """An :class:`AltitudeFilter` at ``z0`` (m) from checked params ``p`` (:data:`ALTITUDE`,
+    or None: its defaults); ``fixed``: its keywords that are not params."""
+    p = p if p is not None else P.Schema('altitude', ALTITUDE).resolve()
+    return AltitudeFilter(z0, baro_noise=p.baro_noise, sonar_noise=p.sonar_noise,
+                          q_z=p.altitude_q, baro_gate=p.baro_gate, z_min=p.baro_min,
+                          z_max=p.baro_max, reanchor_after=p.baro_reanchor_after, **fixed)
 
 
 class AltitudeFilter(object):
     """z (m) in map. ``z0`` initial altitude; noise sigmas in m; ``q_z`` (m^2/s) random
     walk of z, ``q_bias`` (m^2/s) of the bias; ``gate`` (m) sonar consistency gate."""
 
-    def __init__(self, z0, baro_noise=0.1, sonar_noise=0.01, q_z=0.001, q_bias=1e-5,
-                 gate=0.2, sonar_offset=0.07, init_samples=10, baro_gate=1.0, z_min=-100.0,
-                 z_max=1000.0, reanchor_after=20):
+    def __init__(self, z0, *, baro_noise, sonar_noise, q_z, baro_gate, z_min, z_max,
+                 reanchor_after, q_bias=1e-5, gate=0.2, sonar_offset=0.07, init_samples=10):
         self.z0 = float(z0)
         self.baro_gate, self.z_min, self.z_max = baro_gate, z_min, z_max
         self.reanchor_after = int(reanchor_after)

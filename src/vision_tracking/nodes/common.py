@@ -23,6 +23,9 @@ STAMPS = [
           's'),
 ]
 
+#: the defaults of HEALTH and STAMPS, for the nodes whose schema leaves them out
+_DEFAULTS = {p.name: p.default for p in HEALTH + STAMPS}
+
 
 def node_params(schema, name=None):
     """The node's ~params checked against ``schema`` (a params.Schema): a Params.
@@ -97,8 +100,7 @@ class Health(object):
         import diagnostic_updater
         self.name, self.warn, self.state = name, warn, state
         self.streams = health.Streams()
-        self.gate = health.StampGate(params.get('max_stamp_age', 1.0),
-                                     params.get('max_stamp_lead', 0.5)) \
+        self.gate = health.StampGate(params['max_stamp_age'], params['max_stamp_lead']) \
             if 'max_stamp_age' in params else None
         self.updater = diagnostic_updater.Updater()
         self.updater.setHardwareID(rospy.get_name())
@@ -106,7 +108,7 @@ class Health(object):
         self.updater.add('inputs', self._inputs)
         if state is not None:
             self.updater.add('state', self._state)
-        self.timer = rospy.Timer(rospy.Duration(params.get('diagnostic_period', 1.0)),
+        self.timer = rospy.Timer(rospy.Duration(params.get('diagnostic_period', _DEFAULTS['diagnostic_period'])),
                                  quiet_at_shutdown(lambda e: self.updater.force_update()))
 
     def subscribe(self, topic, cls, callback, queue_size, timeout=0.0, required=True,

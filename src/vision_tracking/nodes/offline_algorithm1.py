@@ -17,7 +17,6 @@ from vision_tracking import offline
 from vision_tracking.config import ConfigError
 from vision_tracking.perception import localizer
 from vision_tracking.perception.detector import detector_params
-from vision_tracking.perception.transform import ScaleTransform
 from vision_tracking.resources import data_path
 
 
@@ -41,7 +40,7 @@ def main(argv=None):
         loc = localizer.SCHEMA.resolve({k: v for k, v in cfg.get('target_localizer',
                                                                   {}).items()
                                         if k in localizer.SCHEMA})
-        tf = ScaleTransform(loc.tf_scale, loc.tf_resolution, loc.initial_position)
+        tf = localizer.scale_transform(loc)
         if args.bag:
             frames = offline.frames_from_bag(args.bag, args.topic, args.n, args.start,
                                              args.end)

@@ -157,8 +157,10 @@ def expected_area(target_area, fx, fy, distance):
     return target_area * fx * fy / (distance * distance)
 
 
-def algorithm1(gray, level=0.5, connectivity=8, rank=2, min_area=1):
-    """The paper's Algorithm 1 on one grey image (H, W) uint8: a Detection."""
+def algorithm1(gray, level, connectivity, rank, min_area):
+    """The paper's Algorithm 1 on one grey image (H, W) uint8: a Detection. ``level``
+    (fraction of full scale), ``connectivity`` (4 or 8), ``rank`` (R), ``min_area`` (px):
+    :data:`SCHEMA`'s, whose defaults are the paper's."""
     areas, cents = dark_areas(gray, level, connectivity)
     keep = np.nonzero(areas >= min_area)[0]
     if len(keep) < rank:

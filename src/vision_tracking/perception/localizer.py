@@ -32,6 +32,14 @@ SCHEMA = P.Schema('target_localizer', [
 ])
 
 
+def scale_transform(params=None):
+    """The paper's Eq. (1) (a :class:`ScaleTransform`) from :data:`SCHEMA`'s params
+    (``params``: a dict or Params over its defaults; keys of other components ignored)."""
+    given = {k: v for k, v in (params or {}).items() if k in SCHEMA}
+    p = SCHEMA.resolve(given)
+    return ScaleTransform(p.tf_scale, p.tf_resolution, p.initial_position, p.target_height)
+
+
 class LocateError(ValueError):
     """A detection that gives no position (the reason is the message)."""
 
@@ -79,7 +87,7 @@ class TargetLocalizer(object):
         self.p = p = configure(SCHEMA, params, overrides)
         self.on_reset = on_reset or (lambda: None)
         self.scale = ScaleTransform(p.tf_scale, p.tf_resolution, p.initial_position,
-                                    target_height=p.target_height)
+                                    p.target_height)
         self.pinhole = PinholeTransform(p.target_height, p.initial_position, p.desired_path)
         self.K = None
         self.D = None

@@ -18,7 +18,6 @@ Positions are in the ``map`` frame (REP-105), metres.
 """
 import numpy as np
 
-from vision_tracking import constants
 from vision_tracking.config import ConfigError, finite, positive, vector
 
 
@@ -30,9 +29,7 @@ class ScaleTransform(object):
     (for the target position relative to the tracker).
     """
 
-    def __init__(self, scale=constants.TF_SCALE, resolution=constants.TF_RESOLUTION,
-                 origin=constants.PAPER_START_POSITION, center=(319.5, 239.5),
-                 target_height=constants.TARGET_HEIGHT):
+    def __init__(self, scale, resolution, origin, target_height, center=(319.5, 239.5)):
         self.k = positive('~tf_scale', scale) / positive('~tf_resolution', resolution)
         self.origin = np.array(vector('~initial_position', origin, 3))
         self.center = tuple(center)
@@ -163,8 +160,7 @@ class PinholeTransform(object):
     initial altitude (``above``).
     """
 
-    def __init__(self, target_height=constants.TARGET_HEIGHT,
-                 origin=constants.PAPER_START_POSITION, desired_path='relative'):
+    def __init__(self, target_height, origin, desired_path):
         self.target_height = finite('~target_height', target_height)
         self.origin = np.array(vector('~initial_position', origin, 3))
         if desired_path not in ('relative', 'above'):

@@ -62,7 +62,7 @@ class Pacer(object):
     """/clock every 1/``clock_rate`` s of sim time, and the wall time to sleep so that the
     real-time factor stays at most ``max_rtf`` (0: as fast as possible)."""
 
-    def __init__(self, clock_rate, max_rtf=0.0, min_sleep=0.002):
+    def __init__(self, clock_rate, max_rtf, min_sleep=0.002):
         self.period_ns = int(1e9 / clock_rate)
         self.max_rtf = float(max_rtf)
         self.min_sleep = min_sleep

@@ -70,7 +70,7 @@ class LidarModel(object):
     is -inf (REP-117). ``threads``: Bullet's ray-test threads (0 = Bullet decides).
     """
 
-    def __init__(self, beams, angle_min, angle_max, range_min, range_max, noise, threads=2):
+    def __init__(self, beams, angle_min, angle_max, range_min, range_max, noise, threads):
         self.beams = int(beams)
         self.angle_min, self.angle_max = float(angle_min), float(angle_max)
         self.increment = (self.angle_max - self.angle_min) / (self.beams - 1)

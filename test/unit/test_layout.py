@@ -1,0 +1,126 @@
+"""The package's layering, read from its imports (AST, every import in a module, also
+inside functions): the core is ROS-free (rospy and tf2_ros only in nodes/), the simulator
+stands alone (sim/ imports none of control/, evaluation/, nodes/), and the nodes stay thin."""
+import ast
+import glob
+import os
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), '..', '..'))
+PKG = os.path.join(ROOT, 'src', 'vision_tracking')
+#: lines a node module (nodes/*.py but its shared helpers) may have
+MAX_NODE_LINES = 200
+#: the nodes' shared plumbing, not a node
+HELPERS = ('__init__.py', 'common.py', 'schemas.py')
+
+
+def imported(path):
+    """Every module ``path`` imports, dotted ('vision_tracking.control.paths', 'rospy')."""
+    with open(path) as f:
+        tree = ast.parse(f.read(), path)
+    out = set()
+    for n in ast.walk(tree):
+        if isinstance(n, ast.Import):
+            out.update(a.name for a in n.names)
+        elif isinstance(n, ast.ImportFrom) and n.module and n.level == 0:
+            out.add(n.module)
+            out.update('%s.%s' % (n.module, a.name) for a in n.names)
+    return out
+
+
+def modules(sub=''):
+    return sorted(glob.glob(os.path.join(PKG, sub, '**', '*.py'), recursive=True))
+
+
+def offenders(paths, banned):
+    """{module path: sorted banned imports} of ``paths``; ``banned`` dotted prefixes."""
+    out = {}
+    for p in paths:
+        bad = sorted(m for m in imported(p)
+                     if any(m == b or m.startswith(b + '.') for b in banned))
+        if bad:
+            out[os.path.relpath(p, ROOT)] = bad
+    return out
+
+
+def test_the_core_imports_no_rospy():
+    core = [p for p in modules() if os.sep + 'nodes' + os.sep not in p]
+    assert len(core) > 20
+    # (rosbag is allowed: reading a bag needs no master, offline.py does it)
+    assert offenders(core, ('rospy', 'tf2_ros', 'vision_tracking.nodes')) == {}
+
+
+def test_the_simulator_imports_no_control_evaluation_or_node():
+    sim = modules('sim')
+    assert len(sim) > 5
+    assert offenders(sim, ('vision_tracking.control', 'vision_tracking.evaluation',
+                           'vision_tracking.nodes', 'rospy')) == {}
+
+
+def test_a_banned_import_is_found(tmp_path):
+    """The check itself: an import inside a function counts too."""
+    p = tmp_path / 'm.py'
+    p.write_text('import numpy\n\ndef f():\n    from vision_tracking.control.paths import Path2D\n')
+    assert offenders([str(p)], ('vision_tracking.control',)) == {
+        os.path.relpath(str(p), ROOT): ['vision_tracking.control.paths',
+                                        'vision_tracking.control.paths.Path2D']}
+
+
+#: core keywords whose default equals a node param's of the same name, and why that is
+#: no restatement
+NEUTRAL = {
+    ('sim/sensors.py', 'exposure'): 'the ideal camera, as the simulator schema starts',
+    ('sim/sensors.py', 'brightness_std'): 'the ideal camera',
+    ('sim/sensors.py', 'noise_std'): 'the ideal camera',
+    ('recording.py', 'settle'): "a scripted flight's hover, not the evaluator's ~settle",
+}
+
+
+def restated(paths, schemas):
+    """[(module, function, keyword, value)]: keyword defaults in ``paths`` equal to the
+    default of a param of the same (last path component's) name in ``schemas``."""
+    defaults = {}
+    for schema in schemas:
+        for p in schema:
+            d = p.default
+            defaults.setdefault(p.name.split('/')[-1], []).append(
+                tuple(d) if isinstance(d, (list, tuple)) else d)
+    out = []
+    for path in paths:
+        rel = os.path.relpath(path, PKG)
+        with open(path) as f:
+            tree = ast.parse(f.read(), path)
+        for fn in ast.walk(tree):
+            if not isinstance(fn, ast.FunctionDef):
+                continue
+            a = fn.args
+            pos = a.posonlyargs + a.args
+            pairs = list(zip(pos[len(pos) - len(a.defaults):], a.defaults)) + \
+                [(k, d) for k, d in zip(a.kwonlyargs, a.kw_defaults) if d is not None]
+            for arg, node in pairs:
+                if arg.arg not in defaults or (rel, arg.arg) in NEUTRAL:
+                    continue
+                try:
+                    value = ast.literal_eval(node)
+                except ValueError:
+                    continue                   # a name (a constant of the module)
+                value = tuple(value) if isinstance(value, list) else value
+                if value is not None and any(value == d and type(value) is type(d)
+                                             for d in defaults[arg.arg]):
+                    out.append((rel, fn.name, arg.arg, value))
+    return out
+
+
+def test_no_core_signature_restates_a_node_param_default():
+    """A tunable's default lives in its schema only: a core constructor or function takes
+    it as an argument, or None for the schema's (STYLE: declared once)."""
+    from vision_tracking.nodes.schemas import NODES
+    core = [p for p in modules() if os.sep + 'nodes' + os.sep not in p]
+    assert restated(core, NODES.values()) == []
+
+
+def test_a_restated_default_is_found(tmp_path):
+    from vision_tracking import params as P
+    p = tmp_path / 'm.py'
+    p.write_text('def f(x, level=0.5, rank=3, name="a"):\n    pass\n')
+    schema = P.Schema('s', [P.num('level', 0.5, 'doc'), P.integer('rank', 2, 'doc')])
+    assert [r[1:] for r in restated([str(p)], [schema])] == [('f', 'level', 0.5)]

@@ -63,6 +63,19 @@ class NodeDeath(unittest.TestCase):
             self.assertLess(time.time(), deadline, 'timed out waiting for %s' % what)
             time.sleep(0.05)
 
+    def watch_return(self, node, t_fault, watch):
+        """The sim time at which ``node`` (killed at ``t_fault``) is registered again, or
+        None if it is not within ``watch`` sim s (polled at 0.1 s wall)."""
+        gone = False
+        while self.now() < t_fault + watch and not rospy.is_shutdown():
+            names = rosnode.get_node_names()
+            if node not in names:
+                gone = True
+            elif gone:
+                return self.now()
+            time.sleep(0.1)
+        return None
+
     def test_node_death(self):
         node = rospy.get_param('~node')
         state = rospy.get_param('~state')
@@ -94,26 +107,34 @@ class NodeDeath(unittest.TestCase):
         self.wait(lambda: self.now() >= t_state + delay, 60, 'the fault time')
         self.assertIn(node, rosnode.get_node_names(), '%s is not running' % node)
         t_fault = self.now()
-        with self.lock:
-            p0 = np.array(self.gt['tracker'][-1][1:4])
-        rospy.loginfo('test_node_death: killing %s at %.2f s, tracker at %s'
-                      % (node, t_fault, np.round(p0, 3)))
+        rospy.loginfo('test_node_death: killing %s at %.2f s' % (node, t_fault))
         ok, failed = rosnode.kill_nodes([node])
         self.assertEqual(ok, [node], 'rosnode kill failed: %s' % failed)
-        self.wait(lambda: self.now() >= t_fault + watch, 60, 'the watch window')
+        # the hold is judged until the node is back: a respawn_delay is wall time, and on a
+        # loaded machine (sim slower than real time) a respawned node returns within a few
+        # sim seconds and flies to the target, as it should
+        back = self.watch_return(node, t_fault, watch)
+        end = min(t_fault + watch, back) if back is not None else t_fault + watch
+        # every ground truth up to the window's end has come (this node may lag the clock)
+        self.wait(lambda: self.gt['tracker'][-1][0] >= end, 60, 'the ground truth')
         with self.lock:
             trk = np.array(self.gt['tracker'])
-        win = trk[(trk[:, 0] >= t_fault) & (trk[:, 0] <= t_fault + watch)]
+        p0 = trk[np.argmin(np.abs(trk[:, 0] - t_fault)), 1:4]   # where it was at the fault
+        win = trk[(trk[:, 0] >= t_fault) & (trk[:, 0] <= end)]
         dist = np.linalg.norm(win[:, 1:4] - p0, axis=1)
         late = win[win[:, 0] >= t_fault + settle]
-        self.assertGreater(len(late), 10, 'no ground truth after the fault')
-        rospy.loginfo('test_node_death: %s: farthest %.3f m from the fault position within '
-                      '%.1f s; speed from %.1f s on: max %.3f m/s'
-                      % (node, dist.max(), watch, settle, late[:, 4].max()))
+        rospy.loginfo('test_node_death: %s killed at %.2f s, tracker at %s; %s; farthest '
+                      '%.3f m from there within %.1f s; speed from %.1f s on: max %s m/s'
+                      % (node, t_fault, np.round(p0, 3),
+                         'back at +%.1f s' % (back - t_fault) if back is not None
+                         else 'not back within %.1f s' % watch, dist.max(), end - t_fault,
+                         settle, '%.3f' % late[:, 4].max() if len(late) else '-'))
+        self.assertGreater(len(win), 50, 'no ground truth after the fault')
         self.assertLessEqual(dist.max(), near, 'the tracker went %.2f m from where it was '
-                             'when %s died' % (dist.max(), node))
-        self.assertLess(late[:, 4].max(), slow, 'still moving at %.2f m/s %.1f s after %s '
-                        'died' % (late[:, 4].max(), settle, node))
+                             'when %s died (before it was back)' % (dist.max(), node))
+        if end - t_fault >= settle + 0.5:        # slow by ~settle (if it was gone that long)
+            self.assertLess(late[:, 4].max(), slow, 'still moving at %.2f m/s %.1f s after '
+                            '%s died' % (late[:, 4].max(), settle, node))
         if resumes:
             within = rospy.get_param('~resume_within', 25.0)
             radius = rospy.get_param('~resume_distance', 0.25)

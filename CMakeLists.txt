@@ -22,6 +22,7 @@ catkin_install_python(PROGRAMS
   scripts/trajectory_follower
   scripts/evaluator
   scripts/ground_truth_path
+  scripts/replay_player
   scripts/sweep
   scripts/reconfigure
   scripts/pose_fusion

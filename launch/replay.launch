@@ -8,11 +8,12 @@
        target's world -> target/base_link there is for rviz only) but with
        localization:=tf, where the recorded pose is the one used; /tf_static is
        (world -> map and the sensor mounts). The player waits until every topic it plays
-       has a subscriber, so that no node misses the start. -->
+       has a subscriber, so that no node misses the start, and holds while the pipeline
+       lags. -->
   <arg name="bag" doc="the bag file (absolute path)"/>
   <arg name="output_dir" default="$(optenv VT_OUTPUT_DIR /tmp/vision_tracking)/replay"
        doc="where metrics.json and the figures go"/>
-  <arg name="rate" default="1.0" doc="playback rate (faster than real time where the CPU allows)"/>
+  <arg name="rate" default="1.0" doc="the most the bag plays faster than real time (0: as fast as the pipeline keeps up)"/>
   <arg name="mode" default="live" doc="the recorded run's mode: paper | live"/>
   <arg name="path" default="rectangle" doc="the recorded run's target path (the figures' title)"/>
   <arg name="transform" default="$(eval 'scale' if arg('mode') == 'paper' else 'pinhole')"
@@ -34,8 +35,15 @@
 
   <arg name="_sensors" value="/tf_static /tracker/downward_cam/camera/image /tracker/downward_cam/camera/camera_info /tracker/scan /tracker/raw_imu /tracker/pressure_height /tracker/sonar_height /tracker/ground_truth/state /target/ground_truth/state /target/target_driver/state"/>
   <arg name="_follower" value="/tracker/trajectory_follower/state /tracker/trajectory_follower/waypoints /tracker/trajectory_follower/reached"/>
-  <node pkg="rosbag" type="play" name="play"
-        args="$(eval '%s --clock -q -r %s --wait-for-subscribers --topics %s %s %s' % (arg('bag'), arg('rate'), arg('_sensors'), '' if arg('follower') else arg('_follower'), {'external_2d': '/tracker/slam_out_pose /tracker/poseupdate', 'tf': '/tf'}.get(arg('localization'), '')))"/>
+  <!-- the bag with its clock, paced by the pipeline: it holds while the re-made pose or
+       detections lag (replay_player; rosbag play does not wait, and on a loaded machine
+       the scan matcher fell behind) -->
+  <node pkg="vision_tracking" type="replay_player" name="play">
+    <param name="bag" value="$(arg bag)"/>
+    <param name="max_rtf" value="$(arg rate)"/>
+    <rosparam param="topics" subst_value="true">$(eval '[%s]' % ', '.join((arg('_sensors') + ' ' + ('' if arg('follower') else arg('_follower')) + ' ' + {'external_2d': '/tracker/slam_out_pose /tracker/poseupdate', 'tf': '/tf'}.get(arg('localization'), '')).split()))</rosparam>
+    <rosparam param="lag_topics" subst_value="true">$(eval '[%s]' % {'scan_matcher': '/tracker/slam_out_pose, /tracker/target_detection', 'external_2d': '/tracker/pose, /tracker/target_detection'}.get(arg('localization'), '/tracker/target_detection'))</rosparam>
+  </node>
 
   <include file="$(find vision_tracking)/launch/localization.launch">
     <arg name="localization" value="$(arg localization)"/>

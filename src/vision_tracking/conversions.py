@@ -292,3 +292,14 @@ def marker_msg(frame_id, stamp, kind, xyz, scale, rgba, ns='', marker_id=0, text
     import genpy
     m.lifetime = genpy.Duration.from_sec(float(lifetime))
     return m
+
+
+def raw_header_stamp(buff):
+    """The header stamp (s) of a serialized message that begins with a std_msgs/Header
+    (seq uint32, then stamp secs and nsecs uint32, little-endian), or None when ``buff``
+    is too short: a stamp without deserializing the message."""
+    import struct
+    if buff is None or len(buff) < 12:
+        return None
+    secs, nsecs = struct.unpack_from('<II', buff, 4)
+    return secs + 1e-9 * nsecs

@@ -3,9 +3,9 @@
 The docs' parameter tables are made from these (``tools/doc_params.py``, in doc/); a test
 checks that doc/ and config/*.yaml agree with them.
 """
-from vision_tracking.nodes import (evaluator, ground_truth_path, pose_fusion, scan_matcher,
-                                   sim_bridge, slam_stand_in, target_detector, target_driver,
-                                   target_localizer, trajectory_follower)
+from vision_tracking.nodes import (evaluator, ground_truth_path, pose_fusion, replay_player,
+                                   scan_matcher, sim_bridge, slam_stand_in, target_detector,
+                                   target_driver, target_localizer, trajectory_follower)
 
 NODES = {
     'sim_bridge': sim_bridge.SCHEMA,
@@ -18,6 +18,7 @@ NODES = {
     'trajectory_follower': trajectory_follower.SCHEMA,
     'evaluator': evaluator.SCHEMA,
     'ground_truth_path': ground_truth_path.SCHEMA,
+    'replay_player': replay_player.SCHEMA,
 }
 
 CONFIGS = {

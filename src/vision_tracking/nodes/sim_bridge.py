@@ -20,7 +20,6 @@ Diagnostics: /diagnostics, the commands' rate and age, drops, the sim time and
 Params: SCHEMA below (doc/testbed.md's table is made from it); values in config/sim.yaml.
 """
 import math
-import struct
 import sys
 import threading
 import time
@@ -182,11 +181,9 @@ class SimBridge(object):
     def _on_lag(self, msg, topic):
         """A ~lag_topics message: only its header's stamp is read (the first 12 bytes
         after seq of a serialized Header-first message)."""
-        buf = msg._buff
-        if buf is None or len(buf) < 12:
-            return
-        secs, nsecs = struct.unpack_from('<II', buf, 4)
-        self.gate.heard(topic, secs + 1e-9 * nsecs, time.perf_counter())
+        stamp = conv.raw_header_stamp(msg._buff)
+        if stamp is not None:
+            self.gate.heard(topic, stamp, time.perf_counter())
 
     def _on_cmd(self, msg, role):
         try:

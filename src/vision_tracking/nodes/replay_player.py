@@ -1,0 +1,123 @@
+"""replay_player: a bag played with its clock, paced by the pipeline (replay.launch).
+
+rosbag play publishes at the bag's rate whatever the nodes do: on a slow machine the scan
+matcher fell behind a replay its live run had kept up with (slam_ate_m 0.15 m against the
+live 1.5 mm). This player publishes the bag's messages as they are (raw, not
+deserialized) and /clock at the bag's stamps, and, as the simulator does, holds while a
+~lag_topics stream (the pipeline's stamped outputs) is more than ~max_lag behind, so that
+a replay's metrics are the live run's on any machine, only later.
+
+Out: the bag's ~topics (/tf_static latched), /clock (at most ~clock_rate). It waits until
+     every topic it plays has a subscriber (at most ~wait_timeout s), and exits at the
+     bag's end. The reference is doc/rviz_and_bags.md.
+"""
+import time
+
+import genpy
+import rospy
+from rosgraph_msgs.msg import Clock
+
+from vision_tracking import conversions as conv
+from vision_tracking import params as P
+from vision_tracking.config import ConfigError
+from vision_tracking.sim import pacing
+
+SCHEMA = P.Schema('replay_player', [
+    P.text('bag', '', 'the bag file'),
+    P.items('topics', [], 'the topics played (all of the bag\'s: [])'),
+    P.nonneg('start_delay', 0.0, 'wall time between the subscribers found and the first '
+             'message', 's'),
+] + pacing.SCHEMA.prefixed('', exclude=('duration', 'wait_for')))
+
+
+def raw_class(datatype, md5sum, definition):
+    """A rospy message class that publishes a serialized message as it is (AnyMsg's
+    serialize writes its _buff) under the bag connection's type."""
+    return type('Raw', (rospy.AnyMsg,), {'_type': datatype, '_md5sum': md5sum,
+                                         '_full_text': definition})
+
+
+class ReplayPlayer(object):
+
+    def __init__(self, params):
+        import rosbag
+        self.p = p = SCHEMA.resolve(params)
+        if not p.bag:
+            raise ConfigError('~bag: no bag given')
+        try:
+            self.bag = rosbag.Bag(p.bag)
+        except (OSError, rosbag.ROSBagException) as e:
+            raise ConfigError('~bag: %s' % e)
+        conns = {c.topic: c for c in self.bag._get_connections()}
+        self.topics = [t for t in (p.topics or sorted(conns)) if t in conns]
+        missing = sorted(set(p.topics) - set(conns))
+        if missing:
+            rospy.logwarn('replay_player: not in the bag: %s' % ', '.join(missing))
+        self.pubs = {t: rospy.Publisher(t, raw_class(conns[t].datatype, conns[t].md5sum,
+                                                     conns[t].msg_def),
+                                        queue_size=1000, latch=(t == '/tf_static'))
+                     for t in self.topics}
+        self.clock = rospy.Publisher('/clock', Clock, queue_size=20)
+        self.gate = pacing.LagGate(p.max_lag, p.lag_silence)
+        self.held = 0.0
+        self.subs = [rospy.Subscriber(t, rospy.AnyMsg, lambda m, t=t: self.on_lag(m, t),
+                                      queue_size=5) for t in p.lag_topics]
+
+    def on_lag(self, msg, topic):
+        stamp = conv.raw_header_stamp(msg._buff)
+        if stamp is not None:
+            self.gate.heard(topic, stamp, time.perf_counter())
+
+    def wait_for_subscribers(self):
+        t_end = time.time() + self.p.wait_timeout
+        while not rospy.is_shutdown() and time.time() < t_end:
+            alone = [t for t, pub in self.pubs.items() if pub.get_num_connections() == 0]
+            if not alone:
+                return True
+            rospy.rostime.wallsleep(0.1)
+        rospy.logwarn('replay_player: playing although nobody subscribes to %s'
+                      % ', '.join(alone))
+        return False
+
+    def run(self):
+        self.wait_for_subscribers()
+        rospy.rostime.wallsleep(self.p.start_delay)
+        pacer = pacing.Pacer(self.p.clock_rate, self.p.max_rtf)
+        clock, t_first, wall0, n = Clock(), None, time.perf_counter(), 0
+        for topic, raw, stamp in self.bag.read_messages(topics=self.topics, raw=True):
+            if rospy.is_shutdown():
+                break
+            t = stamp.to_sec()
+            t_first = t if t_first is None else t_first
+            if self.gate.latest and self.gate.max_lag > 0:
+                hold = time.perf_counter()
+                while self.gate.lagging(t, time.perf_counter()) and \
+                        time.perf_counter() - hold < self.p.max_hold:
+                    rospy.rostime.wallsleep(0.0005)
+                self.held += time.perf_counter() - hold
+            ahead = pacer.sleep_for(t - t_first, time.perf_counter() - wall0)
+            if ahead > 0:
+                rospy.rostime.wallsleep(ahead)
+            if pacer.clock_due(stamp.to_nsec()):
+                clock.clock = genpy.Time(stamp.secs, stamp.nsecs)
+                self.clock.publish(clock)
+            m = rospy.AnyMsg()
+            m._buff = raw[1]
+            self.pubs[topic].publish(m)
+            n += 1
+        wall = time.perf_counter() - wall0
+        sim = (t - t_first) if t_first is not None else 0.0
+        rospy.loginfo('replay_player: %d messages, %.2f s of the bag in %.2f s wall (%.2fx; '
+                      '%.2f s held for the pipeline)' % (n, sim, wall, sim / max(wall, 1e-9),
+                                                         self.held))
+        self.bag.close()
+
+
+def main():
+    rospy.init_node('replay_player')
+    try:
+        node = ReplayPlayer(rospy.get_param('~', {}))
+    except ConfigError as e:
+        rospy.logfatal('replay_player: bad parameter: %s' % e)
+        raise SystemExit(2)
+    node.run()

@@ -8,7 +8,7 @@ import math
 import numpy as np
 from geometry_msgs.msg import (Point, PointStamped, Pose, PoseStamped, Quaternion,
                                TransformStamped, Twist, Vector3)
-from nav_msgs.msg import Path
+from nav_msgs.msg import OccupancyGrid, Path
 from sensor_msgs.msg import CameraInfo, Image, Imu, LaserScan, Range
 from std_msgs.msg import ColorRGBA, Header
 from visualization_msgs.msg import Marker
@@ -292,3 +292,26 @@ def marker_msg(frame_id, stamp, kind, xyz, scale, rgba, ns='', marker_id=0, text
     import genpy
     m.lifetime = genpy.Duration.from_sec(float(lifetime))
     return m
+
+
+def occupancy_grid_msg(grid, frame_id, stamp):
+    """nav_msgs/OccupancyGrid of an estimation.grid.OccupancyGrid (its info is the
+    map_metadata), stamped ``stamp`` in ``frame_id``."""
+    m = OccupancyGrid()
+    m.header = header(frame_id, stamp)
+    info = m.info
+    info.map_load_time = stamp
+    info.resolution = grid.resolution
+    info.width = info.height = grid.n
+    info.origin.position.x, info.origin.position.y = grid.origin
+    info.origin.orientation.w = 1.0
+    m.data = grid.values().tolist()   # int8[]: -1, 0, 100
+    return m
+
+
+def cloud_xyz_msg(frame_id, stamp, xy, z):
+    """sensor_msgs/PointCloud2 (x, y, z float32) of points ``xy`` (N, 2) m at height ``z``."""
+    from sensor_msgs import point_cloud2
+    xy = np.asarray(xy, np.float32)
+    xyz = np.column_stack([xy[:, 0], xy[:, 1], np.full(len(xy), z, np.float32)])
+    return point_cloud2.create_cloud_xyz32(header(frame_id, stamp), xyz.tolist())

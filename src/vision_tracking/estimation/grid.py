@@ -95,3 +95,41 @@ class OccupancyGrid(object):
         out[self.logodds < FREE] = 0
         out[self.logodds > OCCUPIED] = 100
         return out.reshape(-1)
+
+
+class GridMaker(object):
+    """The scan matcher's keyframes into an :class:`OccupancyGrid`, lazily: a keyframe
+    (``keyframe(pose, points, mount)``) is cast only when the grid is wanted
+    (``update(subscribers)``), so that nobody listening costs nothing."""
+
+    def __init__(self, resolution, size, center):
+        self.grid = OccupancyGrid(resolution, size, center)
+        self.pending = []                # (lidar xy, points (N, 2)) not cast yet
+        self.subscribers = 0             # the subscribers when it was last published
+
+    def reset(self):
+        self.grid.reset()
+        self.pending = []
+
+    def keyframe(self, pose, points, mount=None):
+        """A keyframe at ``pose`` (x, y, yaw) m, rad in map, ``points`` (N, 2) in map,
+        seen from the lidar at ``mount`` (x, y) m in the base frame (None: the base)."""
+        off = np.zeros(2) if mount is None else np.asarray(mount, float)[:2]
+        c, s = math.cos(pose[2]), math.sin(pose[2])
+        lidar = (pose[0] + c * off[0] - s * off[1], pose[1] + s * off[0] + c * off[1])
+        self.pending.append((lidar, points))
+
+    def take(self):
+        """The keyframes not cast yet (to be passed to ``update``), forgotten here."""
+        pending, self.pending = self.pending, []
+        return pending
+
+    def update(self, subscribers, pending):
+        """Cast ``pending`` (``take()``'s); True when the grid should be published to
+        ``subscribers`` (it changed, or somebody new listens)."""
+        for origin, pts in pending:
+            self.grid.insert(origin, pts)
+        fresh = bool(subscribers) and self.grid.inserts and \
+            (pending or subscribers != self.subscribers)
+        self.subscribers = subscribers
+        return bool(fresh)

@@ -11,6 +11,8 @@ going back (a bag looping) resets everything. Poses in ``map`` (m, rad), times i
 import collections
 import math
 
+import numpy as np
+
 from vision_tracking import constants
 from vision_tracking import params as P
 from vision_tracking.estimation import scan_matcher as sm
@@ -147,3 +149,14 @@ class Localizer(object):
             out.append(Estimate(stamp, res, (x, y, self.alt.z), (roll, pitch, yaw), rp_var,
                                 self.alt.variance))
         return out
+
+
+def pose_covariance(res_cov, z_var, rp_var):
+    """The 6x6 covariance (x, y, z, roll, pitch, yaw) of an :class:`Estimate`, row-major
+    (36,) list: the matcher's (x, y, yaw) ``res_cov`` (3, 3), ``z_var`` m² (the altitude
+    filter's), ``rp_var`` rad² (roll and pitch)."""
+    C = np.zeros((6, 6))
+    C[np.ix_([0, 1, 5], [0, 1, 5])] = res_cov
+    C[2, 2] = z_var
+    C[3, 3] = C[4, 4] = rp_var
+    return C.reshape(-1).tolist()

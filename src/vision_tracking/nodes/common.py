@@ -155,6 +155,17 @@ class Health(object):
         return stat
 
 
+def map_to_odom(buffer, odom_frame, base_frame, T_map_base, stamp):
+    """REP-105's map -> ``odom_frame`` (a geometry.Transform): the pose ``T_map_base`` times
+    the inverse of the odometry's ``odom_frame`` -> ``base_frame`` from tf ``buffer`` at
+    ``stamp`` (or its latest, when the odometry has not reached it). Raises
+    tf2_ros.TransformException or ValueError when there is none."""
+    from vision_tracking.geometry import Transform
+    at = stamp if buffer.can_transform(odom_frame, base_frame, stamp) else rospy.Time(0)
+    t = buffer.lookup_transform(odom_frame, base_frame, at)
+    return T_map_base * Transform.from_quat(*conv.transform_arrays(t)).inverse()
+
+
 class StaticTfListener(object):
     """Fills a tf2_ros.Buffer from /tf_static only: for a node that needs only the sensor
     mounts (its /tf subscription would deserialize every moving frame of every vehicle,

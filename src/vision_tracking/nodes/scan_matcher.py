@@ -1,44 +1,14 @@
-"""scan_matcher: the tracker's pose from its 2D lidar, barometer, sonar and IMU.
+"""scan_matcher: the tracker's pose from its 2D lidar, barometer, sonar and IMU
+(estimation.localizer.Localizer), in the tracker's namespace. The reference, with every
+topic, frame and param, is doc/nodes.md ("Localization: scan_matcher").
 
-Runs in the tracker's namespace; the logic is vision_tracking.estimation.localizer.
-Subscribes: scan (sensor_msgs/LaserScan), raw_imu (sensor_msgs/Imu: roll and pitch),
-            pressure_height (geometry_msgs/PointStamped), sonar_height (sensor_msgs/Range),
-            tf: ~base_frame -> the scan's frame (static, from /tf_static only; taken from
-            tf, not assumed; /tf itself only with an ~odom_frame)
-            A scan is matched once the IMU has reached its stamp (roll and pitch are
-            interpolated at the stamp), or when ~sync_depth - 1 more scans have come.
-Publishes:  tf ~map_frame -> ~base_frame (x, y, yaw from the scan matcher, z from the
-            altitude filter, roll and pitch from the IMU), at the scan's stamp; with an
-            ~odom_frame, tf ~map_frame -> ~odom_frame instead (REP-105, hector_mapping's
-            pub_map_odom_transform): the pose times the inverse of ~odom_frame ->
-            ~base_frame, which another node (an odometry) publishes
-            slam_out_pose (geometry_msgs/PoseStamped)
-            poseupdate (geometry_msgs/PoseWithCovarianceStamped; a real covariance)
-            trajectory (nav_msgs/Path), every ~trajectory_every scans: the poses
-            ~trajectory_min_distance apart, the last ~max_trajectory
-            localization_ok (std_msgs/Bool), every scan
-            map_points (sensor_msgs/PointCloud2 in ~map_frame, every ~map_period while
-            someone subscribes): the matcher's map as it grows (x, y of its points, z
-            the lidar's height), for rviz
-            map (nav_msgs/OccupancyGrid, latched), map_metadata (nav_msgs/MapMetaData,
-            latched), every ~grid_period when it changed, while someone subscribes: the keyframes' beams cast into
-            an occupancy grid (hector_mapping's; map_server's map_saver and rviz's Map
-            display take it)
-            /diagnostics (diagnostic_updater, every ~diagnostic_period): the inputs' rate
-            and age, dropped messages by kind, and the localization's state
-Also subscribes: initialpose (geometry_msgs/PoseWithCovarianceStamped in ~map_frame, as
-            rviz's 2D Pose Estimate sends): start again there; syscommand (std_msgs/String,
-            hector_mapping's): "reset" starts again at ~initial_pose
-Services:   reset_map (std_srvs/Trigger, hector_mapping's): the map and the grid
-            forgotten, start again at ~initial_pose
-Params: SCHEMA below (doc/nodes.md's table is made from it); values in
-config/localization.yaml.
-Bad input is dropped, logged (throttled) and counted: scans whose range count does not
-match the angles or whose angles are not finite (NaN ranges are ignored), IMU orientations
-that are not unit quaternions, barometer and sonar readings outside the altitude filter's
-plausible range or gate, any message stamped in the past or future (~max_stamp_age,
-~max_stamp_lead), an initialpose that is not finite or not unit. Time going backwards (a
-bag looping) gives a warning and a reset. Never a crash.
+In:   scan, raw_imu, pressure_height, sonar_height; tf ~base_frame -> the scan's frame
+      (/tf_static; /tf only with an ~odom_frame); initialpose, syscommand ("reset")
+Out:  tf ~map_frame -> ~base_frame (or -> ~odom_frame, REP-105), slam_out_pose,
+      poseupdate (a real covariance), trajectory, localization_ok, map_points, map and
+      map_metadata (while subscribed), /diagnostics; service reset_map
+Bad input is dropped, logged (throttled) and counted, never a crash; time going
+backwards (a bag looping) resets.
 """
 import threading
 
@@ -47,7 +17,6 @@ import rospy
 import tf2_ros
 from geometry_msgs.msg import PointStamped, PoseStamped, PoseWithCovarianceStamped
 from nav_msgs.msg import MapMetaData, OccupancyGrid, Path
-from sensor_msgs import point_cloud2
 from sensor_msgs.msg import Imu, LaserScan, PointCloud2, Range
 from std_msgs.msg import Bool, String
 from std_srvs.srv import Trigger, TriggerResponse
@@ -57,13 +26,13 @@ from vision_tracking import conversions as conv
 from vision_tracking import params as P
 from vision_tracking.config import ConfigError
 from vision_tracking.estimation import grid, localizer
-from vision_tracking.estimation.localizer import Localizer
+from vision_tracking.estimation.localizer import Localizer, pose_covariance
 from vision_tracking.evaluation.trail import Trail
 from vision_tracking.geometry import Transform, rpy_to_quat, yaw_of_quat
 from vision_tracking.health import ERROR, OK, WARN
 from vision_tracking.nodes.common import (HEALTH, STAMPS, Health, StaticTfListener,
-                                          Warnings, node_params, quiet_at_shutdown, start,
-                                          sync_publisher)
+                                          Warnings, map_to_odom, node_params,
+                                          quiet_at_shutdown, start, sync_publisher)
 
 SCHEMA = P.Schema('scan_matcher', [
     P.text('map_frame', 'map', 'the frame of the poses (REP-105)'),
@@ -78,15 +47,6 @@ SCHEMA = P.Schema('scan_matcher', [
     P.nonneg('map_period', 2.0, 'period of map_points while subscribed (0: never)', 's'),
     P.pos('scan_timeout', 0.5, 'no scan (or IMU) for this long is reported stale', 's'),
 ] + grid.SCHEMA.prefixed('') + localizer.SCHEMA.prefixed('') + HEALTH + STAMPS)
-
-
-def pose_covariance(res_cov, z_var, rp_var):
-    """The 6x6 covariance (x, y, z, roll, pitch, yaw) of an Estimate, row-major (36,)."""
-    C = np.zeros((6, 6))
-    C[np.ix_([0, 1, 5], [0, 1, 5])] = res_cov
-    C[2, 2] = z_var
-    C[3, 3] = C[4, 4] = rp_var
-    return C.reshape(-1).tolist()
 
 
 class ScanMatcherNode(object):
@@ -125,12 +85,9 @@ class ScanMatcherNode(object):
         if p.map_period > 0:
             self.map_timer = rospy.Timer(rospy.Duration(p.map_period),
                                          quiet_at_shutdown(self.publish_map))
-        x0, y0 = p.initial_pose[:2]
-        self.grid = grid.OccupancyGrid(p.grid_resolution, p.grid_size, (x0, y0))
-        self.grid_pending = []           # (lidar xy, points (N, 2)) of keyframes not cast yet
+        self.grid = grid.GridMaker(p.grid_resolution, p.grid_size, p.initial_pose[:2])
         self.grid_pub = rospy.Publisher('map', OccupancyGrid, queue_size=1, latch=True)
         self.meta_pub = rospy.Publisher('map_metadata', MapMetaData, queue_size=1, latch=True)
-        self.grid_subscribers = 0        # map's subscribers when it was last published
         self.grid_on = p.grid_period > 0
         if p.grid_period > 0:
             self.grid_timer = rospy.Timer(rospy.Duration(p.grid_period),
@@ -152,7 +109,6 @@ class ScanMatcherNode(object):
     def on_reset(self):
         self.trail.items, self.trail.last = [], None
         self.grid.reset()
-        self.grid_pending = []
 
     def on_reset_map(self, req):
         with self.lock:
@@ -241,36 +197,18 @@ class ScanMatcherNode(object):
         with self.lock:
             pts = np.array(self.loc.matcher.map.points, dtype=np.float32)
             z = self.map_height
-        if not len(pts) or z is None:
-            return
-        header = conv.header(self.map_frame, rospy.Time.now())
-        xyz = np.column_stack([pts[:, 0], pts[:, 1], np.full(len(pts), z, np.float32)])
-        self.map_pub.publish(point_cloud2.create_cloud_xyz32(header, xyz.tolist()))
+        if len(pts) and z is not None:
+            self.map_pub.publish(conv.cloud_xyz_msg(self.map_frame, rospy.Time.now(), pts, z))
 
     def publish_grid(self, event):
-        with self.lock:
-            pending, self.grid_pending = self.grid_pending, []
-        for origin, pts in pending:
-            self.grid.insert(origin, pts)
         # made only while someone subscribes (map_server, rviz): 640 000 cells take some
         # 20 ms to serialize, held from the scans; a new subscriber has it within a period
-        subscribers = self.grid_pub.get_num_connections()
-        if not subscribers or not self.grid.inserts or \
-                (not pending and subscribers == self.grid_subscribers):
-            self.grid_subscribers = subscribers
-            return
-        self.grid_subscribers = subscribers
-        m = OccupancyGrid()
-        m.header = conv.header(self.map_frame, rospy.Time.now())
-        info = m.info
-        info.map_load_time = m.header.stamp
-        info.resolution = self.grid.resolution
-        info.width = info.height = self.grid.n
-        info.origin.position.x, info.origin.position.y = self.grid.origin
-        info.origin.orientation.w = 1.0
-        m.data = self.grid.values().tolist()   # int8[]: -1, 0, 100
-        self.grid_pub.publish(m)
-        self.meta_pub.publish(info)
+        with self.lock:
+            pending = self.grid.take()
+        if self.grid.update(self.grid_pub.get_num_connections(), pending):
+            m = conv.occupancy_grid_msg(self.grid.grid, self.map_frame, rospy.Time.now())
+            self.grid_pub.publish(m)
+            self.meta_pub.publish(m.info)
 
     def publish(self, estimates):
         for e in estimates:
@@ -281,11 +219,8 @@ class ScanMatcherNode(object):
         q = rpy_to_quat(*e.rpy)
         mount = next(iter(self.laser_T.values()), None)
         if res.keyframe and self.grid_on and self.loc.matcher.last_insert is not None:
-            pose, pts = self.loc.matcher.last_insert
-            off = mount.t[:2] if mount is not None else np.zeros(2)
-            c, s = np.cos(pose[2]), np.sin(pose[2])
-            lidar = (pose[0] + c * off[0] - s * off[1], pose[1] + s * off[0] + c * off[1])
-            self.grid_pending.append((lidar, pts))
+            self.grid.keyframe(*self.loc.matcher.last_insert,
+                               mount=mount.t[:2] if mount is not None else None)
         self.map_height = float(e.xyz[2]) + (float(mount.t[2]) if mount is not None else 0.0)
         if not self.odom_frame:
             self.tf_pub.publish(TFMessage([conv.transform_msg(self.map_frame, self.base_frame,
@@ -317,17 +252,11 @@ class ScanMatcherNode(object):
             self.path_pub.publish(self.path)
 
     def publish_map_to_odom(self, T_map_base, stamp):
-        """map -> odom = (map -> base) (odom -> base)^-1, odom -> base at the scan's stamp
-        (or the latest one, if the odometry has not reached it)."""
         try:
-            at = stamp if self.tf.can_transform(self.odom_frame, self.base_frame, stamp) \
-                else rospy.Time(0)
-            t = self.tf.lookup_transform(self.odom_frame, self.base_frame, at)
-            T_odom_base = Transform.from_quat(*conv.transform_arrays(t))
+            T = map_to_odom(self.tf, self.odom_frame, self.base_frame, T_map_base, stamp)
         except (tf2_ros.TransformException, ValueError) as e:
             return self.warn('no tf %s -> %s: map -> %s not published (%s)'
                              % (self.odom_frame, self.base_frame, self.odom_frame, e))
-        T = T_map_base * T_odom_base.inverse()
         self.tf_pub.publish(TFMessage([conv.transform_msg(self.map_frame, self.odom_frame,
                                                           stamp, T.t, T.quat())]))
 

@@ -315,3 +315,18 @@ def cloud_xyz_msg(frame_id, stamp, xy, z):
     xy = np.asarray(xy, np.float32)
     xyz = np.column_stack([xy[:, 0], xy[:, 1], np.full(len(xy), z, np.float32)])
     return point_cloud2.create_cloud_xyz32(header(frame_id, stamp), xyz.tolist())
+
+
+def twist_command(msg, absurd):
+    """(vx, vy, vz, wz) of a geometry_msgs/Twist command; ValueError for one that is
+    malformed, not finite or beyond ``absurd`` (m/s, rad/s) in a component, the unflown
+    angular x and y included (a message carrying an absurd one is malformed as a whole)."""
+    try:
+        cmd = (float(msg.linear.x), float(msg.linear.y), float(msg.linear.z),
+               float(msg.angular.z))
+        unused = (float(msg.angular.x), float(msg.angular.y))
+    except (TypeError, ValueError, AttributeError):
+        raise ValueError('malformed')
+    if not all(math.isfinite(v) and abs(v) <= absurd for v in unused):
+        raise ValueError('an absurd angular x or y')
+    return cmd

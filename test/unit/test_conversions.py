@@ -77,3 +77,17 @@ def test_compressed_images_decode_and_bad_ones_raise():
                 CompressedImage(format='tiff', data=b'II*')):
         with pytest.raises(conv.ImageError):
             conv.compressed_to_image(bad)
+
+
+def test_a_twist_command_is_taken_or_refused_as_a_whole():
+    from geometry_msgs.msg import Twist
+    from vision_tracking.conversions import twist_command
+    m = Twist()
+    m.linear.x, m.linear.y, m.linear.z, m.angular.z = 0.5, -0.2, 0.1, 0.3
+    assert twist_command(m, 100.0) == (0.5, -0.2, 0.1, 0.3)
+    for bad in (float('nan'), 1e9):
+        m.angular.x = bad               # not flown, but an absurd one spoils the message
+        with pytest.raises(ValueError, match='absurd'):
+            twist_command(m, 100.0)
+    with pytest.raises(ValueError, match='malformed'):
+        twist_command(object(), 100.0)

@@ -124,3 +124,11 @@ def test_pose_covariance_layout():
     from vision_tracking.nodes.scan_matcher import pose_covariance
     c = np.array(pose_covariance(np.diag([1.0, 2.0, 3.0]), 4.0, 5.0)).reshape(6, 6)
     assert np.diag(c) == pytest.approx([1.0, 2.0, 4.0, 5.0, 5.0, 3.0])
+
+
+def test_the_bridge_summary_gives_rates_in_sim_time_and_the_clock_last():
+    text = pacing.summary(20.0, 10.0, 0.5, {'/clock': 1000, 'tracker/scan': 800, 'a': 20})
+    lines = text.splitlines()
+    assert 'real-time factor 2.00' in lines[0] and '0.50 s held' in lines[0]
+    assert [ln.split()[0] for ln in lines[1:]] == ['a', 'tracker/scan', '/clock']
+    assert '40.0 Hz' in lines[2] and '50.0 Hz' in lines[3]

@@ -1,25 +1,12 @@
 """sim_bridge: the PyBullet testbed published as hector_quadrotor's topics, in sim time.
+The reference (every topic, frame and param) is doc/testbed.md.
 
-Publishes (relative to each vehicle's namespace ``<ns>``; see doc/testbed.md for the list):
-  /clock (rosgraph_msgs/Clock)                    ~clock_rate (50 Hz)
-  <ns>/ground_truth/state (nav_msgs/Odometry)     ~ground_truth/rate, frame world
-  <ns>/downward_cam/camera/image (sensor_msgs/Image), .../camera_info   ~camera/rate
-  <ns>/scan (sensor_msgs/LaserScan)               ~lidar/rate, frame <ns>/laser0_frame
-  <ns>/pressure_height (geometry_msgs/PointStamped)  ~baro/rate, altitude in z
-  <ns>/sonar_height (sensor_msgs/Range)           ~sonar/rate
-  <ns>/raw_imu (sensor_msgs/Imu)                  ~imu/rate
-  /tf: world -> <ns>/base_link (ground truth) of the vehicles with ground_truth_tf (the
-       target by default). /tf_static: <ns>/base_link -> each sensor frame.
-Vehicles: ~tracker/*, ~target/* and any number more in ~vehicles (a list of dicts: ns,
-       spawn, sensors, ground_truth_tf), each with its own namespace, spawn and sensors.
-Subscribes: <ns>/cmd_vel (geometry_msgs/Twist, yaw-aligned frame); one that is not finite
-            or absurd is dropped (the command in force stays, its timeout runs on).
-Diagnostics: /diagnostics, the commands' rate and age, drops, the sim time and
-            real-time factor.
-
-Params: SCHEMA below (doc/testbed.md's table is made from it); values in config/sim.yaml.
+Out: /clock; per vehicle <ns>/ground_truth/state, downward_cam/camera/image and
+     camera_info, scan, pressure_height, sonar_height, raw_imu; /tf (the vehicles with
+     ground_truth_tf), /tf_static (each sensor's mount); /diagnostics
+In:  <ns>/cmd_vel (geometry_msgs/Twist, yaw-aligned frame): one that is not finite or
+     absurd is dropped (the command in force stays, its timeout runs on)
 """
-import math
 import struct
 import sys
 import threading
@@ -37,15 +24,13 @@ from vision_tracking import conversions as conv
 from vision_tracking import params as P
 from vision_tracking.config import ConfigError
 from vision_tracking.health import OK
+from vision_tracking.nodes import startup
 from vision_tracking.nodes.common import HEALTH, Health, Warnings, sync_publisher
 from vision_tracking.sim import pacing, simulator
 from vision_tracking.sim.messages import Publishers
 from vision_tracking.sim.simulator import SimConfig, Simulator
 
 SCHEMA = P.Schema('sim_bridge', [
-    P.nonneg('max_rtf', 0.0, 'cap on the real-time factor (0: as fast as possible)', '-'),
-    P.nonneg('duration', 0.0, 'sim time after which the node exits (0: never)', 's'),
-    P.pos('clock_rate', 50.0, 'rate of /clock (each message is a write to every node)', 'Hz'),
     P.flag('synchronous', True, "publish every topic but the images in the loop's own thread "
            "(rospy's queued publishing hands each message to a writer thread per subscriber, "
            'with a time.sleep(0) each: a third of the bridge\'s time); a subscriber that '
@@ -63,19 +48,8 @@ SCHEMA = P.Schema('sim_bridge', [
           'threads) wait up to this long for the interpreter while the loop runs (writer '
           'threads, one pair of runs: an image reached its target_position at p95 3.6 ms '
           "with the default, 2.5 ms with 0.0005; runs spread by 1-2 ms)", 's'),
-    P.items('lag_topics', [], 'stamped outputs of the pipeline (e.g. tracker/slam_out_pose, '
-            'tracker/target_detection) that the clock waits for: it holds while the latest '
-            'one is more than ~max_lag behind (as fast as possible, never faster than the '
-            'nodes keep up)'),
-    P.nonneg('max_lag', 0.05, 'sim time a ~lag_topics stream may fall behind the clock', 's'),
-    P.pos('max_hold', 0.05, 'wall time the clock holds for them at most per step', 's'),
-    P.pos('lag_silence', 0.5, 'a ~lag_topics stream silent this long (wall) holds nothing '
-          '(its node died)', 's'),
-    P.items('wait_for', [], "topics ('topic' or 'topic:n') whose nodes must be up before the "
-            "clock starts (n live connections for the sim's own topics, /tf_static included, and "
-            'every node registered at their other end connected; for the others n nodes)'),
-    P.nonneg('wait_timeout', 60.0, 'wall time to wait for them at most', 's'),
-] + simulator.SCHEMA.prefixed('') + HEALTH)
+] + pacing.SCHEMA.prefixed('') + simulator.SCHEMA.prefixed('') + HEALTH)
+
 
 class SimBridge(object):
     """The node: owns the Simulator, its publishers and the cmd_vel subscribers."""
@@ -129,52 +103,11 @@ class SimBridge(object):
                                ('real-time factor', '%.2f' % self.rtf)]
 
     def wait_for_nodes(self):
-        """Hold the clock at 0 until the ~wait_for topics have their nodes (other nodes
-        publishing or subscribing), so that no node misses the start; at most
-        ~wait_timeout s of wall time."""
-        if not self.wait_for:
-            return
-        import rosgraph
-        master = rosgraph.Master(rospy.get_name())
-        me = rospy.get_name()
-        clock = Clock()
-        t_end = time.time() + self.wait_timeout
-        missing = self.wait_for
-
-        def others(entries):
-            """topic -> the set of the nodes of a getSystemState list other than this one"""
-            return {topic: set(x for x in names if x != me) for topic, names in entries}
-        while not rospy.is_shutdown() and time.time() < t_end:
-            self.clock.publish(clock)
-            try:
-                pubs, subs, _ = master.getSystemState()
-            except Exception:  # the master is busy: ask again
-                pubs, subs = [], []
-            pub_nodes, sub_nodes = others(pubs), others(subs)
-            nodes = {t: pub_nodes.get(t, set()) | sub_nodes.get(t, set())
-                     for t in set(pub_nodes) | set(sub_nodes)}
-            # registered with the master is not enough: count live connections where this
-            # node is one end, and every node registered at the other end must be one of
-            # them (a node registers before it connects), so that no message of the start
-            # is lost
-            connected, peers = {}, {}
-            for p in list(self._pubs.values()) + [self.static_tf.pub_tf, self.clock]:
-                # a publisher's connections name their subscribers
-                connected[p.resolved_name] = set(c.endpoint_id for c in list(p.impl.connections))
-                peers[p.resolved_name] = sub_nodes.get(p.resolved_name, set())
-            for s in self._subs:
-                # a subscription's name their publishers' URIs: a count
-                connected[s.resolved_name] = s.get_num_connections()
-                peers[s.resolved_name] = pub_nodes.get(s.resolved_name, set())
-            missing = pacing.missing(self.wait_for, connected, nodes, peers)
-            if not missing:
-                rospy.loginfo('sim_bridge: all nodes are up, starting the clock')
-                return
-            rospy.rostime.wallsleep(0.1)
-        if missing:
-            rospy.logwarn('sim_bridge: starting although %s still lack nodes' % ', '.join(
-                '%s (%d%s)' % (t, n, ': %s not connected' % ' '.join(a) if a else '')
-                for t, n, a in missing))
+        """Hold the clock at 0 until the ~wait_for topics have their nodes (at most
+        ~wait_timeout s of wall time): startup.wait_for_nodes."""
+        startup.wait_for_nodes(self.wait_for, list(self._pubs.values()) +
+                               [self.static_tf.pub_tf, self.clock], self._subs, self.clock,
+                               self.wait_timeout)
 
     def _publish(self, topic, msg):
         self._pubs[topic].publish(msg)
@@ -190,16 +123,9 @@ class SimBridge(object):
 
     def _on_cmd(self, msg, role):
         try:
-            cmd = (float(msg.linear.x), float(msg.linear.y), float(msg.linear.z),
-                   float(msg.angular.z))
-            unused = (float(msg.angular.x), float(msg.angular.y))
-        except (TypeError, ValueError, AttributeError):
-            return self.warn('malformed cmd_vel for %s dropped' % role)
-        if not all(math.isfinite(v) and abs(v) <= self.cfg.quad_params['absurd_vel']
-                   for v in unused):
-            # roll and pitch rates are not flown, but a message that carries an absurd one
-            # is malformed as a whole
-            return self.warn('cmd_vel for %s with an absurd angular x or y dropped' % role)
+            cmd = conv.twist_command(msg, self.cfg.quad_params['absurd_vel'])
+        except ValueError as e:
+            return self.warn('cmd_vel for %s dropped: %s' % (role, e))
         with self._lock:
             self._pending[role] = cmd
 
@@ -255,14 +181,8 @@ class SimBridge(object):
         self.sim.close()
 
     def summary(self, wall):
-        t = self.sim.time
-        lines = ['sim_bridge: %.2f s simulated in %.2f s wall (real-time factor %.2f; %.2f s '
-                 'held for the pipeline)' % (t, wall, t / max(wall, 1e-9), self.held)]
-        for topic, n in sorted(self.out.counts.items()):
-            lines.append('  %-44s %6d msgs  %6.1f Hz (sim)' % (topic, n, n / max(t, 1e-9)))
-        lines.append('  %-44s %6d msgs  %6.1f Hz (sim)' % ('/clock', self.clock_count,
-                                                            self.clock_count / max(t, 1e-9)))
-        rospy.loginfo('\n'.join(lines))
+        counts = dict(self.out.counts, **{'/clock': self.clock_count})
+        rospy.loginfo('sim_bridge: ' + pacing.summary(self.sim.time, wall, self.held, counts))
 
 
 def main():

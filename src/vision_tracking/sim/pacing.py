@@ -3,7 +3,28 @@ still missing, when /clock is due, and how long to wait to keep a real-time fact
 
 Times: sim time in integer ns or s, wall time in s.
 """
+from vision_tracking import params as P
 from vision_tracking.config import ConfigError
+
+#: the clock's ~params (the sim_bridge node's): its rate and cap, its hold for the pipeline's
+#: lag, the nodes it waits for before it starts
+SCHEMA = P.Schema('pacing', [
+    P.nonneg('max_rtf', 0.0, 'cap on the real-time factor (0: as fast as possible)', '-'),
+    P.nonneg('duration', 0.0, 'sim time after which the node exits (0: never)', 's'),
+    P.pos('clock_rate', 50.0, 'rate of /clock (each message is a write to every node)', 'Hz'),
+    P.items('lag_topics', [], 'stamped outputs of the pipeline (e.g. tracker/slam_out_pose, '
+            'tracker/target_detection) that the clock waits for: it holds while the latest '
+            'one is more than ~max_lag behind (as fast as possible, never faster than the '
+            'nodes keep up)'),
+    P.nonneg('max_lag', 0.05, 'sim time a ~lag_topics stream may fall behind the clock', 's'),
+    P.pos('max_hold', 0.05, 'wall time the clock holds for them at most per step', 's'),
+    P.pos('lag_silence', 0.5, 'a ~lag_topics stream silent this long (wall) holds nothing '
+          '(its node died)', 's'),
+    P.items('wait_for', [], "topics ('topic' or 'topic:n') whose nodes must be up before the "
+            "clock starts (n live connections for the sim's own topics, /tf_static included, and "
+            'every node registered at their other end connected; for the others n nodes)'),
+    P.nonneg('wait_timeout', 60.0, 'wall time to wait for them at most', 's'),
+])
 
 
 def parse_wait_for(items, resolve=lambda name: name):
@@ -101,3 +122,14 @@ class LagGate(object):
     def lagging(self, sim_s, wall_s):
         return [t for t, (s, w) in self.latest.items()
                 if wall_s - w < self.silence and sim_s - s > self.max_lag]
+
+
+def summary(sim_s, wall_s, held_s, counts):
+    """The run's summary (text): ``sim_s`` simulated in ``wall_s`` (s), ``held_s`` wall s
+    the clock held for the pipeline, ``counts`` {topic: messages} (/clock last)."""
+    lines = ['%.2f s simulated in %.2f s wall (real-time factor %.2f; %.2f s held for the '
+             'pipeline)' % (sim_s, wall_s, sim_s / max(wall_s, 1e-9), held_s)]
+    for topic in sorted(counts, key=lambda k: (k == '/clock', k)):
+        n = counts[topic]
+        lines.append('  %-44s %6d msgs  %6.1f Hz (sim)' % (topic, n, n / max(sim_s, 1e-9)))
+    return '\n'.join(lines)

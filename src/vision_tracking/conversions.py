@@ -330,3 +330,9 @@ def twist_command(msg, absurd):
     if not all(math.isfinite(v) and abs(v) <= absurd for v in unused):
         raise ValueError('an absurd angular x or y')
     return cmd
+
+
+def path_arrays(msg):
+    """The positions (N, 3) m of a nav_msgs/Path's poses; ValueError for one that is not
+    finite."""
+    return np.array([pose_arrays(q.pose)[0] for q in msg.poses], float).reshape(-1, 3)

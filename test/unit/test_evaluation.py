@@ -361,3 +361,19 @@ def test_paper_success_needs_the_followers_own_count():
     m = ev.evaluate(s, mode='paper')
     assert m['waypoints_reached_truth'] == 22 and m['waypoints_reached'] == 21
     assert not m['success']
+
+
+def test_the_recorder_keeps_series_in_flat_arrays_and_refuses_the_impossible():
+    from vision_tracking.evaluation.recorder import Recorder
+    r = Recorder(max_abs_position=100.0)
+    assert r.check([1.0, 2.0, 3.0]) is None and 'farther' in r.check([0.0, 101.0, 0.0])
+    assert r.distance('tracker') is None and r.last_stamp('tracker') == 0.0
+    r.add('target', 1.0, (3.0, 4.0, 0.3), (0, 0, 0, 1))
+    r.add('tracker', 1.5, (0.0, 0.0, 2.5), (0, 0, 0, 1))
+    r.add('target_estimates', 1.6, (3.0, 3.0, 0.3))
+    assert r.distance('tracker') == pytest.approx(5.0)
+    assert r.distance('target_estimates') == pytest.approx(1.0)
+    assert r.last_stamp('tracker') == 1.5 and r.counts()['target'] == 1
+    rows, quats = r.arrays()
+    assert rows['tracker'].tolist() == [[1.5, 0.0, 0.0, 2.5]]
+    assert quats['target'].tolist() == [[0, 0, 0, 1]] and rows['estimate'].shape == (0, 4)

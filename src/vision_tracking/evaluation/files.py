@@ -68,3 +68,16 @@ def write_results(out, series, metrics, quats=None, title=''):
     with open(os.path.join(out, 'summary.txt'), 'w') as f:
         f.write(table + '\n')
     return table
+
+
+def add_cost(path, evaluation_s):
+    """Add what the evaluation cost to the metrics file ``path``: ``evaluation_s`` (s) and
+    ``evaluator_peak_rss_mb`` (this process's peak resident memory); the metrics (dict)."""
+    import resource
+    with open(path) as f:
+        m = json.load(f)
+    m['evaluation_s'] = float(evaluation_s)
+    m['evaluator_peak_rss_mb'] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+    with open(path, 'w') as f:
+        json.dump(m, f, indent=2, sort_keys=True)
+    return m

@@ -70,6 +70,15 @@ class Series(object):
         self.end = float(end)
 
 
+#: when a run is over (the evaluator's ~params)
+WINDOWS = P.Schema('run_windows', [
+    P.pos('settle', 1.0, 'the run ends this long after the follower (paper) or the target '
+          '(live) is done', 's'),
+    P.pos('max_duration', 400.0, 'sim time after which the run is cut (completed: false)',
+          's'),
+])
+
+
 class RunWindows(object):
     """When a run's phases began and ended, from the follower's and the driver's states.
 

@@ -155,6 +155,15 @@ class Health(object):
         return stat
 
 
+def wait_for_all(flags, timeout):
+    """Wait (wall time: the clock may have stopped) until every value of ``flags`` (a dict
+    that callbacks set true) is true, at most ``timeout`` s: the keys still false."""
+    t_end = time.time() + timeout
+    while not all(flags.values()) and time.time() < t_end and not rospy.is_shutdown():
+        rospy.rostime.wallsleep(0.1)
+    return [k for k, done in flags.items() if not done]
+
+
 def map_to_odom(buffer, odom_frame, base_frame, T_map_base, stamp):
     """REP-105's map -> ``odom_frame`` (a geometry.Transform): the pose ``T_map_base`` times
     the inverse of the odometry's ``odom_frame`` -> ``base_frame`` from tf ``buffer`` at

@@ -338,8 +338,8 @@
   what: the follower's ~world_file is read but its geofence is not used
   file: src/vision_tracking/nodes/trajectory_follower.py
   scope: FollowerNode.__init__
-  find: p['geofence'] = load_world(p.world_file, '~world_file').interior(p.geofence_margin)
-  replace: load_world(p.world_file, '~world_file').interior(p.geofence_margin)
+  find: p['geofence'] = safety.world_geofence(p.world_file, p.geofence_margin)
+  replace: safety.world_geofence(p.world_file, p.geofence_margin)
   tests: [test/node/test_follower_node.py]
 
 # -- launch --------------------------------------------------------------------------------

@@ -336,3 +336,33 @@ def path_arrays(msg):
     """The positions (N, 3) m of a nav_msgs/Path's poses; ValueError for one that is not
     finite."""
     return np.array([pose_arrays(q.pose)[0] for q in msg.poses], float).reshape(-1, 3)
+
+
+def vector3_stamped_msg(frame_id, stamp, v):
+    """geometry_msgs/Vector3Stamped of ``v`` (3,) in ``frame_id``."""
+    from geometry_msgs.msg import Vector3Stamped
+    m = Vector3Stamped()
+    m.header = header(frame_id, stamp)
+    m.vector = Vector3(*(float(x) for x in v))
+    return m
+
+
+def point_covariance_msg(frame_id, stamp, xyz, cov_xy):
+    """geometry_msgs/PoseWithCovarianceStamped of a position ``xyz`` (3,) m with its xy
+    covariance ``cov_xy`` (2, 2) m² (the rest zero, orientation identity), for rviz."""
+    from geometry_msgs.msg import PoseWithCovarianceStamped
+    m = PoseWithCovarianceStamped()
+    m.header = header(frame_id, stamp)
+    m.pose.pose = pose_msg(xyz, (0.0, 0.0, 0.0, 1.0))
+    cov = [0.0] * 36
+    cov[0], cov[1], cov[6], cov[7] = (float(v) for v in np.asarray(cov_xy).reshape(-1))
+    m.pose.covariance = cov
+    return m
+
+
+def text_marker_msg(frame_id, text, ns, height=0.6, size=0.25):
+    """visualization_msgs/Marker: ``text`` facing the viewer ``height`` m above the origin
+    of ``frame_id`` (stamp 0: the latest tf), dark grey, ``size`` m high."""
+    import genpy
+    return marker_msg(frame_id, genpy.Time(0), Marker.TEXT_VIEW_FACING, (0.0, 0.0, height),
+                      (0.0, 0.0, size), (0.1, 0.1, 0.1, 1.0), ns=ns, text=text)

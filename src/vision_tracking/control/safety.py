@@ -32,6 +32,23 @@ SCHEMA = P.Schema('safety', [
           'heard: brake and hover', 's'),
 ])
 
+#: the geofence from a world file (the follower node's ~params)
+WORLD = P.Schema('world_fence', [
+    P.text('world_file', '', "a world file (config/worlds/*.yaml format): unless ~geofence "
+           "is given, the geofence is the room its walls enclose around the middle of its "
+           "boxes' extent, ~geofence_margin in ('': none)"),
+    P.nonneg('geofence_margin', 0.2, "the geofence from ~world_file: this far inside the "
+             "walls' inner faces", 'm'),
+])
+
+
+def world_geofence(path, margin):
+    """(x_min, y_min, x_max, y_max) m: the room the walls of world file ``path`` enclose,
+    ``margin`` m inside their inner faces (a bad file raises ConfigError naming
+    ~world_file)."""
+    from vision_tracking.sim.world import load_world
+    return load_world(path, '~world_file').interior(margin)
+
 
 class Envelope(object):
     """The geofence, the altitude band and the watchdogs. Params: :data:`SCHEMA`."""

@@ -297,6 +297,18 @@ class TrackerController(object):
             vxy = limit_rate(vxy, self.v_prev, self.p.max_accel, dt)
         return self._command(vxy, x, y, z, yaw)
 
+    def live_outputs(self, t):
+        """What the live loop shows at ``t`` (s), copies: (aim (2,) m or None, the
+        reference velocity (2,) m/s or None, the altitude held (m, 0 when none), the target
+        filter's (position (2,), xy covariance (2, 2)) or None)."""
+        live = self.live if self.state == 'live' else None
+        aim = None if live is None or live.setpoint is None else live.setpoint.copy()
+        ref = None if live is None or live.v_ref is None else live.v_ref.copy()
+        alt = self.altitude if self.altitude is not None else 0.0
+        f = self.live.filter if self.mode == 'live' else None
+        filt = None if f is None or f.t is None else (f.predict(t)[0], f.P[:2, :2].copy())
+        return aim, ref, alt, filt
+
     def _command(self, vxy, x, y, z, yaw):
         """The Command for the world-frame ``vxy``, inside the envelope, altitude and yaw
         held; zero if anything in it is not finite."""

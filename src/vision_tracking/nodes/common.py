@@ -137,6 +137,16 @@ class Health(object):
         self.warn('%s dropped: %s' % (what, why))
         return False
 
+    def point(self, m, what):
+        """(t s, xyz (3,)) of a geometry_msgs/PointStamped that is finite and ``fresh``;
+        else None and a warning naming ``what``."""
+        try:
+            t, xyz = conv.point_arrays(m)
+        except ValueError as e:
+            self.warn('%s dropped: %s' % (what, e))
+            return None
+        return (t, xyz) if self.fresh(t, what) else None
+
     def stale(self, topic):
         return self.streams.streams[topic].stale(rospy.get_time())
 
@@ -153,6 +163,13 @@ class Health(object):
         for k, v in values:
             stat.add(k, str(v))
         return stat
+
+
+def base_frame(given):
+    """The tracker's base frame: ``given`` (a ~base_frame param), or '' for this node's
+    namespace's ``<ns>/base_link`` (``base_link`` in the root namespace)."""
+    ns = rospy.get_namespace().strip('/')
+    return given or ('%s/base_link' % ns if ns else 'base_link')
 
 
 def wait_for_all(flags, timeout):

@@ -35,7 +35,7 @@ from vision_tracking.estimation import pose_fusion
 from vision_tracking.estimation.pose_fusion import PoseFusion
 from vision_tracking.geometry import rpy_to_quat
 from vision_tracking.health import ERROR, OK, WARN
-from vision_tracking.nodes.common import (HEALTH, STAMPS, Health, Warnings, node_params,
+from vision_tracking.nodes.common import (HEALTH, STAMPS, Health, Warnings, base_frame, node_params,
                                           quiet_at_shutdown, start, sync_publisher)
 
 SCHEMA = P.Schema('pose_fusion', [
@@ -51,9 +51,8 @@ class PoseFusionNode(object):
         p = node_params(SCHEMA)
         self.warn = Warnings('pose_fusion')
         self.fusion = PoseFusion(p.section(''), warn=self.warn)
-        ns = rospy.get_namespace().strip('/')
         self.map_frame = p.map_frame.strip('/')
-        self.base_frame = p.base_frame or ('%s/base_link' % ns if ns else 'base_link')
+        self.base_frame = base_frame(p.base_frame)
         self.lock = threading.Lock()
         self.ok = None                   # the last localization_ok published
         self.reason = 'no 2D pose yet'

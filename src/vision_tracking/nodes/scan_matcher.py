@@ -30,9 +30,9 @@ from vision_tracking.estimation.localizer import Localizer, pose_covariance
 from vision_tracking.evaluation.trail import Trail
 from vision_tracking.geometry import Transform, rpy_to_quat, yaw_of_quat
 from vision_tracking.health import ERROR, OK, WARN
-from vision_tracking.nodes.common import (HEALTH, STAMPS, Health, StaticTfListener,
-                                          Warnings, map_to_odom, node_params,
-                                          quiet_at_shutdown, start, sync_publisher)
+from vision_tracking.nodes.common import (HEALTH, STAMPS, Health, StaticTfListener, Warnings,
+                                          base_frame, map_to_odom, node_params, quiet_at_shutdown,
+                                          start, sync_publisher)
 
 SCHEMA = P.Schema('scan_matcher', [
     P.text('map_frame', 'map', 'the frame of the poses (REP-105)'),
@@ -55,9 +55,8 @@ class ScanMatcherNode(object):
         p = node_params(SCHEMA)
         self.warn = Warnings('scan_matcher')
         self.loc = Localizer(p.section(''), warn=self.warn, on_reset=self.on_reset)
-        ns = rospy.get_namespace().strip('/')
         self.map_frame = p.map_frame
-        self.base_frame = p.base_frame or ('%s/base_link' % ns if ns else 'base_link')
+        self.base_frame = base_frame(p.base_frame)
         self.odom_frame = p.odom_frame.strip('/')
         if self.odom_frame in (self.map_frame, self.base_frame):
             raise ConfigError('~odom_frame must differ from ~map_frame and ~base_frame, got %r'

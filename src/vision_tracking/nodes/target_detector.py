@@ -30,7 +30,7 @@ from vision_tracking import conversions as conv
 from vision_tracking import params as P
 from vision_tracking.msg import TargetDetection
 from vision_tracking.health import OK, WARN, Steady
-from vision_tracking.nodes.common import (HEALTH, STAMPS, Health, TfPoses, Warnings,
+from vision_tracking.nodes.common import (HEALTH, STAMPS, Health, TfPoses, Warnings, base_frame,
                                           node_params, start, sync_publisher)
 from vision_tracking.perception import detector
 from vision_tracking.perception import localizer
@@ -76,9 +76,8 @@ class DetectorNode(object):
                                               self.on_info, queue_size=1, required=False)
         self.poses = None
         if p.selection == 'expected':
-            ns = rospy.get_namespace().strip('/')
-            self.poses = TfPoses(p.map_frame, p.base_frame or (
-                '%s/base_link' % ns if ns else 'base_link'), None, self.health, p.pose_timeout)
+            self.poses = TfPoses(p.map_frame, base_frame(p.base_frame), None, self.health,
+                                 p.pose_timeout)
         raw = p.image_transport == 'raw'
         self.sub = self.health.subscribe(
             'downward_cam/camera/image' + ('' if raw else '/compressed'),

@@ -37,8 +37,8 @@ from vision_tracking.estimation.prediction import MAX_RATE, PosePredictor
 from vision_tracking.geometry import Transform
 from vision_tracking.msg import TargetDetection
 from vision_tracking.health import OK, WARN, Steady
-from vision_tracking.nodes.common import (HEALTH, STAMPS, Health, Warnings, node_params, start,
-                                          sync_publisher)
+from vision_tracking.nodes.common import (HEALTH, STAMPS, Health, Warnings, base_frame, node_params,
+                                          start, sync_publisher)
 from vision_tracking.perception import localizer
 from vision_tracking.perception.localizer import LocateError, TargetLocalizer
 
@@ -66,8 +66,7 @@ class LocalizerNode(object):
         self.warn = Warnings('target_localizer')
         self.loc = TargetLocalizer(p.section(''), on_reset=self.on_reset)
         self.map_frame = p.map_frame
-        ns = rospy.get_namespace().strip('/')
-        self.base_frame = p.base_frame or ('%s/base_link' % ns if ns else 'base_link')
+        self.base_frame = base_frame(p.base_frame)
         self.tf_timeout = p.tf_timeout
         self.predictor = PosePredictor(p.max_prediction) \
             if p.predict_pose and p.transform == 'pinhole' else None

@@ -25,12 +25,22 @@ import math
 
 import numpy as np
 
+from vision_tracking import params as P
 from vision_tracking.estimation.attitude import AttitudeHistory, roll_pitch_of_quat
 from vision_tracking.geometry import Transform, matrix_to_rpy, rpy_to_matrix, wrap_angle
 
 
 #: rad/s: beyond any MEMS gyro's full scale (2000 deg/s is 34.9): not a measurement
 MAX_RATE = 35.0
+
+#: the target localizer's prediction ~params
+SCHEMA = P.Schema('prediction', [
+    P.flag('predict_pose', True, "pinhole: when tf has no pose at a detection's stamp yet, "
+           'predict it (the latest pose at its velocity, turned by the gyro, roll and pitch '
+           'from raw_imu) instead of waiting for it'),
+    P.nonneg('max_prediction', 0.06, 'the furthest ahead of the latest pose in tf a pose '
+             'is predicted (beyond: wait for tf)', 's'),
+])
 
 
 class YawRateHistory(object):

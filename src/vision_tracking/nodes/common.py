@@ -181,15 +181,22 @@ def wait_for_all(flags, timeout):
     return [k for k, done in flags.items() if not done]
 
 
+def lookup(buffer, parent, child, stamp):
+    """``parent`` -> ``child`` at ``stamp`` (rospy.Time(0): the latest) from the tf
+    ``buffer``, a geometry.Transform; tf2_ros.TransformException or ValueError (not
+    finite, not a unit quaternion) when there is none."""
+    from vision_tracking.geometry import Transform
+    return Transform.from_quat(*conv.transform_arrays(
+        buffer.lookup_transform(parent, child, stamp)))
+
+
 def map_to_odom(buffer, odom_frame, base_frame, T_map_base, stamp):
     """REP-105's map -> ``odom_frame`` (a geometry.Transform): the pose ``T_map_base`` times
     the inverse of the odometry's ``odom_frame`` -> ``base_frame`` from tf ``buffer`` at
     ``stamp`` (or its latest, when the odometry has not reached it). Raises
     tf2_ros.TransformException or ValueError when there is none."""
-    from vision_tracking.geometry import Transform
     at = stamp if buffer.can_transform(odom_frame, base_frame, stamp) else rospy.Time(0)
-    t = buffer.lookup_transform(odom_frame, base_frame, at)
-    return T_map_base * Transform.from_quat(*conv.transform_arrays(t)).inverse()
+    return T_map_base * lookup(buffer, odom_frame, base_frame, at).inverse()
 
 
 class StaticTfListener(object):

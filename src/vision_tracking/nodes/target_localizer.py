@@ -1,25 +1,9 @@
-"""target_localizer: detections to target positions in map and the desired trajectory.
-
-Runs in the tracker's namespace; the logic is vision_tracking.perception.localizer.
-Subscribes: target_detection (vision_tracking/TargetDetection)
-            downward_cam/camera/camera_info (sensor_msgs/CameraInfo; pinhole mode)
-            tf: map -> <camera frame of the detection> (pinhole mode; scale mode takes the
-            latest once, to anchor Eq. (1) under the image centre)
-            raw_imu (sensor_msgs/Imu; pinhole mode with ~predict_pose): roll and pitch at
-            a detection's stamp and the body rates, when the scan's pose of that stamp
-            is not in tf yet: the base pose is then predicted
-            (vision_tracking.estimation.prediction: the latest map -> ~base_frame moved
-            on at its velocity, turned by the gyro's yaw rate, the IMU's roll and pitch)
-            rather than waited for
-Publishes:  target_position (geometry_msgs/PointStamped, frame ~map_frame), per detection
-            desired_point (geometry_msgs/PointStamped, ~map_frame): the tracker's desired
-            position for each detection
-            desired_path (nav_msgs/Path, ~map_frame, latched): the desired trajectory so
-            far, every ~path_every detections (a growing message: for display)
-            target_marker (visualization_msgs/Marker, ~map_frame, while subscribed): an
-            orange sphere on the latest target position, for rviz (1 s lifetime)
-Params: SCHEMA below (doc/nodes.md's table is made from it); values in config/paper.yaml and
-config/live.yaml, section target_localizer.
+"""target_localizer: detections to target positions in map and the desired trajectory
+(perception.localizer), in the tracker's namespace; the reference is doc/nodes.md.
+In:  target_detection, downward_cam/camera/camera_info, tf map -> the camera frame (scale
+     mode: once), raw_imu (~predict_pose: when tf has not reached a detection's stamp)
+Out: target_position, desired_point (per detection), desired_path (latched, every
+     ~path_every), target_marker (rviz, while subscribed), /diagnostics
 """
 import threading
 import time
@@ -33,12 +17,14 @@ from visualization_msgs.msg import Marker
 
 from vision_tracking import conversions as conv
 from vision_tracking import params as P
+from vision_tracking.estimation import prediction
 from vision_tracking.estimation.prediction import MAX_RATE, PosePredictor
+from vision_tracking.evaluation.trail import Trail
 from vision_tracking.geometry import Transform
 from vision_tracking.msg import TargetDetection
 from vision_tracking.health import OK, WARN, Steady
-from vision_tracking.nodes.common import (HEALTH, STAMPS, Health, Warnings, base_frame, node_params,
-                                          start, sync_publisher)
+from vision_tracking.nodes.common import (HEALTH, STAMPS, Health, Warnings, base_frame, lookup,
+                                          node_params, start, sync_publisher)
 from vision_tracking.perception import localizer
 from vision_tracking.perception.localizer import LocateError, TargetLocalizer
 
@@ -46,41 +32,31 @@ SCHEMA = P.Schema('target_localizer', localizer.SCHEMA.prefixed('') + [
     P.text('map_frame', 'map', 'the frame of the positions'),
     P.pos('tf_timeout', 0.2, "how long to wait for tf at a detection's stamp before dropping "
           'it', 's'),
-    P.flag('predict_pose', True, "pinhole: when tf has no pose at a detection's stamp yet, "
-           'predict it (the latest pose at its velocity, turned by the gyro, roll and pitch '
-           'from raw_imu) instead of waiting for it'),
-    P.nonneg('max_prediction', 0.06, 'the furthest ahead of the latest pose in tf a pose '
-             'is predicted (beyond: wait for tf)', 's'),
     P.text('base_frame', '', "the tracker's base frame, the child of ~map_frame in tf "
            "('': <ns>/base_link)"),
     P.integer('max_path_length', 5000, lo=1, unit='-', doc='poses kept in desired_path'),
     P.integer('path_every', 10, lo=1, unit='-', doc='publish desired_path every n detections'),
     P.pos('detection_timeout', 0.5, 'no detection for this long is reported stale', 's'),
-] + HEALTH + STAMPS)
+] + prediction.SCHEMA.prefixed('') + HEALTH + STAMPS)
 
 
 class LocalizerNode(object):
 
     def __init__(self):
-        p = node_params(SCHEMA)
+        self.p = p = node_params(SCHEMA)
         self.warn = Warnings('target_localizer')
         self.loc = TargetLocalizer(p.section(''), on_reset=self.on_reset)
         self.map_frame = p.map_frame
         self.base_frame = base_frame(p.base_frame)
-        self.tf_timeout = p.tf_timeout
         self.predictor = PosePredictor(p.max_prediction) \
             if p.predict_pose and p.transform == 'pinhole' else None
-        self.predicted = 0
         self.imu_lock = threading.Lock()
-        self.max_len = p.max_path_length
-        self.path_every = p.path_every
-        self.count = 0
-        self.dropped = 0
+        self.trail = Trail(0.0, p.max_path_length)     # the desired points, all of them
+        self.count = self.dropped = self.predicted = 0   # positions, dropped, predicted poses
         self.last_target = None
         self.info = Steady(3)           # camera_info taken when three in a row agree
         self.lock = threading.Lock()
-        self.path = Path()
-        self.path.header.frame_id = self.map_frame
+        self.path = conv.path_msg(self.map_frame, rospy.Time(0), [])
         self.tf = tf2_ros.Buffer(cache_time=rospy.Duration(30.0))
         self.listener = tf2_ros.TransformListener(self.tf)
         self.pos_pub = sync_publisher('target_position', PointStamped)
@@ -88,28 +64,26 @@ class LocalizerNode(object):
         self.point_pub = sync_publisher('desired_point', PointStamped)
         self.marker_pub = rospy.Publisher('target_marker', Marker, queue_size=20)
         self.health = Health('target_localizer', p, self.warn, self.state)
-        self.info_sub = self.health.subscribe(
-            'downward_cam/camera/camera_info', CameraInfo, self.on_info, queue_size=1,
-            timeout=1.0, required=p.transform == 'pinhole')
-        self.det_sub = self.health.subscribe('target_detection', TargetDetection,
-                                             self.on_detection, queue_size=20,
-                                             timeout=p.detection_timeout)
-        if self.predictor is not None:
-            self.imu_sub = self.health.subscribe('raw_imu', Imu, self.on_imu, queue_size=50,
-                                                 timeout=0.5, required=False)
+        h = self.health
+        self.subs = [h.subscribe('downward_cam/camera/camera_info', CameraInfo, self.on_info,
+                                 queue_size=1, timeout=1.0, required=p.transform == 'pinhole'),
+                     h.subscribe('target_detection', TargetDetection, self.on_detection,
+                                 queue_size=20, timeout=p.detection_timeout)] + \
+            ([h.subscribe('raw_imu', Imu, self.on_imu, queue_size=50, timeout=0.5,
+                          required=False)] if self.predictor is not None else [])
 
     def state(self):
+        counts = [('positions', self.count), ('detections dropped', self.dropped),
+                  ('camera poses predicted', self.predicted)]
         if self.last_target is None:
-            return WARN, 'no target position yet', [('detections dropped', self.dropped)]
-        t, xyz = self.last_target
-        return OK, 'locating', [('positions', self.count), ('detections dropped', self.dropped),
-                                ('camera poses predicted', self.predicted),
-                                ('last position [m]', '(%.3f, %.3f, %.3f)' % tuple(xyz)),
-                                ('last stamp [s]', '%.3f' % t)]
+            return WARN, 'no target position yet', counts
+        return OK, 'locating', counts + [
+            ('last position [m]', '(%.3f, %.3f, %.3f)' % tuple(self.last_target[1])),
+            ('last stamp [s]', '%.3f' % self.last_target[0])]
 
     def on_reset(self):
         rospy.logwarn('target_localizer: time went backwards, trajectory reset')
-        self.path.poses = []
+        self.trail.items, self.trail.last = [], None
         if self.predictor is not None:
             self.predictor.clear()
 
@@ -120,18 +94,15 @@ class LocalizerNode(object):
         with self.imu_lock:              # not self.lock: a detection waiting holds it
             if not self.predictor.imu(m.header.stamp.to_sec(), (q.x, q.y, q.z, q.w),
                                       (w.x, w.y, w.z)):
-                self.warn('IMU sample dropped: its orientation is not a unit quaternion or '
-                          'its angular velocity not finite or beyond %.0f rad/s'
-                          % MAX_RATE)
+                self.warn('IMU sample dropped: its orientation is not a unit quaternion or its '
+                          'angular velocity not finite or beyond %.0f rad/s' % MAX_RATE)
 
     def on_info(self, msg):
         try:
-            localizer.check_intrinsics(msg.K, msg.width, msg.height)
+            localizer.check_camera_info(msg.K, msg.width, msg.height, msg.D,
+                                        msg.distortion_model)
         except LocateError as e:
             return self.warn('camera_info dropped: %s' % e)
-        if msg.distortion_model not in ('plumb_bob', 'rational_polynomial', '') and any(msg.D):
-            return self.warn('camera_info dropped: distortion model %r (plumb_bob only)'
-                             % msg.distortion_model)
         info = self.info.offer((tuple(msg.K), msg.width, msg.height, tuple(msg.D)))
         if self.info.changed:
             with self.lock:
@@ -141,25 +112,22 @@ class LocalizerNode(object):
                     self.warn('camera_info dropped: %s' % e)
 
     def camera_pose(self, frame, stamp):
-        """map -> ``frame`` at ``stamp`` as a Transform, or None: tf's when it has it;
-        else, with ~predict_pose, the predicted base pose times tf's base -> ``frame``;
-        else what tf has after waiting for it, at most ~tf_timeout of sim time (and as
-        much wall time, should the clock stop). Polled every 0.5 ms of wall time: tf2's
-        own wait sleeps in ROS time, i.e. until the next /clock (20 ms of sim time at 50
-        Hz), which was most of an image's latency to its target_position."""
+        """map -> ``frame`` at ``stamp`` (a Transform) or None: tf's, else (~predict_pose)
+        the predicted base pose times base -> ``frame``, else tf's after waiting at most
+        ~tf_timeout, polled every 0.5 ms wall (tf2's own wait sleeps until the next /clock,
+        20 ms: that was most of an image's latency to its target_position)."""
         t_sim, t_wall = rospy.get_time(), time.monotonic()
         while not self.tf.can_transform(self.map_frame, frame, stamp):
             predicted = self.predict(frame, stamp)
             if predicted is not None:
                 self.predicted += 1
                 return predicted
-            if rospy.get_time() - t_sim > self.tf_timeout or \
-                    time.monotonic() - t_wall > self.tf_timeout or rospy.is_shutdown():
+            if rospy.get_time() - t_sim > self.p.tf_timeout or \
+                    time.monotonic() - t_wall > self.p.tf_timeout or rospy.is_shutdown():
                 break
             rospy.rostime.wallsleep(0.0005)
         try:
-            t = self.tf.lookup_transform(self.map_frame, frame, stamp)
-            return Transform.from_quat(*conv.transform_arrays(t))
+            return lookup(self.tf, self.map_frame, frame, stamp)
         except (tf2_ros.TransformException, ValueError) as e:
             self.warn('no tf %s -> %s at %.3f, detection dropped (%s)'
                       % (self.map_frame, frame, stamp.to_sec(), e))
@@ -174,7 +142,7 @@ class LocalizerNode(object):
             t1 = latest.header.stamp
             t0 = t1 - rospy.Duration(0.01)   # tf interpolates: the last segment's velocity
             before = self.tf.lookup_transform(self.map_frame, self.base_frame, t0)
-            mount = self.tf.lookup_transform(self.base_frame, frame, rospy.Time(0))
+            mount = lookup(self.tf, self.base_frame, frame, rospy.Time(0))
             pose1 = Transform.from_quat(*conv.transform_arrays(latest))
             pose0 = Transform.from_quat(*conv.transform_arrays(before))
             with self.imu_lock:
@@ -182,21 +150,17 @@ class LocalizerNode(object):
                                               pose0)
         except (tf2_ros.TransformException, ValueError):
             return None
-        return None if base is None else base * Transform.from_quat(
-            *conv.transform_arrays(mount))
+        return None if base is None else base * mount
 
     def latest_pose(self, frame):
         try:
-            t = self.tf.lookup_transform(self.map_frame, frame, rospy.Time(0))
-            return Transform.from_quat(*conv.transform_arrays(t))
+            return lookup(self.tf, self.map_frame, frame, rospy.Time(0))
         except (tf2_ros.TransformException, ValueError):
             return None
 
     def on_detection(self, det):
-        if not det.found:
-            return
-        if not self.health.fresh(det.header.stamp.to_sec(), 'detection'):
-            self.dropped += 1
+        if not det.found or not self.health.fresh(det.header.stamp.to_sec(), 'detection'):
+            self.dropped += det.found
             return
         with self.lock:
             stamp, frame = det.header.stamp, det.header.frame_id
@@ -223,12 +187,11 @@ class LocalizerNode(object):
                 self.map_frame, stamp, Marker.SPHERE, target, (0.3, 0.3, 0.3),
                 (1.0, 0.5, 0.0, 0.9), ns='target_estimate', lifetime=1.0))
         self.point_pub.publish(conv.point_stamped_msg(self.map_frame, stamp, desired))
-        self.path.poses.append(conv.pose_stamped_msg(self.map_frame, stamp, desired))
-        if len(self.path.poses) > self.max_len:
-            del self.path.poses[:len(self.path.poses) - self.max_len]
+        self.trail.add(stamp.to_sec(), desired,
+                       conv.pose_stamped_msg(self.map_frame, stamp, desired))
         self.count += 1
-        if self.count % self.path_every == 0:
-            self.path.header.stamp = stamp
+        if self.count % self.p.path_every == 0:
+            self.path.poses, self.path.header.stamp = self.trail.items, stamp
             self.path_pub.publish(self.path)
 
 

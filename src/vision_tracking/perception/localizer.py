@@ -50,6 +50,14 @@ MIN_FOV_DEG, MAX_FOV_DEG = 1.0, 179.0
 MAX_SIZES = 4
 
 
+def check_camera_info(K, width, height, D, model):
+    """check_intrinsics, and a distortion the localizer can undo (plumb_bob and
+    rational_polynomial's first five; any model with all-zero D): LocateError if not."""
+    check_intrinsics(K, width, height)
+    if model not in ('plumb_bob', 'rational_polynomial', '') and any(D):
+        raise LocateError('distortion model %r (plumb_bob only)' % model)
+
+
 def check_intrinsics(K, width=None, height=None):
     """K (3, 3) of a camera_info's 9 numbers, or LocateError when it cannot be a camera's:
     not finite, not of the form [fx s cx; 0 fy cy; 0 0 1] with positive focal lengths, and

@@ -8,7 +8,7 @@ import math
 import numpy as np
 from geometry_msgs.msg import (Point, PointStamped, Pose, PoseStamped, Quaternion,
                                TransformStamped, Twist, Vector3)
-from nav_msgs.msg import Path
+from nav_msgs.msg import OccupancyGrid, Path
 from sensor_msgs.msg import CameraInfo, Image, Imu, LaserScan, Range
 from std_msgs.msg import ColorRGBA, Header
 from visualization_msgs.msg import Marker
@@ -303,3 +303,75 @@ def raw_header_stamp(buff):
         return None
     secs, nsecs = struct.unpack_from('<II', buff, 4)
     return secs + 1e-9 * nsecs
+def occupancy_grid_msg(grid, frame_id, stamp):
+    """nav_msgs/OccupancyGrid of an estimation.grid.OccupancyGrid (its info is the
+    map_metadata), stamped ``stamp`` in ``frame_id``."""
+    m = OccupancyGrid()
+    m.header = header(frame_id, stamp)
+    info = m.info
+    info.map_load_time = stamp
+    info.resolution = grid.resolution
+    info.width = info.height = grid.n
+    info.origin.position.x, info.origin.position.y = grid.origin
+    info.origin.orientation.w = 1.0
+    m.data = grid.values().tolist()   # int8[]: -1, 0, 100
+    return m
+
+
+def cloud_xyz_msg(frame_id, stamp, xy, z):
+    """sensor_msgs/PointCloud2 (x, y, z float32) of points ``xy`` (N, 2) m at height ``z``."""
+    from sensor_msgs import point_cloud2
+    xy = np.asarray(xy, np.float32)
+    xyz = np.column_stack([xy[:, 0], xy[:, 1], np.full(len(xy), z, np.float32)])
+    return point_cloud2.create_cloud_xyz32(header(frame_id, stamp), xyz.tolist())
+
+
+def twist_command(msg, absurd):
+    """(vx, vy, vz, wz) of a geometry_msgs/Twist command; ValueError for one that is
+    malformed, not finite or beyond ``absurd`` (m/s, rad/s) in a component, the unflown
+    angular x and y included (a message carrying an absurd one is malformed as a whole)."""
+    try:
+        cmd = (float(msg.linear.x), float(msg.linear.y), float(msg.linear.z),
+               float(msg.angular.z))
+        unused = (float(msg.angular.x), float(msg.angular.y))
+    except (TypeError, ValueError, AttributeError):
+        raise ValueError('malformed')
+    if not all(math.isfinite(v) and abs(v) <= absurd for v in unused):
+        raise ValueError('an absurd angular x or y')
+    return cmd
+
+
+def path_arrays(msg):
+    """The positions (N, 3) m of a nav_msgs/Path's poses; ValueError for one that is not
+    finite."""
+    return np.array([pose_arrays(q.pose)[0] for q in msg.poses], float).reshape(-1, 3)
+
+
+def vector3_stamped_msg(frame_id, stamp, v):
+    """geometry_msgs/Vector3Stamped of ``v`` (3,) in ``frame_id``."""
+    from geometry_msgs.msg import Vector3Stamped
+    m = Vector3Stamped()
+    m.header = header(frame_id, stamp)
+    m.vector = Vector3(*(float(x) for x in v))
+    return m
+
+
+def point_covariance_msg(frame_id, stamp, xyz, cov_xy):
+    """geometry_msgs/PoseWithCovarianceStamped of a position ``xyz`` (3,) m with its xy
+    covariance ``cov_xy`` (2, 2) m² (the rest zero, orientation identity), for rviz."""
+    from geometry_msgs.msg import PoseWithCovarianceStamped
+    m = PoseWithCovarianceStamped()
+    m.header = header(frame_id, stamp)
+    m.pose.pose = pose_msg(xyz, (0.0, 0.0, 0.0, 1.0))
+    cov = [0.0] * 36
+    cov[0], cov[1], cov[6], cov[7] = (float(v) for v in np.asarray(cov_xy).reshape(-1))
+    m.pose.covariance = cov
+    return m
+
+
+def text_marker_msg(frame_id, text, ns, height=0.6, size=0.25):
+    """visualization_msgs/Marker: ``text`` facing the viewer ``height`` m above the origin
+    of ``frame_id`` (stamp 0: the latest tf), dark grey, ``size`` m high."""
+    import genpy
+    return marker_msg(frame_id, genpy.Time(0), Marker.TEXT_VIEW_FACING, (0.0, 0.0, height),
+                      (0.0, 0.0, size), (0.1, 0.1, 0.1, 1.0), ns=ns, text=text)

@@ -137,6 +137,16 @@ class Health(object):
         self.warn('%s dropped: %s' % (what, why))
         return False
 
+    def point(self, m, what):
+        """(t s, xyz (3,)) of a geometry_msgs/PointStamped that is finite and ``fresh``;
+        else None and a warning naming ``what``."""
+        try:
+            t, xyz = conv.point_arrays(m)
+        except ValueError as e:
+            self.warn('%s dropped: %s' % (what, e))
+            return None
+        return (t, xyz) if self.fresh(t, what) else None
+
     def stale(self, topic):
         return self.streams.streams[topic].stale(rospy.get_time())
 
@@ -153,6 +163,40 @@ class Health(object):
         for k, v in values:
             stat.add(k, str(v))
         return stat
+
+
+def base_frame(given):
+    """The tracker's base frame: ``given`` (a ~base_frame param), or '' for this node's
+    namespace's ``<ns>/base_link`` (``base_link`` in the root namespace)."""
+    ns = rospy.get_namespace().strip('/')
+    return given or ('%s/base_link' % ns if ns else 'base_link')
+
+
+def wait_for_all(flags, timeout):
+    """Wait (wall time: the clock may have stopped) until every value of ``flags`` (a dict
+    that callbacks set true) is true, at most ``timeout`` s: the keys still false."""
+    t_end = time.time() + timeout
+    while not all(flags.values()) and time.time() < t_end and not rospy.is_shutdown():
+        rospy.rostime.wallsleep(0.1)
+    return [k for k, done in flags.items() if not done]
+
+
+def lookup(buffer, parent, child, stamp):
+    """``parent`` -> ``child`` at ``stamp`` (rospy.Time(0): the latest) from the tf
+    ``buffer``, a geometry.Transform; tf2_ros.TransformException or ValueError (not
+    finite, not a unit quaternion) when there is none."""
+    from vision_tracking.geometry import Transform
+    return Transform.from_quat(*conv.transform_arrays(
+        buffer.lookup_transform(parent, child, stamp)))
+
+
+def map_to_odom(buffer, odom_frame, base_frame, T_map_base, stamp):
+    """REP-105's map -> ``odom_frame`` (a geometry.Transform): the pose ``T_map_base`` times
+    the inverse of the odometry's ``odom_frame`` -> ``base_frame`` from tf ``buffer`` at
+    ``stamp`` (or its latest, when the odometry has not reached it). Raises
+    tf2_ros.TransformException or ValueError when there is none."""
+    at = stamp if buffer.can_transform(odom_frame, base_frame, stamp) else rospy.Time(0)
+    return T_map_base * lookup(buffer, odom_frame, base_frame, at).inverse()
 
 
 class StaticTfListener(object):

@@ -375,3 +375,13 @@ def text_marker_msg(frame_id, text, ns, height=0.6, size=0.25):
     import genpy
     return marker_msg(frame_id, genpy.Time(0), Marker.TEXT_VIEW_FACING, (0.0, 0.0, height),
                       (0.0, 0.0, size), (0.1, 0.1, 0.1, 1.0), ns=ns, text=text)
+
+
+def pose_covariance_msg(pose_stamped, covariance):
+    """geometry_msgs/PoseWithCovarianceStamped of a PoseStamped and its 6x6 ``covariance``
+    (36,) (x, y, z, roll, pitch, yaw; row-major)."""
+    from geometry_msgs.msg import PoseWithCovarianceStamped
+    m = PoseWithCovarianceStamped()
+    m.header, m.pose.pose = pose_stamped.header, pose_stamped.pose
+    m.pose.covariance = [float(v) for v in covariance]
+    return m

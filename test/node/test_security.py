@@ -47,5 +47,11 @@ def test_env_sh_binds_the_master_and_the_nodes_to_loopback():
     finally:
         for p in (node, master):
             if p is not None:
+                # killed if a SIGTERM is not enough: one this early (rospy still starting)
+                # can deadlock it (seen under two side-by-side make test runs)
                 p.terminate()
-                p.wait(10)
+                try:
+                    p.wait(10)
+                except subprocess.TimeoutExpired:
+                    p.kill()
+                    p.wait(10)

@@ -91,3 +91,15 @@ def test_a_twist_command_is_taken_or_refused_as_a_whole():
             twist_command(m, 100.0)
     with pytest.raises(ValueError, match='malformed'):
         twist_command(object(), 100.0)
+
+
+def test_a_raw_header_stamp_is_read_without_deserializing():
+    import io
+    from geometry_msgs.msg import PointStamped
+    m = PointStamped()
+    m.header.seq, m.header.frame_id = 7, 'map'
+    m.header.stamp.secs, m.header.stamp.nsecs = 12, 500000000
+    buff = io.BytesIO()
+    m.serialize(buff)
+    assert conv.raw_header_stamp(buff.getvalue()) == pytest.approx(12.5)
+    assert conv.raw_header_stamp(b'\x00' * 11) is None and conv.raw_header_stamp(None) is None

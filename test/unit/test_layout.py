@@ -10,7 +10,7 @@ PKG = os.path.join(ROOT, 'src', 'vision_tracking')
 #: lines a node module (nodes/*.py but its shared helpers) may have
 MAX_NODE_LINES = 200
 #: the nodes' shared plumbing, not a node
-HELPERS = ('__init__.py', 'common.py', 'schemas.py')
+HELPERS = ('__init__.py', 'common.py', 'schemas.py', 'startup.py')
 
 
 def imported(path):
@@ -124,3 +124,15 @@ def test_a_restated_default_is_found(tmp_path):
     p.write_text('def f(x, level=0.5, rank=3, name="a"):\n    pass\n')
     schema = P.Schema('s', [P.num('level', 0.5, 'doc'), P.integer('rank', 2, 'doc')])
     assert [r[1:] for r in restated([str(p)], [schema])] == [('f', 'level', 0.5)]
+
+
+def test_every_node_is_thin():
+    """A node reads params, converts messages, calls the core and publishes: under
+    MAX_NODE_LINES lines (the shared plumbing of HELPERS aside)."""
+    sizes = {}
+    for p in modules('nodes'):
+        if os.path.basename(p) not in HELPERS:
+            with open(p) as f:
+                sizes[os.path.basename(p)] = len(f.read().splitlines())
+    assert len(sizes) > 10
+    assert {k: n for k, n in sizes.items() if n >= MAX_NODE_LINES} == {}, sizes

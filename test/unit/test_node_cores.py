@@ -121,7 +121,7 @@ def test_detector_resets_when_time_goes_back():
 
 
 def test_pose_covariance_layout():
-    from vision_tracking.nodes.scan_matcher import pose_covariance
+    from vision_tracking.estimation.localizer import pose_covariance
     c = np.array(pose_covariance(np.diag([1.0, 2.0, 3.0]), 4.0, 5.0)).reshape(6, 6)
     assert np.diag(c) == pytest.approx([1.0, 2.0, 4.0, 5.0, 5.0, 3.0])
 

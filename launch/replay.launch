@@ -41,8 +41,11 @@
   <node pkg="vision_tracking" type="replay_player" name="play">
     <param name="bag" value="$(arg bag)"/>
     <param name="max_rtf" value="$(arg rate)"/>
+    <!-- held until the pose of the scan just played has come (scans every 25 ms): an image
+         then finds its camera pose in tf, as in the live run, instead of a prediction -->
+    <param name="max_lag" value="0.02"/>
     <rosparam param="topics" subst_value="true">$(eval '[%s]' % ', '.join((arg('_sensors') + ' ' + ('' if arg('follower') else arg('_follower')) + ' ' + {'external_2d': '/tracker/slam_out_pose /tracker/poseupdate', 'tf': '/tf'}.get(arg('localization'), '')).split()))</rosparam>
-    <rosparam param="lag_topics" subst_value="true">$(eval '[%s]' % {'scan_matcher': '/tracker/slam_out_pose, /tracker/target_detection', 'external_2d': '/tracker/pose, /tracker/target_detection'}.get(arg('localization'), '/tracker/target_detection'))</rosparam>
+    <rosparam param="lag_topics" subst_value="true">$(eval '[%s/tracker/target_detection, /tracker/target_position]' % {'scan_matcher': '/tracker/slam_out_pose, ', 'external_2d': '/tracker/pose, '}.get(arg('localization'), ''))</rosparam>
   </node>
 
   <include file="$(find vision_tracking)/launch/localization.launch">

@@ -41,11 +41,10 @@
   <node pkg="vision_tracking" type="replay_player" name="play">
     <param name="bag" value="$(arg bag)"/>
     <param name="max_rtf" value="$(arg rate)"/>
-    <!-- held until the pose of the scan just played has come (scans every 25 ms): an image
-         then finds its camera pose in tf, as in the live run, instead of a prediction -->
-    <param name="max_lag" value="0.02"/>
     <rosparam param="topics" subst_value="true">$(eval '[%s]' % ', '.join((arg('_sensors') + ' ' + ('' if arg('follower') else arg('_follower')) + ' ' + {'external_2d': '/tracker/slam_out_pose /tracker/poseupdate', 'tf': '/tf'}.get(arg('localization'), '')).split()))</rosparam>
-    <rosparam param="lag_topics" subst_value="true">$(eval '[%s/tracker/target_detection, /tracker/target_position]' % {'scan_matcher': '/tracker/slam_out_pose, ', 'external_2d': '/tracker/pose, '}.get(arg('localization'), ''))</rosparam>
+    <!-- each played scan answered by its pose, each image by its detection, before more
+         is played: an image then finds its camera pose in tf, as live -->
+    <rosparam param="answers" subst_value="true">$(eval '[%s/tracker/target_detection:/tracker/downward_cam/camera/image]' % {'scan_matcher': '/tracker/slam_out_pose:/tracker/scan, ', 'external_2d': '/tracker/pose:/tracker/slam_out_pose, '}.get(arg('localization'), ''))</rosparam>
   </node>
 
   <include file="$(find vision_tracking)/launch/localization.launch">

@@ -132,3 +132,17 @@ def test_the_bridge_summary_gives_rates_in_sim_time_and_the_clock_last():
     assert 'real-time factor 2.00' in lines[0] and '0.50 s held' in lines[0]
     assert [ln.split()[0] for ln in lines[1:]] == ['a', 'tracker/scan', '/clock']
     assert '40.0 Hz' in lines[2] and '50.0 Hz' in lines[3]
+
+
+def test_the_input_gate_holds_only_for_inputs_not_yet_answered():
+    g = pacing.InputGate([('pose', 'scan')], silence=0.5)
+    g.sent('scan', 1.000)
+    assert g.lagging(0.0) == []                 # no answer heard yet: the start holds nothing
+    g.heard('pose', 1.000, 0.0)
+    g.sent('imu', 1.010)                        # not an input of any pair: no effect
+    assert g.lagging(0.1) == []                 # the gap until the next scan holds nothing
+    g.sent('scan', 1.025)
+    assert g.lagging(0.1) == ['pose']           # a scan not answered yet holds
+    assert g.lagging(0.6) == []                 # ... unless its answerer fell silent
+    g.heard('pose', 1.025, 0.62)
+    assert g.lagging(0.63) == []

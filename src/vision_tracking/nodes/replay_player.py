@@ -4,8 +4,9 @@ rosbag play publishes at the bag's rate whatever the nodes do: on a slow machine
 matcher fell behind a replay its live run had kept up with (slam_ate_m 0.15 m against the
 live 1.5 mm). This player publishes the bag's messages as they are (raw, not
 deserialized) and /clock at the bag's stamps, and, as the simulator does, holds while a
-~lag_topics stream (the pipeline's stamped outputs) is more than ~max_lag behind, so that
-a replay's metrics are the live run's on any machine, only later.
+~answers pair's output (the pipeline's stamped answer to an input, e.g. slam_out_pose to
+scan) has not answered the latest input played yet, so that a replay's metrics are the
+live run's on any machine, only later.
 
 Out: the bag's ~topics (/tf_static latched), /clock (at most ~clock_rate). It waits until
      every topic it plays has a subscriber (at most ~wait_timeout s), and exits at the
@@ -27,7 +28,10 @@ SCHEMA = P.Schema('replay_player', [
     P.items('topics', [], 'the topics played (all of the bag\'s: [])'),
     P.nonneg('start_delay', 0.0, 'wall time between the subscribers found and the first '
              'message', 's'),
-] + pacing.SCHEMA.prefixed('', exclude=('duration', 'wait_for')))
+    P.items('answers', [], "'output:input' pairs: play on only once the stamped output "
+            "(e.g. /tracker/slam_out_pose) has answered the latest input played (e.g. "
+            "/tracker/scan: the same stamp)"),
+] + pacing.SCHEMA.prefixed('', exclude=('duration', 'wait_for', 'lag_topics', 'max_lag')))
 
 
 def raw_class(datatype, md5sum, definition):
@@ -58,10 +62,14 @@ class ReplayPlayer(object):
                                         queue_size=1000, latch=(t == '/tf_static'))
                      for t in self.topics}
         self.clock = rospy.Publisher('/clock', Clock, queue_size=20)
-        self.gate = pacing.LagGate(p.max_lag, p.lag_silence)
+        try:
+            pairs = [str(a).rsplit(':', 1) for a in p.answers]
+            self.gate = pacing.InputGate([(o, i) for o, i in pairs], p.lag_silence)
+        except ValueError:
+            raise ConfigError("~answers: want 'output:input' pairs, got %r" % (p.answers,))
         self.held = 0.0
-        self.subs = [rospy.Subscriber(t, rospy.AnyMsg, lambda m, t=t: self.on_lag(m, t),
-                                      queue_size=5) for t in p.lag_topics]
+        self.subs = [rospy.Subscriber(o, rospy.AnyMsg, lambda m, t=o: self.on_lag(m, t),
+                                      queue_size=5) for o in self.gate.pairs]
 
     def on_lag(self, msg, topic):
         stamp = conv.raw_header_stamp(msg._buff)
@@ -89,9 +97,9 @@ class ReplayPlayer(object):
                 break
             t = stamp.to_sec()
             t_first = t if t_first is None else t_first
-            if self.gate.latest and self.gate.max_lag > 0:
+            if self.gate.latest:
                 hold = time.perf_counter()
-                while self.gate.lagging(t, time.perf_counter()) and \
+                while self.gate.lagging(time.perf_counter()) and \
                         time.perf_counter() - hold < self.p.max_hold:
                     rospy.rostime.wallsleep(0.0005)
                 self.held += time.perf_counter() - hold
@@ -104,6 +112,8 @@ class ReplayPlayer(object):
             m = rospy.AnyMsg()
             m._buff = raw[1]
             self.pubs[topic].publish(m)
+            if topic in self.gate.inputs:
+                self.gate.sent(topic, conv.raw_header_stamp(raw[1]) or t)
             n += 1
         wall = time.perf_counter() - wall0
         sim = (t - t_first) if t_first is not None else 0.0

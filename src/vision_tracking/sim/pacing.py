@@ -133,3 +133,31 @@ def summary(sim_s, wall_s, held_s, counts):
         n = counts[topic]
         lines.append('  %-44s %6d msgs  %6.1f Hz (sim)' % (topic, n, n / max(sim_s, 1e-9)))
     return '\n'.join(lines)
+
+
+class InputGate(object):
+    """Holds a player while the pipeline has not yet answered what it was given: for each
+    (output, input) pair (the scan matcher's slam_out_pose answers each scan with the
+    scan's stamp) ``lagging(wall_s)`` names the outputs whose latest stamp is before the
+    latest input stamp ``sent`` (s of sim time). Unlike :class:`LagGate` it does not hold
+    for the gap between two inputs. An output silent for ``silence`` s of wall time while
+    its inputs go out (its node died, or it never answers in this run) holds nothing; one
+    not heard yet holds nothing either (the start)."""
+
+    def __init__(self, pairs, silence=0.5):
+        self.pairs = dict(pairs)                      # output -> input
+        self.inputs = {i: o for o, i in self.pairs.items()}
+        self.silence = float(silence)
+        self.sent_ = {}                               # input -> latest stamp sent
+        self.latest = {}                              # output -> (stamp, wall s)
+
+    def sent(self, topic, stamp_s):
+        if topic in self.inputs:
+            self.sent_[topic] = stamp_s
+
+    def heard(self, topic, stamp_s, wall_s):
+        self.latest[topic] = (stamp_s, wall_s)
+
+    def lagging(self, wall_s):
+        return [o for o, (s, w) in self.latest.items()
+                if wall_s - w < self.silence and s < self.sent_.get(self.pairs[o], s) - 1e-6]

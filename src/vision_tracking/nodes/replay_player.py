@@ -68,6 +68,7 @@ class ReplayPlayer(object):
         except ValueError:
             raise ConfigError("~answers: want 'output:input' pairs, got %r" % (p.answers,))
         self.held = 0.0
+        self.static = {}                 # child frame -> its /tf_static transform
         self.subs = [rospy.Subscriber(o, rospy.AnyMsg, lambda m, t=o: self.on_lag(m, t),
                                       queue_size=5) for o in self.gate.pairs]
 
@@ -75,6 +76,20 @@ class ReplayPlayer(object):
         stamp = conv.raw_header_stamp(msg._buff)
         if stamp is not None:
             self.gate.heard(topic, stamp, time.perf_counter())
+
+    def static_tf(self, data):
+        """/tf_static as one message of every static transform played so far (latched: a
+        late subscriber, rviz, gets them all, as from tf2's static broadcasters; a bag
+        holds one message per broadcaster), serialized."""
+        import io
+        from tf2_msgs.msg import TFMessage
+        m = TFMessage()
+        m.deserialize(data)
+        for t in m.transforms:
+            self.static[t.child_frame_id] = t
+        buff = io.BytesIO()
+        TFMessage(list(self.static.values())).serialize(buff)
+        return buff.getvalue()
 
     def wait_for_subscribers(self):
         t_end = time.time() + self.p.wait_timeout
@@ -110,7 +125,7 @@ class ReplayPlayer(object):
                 clock.clock = genpy.Time(stamp.secs, stamp.nsecs)
                 self.clock.publish(clock)
             m = rospy.AnyMsg()
-            m._buff = raw[1]
+            m._buff = raw[1] if topic != '/tf_static' else self.static_tf(raw[1])
             self.pubs[topic].publish(m)
             if topic in self.gate.inputs:
                 self.gate.sent(topic, conv.raw_header_stamp(raw[1]) or t)

@@ -73,7 +73,7 @@
          but not yet connected would miss the start) -->
     <!-- as fast as it goes, but never faster than the scan matcher and the detector keep
          up (beyond about 3x on 2 cores they fell behind and tracking failed) -->
-    <arg name="lag_topics" value="$(eval '[%starget_detection]' % {'scan_matcher': 'tracker/slam_out_pose, ', 'external_2d': 'tracker/pose, '}.get(arg('localization'), ''))"/>
+    <arg name="lag_topics" value="$(eval '[%stracker/target_detection]' % {'scan_matcher': 'tracker/slam_out_pose, ', 'external_2d': 'tracker/pose, '}.get(arg('localization'), ''))"/>
     <arg name="wait_for" value="$(eval '[tracker/cmd_vel, target/cmd_vel, tracker/scan:%d, tracker/downward_cam/camera/image:%d, tracker/downward_cam/camera/camera_info:%d, target/ground_truth/state:%d, tracker/ground_truth/state:%d, tracker/raw_imu:%d, tracker/pressure_height:%d, tracker/sonar_height:%d, /tf_static:%d, /clock:%d]' % (int(arg('localization') == 'scan_matcher') + int(arg('record')), 1 + int(arg('record')), 1 + int(arg('record')), 2 + int(arg('ground_truth_paths')) + int(arg('record')) + int(arg('ground_truth_listeners')), 1 + int(arg('ground_truth_paths')) + int(arg('record')) + int(arg('ground_truth_listeners')) + int(arg('localization') == 'external_2d' and arg('external_pose') == 'stand_in'), int(arg('localization') != 'tf') + int(arg('record')), int(arg('localization') != 'tf') + int(arg('record')), int(arg('localization') != 'tf') + int(arg('record')), 2 + int(arg('record')), 6 + int(arg('localization') != 'tf') + int(arg('localization') == 'external_2d' and arg('external_pose') == 'stand_in') + 2 * int(arg('ground_truth_paths'))))"/>
   </include>
   <include file="$(find vision_tracking)/launch/localization.launch">

@@ -146,3 +146,13 @@ def test_the_input_gate_holds_only_for_inputs_not_yet_answered():
     assert g.lagging(0.6) == []                 # ... unless its answerer fell silent
     g.heard('pose', 1.025, 0.62)
     assert g.lagging(0.63) == []
+
+
+def test_the_lag_gate_holds_for_a_stream_behind_and_names_one_never_heard():
+    g = pacing.LagGate(0.05, silence=0.5)
+    assert g.lagging(1.0, 0.0) == [] and g.unheard(['/a', '/b']) == ['/a', '/b']
+    g.heard('/a', 1.00, 0.0)
+    assert g.lagging(1.04, 0.1) == []           # 40 ms behind: within max_lag
+    assert g.lagging(1.06, 0.1) == ['/a']       # 60 ms behind: holds
+    assert g.lagging(1.06, 0.6) == []           # silent 0.6 s (its node died): holds nothing
+    assert g.unheard(['/a', '/b']) == ['/b']

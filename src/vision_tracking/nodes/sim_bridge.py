@@ -90,8 +90,9 @@ class SimBridge(object):
         self.gate = pacing.LagGate(params.max_lag, params.lag_silence)
         self.max_hold = params.max_hold
         self.held = 0.0                  # wall s the clock was held for the pipeline
+        self.lag_topics = [rospy.resolve_name(t) for t in params.lag_topics]
         self._lag_subs = [rospy.Subscriber(t, rospy.AnyMsg, lambda m, t=t: self._on_lag(m, t),
-                                           queue_size=5) for t in params.lag_topics]
+                                           queue_size=5) for t in self.lag_topics]
         self._subs = [self.health.subscribe('%s/cmd_vel' % v['ns'], Twist,
                                             lambda m, r=r: self._on_cmd(m, r), queue_size=5,
                                             required=False)
@@ -168,6 +169,9 @@ class SimBridge(object):
                 rospy.rostime.wallsleep(ahead)
             if t >= next_log:
                 next_log += 10.0
+                for topic in self.gate.unheard(self.lag_topics) if t < 11.0 else ():
+                    rospy.logwarn('sim_bridge: ~lag_topics %s: nothing heard in 10 s; the '
+                                  'clock does not wait for it (is the name right?)' % topic)
                 self.rtf = t / max(time.perf_counter() - wall0, 1e-9)
                 rospy.loginfo('sim_bridge: t = %.0f s sim, real-time factor %.2f'
                               % (t, t / max(time.perf_counter() - wall0, 1e-9)))

@@ -123,6 +123,10 @@ class LagGate(object):
         return [t for t, (s, w) in self.latest.items()
                 if wall_s - w < self.silence and sim_s - s > self.max_lag]
 
+    def unheard(self, topics):
+        """The ``topics`` never heard (a wrong name holds nothing, silently)."""
+        return [t for t in topics if t not in self.latest]
+
 
 def summary(sim_s, wall_s, held_s, counts):
     """The run's summary (text): ``sim_s`` simulated in ``wall_s`` (s), ``held_s`` wall s

@@ -30,6 +30,8 @@ def test_sim_bridge_stops_on_bad_parameter(master, arg, name):
     ('target_localizer', '_transform:=affine', '~transform'),
     ('target_driver', '_path:=spiral', '~path'),
     ('target_driver', '_speed:=-1', '~speed'),
+    ('replay_player', '_bag:=/nonexistent/run.bag', '~bag'),
+    ('replay_player', '_max_hold:=0', '~max_hold'),
 ])
 def test_nodes_stop_on_bad_parameter(master, script, arg, name):
     proc = subprocess.run(node_cmd(script, arg, '__name:=%s_%d' % (script, free_port())),

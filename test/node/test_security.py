@@ -4,7 +4,6 @@ import os
 import subprocess
 
 import psutil
-import pytest
 
 from conftest import ROOT, free_port, node_cmd, wait_for
 

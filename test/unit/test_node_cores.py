@@ -156,3 +156,18 @@ def test_the_lag_gate_holds_for_a_stream_behind_and_names_one_never_heard():
     assert g.lagging(1.06, 0.1) == ['/a']       # 60 ms behind: holds
     assert g.lagging(1.06, 0.6) == []           # silent 0.6 s (its node died): holds nothing
     assert g.unheard(['/a', '/b']) == ['/b']
+
+
+def test_the_hold_waits_while_something_lags_at_most_max_hold():
+    now = [0.0]
+    clock = lambda: now[0]                                  # noqa: E731
+    def sleep(s):
+        now[0] += s
+    answered_at = 0.01
+    held = pacing.hold(lambda: ['pose'] if now[0] < answered_at else [], 0.05, sleep, clock,
+                       period=0.001)
+    assert abs(held - answered_at) < 0.0015                 # released when the answer came
+    now[0] = 0.0
+    held = pacing.hold(lambda: ['pose'], 0.05, sleep, clock, period=0.001)
+    assert 0.05 <= held < 0.052                             # never longer than max_hold
+    assert pacing.hold(lambda: [], 0.05, sleep, clock) == 0.0

@@ -113,11 +113,8 @@ class ReplayPlayer(object):
             t = stamp.to_sec()
             t_first = t if t_first is None else t_first
             if self.gate.latest:
-                hold = time.perf_counter()
-                while self.gate.lagging(time.perf_counter()) and \
-                        time.perf_counter() - hold < self.p.max_hold:
-                    rospy.rostime.wallsleep(0.0005)
-                self.held += time.perf_counter() - hold
+                self.held += pacing.hold(lambda: self.gate.lagging(time.perf_counter()),
+                                         self.p.max_hold, rospy.rostime.wallsleep)
             ahead = pacer.sleep_for(t - t_first, time.perf_counter() - wall0)
             if ahead > 0:
                 rospy.rostime.wallsleep(ahead)

@@ -100,7 +100,7 @@ class MapOutputs(object):
                        if period > 0]
 
     def reset(self):
-        self.trail.items, self.trail.last = [], None
+        self.trail.reset()
         self.grid.reset()
 
     def estimate(self, e, pose_msg, mount):

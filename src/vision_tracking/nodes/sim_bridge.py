@@ -158,11 +158,8 @@ class SimBridge(object):
             self.sim.profile.add('publishing', publishing)
             t = self.sim.time
             if self.gate.latest and self.gate.max_lag > 0:
-                t_hold = time.perf_counter()
-                while self.gate.lagging(t, time.perf_counter()) and \
-                        time.perf_counter() - t_hold < self.max_hold:
-                    rospy.rostime.wallsleep(0.0005)
-                self.held += time.perf_counter() - t_hold
+                self.held += pacing.hold(lambda: self.gate.lagging(t, time.perf_counter()),
+                                         self.max_hold, rospy.rostime.wallsleep)
             ahead = pacer.sleep_for(t, time.perf_counter() - wall0)
             if ahead > 0:
                 # the simulator is the clock source: only wall time can pace it

@@ -83,7 +83,7 @@ class LocalizerNode(object):
 
     def on_reset(self):
         rospy.logwarn('target_localizer: time went backwards, trajectory reset')
-        self.trail.items, self.trail.last = [], None
+        self.trail.reset()
         if self.predictor is not None:
             self.predictor.clear()
 

@@ -3,6 +3,8 @@ still missing, when /clock is due, and how long to wait to keep a real-time fact
 
 Times: sim time in integer ns or s, wall time in s.
 """
+import time
+
 from vision_tracking import params as P
 from vision_tracking.config import ConfigError
 
@@ -17,9 +19,10 @@ SCHEMA = P.Schema('pacing', [
             'one is more than ~max_lag behind (as fast as possible, never faster than the '
             'nodes keep up)'),
     P.nonneg('max_lag', 0.05, 'sim time a ~lag_topics stream may fall behind the clock', 's'),
-    P.pos('max_hold', 0.05, 'wall time the clock holds for them at most per step', 's'),
-    P.pos('lag_silence', 0.5, 'a ~lag_topics stream silent this long (wall) holds nothing '
-          '(its node died)', 's'),
+    P.pos('max_hold', 0.05, 'wall time the clock holds for the pipeline at most per step '
+          '(per message played: replay_player)', 's'),
+    P.pos('lag_silence', 0.5, 'an output the clock waits for (~lag_topics; replay_player: '
+          '~answers) silent this long (wall) holds nothing (its node died)', 's'),
     P.items('wait_for', [], "topics ('topic' or 'topic:n') whose nodes must be up before the "
             "clock starts (n live connections for the sim's own topics, /tf_static included, and "
             'every node registered at their other end connected; for the others n nodes)'),
@@ -126,6 +129,16 @@ class LagGate(object):
     def unheard(self, topics):
         """The ``topics`` never heard (a wrong name holds nothing, silently)."""
         return [t for t in topics if t not in self.latest]
+
+
+def hold(lagging, max_hold, sleep, clock=time.perf_counter, period=0.0005):
+    """Wait while ``lagging()`` (a list, empty when nothing lags) names something, at
+    most ``max_hold`` s of ``clock`` (wall s), polling every ``period`` s with
+    ``sleep(s)``; returns the wall s held."""
+    t0 = clock()
+    while lagging() and clock() - t0 < max_hold:
+        sleep(period)
+    return clock() - t0
 
 
 def summary(sim_s, wall_s, held_s, counts):

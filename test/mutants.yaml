@@ -88,6 +88,15 @@
   replace: self.x = self.x - K * y
   tests: [test/unit/test_scan_matcher.py, test/unit/test_pose_fusion.py]
 
+- name: pose_memory_keeps_lost_poses
+  component: estimation
+  what: a pose predicted while localization is lost is kept for a respawned scan matcher
+  file: src/vision_tracking/estimation/localizer.py
+  scope: PoseMemory.offer
+  find: self.period is None or not e.result.ok
+  replace: self.period is None
+  tests: [test/unit/test_localizer.py]
+
 - name: baro_gate_removed
   component: estimation
   what: a barometer jump (a door opened, a gust) enters the altitude

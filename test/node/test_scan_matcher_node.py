@@ -23,7 +23,7 @@ def _run_matcher(master, ns, *args):
 @pytest.fixture
 def matcher(master, ros_node):
     # scans alone (a 2D lidar without an IMU, as hector_mapping)
-    yield from _run_matcher(master, '/sm_test', '_imu_required:=false')
+    yield from _run_matcher(master, '/sm_test', '_imu_required:=false', '_save_pose_rate:=10')
 
 
 def _scan(ranges, stamp, n=None):
@@ -85,6 +85,13 @@ def test_bad_scans_warn_and_are_dropped_never_crash(matcher):
     assert abs(answered(t + 0.225)[0][1] - 0.09) < 0.005
     assert abs(answered(t + 0.25)[0][1] - 0.10) < 0.005      # the NaN scan still matched
     assert abs(answered(t + 0.3)[0][1] - 0.11) < 0.005
+    # the last matched pose is kept where a respawned node starts from (10 Hz here): the
+    # pose at t + 0.2 or t + 0.3 (x 0.09-0.11), z the initial 1 m, yaw 0
+    def kept():
+        return rospy.get_param('/sm_test/scan_matcher/initial_pose')
+    assert wait_for(lambda: kept()[0] > 0.08, 5), kept()
+    assert kept()[0] < 0.115 and abs(kept()[1]) < 0.005 and abs(kept()[2] - 1.0) < 0.01 and \
+        abs(kept()[3]) < 0.01, kept()
     out = stop(matcher)
     assert 'NaN ranges' in out and 'scan dropped' in out and 'not after the last' in out, out
 

@@ -118,3 +118,24 @@ def test_set_pose_starts_again_there():
     out = _scan(loc, 0.025, (0.5, 0.2, 0.1))
     assert out[0].xyz[:2] == pytest.approx((0.5, 0.2), abs=1e-6)
     assert out[0].rpy[2] == pytest.approx(0.1, abs=1e-6)
+
+
+def test_the_pose_memory_keeps_matched_poses_at_its_rate():
+    from vision_tracking.estimation.localizer import PoseMemory
+    loc, _, _ = _loc(imu_required=False)
+    memory = PoseMemory(2.0)                                # every 0.5 s at most
+    kept = []
+    for i in range(41):                                     # 1 s of scans at 40 Hz
+        t = 0.025 * i
+        for e in _scan(loc, t, (0.01 * i, 0.0, 0.0)):
+            v = memory.offer(t, e)
+            if v is not None:
+                kept.append((t, v))
+    assert [t for t, _ in kept] == [0.0, 0.5, 1.0]
+    t, (x, y, z, yaw) = kept[-1]
+    assert abs(x - 0.4) < 0.02 and abs(y) < 0.02 and abs(z - 2.5) < 0.05 and abs(yaw) < 0.02
+    e = _scan(loc, 2.0, (0.4, 0.0, 0.0))[0]
+    lost = e._replace(result=e.result._replace(ok=False))
+    assert memory.offer(2.0, lost) is None                 # a pose predicted while lost
+    assert memory.offer(0.5, e) is not None                # time went back: kept at once
+    assert PoseMemory(0.0).offer(2.0, e) is None           # rate 0: never

@@ -151,6 +151,27 @@ class Localizer(object):
         return out
 
 
+class PoseMemory(object):
+    """The last good pose, kept where a restarted node finds it (amcl's save_pose_rate): a
+    scan matcher that dies and is respawned starts where the tracker is, not at the run's
+    start. ``offer(t, e)`` (s, an :class:`Estimate`) -> [x, y, z, yaw] (m, rad, in map)
+    to store as ``~initial_pose`` when ``e`` was matched (a pose predicted while lost is
+    not kept) and 1/``rate`` s passed since the last one kept (or time went back), else
+    None; ``rate`` 0 keeps nothing."""
+
+    def __init__(self, rate):
+        self.period = 1.0 / rate if rate > 0 else None
+        self.last_t = None
+
+    def offer(self, t, e):
+        if self.period is None or not e.result.ok:
+            return None
+        if self.last_t is not None and self.last_t <= t < self.last_t + self.period:
+            return None
+        self.last_t = t
+        return [round(float(v), 4) for v in (e.xyz[0], e.xyz[1], e.xyz[2], e.rpy[2])]
+
+
 def pose_covariance(res_cov, z_var, rp_var):
     """The 6x6 covariance (x, y, z, roll, pitch, yaw) of an :class:`Estimate`, row-major
     (36,) list: the matcher's (x, y, yaw) ``res_cov`` (3, 3), ``z_var`` m² (the altitude

@@ -24,7 +24,7 @@ from vision_tracking import conversions as conv
 from vision_tracking import params as P
 from vision_tracking.config import ConfigError
 from vision_tracking.estimation import localizer
-from vision_tracking.estimation.localizer import Localizer
+from vision_tracking.estimation.localizer import Localizer, PoseMemory
 from vision_tracking.geometry import yaw_of_quat
 from vision_tracking.health import ERROR, OK, WARN
 from vision_tracking.nodes import scan_outputs
@@ -37,6 +37,9 @@ SCHEMA = P.Schema('scan_matcher', [
     P.text('odom_frame', '', "REP-105's odom frame: publish map -> odom from the pose and the "
            "odometry's odom -> base_frame ('': none, publish map -> base_frame)"),
     P.pos('scan_timeout', 0.5, 'no scan (or IMU) for this long is reported stale', 's'),
+    P.nonneg('save_pose_rate', 1.0, "the last matched pose is written to ~initial_pose on the "
+             'parameter server this often (sim time; 0: never), so that a respawned node '
+             "starts where the tracker is (amcl's save_pose_rate)", 'Hz'),
 ] + scan_outputs.SCHEMA.prefixed('') + localizer.SCHEMA.prefixed('') + HEALTH + STAMPS)
 
 
@@ -46,6 +49,7 @@ class ScanMatcherNode(object):
         p = node_params(SCHEMA)
         self.warn = Warnings('scan_matcher')
         self.loc = Localizer(p.section(''), warn=self.warn, on_reset=self.on_reset)
+        self.memory = PoseMemory(p.save_pose_rate)
         self.map_frame = p.map_frame
         self.base_frame = base_frame(p.base_frame)
         self.odom_frame = p.odom_frame.strip('/')
@@ -170,6 +174,9 @@ class ScanMatcherNode(object):
     def publish_one(self, e):
         ps = self.pose_out.publish(e, self.loc.matcher.p.max_jump)
         self.out.estimate(e, ps, next(iter(self.laser_T.values()), None))
+        kept = self.memory.offer(e.stamp.to_sec(), e)
+        if kept is not None:
+            rospy.set_param('~initial_pose', kept)
 
     def state(self):
         res = self.loc.last

@@ -3,7 +3,7 @@
 SHELL := /bin/bash
 OUTPUT_DIR ?= $(CURDIR)/output/demo
 
-.PHONY: all setup build demo test unit lint install bench profile soak sweep mutants test-doc clean
+.PHONY: all setup build demo test unit lint install bench profile soak sweep envelope-doc mutants test-doc clean
 
 all: build
 
@@ -61,6 +61,16 @@ SPEC ?= config/sweeps/smoke.yaml
 OUT ?= $(CURDIR)/output/sweep
 sweep: build
 	./env.sh rosrun vision_tracking sweep "$(SPEC)" --out "$(OUT)" $(if $(WORKERS),--workers $(WORKERS)) $(if $(SCHEDULER),--scheduler $(SCHEDULER))
+
+# the envelope into doc/sweeps.md (its summary.md) and its two figures: a sweep of
+# config/sweeps/envelope.yaml (about 35 min on 2 cores), or an existing one: ENVELOPE=DIR
+ENVELOPE ?=
+envelope-doc: build
+	$(if $(ENVELOPE),,$(MAKE) sweep SPEC=config/sweeps/envelope.yaml OUT=$(CURDIR)/output/envelope)
+	cp $(or $(ENVELOPE),output/envelope)/tracking_vs_speed.png doc/envelope_tracking_vs_speed.png
+	cp $(or $(ENVELOPE),output/envelope)/success_map.png doc/envelope_success_map.png
+	sed '1,2d' $(or $(ENVELOPE),output/envelope)/summary.md > $(or $(ENVELOPE),output/envelope)/summary_doc.md
+	python3 tools/doc_block.py doc/sweeps.md envelope $(or $(ENVELOPE),output/envelope)/summary_doc.md
 
 clean:
 	rm -rf .build

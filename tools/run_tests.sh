@@ -83,7 +83,11 @@ stop_if_failed
 for t in test/rostest/*.test; do
   name=$(basename "$t")
   echo "== rostest $name"
-  ./env.sh rostest --text vision_tracking "$name" > "$log/$name.txt" 2>&1
+  # each in a ROS_HOME of its own: no rostest can read what another one left (each runs
+  # as it would alone); rostest starts its master on a free port
+  mkdir -p "$ROS_HOME/${name%.test}"
+  ROS_HOME="$ROS_HOME/${name%.test}" ./env.sh rostest --text vision_tracking "$name" \
+    > "$log/$name.txt" 2>&1
   rc=$?
   grep -E 'SUMMARY|RESULT|TESTS:|ERRORS:|FAILURES:|\[ok\]|FAIL|passed|failed|Hz|metric' "$log/$name.txt" | tail -40
   n=$(sed -nE 's/.*TESTS: ([0-9]+).*/\1/p' "$log/$name.txt" | tail -1)

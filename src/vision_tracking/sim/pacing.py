@@ -114,7 +114,7 @@ class LagGate(object):
     ``sim_s``; a topic silent for ``silence`` s of wall time (its node died, or it never
     publishes in this run) holds nothing."""
 
-    def __init__(self, max_lag, silence=0.5):
+    def __init__(self, max_lag, silence):
         self.max_lag = float(max_lag)
         self.silence = float(silence)
         self.latest = {}
@@ -161,7 +161,7 @@ class InputGate(object):
     its inputs go out (its node died, or it never answers in this run) holds nothing; one
     not heard yet holds nothing either (the start)."""
 
-    def __init__(self, pairs, silence=0.5):
+    def __init__(self, pairs, silence):
         self.pairs = dict(pairs)                      # output -> input
         self.inputs = {i: o for o, i in self.pairs.items()}
         self.silence = float(silence)

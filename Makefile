@@ -3,7 +3,7 @@
 SHELL := /bin/bash
 OUTPUT_DIR ?= $(CURDIR)/output/demo
 
-.PHONY: all setup build demo test unit lint install bench profile soak sweep envelope-doc mutants test-doc clean
+.PHONY: all setup build demo test unit lint install bench profile soak faults sweep envelope-doc mutants test-doc clean
 
 all: build
 
@@ -51,10 +51,16 @@ profile: build
 	tools/setup.sh bench-deps
 	tools/profile.sh
 
-# the live demo for 30 simulated minutes: memory of every node, evaluation cost, error per lap
+# the live demo for 30 simulated minutes: memory of every node, evaluation cost, error per lap;
+# CHAOS=1 [SEED=n]: a random node of the pipeline killed every 2-3 simulated minutes
 soak: build
 	tools/setup.sh bench-deps
-	./env.sh python bench/soak.py $(if $(SIM_MINUTES),--sim-minutes $(SIM_MINUTES))
+	./env.sh python bench/soak.py $(if $(SIM_MINUTES),--sim-minutes $(SIM_MINUTES)) $(if $(CHAOS),--chaos --seed $(or $(SEED),0) --out output/soak_chaos --clean output/soak/soak.json)
+
+# every node-death rostest with KILLS kills (default 10) at random moments (SEED): the
+# table of holds and recoveries in output/faults/faults.md
+faults: build
+	KILLS=$(or $(KILLS),10) SEED=$(or $(SEED),0) tools/faults.sh
 
 # a sweep of demo.launch over a grid: make sweep SPEC=config/sweeps/smoke.yaml OUT=output/sweep
 SPEC ?= config/sweeps/smoke.yaml

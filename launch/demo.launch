@@ -37,8 +37,8 @@
   <arg name="repeats" default="1" doc="laps of the target's path"/>
   <arg name="evaluator_required" default="true" doc="end the launch when the run is evaluated"/>
   <arg name="respawn" default="true"
-       doc="restart target_detector, target_localizer and (live mode) trajectory_follower if they die"/>
-  <arg name="respawn_delay" default="2.0" doc="s (wall) before such a restart"/>
+       doc="restart every node of the pipeline if it dies (the simulator and the evaluator end the run)"/>
+  <arg name="respawn_delay" default="1.0" doc="s (wall) before such a restart"/>
   <arg name="ground_truth_listeners" default="0"
        doc="more subscribers of both ground truths (a test) that the clock waits for"/>
   <arg name="config" default="$(eval find('vision_tracking') + ('/config/paper.yaml' if arg('mode') == 'paper' else '/config/live.yaml'))"/>
@@ -86,6 +86,8 @@
     <arg name="y" value="$(arg tracker_y)"/>
     <arg name="z" value="$(arg tracker_z)"/>
     <arg name="yaw" value="$(arg tracker_yaw)"/>
+    <arg name="respawn" value="$(arg respawn)"/>
+    <arg name="respawn_delay" value="$(arg respawn_delay)"/>
   </include>
   <include file="$(find vision_tracking)/launch/perception.launch">
     <arg name="transform" value="$(arg transform)"/>
@@ -101,12 +103,12 @@
     <arg name="repeats" value="$(arg repeats)"/>
   </include>
   <group ns="tracker">
-    <!-- live mode can restart it (it finds the target again); paper mode cannot: its
-         capture window is over -->
+    <!-- live mode: a restarted follower finds the target again; paper mode: it takes the
+         desired path (latched) and its progress (the param server) up where they were -->
     <node pkg="vision_tracking" type="trajectory_follower" name="trajectory_follower"
-          output="screen" respawn="$(eval arg('respawn') in (True, 'true', 'True', '1') and arg('mode') == 'live')"
-          respawn_delay="$(arg respawn_delay)">
+          output="screen" respawn="$(arg respawn)" respawn_delay="$(arg respawn_delay)">
       <param name="mode" value="$(arg mode)"/>
+      <rosparam param="progress">[]</rosparam>
       <param name="world_file" value="$(arg world_file)"/>
       <remap from="target_state" to="/target/target_driver/state"/>
     </node>

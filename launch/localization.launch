@@ -26,26 +26,34 @@
   <arg name="odom_frame" default="" doc="scan_matcher: REP-105 odom frame: publish map -> odom (an odometry publishes odom -> base_link); '': map -> base_link"/>
   <arg name="world_to_map" default="true" doc="publish world -> map_frame (identity)"/>
   <arg name="use_sim_time" default="true"/>
+  <arg name="respawn" default="false" doc="restart scan_matcher / pose_fusion if they die (the scan matcher then starts at its last pose, in its map)"/>
+  <arg name="respawn_delay" default="1.0" doc="s (wall) before such a restart"/>
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
   <group ns="$(arg ns)">
     <!-- Debian's tf2-tools ships tf2_ros's static_transform_publisher (x y z yaw pitch roll) -->
     <node if="$(arg world_to_map)" pkg="tf2_ros" type="static_transform_publisher"
           name="world_to_map" args="0 0 0 0 0 0 world $(arg map_frame)"/>
     <node if="$(eval arg('localization') == 'scan_matcher')" pkg="vision_tracking"
-          type="scan_matcher" name="scan_matcher" output="screen">
+          type="scan_matcher" name="scan_matcher" output="screen" respawn="$(arg respawn)"
+          respawn_delay="$(arg respawn_delay)">
       <rosparam command="load" file="$(arg config)"/>
       <param name="map_frame" value="$(arg map_frame)"/>
       <param name="odom_frame" value="$(arg odom_frame)"/>
+      <!-- set once per launch: a respawned instance finds the pose and map its
+           predecessor kept there instead -->
       <rosparam param="initial_pose" subst_value="true">[$(arg x), $(arg y), $(arg z), $(arg yaw)]</rosparam>
+      <rosparam param="saved_map">[]</rosparam>
     </node>
     <node if="$(eval arg('localization') == 'external_2d')" pkg="vision_tracking" type="pose_fusion"
-          name="pose_fusion" output="screen">
+          name="pose_fusion" output="screen" respawn="$(arg respawn)"
+          respawn_delay="$(arg respawn_delay)">
       <param name="map_frame" value="$(arg map_frame)"/>
       <param name="initial_z" value="$(arg z)"/>
       <remap from="slam_out_pose" to="$(arg slam_pose_topic)"/>
     </node>
     <node if="$(eval arg('localization') == 'external_2d' and arg('external_pose') == 'stand_in')"
-          pkg="vision_tracking" type="slam_stand_in" name="slam_stand_in" output="screen">
+          pkg="vision_tracking" type="slam_stand_in" name="slam_stand_in" output="screen"
+          respawn="$(arg respawn)" respawn_delay="$(arg respawn_delay)">
       <param name="map_frame" value="$(arg map_frame)"/>
       <param name="seed" value="$(arg seed)"/>
       <remap from="slam_out_pose" to="$(arg slam_pose_topic)"/>

@@ -25,6 +25,8 @@
   <arg name="sonar" default="sonar_height"/>
   <arg name="target_state" default="target_state" doc="paper mode: the capture window (std_msgs/String running | done)"/>
   <arg name="use_sim_time" default="false" doc="true when the clock is a bag's (rosbag play --clock)"/>
+  <arg name="respawn" default="true" doc="restart a node of the pipeline that dies (it takes up its kept state)"/>
+  <arg name="respawn_delay" default="1.0" doc="s (wall) before such a restart"/>
 
   <arg name="_ns" value="$(eval '/' + arg('ns').strip('/'))" doc="absolute: the includes' groups nest in this one"/>
   <group ns="$(arg ns)">
@@ -47,6 +49,8 @@
       <arg name="map_frame" value="$(arg map_frame)"/>
       <arg name="world_to_map" value="false"/>
       <arg name="use_sim_time" value="$(arg use_sim_time)"/>
+      <arg name="respawn" value="$(arg respawn)"/>
+      <arg name="respawn_delay" value="$(arg respawn_delay)"/>
     </include>
     <include file="$(find vision_tracking)/launch/perception.launch">
       <arg name="ns" value="$(arg _ns)"/>
@@ -55,10 +59,13 @@
       <arg name="map_frame" value="$(arg map_frame)"/>
       <arg name="initial_position" value="[$(arg x), $(arg y), $(arg z)]"/>
       <arg name="use_sim_time" value="$(arg use_sim_time)"/>
+      <arg name="respawn" value="$(arg respawn)"/>
+      <arg name="respawn_delay" value="$(arg respawn_delay)"/>
     </include>
     <node pkg="vision_tracking" type="trajectory_follower" name="trajectory_follower"
-          output="screen" respawn="$(eval arg('mode') == 'live')" respawn_delay="2.0">
+          output="screen" respawn="$(arg respawn)" respawn_delay="$(arg respawn_delay)">
       <param name="mode" value="$(arg mode)"/>
+      <rosparam param="progress">[]</rosparam>
       <param name="map_frame" value="$(arg map_frame)"/>
       <param name="world_file" value="$(arg world_file)"/>
       <remap from="target_state" to="$(arg target_state)"/>

@@ -22,6 +22,7 @@
   <arg name="external_pose" default="stand_in" doc="external_2d: stand_in | none"/>
 
   <include file="$(find vision_tracking)/launch/localization.launch">
+    <arg name="respawn" value="true"/>
     <arg name="ns" value="$(arg ns)"/>
     <arg name="localization" value="$(arg localization)"/>
     <arg name="external_pose" value="$(arg external_pose)"/>
@@ -41,7 +42,7 @@
   </include>
   <group ns="$(arg ns)">
     <node pkg="vision_tracking" type="trajectory_follower" name="trajectory_follower"
-          output="screen" respawn="true" respawn_delay="2.0">
+          output="screen" respawn="true" respawn_delay="1.0">
       <param name="mode" value="live"/>
       <param name="map_frame" value="$(arg map_frame)"/>
       <rosparam param="live_offset" subst_value="true">[$(arg offset_x), $(arg offset_y)]</rosparam>

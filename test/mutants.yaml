@@ -97,6 +97,33 @@
   replace: self.period is None
   tests: [test/unit/test_localizer.py]
 
+- name: follower_resume_from_the_first_waypoint
+  component: control
+  what: a respawned paper-mode follower starts its waypoints again instead of going on
+  file: src/vision_tracking/control/tracker.py
+  scope: TrackerController.resume
+  find: self.ptp.index = reached
+  replace: self.ptp.index = 0
+  tests: [test/unit/test_control.py]
+
+- name: kept_map_ignored
+  component: estimation
+  what: a respawned scan matcher takes its first scan as true instead of matching it against the map it kept
+  file: src/vision_tracking/estimation/scan_matcher.py
+  scope: ScanMatcher.seed
+  find: self.map.tree = cKDTree(self.map.points) if len(self.map.points) else None
+  replace: self.map = PointMap()
+  tests: [test/unit/test_scan_matcher.py]
+
+- name: kept_map_never_given_up
+  component: estimation
+  what: a kept map that does not match is kept for ever (localization lost for good)
+  file: src/vision_tracking/estimation/scan_matcher.py
+  scope: ScanMatcher._fail
+  find: self.seeded -= 1
+  replace: self.seeded -= 0
+  tests: [test/unit/test_scan_matcher.py]
+
 - name: baro_gate_removed
   component: estimation
   what: a barometer jump (a door opened, a gust) enters the altitude

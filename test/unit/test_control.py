@@ -116,16 +116,20 @@ def test_target_filter_finds_the_velocity_and_restarts_on_a_jump():
 def _fly(follower, target_at, seconds, lag=1.0 / 3.0, dt=0.05, pos=(0.0, 0.0)):
     """A vehicle with a first-order velocity loop (time constant ``lag`` s) under
     ``follower``; returns the positions (N, 2), the commands (N, 2) and the reference
-    velocities (N, 2), every ``dt``."""
+    velocities (N, 2), every ``dt``. ``target_at(t)`` None: no estimate then; a target
+    lost: a zero command (the tracker's hold brakes)."""
     pos, vel = np.array(pos, dtype=float), np.zeros(2)
     out, cmds, refs = [], [], []
     for k in range(int(seconds / dt)):
         t = k * dt
-        follower.target(t, target_at(t))
+        xy = target_at(t)
+        if xy is not None:
+            follower.target(t, xy)
         follower.pose(t, pos)
         u = follower.step(t, pos)
+        u = np.zeros(2) if u is None else u
         cmds.append(u)
-        refs.append(follower.v_ref.copy())
+        refs.append(follower.v_ref.copy() if follower.v_ref is not None else np.zeros(2))
         for _ in range(10):                        # integrate the vehicle finer than dt
             vel += (u - vel) * (dt / 10) / lag
             pos = pos + vel * dt / 10
@@ -146,6 +150,25 @@ def test_approach_brakes_in_time_and_the_reference_obeys_max_accel():
     g = LiveController(kp=3.0, kd=0.0, max_speed=1.5, max_accel=0.0)   # no braking: overshoots
     path, _, _ = _fly(g, lambda t: target, 6.0)
     assert path[:, 0].max() > 1.1 + 0.05
+
+
+def test_without_estimates_the_tracker_coasts_then_brakes_near_where_it_was():
+    """A target at 0.5 m/s whose estimates stop at 6 s (the detector died): with ``coast``
+    the tracker stops within 0.25 m of where it was then; extrapolating the target until the
+    timeout (coast 0) carries it farther."""
+    def target(t):
+        return np.array([0.5 * t, 0.0]) if t < 6.0 else None
+
+    far = {}
+    for coast in (0.2, 0.0):
+        f = LiveController(kp=3.0, kd=0.2, max_accel=2.5, vehicle_lag=1.0 / 3.0,
+                           approach_accel=0.6, timeout=0.5, coast=coast)
+        path, _, _ = _fly(f, target, 9.0)
+        t = np.arange(len(path)) * 0.05 + 0.05
+        p0 = path[np.argmin(np.abs(t - 6.0))]
+        far[coast] = np.linalg.norm(path[t >= 6.0] - p0, axis=1).max()
+        assert np.linalg.norm(path[-1] - path[-5]) < 0.01             # it stopped
+    assert far[0.2] < 0.25 and far[0.0] > far[0.2] + 0.05, far
 
 
 def test_the_vehicle_lag_feed_forward_cuts_the_tracking_error_at_a_turn():
@@ -518,3 +541,69 @@ def test_the_pose_alpha_beta_filter_smooths_jitter_without_lagging_a_steady_moti
     # a time going back (a bag looped) starts it again at the pose
     smooth.pose(0.0, [5.0, 5.0])
     assert smooth.position(0.0, [5.0, 5.0]) == pytest.approx([5.0, 5.0])
+
+
+def test_a_restarted_paper_follower_resumes_at_its_first_unreached_waypoint():
+    pts = [(0.0, 0.0), (0.5, 0.0), (1.0, 0.0), (1.0, 0.5), (1.0, 1.0)]
+    log = Log()
+    c = TrackerController(mode='paper', n_frames=5, **log.kw())
+    assert c.progress() is None                     # no path yet
+    c.pose(0.0, (1.0, 2.0, 2.5), 0.3)
+    c.target_state('running', 0.0)
+    for k, p in enumerate(pts):
+        c.desired_point(0.1 * k, p, 0.1 * k)
+    c.target_state('done', 0.5)
+    pos, t = np.array([1.0, 2.0]), 0.5
+    while log.reached[-1:] != [2]:                  # fly until two waypoints are reached
+        t += 0.05
+        pos = pos + _body_to_world(c.step(t), 0.3) * 0.05
+        c.pose(t, (pos[0], pos[1], 2.5), 0.3)
+    kept = c.progress()
+    assert kept[:3] == [2.5, 0.3, 2] and len(kept) == 3 + 2 * 5
+    # a new instance (a respawn): it takes the progress up where it was
+    log2 = Log()
+    d = TrackerController(mode='paper', n_frames=5, **log2.kw())
+    assert d.resume(kept) and d.state == 'following'
+    assert log2.frames == pytest.approx(np.array(pts) + [1.0, 2.0], abs=1e-4)
+    assert log2.reached == [2] and d.ptp.index == 2
+    d.pose(t, (pos[0], pos[1], 2.5), 0.3)
+    for k in range(2000):
+        t += 0.05
+        pos = pos + _body_to_world(d.step(t), 0.3) * 0.05
+        d.pose(t, (pos[0], pos[1], 2.5), 0.3)
+        if d.state == 'done':
+            break
+    assert log2.reached == [2, 3, 4] and d.state == 'done'
+    # not a progress, or live mode: nothing changes
+    for bad in ([], [2.5, 0.3], [2.5, 0.3, 9] + kept[3:], [2.5, float('nan'), 1] + kept[3:],
+                [2.5, 0.3, 1, 1.0, 2.0], ['a', 0.3, 1] + kept[3:]):
+        e = TrackerController(mode='paper')
+        assert not e.resume(bad) and e.state == 'capturing'
+    assert not TrackerController(mode='live').resume(kept)
+
+
+def test_a_dead_pose_source_brakes_the_moving_tracker_within_a_short_distance():
+    """The scan matcher dies while the tracker follows a target at 0.5 m/s (a vehicle with
+    hector's 1/3 s velocity loop): after pose_timeout it brakes at live_max_accel with the
+    lag fed forward, and stops within 0.15 m of where it was; a zero command (no lag
+    known) lets the velocity loop coast it farther."""
+    far = {}
+    for lag in (1.0 / 3.0, 0.0):
+        c = TrackerController(mode='live', pose_timeout=0.15, live_vehicle_lag=lag,
+                              live_max_accel=2.5, live_kp=3.0, live_kd=0.2)
+        pos, vel, dt = np.zeros(2), np.zeros(2), 0.05
+        for k in range(200):
+            t = dt * k
+            c.target(t, (0.5 * t + 0.1, 0.0))
+            if t < 6.0:                              # the poses stop at 6 s
+                c.pose(t, (pos[0], pos[1], 2.5), 0.0)
+            if abs(t - 6.0) < 1e-9:
+                p0 = pos.copy()
+            u = _body_to_world(c.step(t), 0.0)
+            for _ in range(10):
+                vel += (u - vel) * (dt / 10) * 3.0
+                pos = pos + vel * dt / 10
+            if t > 6.0:
+                far[lag] = max(far.get(lag, 0.0), float(np.linalg.norm(pos - p0)))
+        assert c.state == 'holding' and np.linalg.norm(vel) < 0.01
+    assert far[1.0 / 3.0] < 0.15 and far[0.0] > far[1.0 / 3.0] + 0.03, far

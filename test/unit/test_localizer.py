@@ -139,3 +139,17 @@ def test_the_pose_memory_keeps_matched_poses_at_its_rate():
     assert memory.offer(2.0, lost) is None                 # a pose predicted while lost
     assert memory.offer(0.5, e) is not None                # time went back: kept at once
     assert PoseMemory(0.0).offer(2.0, e) is None           # rate 0: never
+    assert memory.offer(0.6, e) is None and memory.latest is not None  # latest: kept or not
+    memory.offer(2.0, lost)
+    assert memory.latest[:2] == pytest.approx([0.4, 0.0], abs=0.02)  # the last matched
+
+
+def test_the_map_is_kept_when_it_changed_at_most_every_period():
+    from vision_tracking.estimation.localizer import PoseMemory
+    memory = PoseMemory(1.0, map_period=5.0)
+    assert memory.map_due(0.0, 100)                        # the first map
+    assert not memory.map_due(1.0, 120)                    # changed, but too soon
+    assert not memory.map_due(6.0, 100)                    # not changed since kept
+    assert memory.map_due(6.0, 130)
+    assert memory.map_due(1.0, 140)                        # time went back: at once
+    assert not PoseMemory(1.0).map_due(0.0, 100)           # map_period 0: never

@@ -205,3 +205,34 @@ def test_a_match_with_a_residual_over_max_rms_fails_and_holds_the_pose():
         assert r.ok == ok, r.reason
         if not ok:
             assert 'residual' in r.reason and r.pose == pytest.approx((0.5, 0.5, 0.0))
+
+
+def test_a_respawned_matcher_seeded_with_the_kept_map_finds_where_it_is():
+    from vision_tracking.estimation.scan_matcher import PointMap
+    rng = np.random.default_rng(3)
+    m = ScanMatcher(None, initial_pose=(0.0, 0.0, 0.0))
+    for k in range(40):                 # 1 s along x: a map
+        m.process(0.025 * k, points(cast((0.02 * k, 0.0, 0.0), room(), noise=0.003, rng=rng)))
+    record = m.map.record()
+    pts, nrm = PointMap.from_record(record)
+    assert len(pts) == len(m.map) and np.abs(pts - m.map.points).max() < 1e-3
+    # a new matcher at the kept pose, 0.2 m and 3 degrees off where the vehicle now is
+    truth = np.array([0.98, 0.15, 0.05])
+    n = ScanMatcher(None, initial_pose=(0.78, 0.0, 0.0))
+    n.seed(pts, nrm)
+    r = n.process(10.0, points(cast(truth, room(), noise=0.003, rng=rng)))
+    assert r.ok, r.reason
+    assert np.hypot(r.pose[0] - truth[0], r.pose[1] - truth[1]) < 0.01
+    # without the map it would take its first scan as true: 0.2 m off for good
+    fresh = ScanMatcher(None, initial_pose=(0.78, 0.0, 0.0))
+    assert fresh.process(10.0, points(cast(truth, room(), noise=0.003, rng=rng))).pose[0] == \
+        pytest.approx(0.78)
+    # a kept map that never matches is dropped after give_up scans: a new map from there
+    far = ScanMatcher(None, initial_pose=(0.78, 0.0, 0.0))
+    far.seed(pts + [3.0, 3.0], nrm, give_up=3)
+    reasons = [far.process(10.0 + 0.025 * k, points(cast(truth, room(), rng=rng))).reason
+               for k in range(4)]
+    assert 'a new map starts here' in reasons[2] and reasons[3] == ''
+    for bad in ([1.0, 2.0, 3.0], [0.0, 0.0, 2.0, 0.0], [0.0, float('nan'), 1.0, 0.0]):
+        with pytest.raises(ValueError):
+            PointMap.from_record(bad)

@@ -18,6 +18,9 @@ from vision_tracking.params import configure
 SCHEMA = P.Schema('live', pid.gains(1.2, 0.0, 0.05, 1.5, 'the reference velocity') + [
     P.nonneg('feedforward', 1.0, "times the target's filtered velocity", '-'),
     P.pos('timeout', 0.5, 'no estimate for this long: the target is lost', 's'),
+    P.nonneg('coast', 0.2, 'no estimate for this long: the target is no longer extrapolated; '
+             'the tracker brakes over where it would then be (a dead detector moves it little; '
+             '0: extrapolated until timeout)', 's'),
     P.nonneg('lead', 0.0, "aim this far ahead along the target's velocity", 's'),
     P.nonneg('velocity_gain', 0.0, "inner loop on the tracker's own velocity from its poses, "
              'u = v_ref + gain (v_ref - v) (0: off)', '-'),
@@ -53,7 +56,9 @@ class LiveController(object):
     (v_ref - v) with v the tracker's velocity from its poses (``pose(t, xy)``, smoothed by
     ``pose_filter``); |u| <= 2 ``max_speed``.
     ``target(t, xy)`` feeds an estimate; ``step(t, pos)`` -> (vx, vy) or None when the
-    target is lost (no estimate for ``timeout`` s). Params: :data:`SCHEMA`.
+    target is lost (no estimate for ``timeout`` s); after ``coast`` s without one the
+    target is taken to stand where it would then be (v_t = 0): the tracker brakes there.
+    Params: :data:`SCHEMA`.
     """
 
     def __init__(self, params=None, **overrides):
@@ -142,6 +147,8 @@ class LiveController(object):
         p = self.p
         # where the target is now (the filter's state moved on to t), and ``lead`` s ahead
         xy, vt = self.filter.predict(t)
+        if p.coast > 0 and t - self.last[0] > p.coast:
+            xy, vt = self.filter.predict(self.last[0] + p.coast)[0], np.zeros(2)
         self.setpoint = xy + vt * p.lead + np.asarray(p.offset, dtype=float)
         e = self.setpoint - self.position(t, pos)
         c = np.array([self.pid[0].update(e[0], dt), self.pid[1].update(e[1], dt)])

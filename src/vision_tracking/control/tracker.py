@@ -106,6 +106,7 @@ class TrackerController(object):
         self.frames = None
         self.hold_xy = None
         self.v_prev = np.zeros(2)
+        self.brake_v = None              # the braking velocity while no pose is trusted
         self.t = None
         self.alt_target = None           # the search altitude while searching (m)
         self.lost_t = None               # since when live mode has had no target (s)
@@ -234,6 +235,39 @@ class TrackerController(object):
         self._set_state('following', '%d waypoints given' % len(pts))
         return True
 
+    def progress(self):
+        """Paper mode's progress, what a restarted follower takes up (:meth:`resume`):
+        [altitude (m), yaw held (rad), waypoints reached, x0, y0, x1, y1, ...] (the frames in
+        map, m: the first is where following started, the rest the waypoints), or None
+        before the path is made (live mode: always)."""
+        if self.mode != 'paper' or self.ptp is None or self.frames is None:
+            return None
+        return [round(float(self.altitude), 4), round(float(self.yaw_hold), 4),
+                int(self.ptp.reached)] + [round(float(v), 4) for f in self.frames for v in f]
+
+    def resume(self, progress):
+        """Paper mode: take a :meth:`progress` up, following on from its first unreached
+        waypoint (done when none is left). False (nothing changed) when it is not one."""
+        try:
+            alt, yaw, reached = float(progress[0]), float(progress[1]), int(progress[2])
+            frames = np.asarray(progress[3:], dtype=float).reshape(-1, 2)
+        except (TypeError, ValueError, IndexError):
+            return False
+        if self.mode != 'paper' or len(frames) < 2 or not np.isfinite(frames).all() or \
+                not (math.isfinite(alt) and math.isfinite(yaw)) or \
+                not 0 <= reached <= len(frames) - 1:
+            return False
+        self.frames, self.altitude, self.yaw_hold = frames, alt, yaw
+        self.ptp = PointToPoint(frames[1:], self.ptp_params, on_reached=self.on_reached)
+        self.ptp.index = reached
+        self.on_waypoints(frames, alt)
+        if reached:
+            self.on_reached(reached, len(frames) - 1)
+        self.resume_state = 'following'
+        self._set_state('done' if self.ptp.done else 'following', 'resumed: %d of %d '
+                        'waypoints reached' % (reached, len(frames) - 1))
+        return True
+
     def hold(self, xy):
         """Velocity (2,) back to where the hold started."""
         if self.hold_xy is None:
@@ -254,11 +288,11 @@ class TrackerController(object):
         if self.stopped:
             return self._command(self.hold((x, y)), x, y, z, yaw)
         if why:
-            # no trustworthy pose: brake (zero velocity) and say so
+            # no trustworthy pose: brake to zero velocity and say so
             if self.mode == 'live' or self.state == 'following':
                 self._set_state('holding', why)
-            self.v_prev = np.zeros(2)
-            return Command(0.0, 0.0, 0.0, 0.0)
+            return self._brake(dt, x, y, yaw)
+        self.brake_v = None
         if self.mode == 'paper':
             vxy = np.zeros(2)
             if self.state == 'capturing' and self.capture_done(t):
@@ -296,6 +330,31 @@ class TrackerController(object):
         if self.state != 'live':
             vxy = limit_rate(vxy, self.v_prev, self.p.max_accel, dt)
         return self._command(vxy, x, y, z, yaw)
+
+    def _brake(self, dt, x, y, yaw):
+        """The Command while no pose can be trusted: the velocity (the last one the poses
+        showed, live mode; else the last command) brought to zero at the max_accel of the
+        mode, open loop, with the vehicle's velocity lag (live_vehicle_lag) fed forward as
+        the live loop does: a vehicle at 0.5 m/s stops in 0.05 m, not the 0.17 m of a zero
+        command into hector's 1/3 s velocity loop. Then zero; no climb, no turn. Without a
+        known lag (live_vehicle_lag 0) a zero command at once (a ramp would only be
+        slower)."""
+        if self.live.p.vehicle_lag <= 0:
+            self.v_prev = np.zeros(2)
+            return Command(0.0, 0.0, 0.0, 0.0)
+        if self.brake_v is None:
+            own = self.live.own_velocity if self.mode == 'live' else None
+            self.brake_v = np.array(own if own is not None else self.v_prev, dtype=float)
+        accel = self.live.p.max_accel if self.mode == 'live' and self.live.p.max_accel > 0 \
+            else self.p.max_accel
+        v = limit_rate(np.zeros(2), self.brake_v, accel, dt)
+        u = v + (self.live.p.vehicle_lag * (v - self.brake_v) / dt if dt > 0 else 0.0)
+        self.brake_v = v
+        self.v_prev = np.zeros(2)
+        if not np.all(np.isfinite(u)):
+            return Command(0.0, 0.0, 0.0, 0.0)
+        bx, by = world_to_body(*self.envelope.limit_xy(u, (x, y)), yaw)
+        return Command(bx, by, 0.0, 0.0)
 
     def live_outputs(self, t):
         """What the live loop shows at ``t`` (s), copies: (aim (2,) m or None, the

@@ -152,24 +152,40 @@ class Localizer(object):
 
 
 class PoseMemory(object):
-    """The last good pose, kept where a restarted node finds it (amcl's save_pose_rate): a
-    scan matcher that dies and is respawned starts where the tracker is, not at the run's
-    start. ``offer(t, e)`` (s, an :class:`Estimate`) -> [x, y, z, yaw] (m, rad, in map)
-    to store as ``~initial_pose`` when ``e`` was matched (a pose predicted while lost is
-    not kept) and 1/``rate`` s passed since the last one kept (or time went back), else
-    None; ``rate`` 0 keeps nothing."""
+    """The last good pose and the map, kept where a restarted node finds them (amcl's
+    save_pose_rate): a scan matcher that dies and is respawned starts where the tracker is,
+    not at the run's start, and matches its first scan against the map it had.
 
-    def __init__(self, rate):
+    ``offer(t, e)`` (s, an :class:`Estimate`) -> [x, y, z, yaw] (m, rad, in map) to store as
+    ``~initial_pose`` when ``e`` was matched (a pose predicted while lost is not kept) and
+    1/``rate`` s passed since the last one kept (or time went back), else None; ``rate`` 0
+    keeps nothing. ``latest`` is the last matched pose offered (kept at shutdown).
+    ``map_due(t, n)``: the map (``n`` points) is to be stored: it changed since the last
+    one stored and ``map_period`` s passed (0: never)."""
+
+    def __init__(self, rate, map_period=0.0):
         self.period = 1.0 / rate if rate > 0 else None
+        self.map_period = map_period if map_period > 0 else None
         self.last_t = None
+        self.latest = None
+        self.map_t, self.map_n = None, 0
 
     def offer(self, t, e):
         if self.period is None or not e.result.ok:
             return None
+        self.latest = [round(float(v), 4) for v in (e.xyz[0], e.xyz[1], e.xyz[2], e.rpy[2])]
         if self.last_t is not None and self.last_t <= t < self.last_t + self.period:
             return None
         self.last_t = t
-        return [round(float(v), 4) for v in (e.xyz[0], e.xyz[1], e.xyz[2], e.rpy[2])]
+        return self.latest
+
+    def map_due(self, t, n):
+        if self.map_period is None or n == self.map_n:
+            return False
+        if self.map_t is not None and self.map_t <= t < self.map_t + self.map_period:
+            return False
+        self.map_t, self.map_n = t, n
+        return True
 
 
 def pose_covariance(res_cov, z_var, rp_var):

@@ -156,6 +156,25 @@ class PointMap(object):
         self.tree = cKDTree(self.points)
         return len(pts)
 
+    def record(self):
+        """The map as a flat list [x, y, nx, ny, ...] (m, unit normals; 1 mm / 1e-4), for the
+        parameter server (see :meth:`ScanMatcher.seed`)."""
+        a = np.hstack([np.round(self.points, 3), np.round(self.normals, 4)])
+        return a.reshape(-1).tolist()
+
+    @staticmethod
+    def from_record(record):
+        """(points (N, 2), normals (N, 2)) of a :meth:`record`; ValueError when it is not
+        one (not a multiple of 4 numbers, not finite, normals not of unit length)."""
+        a = np.asarray(record, dtype=float)
+        if a.ndim != 1 or len(a) % 4:
+            raise ValueError('a map record is x, y, nx, ny per point: %d numbers' % a.size)
+        a = a.reshape(-1, 4)
+        if not np.isfinite(a).all() or \
+                (len(a) and np.abs(np.hypot(a[:, 2], a[:, 3]) - 1.0).max() > 1e-2):
+            raise ValueError('a map record with non-finite numbers or non-unit normals')
+        return a[:, :2].copy(), a[:, 2:] / np.hypot(a[:, 2], a[:, 3])[:, None]
+
 
 class ScanMatcher(object):
     """Scan-to-map matching; ``initial_pose`` (x, y, yaw) places the first scan.
@@ -178,6 +197,18 @@ class ScanMatcher(object):
         self.key_pose = None
         self.last_insert = None
         self.ok = True
+        self.seeded = 0             # scans a seeded map may still fail before it is dropped
+
+    def seed(self, points, normals, give_up=40):
+        """Start from a map kept by an earlier instance (points, normals (N, 2) in map) at
+        the current pose: the first scan is matched against it with the wide gate, so a
+        pose that moved since it was kept is found again. If ``give_up`` scans in a row
+        fail to match it, it is dropped and a new map starts where the pose is."""
+        self.reset(self.pose)
+        self.map.points = np.asarray(points, dtype=float).reshape(-1, 2)
+        self.map.normals = np.asarray(normals, dtype=float).reshape(-1, 2)
+        self.map.tree = cKDTree(self.map.points) if len(self.map.points) else None
+        self.seeded = give_up if len(self.map.points) else 0
 
     def predict(self, t):
         """Constant-velocity prediction of the pose at time ``t``."""
@@ -291,6 +322,7 @@ class ScanMatcher(object):
         jump = float(np.hypot(*(x[:2] - self.predict(t)[:2]))) if not self.ok else 0.0
         self._advance(t, x)
         self.ok = True
+        self.seeded = 0
         key = self.key_pose is None or \
             np.hypot(*(x[:2] - self.key_pose[:2])) > p.keyframe_distance or \
             abs(wrap_angle(x[2] - self.key_pose[2])) > p.keyframe_angle
@@ -329,7 +361,13 @@ class ScanMatcher(object):
         return self._fail(t, reason, 0)
 
     def _fail(self, t, reason, n_valid, n_in=0, rms=float('nan'), degeneracy=0.0):
-        """A failed scan: the pose is held (no silent jump) and the map is not touched."""
+        """A failed scan: the pose is held (no silent jump) and the map is not touched (a
+        seeded map that never matched is dropped after its ``give_up`` scans)."""
+        if self.seeded > 0:
+            self.seeded -= 1
+            if self.seeded == 0:
+                self.reset(self.pose)
+                reason += '; the kept map does not match: a new map starts here'
         self.ok = False
         self.prev = None
         self.last_t = t

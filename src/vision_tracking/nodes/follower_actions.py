@@ -9,6 +9,8 @@ tree, a script): the job with feedback and a result, not a latched JSON string.
 ~follow_path (vision_tracking/FollowPathAction, paper mode): the goal's path point to
             point (empty: capture the target's lap again, as the paper); feedback:
             waypoint i of N; result: waypoints reached
+Services ~start, ~stop, ~reset (std_srvs/Trigger): go on, hover where it is, capture again.
+Paper mode's progress (:class:`Progress`) is kept in ~progress for a restarted follower.
 An error not known (no pose or no target estimate yet) is -1 (never a non-finite value).
 A cancelled goal stops the follower: it brakes and hovers where it is (state stopped)
 until a new goal or ~start. Only one goal at a time: a new one preempts the current
@@ -18,9 +20,45 @@ import math
 
 import actionlib
 import rospy
+from std_srvs.srv import Trigger, TriggerResponse
 
 from vision_tracking.msg import (FollowPathAction, FollowPathFeedback, FollowPathResult,
                                  TrackTargetAction, TrackTargetFeedback, TrackTargetResult)
+
+
+class Progress(object):
+    """Paper mode's progress (TrackerController.progress) in ``~progress`` on the parameter
+    server, written when it changed (the path made, a waypoint reached; ``update()`` per
+    command), and taken up at start from ``saved`` (the param's value; the launch sets it
+    empty): a respawned follower resumes at its first unreached waypoint."""
+
+    def __init__(self, ctl, saved):
+        self.ctl, self.last = ctl, None
+        if saved:
+            if ctl.resume(saved):
+                self.last = ctl.progress()
+            else:
+                rospy.logwarn('trajectory_follower: ~progress ignored: not a progress (%r)'
+                              % (saved[:6],))
+
+    def update(self):
+        now = self.ctl.progress()
+        if now is not None and now != self.last:
+            self.last = now
+            rospy.set_param('~progress', now)
+
+
+def services(node):
+    """~start, ~stop and ~reset of FollowerNode ``node`` (its ``ctl`` under its ``lock``)."""
+    def service(name):
+        def call(req):
+            with node.lock:
+                {'start': node.ctl.start, 'stop': node.ctl.stop,
+                 'reset': node.ctl.restart}[name]()
+                return TriggerResponse(True, 'state: %s' % node.ctl.state)
+        return call
+    return [rospy.Service('~' + name, Trigger, service(name))
+            for name in ('start', 'stop', 'reset')]
 
 
 class FollowerActions(object):

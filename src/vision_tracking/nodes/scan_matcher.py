@@ -6,7 +6,8 @@ In:   scan, raw_imu, pressure_height, sonar_height; tf ~base_frame -> the scan's
       (/tf_static; /tf only with an ~odom_frame); initialpose, syscommand ("reset")
 Out:  tf ~map_frame -> ~base_frame (or -> ~odom_frame, REP-105), slam_out_pose,
       poseupdate (a real covariance), trajectory, localization_ok, map_points, map and
-      map_metadata (while subscribed), /diagnostics; service reset_map
+      map_metadata (while subscribed), /diagnostics; service reset_map; params
+      ~initial_pose and ~saved_map (what a respawned instance starts from)
 Bad input is dropped, logged (throttled) and counted, never a crash; time going
 backwards (a bag looping) resets.
 """
@@ -24,7 +25,7 @@ from vision_tracking import conversions as conv
 from vision_tracking import params as P
 from vision_tracking.config import ConfigError
 from vision_tracking.estimation import localizer
-from vision_tracking.estimation.localizer import Localizer, PoseMemory
+from vision_tracking.estimation.localizer import Localizer
 from vision_tracking.geometry import yaw_of_quat
 from vision_tracking.health import ERROR, OK, WARN
 from vision_tracking.nodes import scan_outputs
@@ -38,8 +39,13 @@ SCHEMA = P.Schema('scan_matcher', [
            "odometry's odom -> base_frame ('': none, publish map -> base_frame)"),
     P.pos('scan_timeout', 0.5, 'no scan (or IMU) for this long is reported stale', 's'),
     P.nonneg('save_pose_rate', 1.0, "the last matched pose is written to ~initial_pose on the "
-             'parameter server this often (sim time; 0: never), so that a respawned node '
-             "starts where the tracker is (amcl's save_pose_rate)", 'Hz'),
+             'parameter server this often (sim time; 0: never) and at shutdown, so that a '
+             "respawned node starts where the tracker is (amcl's save_pose_rate)", 'Hz'),
+    P.nonneg('save_map_period', 5.0, 'the map is written to ~saved_map when it changed, at '
+             'most this often (sim time; 0: never) and at shutdown: a respawned node matches '
+             'its first scans against it (with save_pose_rate > 0)', 's'),
+    P.items('saved_map', [], 'the map a respawned node starts in ([x, y, nx, ny] per point, '
+            'written by the node; a launch sets it empty: a new run starts a new map)'),
 ] + scan_outputs.SCHEMA.prefixed('') + localizer.SCHEMA.prefixed('') + HEALTH + STAMPS)
 
 
@@ -49,7 +55,6 @@ class ScanMatcherNode(object):
         p = node_params(SCHEMA)
         self.warn = Warnings('scan_matcher')
         self.loc = Localizer(p.section(''), warn=self.warn, on_reset=self.on_reset)
-        self.memory = PoseMemory(p.save_pose_rate)
         self.map_frame = p.map_frame
         self.base_frame = base_frame(p.base_frame)
         self.odom_frame = p.odom_frame.strip('/')
@@ -66,6 +71,8 @@ class ScanMatcherNode(object):
         self.pose_out = scan_outputs.PoseOutputs(self.map_frame, self.base_frame,
                                                  self.odom_frame, self.tf, self.warn)
         self.out = scan_outputs.MapOutputs(p, self.map_frame, self.loc.matcher, self.lock)
+        self.kept = scan_outputs.KeptState(p, self.loc.matcher, self.lock, self.warn)
+        self.kept.restore(p.saved_map)
         self.reset_srv = rospy.Service('reset_map', Trigger, self.on_reset_map)
         self.health = h = Health('scan_matcher', p, self.warn, self.state)
         self.subs = [
@@ -174,9 +181,7 @@ class ScanMatcherNode(object):
     def publish_one(self, e):
         ps = self.pose_out.publish(e, self.loc.matcher.p.max_jump)
         self.out.estimate(e, ps, next(iter(self.laser_T.values()), None))
-        kept = self.memory.offer(e.stamp.to_sec(), e)
-        if kept is not None:
-            rospy.set_param('~initial_pose', kept)
+        self.kept.offer(e)
 
     def state(self):
         res = self.loc.last

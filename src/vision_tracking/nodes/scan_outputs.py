@@ -1,7 +1,8 @@
 """The scan matcher node's outputs: its pose (:class:`PoseOutputs`: tf, slam_out_pose,
 poseupdate, localization_ok) and, for display (:class:`MapOutputs`), its map as points
 (map_points), as an occupancy grid (map, map_metadata; hector_mapping's) and its trajectory
-(a decimated nav_msgs/Path), made only while someone subscribes."""
+(a decimated nav_msgs/Path), made only while someone subscribes; what a respawned instance
+starts from (:class:`KeptState`)."""
 import numpy as np
 import rospy
 import tf2_ros
@@ -14,10 +15,55 @@ from tf2_msgs.msg import TFMessage
 from vision_tracking import conversions as conv
 from vision_tracking import params as P
 from vision_tracking.estimation import grid
-from vision_tracking.estimation.localizer import pose_covariance
+from vision_tracking.estimation.localizer import PoseMemory, pose_covariance
+from vision_tracking.estimation.scan_matcher import PointMap
 from vision_tracking.evaluation.trail import Trail
 from vision_tracking.geometry import Transform, rpy_to_quat
 from vision_tracking.nodes.common import map_to_odom, quiet_at_shutdown, sync_publisher
+
+
+class KeptState(object):
+    """What a respawned scan matcher starts from (estimation.localizer.PoseMemory), on the
+    parameter server: the last matched pose in ``~initial_pose`` (every 1/save_pose_rate s)
+    and the map in ``~saved_map`` (when it changed, every save_map_period s at most), both
+    again at shutdown (``rosnode kill``, the launch's end). ``restore(record)`` at start
+    seeds ``matcher`` with a kept map; ``offer(e)`` per estimate, under ``lock``."""
+
+    def __init__(self, p, matcher, lock, warn):
+        self.memory = PoseMemory(p.save_pose_rate, p.save_map_period)
+        self.matcher, self.lock, self.warn = matcher, lock, warn
+        rospy.on_shutdown(self.at_shutdown)
+
+    def restore(self, record):
+        if not record:
+            return
+        try:
+            pts, nrm = PointMap.from_record(record)
+        except ValueError as e:
+            return self.warn('~saved_map ignored: %s' % e)
+        self.matcher.seed(pts, nrm)
+        rospy.loginfo('scan_matcher: starting at (%s) in the kept map (%d points)'
+                      % (', '.join('%.2f' % v for v in self.matcher.pose), len(pts)))
+
+    def offer(self, e):
+        t = e.stamp.to_sec()
+        kept = self.memory.offer(t, e)
+        if kept is not None:
+            rospy.set_param('~initial_pose', kept)
+        if self.memory.map_due(t, len(self.matcher.map)):
+            rospy.set_param('~saved_map', self.matcher.map.record())
+
+    def at_shutdown(self):
+        with self.lock:
+            pose = self.memory.latest
+            record = self.matcher.map.record() if self.memory.map_period else None
+        try:
+            if pose is not None:
+                rospy.set_param('~initial_pose', pose)
+            if record:
+                rospy.set_param('~saved_map', record)
+        except Exception as e:  # the master gone first: nothing to keep it in
+            rospy.logwarn('scan_matcher: pose and map not kept at shutdown: %s' % e)
 
 
 class PoseOutputs(object):

@@ -3,7 +3,8 @@ tracker's namespace; the reference is doc/nodes.md ("Following").
 In:  tf ~map_frame -> ~base_frame (the pose), localization_ok (once heard), desired_point
      (paper), target_position (live), target_state
 Out: cmd_vel at ~rate (live: on each estimate too; zero at shutdown), ~state, ~waypoints,
-     ~reached, ~state_marker, live ~setpoint, ~reference, ~target; /diagnostics; services
+     ~reached, ~state_marker, live ~setpoint, ~reference, ~target; /diagnostics; ~progress
+     (param: paper mode's, taken up by a restarted follower); services
      ~start, ~stop, ~reset; actions ~track_target, ~follow_path; live gains reconfigurable
 """
 import threading
@@ -12,7 +13,6 @@ import rospy
 from geometry_msgs.msg import PointStamped, PoseWithCovarianceStamped, Twist, Vector3Stamped
 from nav_msgs.msg import Path
 from std_msgs.msg import Bool, Int32, String
-from std_srvs.srv import Trigger, TriggerResponse
 from visualization_msgs.msg import Marker
 
 from vision_tracking import conversions as conv
@@ -30,6 +30,8 @@ SCHEMA = P.Schema('trajectory_follower', [
     P.text('base_frame', '', "the tracker's base frame, the pose's child frame in tf ('': "
            '<ns>/base_link)'),
     P.pos('action_feedback_period', 0.2, 'period of the actions\' feedback (sim time)', 's'),
+    P.items('progress', [], 'paper mode: where a restarted follower resumes (written by the '
+            'node: altitude, yaw, waypoints reached, the frames; a launch sets it empty)'),
     P.flag('act_on_target', True, 'live: a command on each new target estimate, at once '
            '(the ~rate tick then fills in only when none came for 0.75 of its period)'),
 ] + safety.WORLD.prefixed('') + tracker.SCHEMA.prefixed('') + HEALTH + STAMPS)
@@ -63,8 +65,9 @@ class FollowerNode(object):
                                      on_waypoints=self.on_waypoints,
                                      on_reached=self.on_reached, warn=self.warn)
         self.lock = threading.Lock()
-        from vision_tracking.nodes.follower_actions import FollowerActions
-        self.actions = FollowerActions(self, p.action_feedback_period)
+        from vision_tracking.nodes import follower_actions as fa
+        self.actions = fa.FollowerActions(self, p.action_feedback_period)
+        self.progress = fa.Progress(self.ctl, p.progress)
         self.health = h = Health('trajectory_follower', p, self.warn, self.state)
         self.poses = TfPoses(p.map_frame, self.base_frame, self.on_pose, h, p.pose_timeout)
         self.subs = [
@@ -76,8 +79,7 @@ class FollowerNode(object):
                         required=False) if p.mode == 'paper' else
             h.subscribe('target_position', PointStamped, self.on_target, queue_size=5,
                         timeout=p.live_timeout, required=False)]
-        self.services = [rospy.Service('~' + name, Trigger, self.service(name))
-                         for name in ('start', 'stop', 'reset')]
+        self.services = fa.services(self)
         self.reconfigure = None
         if p.mode == 'live':
             from vision_tracking.control.live import LiveController
@@ -99,13 +101,6 @@ class FollowerNode(object):
             self.ctl.stop()
         self.cmd_pub.publish(Twist())
         rospy.rostime.wallsleep(0.2)      # the publisher's thread sends it
-
-    def service(self, name):
-        def call(req):
-            with self.lock:
-                {'start': self.ctl.start, 'stop': self.ctl.stop, 'reset': self.ctl.restart}[name]()
-                return TriggerResponse(True, 'state: %s' % self.ctl.state)
-        return call
 
     def state(self):
         c, pose = self.ctl, self.ctl.pose_
@@ -180,6 +175,7 @@ class FollowerNode(object):
                 return                   # an estimate just made the command
             cmd = self.ctl.step(now)
             aim, ref, alt, filt = self.ctl.live_outputs(now)
+            self.progress.update()
         if cmd is not None:
             self.cmd_pub.publish(conv.twist_msg(*cmd))
         if aim is not None and ref is not None:

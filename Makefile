@@ -3,7 +3,7 @@
 SHELL := /bin/bash
 OUTPUT_DIR ?= $(CURDIR)/output/demo
 
-.PHONY: all setup build demo test unit lint install bench profile soak faults sweep envelope-doc mutants test-doc clean
+.PHONY: all setup build demo test unit lint install bench profile soak faults faults-doc sweep envelope-doc mutants test-doc clean
 
 all: build
 
@@ -61,6 +61,11 @@ soak: build
 # table of holds and recoveries in output/faults/faults.md
 faults: build
 	KILLS=$(or $(KILLS),10) SEED=$(or $(SEED),0) tools/faults.sh
+
+# that table into doc/faults.md (FAULTS=DIR: an earlier make faults' output, else one now)
+faults-doc: build
+	$(if $(FAULTS),,$(MAKE) faults)
+	python3 tools/doc_block.py doc/faults.md faults $(or $(FAULTS),output/faults)/faults.md
 
 # a sweep of demo.launch over a grid: make sweep SPEC=config/sweeps/smoke.yaml OUT=output/sweep
 SPEC ?= config/sweeps/smoke.yaml

@@ -14,7 +14,7 @@ Targets (issue: safe under faults): the run completes and writes its metrics; no
 resident memory grows by more than 10 MB after the first simulated minute (the evaluator,
 which keeps the run's series, excepted: its peak stays under 500 MB); its evaluation takes
 under 30 s; the last lap's tracking_rmse_m is within 20 % of the first lap's. With chaos:
-every lap that starts after the last fault's recovery and ends before the next fault is
+every lap that starts 2 s after the last fault's recovery and ends before the next fault is
 within 20 % of the median clean lap's tracking error (a plain soak's soak.json given with
 --clean, else the median of those laps themselves), every hold within 0.3 m, every
 recovery within 10 s. Prints the figures and writes them to OUT/soak.json.
@@ -37,6 +37,7 @@ sys.path.insert(0, os.path.join(HERE, '..', 'src'))
 
 TARGETS = {'growth_mb': 10.0, 'evaluator_peak_mb': 500.0, 'evaluation_s': 30.0,
            'lap_ratio': 0.20, 'hold_m': 0.3, 'recover_s': 10.0}
+SETTLE_S = 2.0       # s after a recovery (within 0.3 m) a lap still counts as the fault's
 PIPELINE = ['/tracker/scan_matcher', '/tracker/target_detector', '/tracker/target_localizer',
             '/tracker/trajectory_follower']
 
@@ -119,8 +120,17 @@ class Chaos(threading.Thread):
         self.stop = threading.Event()
 
     def run(self):
+        import rosgraph
         import rosnode
         import rospy
+        # the launch's /use_sim_time first: a node made before it keeps wall time
+        while not self.stop.is_set():
+            try:
+                if rosgraph.is_master_online() and rospy.get_param('/use_sim_time', False):
+                    break
+            except Exception:  # the master not up yet
+                pass
+            time.sleep(0.5)
         rospy.init_node('soak_chaos', anonymous=True, disable_signals=True)
         t_next = self.first + float(self.rng.uniform(0.0, self.every[1] - self.every[0]))
         while not self.stop.is_set():
@@ -263,9 +273,9 @@ def main():
     if chaos is not None:
         res['faults'] = faults = fault_figures(out, chaos.faults)
         edges = lap_edges(out, laps)
-        # a lap is clean when no fault's window (the fault to its recovery, or 30 s when
-        # it did not recover) touches it
-        windows = [(f['t'], f['t'] + (f['resumed_s'] if f['resumed_s'] is not None
+        # a lap is clean when no fault's window touches it: the fault to its recovery and
+        # the 2 s after it (the approach from 0.3 m), or 30 s when it did not recover
+        windows = [(f['t'], f['t'] + (f['resumed_s'] + SETTLE_S if f['resumed_s'] is not None
                                       else 30.0)) for f in faults]
         clean = [not any(a < e1 and b > e0 for e0, e1 in windows)
                  for a, b in zip(edges[:-1], edges[1:])]

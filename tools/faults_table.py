@@ -4,7 +4,7 @@ the hold while the node was down (the tracker's greatest horizontal distance fro
 was, ground truth: worst and median), when the node was back and when the job resumed (sim
 s after the kill: median and worst).
 
-  ./env.sh python tools/faults_table.py FAULTS.jsonl KILLS SEED > faults.md
+  ./env.sh python tools/faults_table.py FAULTS.jsonl KILLS SEED [COMMIT] > faults.md
 """
 import json
 import sys
@@ -16,20 +16,20 @@ def fmt(v, spec='%.2f'):
     return '-' if v is None else spec % v
 
 
-def table(rows, kills, seed):
+def table(rows, kills, seed, commit='?'):
     groups, paths = {}, {}
     for r in rows:
         key = (r['node'].split('/')[-1], r['mode'])
         if 'path_rmse_m' in r:
-            paths[key] = r
+            paths.setdefault(key, []).append(r['path_rmse_m'])
         else:
             groups.setdefault(key, []).append(r)
-    out = ['%s kills per node at random moments (seed %s), `rosnode kill` of the running node; '
-           'hold: the tracker\'s greatest horizontal distance from where it was until the node '
+    out = ['`make faults` at %s: %s kills per node at random moments (seed %s), `rosnode '
+           'kill` of the running node, at real time (`max_rtf` 1); hold: the tracker\'s greatest horizontal distance from where it was until the node '
            'was back (ground truth); back and resumed: sim s after the kill (live: within '
-           '0.3 m of the target; paper: the next waypoint reached).' % (kills, seed), '',
+           '0.3 m of the target; paper: the next waypoint reached).' % (commit, kills, seed), '',
            '| node | mode | kills | hold worst (m) | hold median (m) | back median / worst (s) '
-           '| resumed median / worst (s) | paper: path_rmse_m after the kills |',
+           '| resumed median / worst (s) | paper: path_rmse_m after the kills, per run |',
            '| --- | --- | --- | --- | --- | --- | --- | --- |']
     for key in sorted(set(groups) | set(paths)):
         g = groups.get(key, [])
@@ -45,14 +45,13 @@ def table(rows, kills, seed):
             fmt(float(np.median(res)) if res else None, '%.1f'),
             fmt(max(res) if res else None, '%.1f'),
             '' if len(res) == len(g) else ' (%d not resumed)' % (len(g) - len(res)),
-            '-' if pr is None else '%.4f' % pr['path_rmse_m']))
+            '-' if pr is None else ', '.join('%.4f' % v for v in pr)))
     return '\n'.join(out) + '\n'
 
 
 def main(argv):
     rows = [json.loads(line) for line in open(argv[1]) if line.strip()]
-    sys.stdout.write(table(rows, argv[2] if len(argv) > 2 else '?',
-                           argv[3] if len(argv) > 3 else '?'))
+    sys.stdout.write(table(rows, *(argv[2:5] + ['?'] * (5 - len(argv[:5])))))
     return 0
 
 

@@ -114,9 +114,9 @@
     </node>
   </group>
   <node if="$(arg ground_truth_paths)" pkg="vision_tracking" type="ground_truth_path"
-        name="ground_truth_path" ns="target"/>
+        name="ground_truth_path" ns="target" respawn="$(arg respawn)"/>
   <node if="$(arg ground_truth_paths)" pkg="vision_tracking" type="ground_truth_path"
-        name="ground_truth_path" ns="tracker"/>
+        name="ground_truth_path" ns="tracker" respawn="$(arg respawn)"/>
   <node pkg="vision_tracking" type="evaluator" name="evaluator" output="screen"
         required="$(arg evaluator_required)">
     <param name="mode" value="$(arg mode)"/>

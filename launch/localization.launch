@@ -32,7 +32,8 @@
   <group ns="$(arg ns)">
     <!-- Debian's tf2-tools ships tf2_ros's static_transform_publisher (x y z yaw pitch roll) -->
     <node if="$(arg world_to_map)" pkg="tf2_ros" type="static_transform_publisher"
-          name="world_to_map" args="0 0 0 0 0 0 world $(arg map_frame)"/>
+          name="world_to_map" args="0 0 0 0 0 0 world $(arg map_frame)" respawn="$(arg respawn)"
+          respawn_delay="$(arg respawn_delay)"/>
     <node if="$(eval arg('localization') == 'scan_matcher')" pkg="vision_tracking"
           type="scan_matcher" name="scan_matcher" output="screen" respawn="$(arg respawn)"
           respawn_delay="$(arg respawn_delay)">

@@ -124,6 +124,15 @@
   replace: self.seeded -= 0
   tests: [test/unit/test_scan_matcher.py]
 
+- name: scan_matcher_dies_silently
+  component: estimation
+  what: a scan matcher going down does not say localization_ok false (the follower flies on its last command until the pose is stale)
+  file: src/vision_tracking/nodes/scan_outputs.py
+  scope: PoseOutputs.at_shutdown
+  find: self.ok_pub.publish(Bool(False))
+  replace: None
+  tests: [test/node/test_scan_matcher_node.py]
+
 - name: baro_gate_removed
   component: estimation
   what: a barometer jump (a door opened, a gust) enters the altitude

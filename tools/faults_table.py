@@ -35,7 +35,7 @@ def table(rows, kills, seed, commit='?'):
         g = groups.get(key, [])
         hold = [r['hold_m'] for r in g]
         back = [r['back_s'] for r in g if r['back_s'] is not None]
-        res = [r['recovered_s'] for r in g if r['recovered_s'] is not None]
+        res = [r['recovered_s'] for r in g if isinstance(r['recovered_s'], (int, float))]
         pr = paths.get(key)
         out.append('| %s | %s | %d | %s | %s | %s / %s | %s / %s%s | %s |' % (
             key[0], key[1], len(g), fmt(max(hold) if hold else None, '%.3f'),

@@ -92,8 +92,20 @@ def test_bad_scans_warn_and_are_dropped_never_crash(matcher):
     assert wait_for(lambda: kept()[0] > 0.08, 5), kept()
     assert kept()[0] < 0.115 and abs(kept()[1]) < 0.005 and abs(kept()[2] - 1.0) < 0.01 and \
         abs(kept()[3]) < 0.01, kept()
+    from std_msgs.msg import Bool
+    oks = []
+    ok_sub = rospy.Subscriber('/sm_test/localization_ok', Bool, lambda m: oks.append(m.data),
+                              queue_size=10)
+    assert wait_for(lambda: oks == [True], 10), oks            # latched
+    rospy.set_param('/sm_test/scan_matcher/initial_pose', [9.0, 9.0, 9.0, 0.0])
     out = stop(matcher)
     assert 'NaN ranges' in out and 'scan dropped' in out and 'not after the last' in out, out
+    # going down it says so (the follower brakes at once) and keeps its last pose and map
+    assert wait_for(lambda: oks[-1:] == [False], 5), oks
+    assert abs(kept()[0] - 0.11) < 0.005, kept()                # the last matched, at once
+    saved = rospy.get_param('/sm_test/scan_matcher/saved_map')
+    assert len(saved) >= 4 * 200 and len(saved) % 4 == 0, len(saved)
+    ok_sub.unregister()
 
 
 @pytest.fixture

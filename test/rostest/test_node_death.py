@@ -115,6 +115,12 @@ class NodeDeath(unittest.TestCase):
                 return self.follower_state == 'done'
             return any(x == 'target done' for _, x in self.states)
 
+    def report(self, row, p):
+        """One JSON row appended to ~report (if given): a kill's figures, or what failed."""
+        if p['report']:
+            with open(p['report'], 'a') as f:
+                f.write(json.dumps(row) + '\n')
+
     def kill_once(self, node, p):
         """One kill of ``node`` now; the hold until it is back, then (``~resumes``) the
         recovery. Returns the row of figures (dict)."""
@@ -151,6 +157,8 @@ class NodeDeath(unittest.TestCase):
                          else 'not back within %.1f s' % p['watch'], dist.max(),
                          end - t_fault, p['settle'],
                          '%.3f' % late[:, 4].max() if len(late) else '-'))
+        if dist.max() > p['near']:           # what failed, with the ground truth after it
+            self.report(dict(row, trace=np.round(win[::5, :5], 3).tolist()), p)
         self.assertGreater(len(win), 50, 'no ground truth after the fault')
         self.assertLessEqual(dist.max(), p['near'], 'the tracker went %.2f m from where it '
                              'was when %s died (before it was back)' % (dist.max(), node))
@@ -178,6 +186,8 @@ class NodeDeath(unittest.TestCase):
                 return bool(np.hypot(tt[:, 1] - tx, tt[:, 2] - ty).max() < p['resume_distance'])
         self.wait(lambda: recovered() or self.now() > t_fault + p['resume_within'], 120,
                   'the job to resume')
+        if not recovered():
+            self.report(dict(row, recovered_s='not within %.0f s' % p['resume_within']), p)
         self.assertTrue(recovered(), 'the job did not resume within %.0f s of %s dying '
                         '(respawned)' % (p['resume_within'], node))
         row['recovered_s'] = round(self.now() - t_fault, 2)
@@ -191,7 +201,7 @@ class NodeDeath(unittest.TestCase):
         p = {k: rospy.get_param('~' + k, d) for k, d in (
             ('near', 0.3), ('settle', 3.0), ('slow', 0.1), ('watch', 5.0),
             ('resumes', False), ('paper', False), ('resume_within', 10.0),
-            ('resume_distance', 0.3))}
+            ('resume_distance', 0.3), ('report', ''))}
         kills = int(rospy.get_param('~kills', 1))
         gap = rospy.get_param('~gap', [5.0, 5.0])
         rng = np.random.default_rng(int(rospy.get_param('~seed', 0)))
@@ -211,9 +221,7 @@ class NodeDeath(unittest.TestCase):
                              'kills' % (k, kills))
             rows.append(self.kill_once(node, p))
             t_next = self.now()
-            if report:
-                with open(report, 'a') as f:
-                    f.write(json.dumps(rows[-1]) + '\n')
+            self.report(rows[-1], p)
         if rows:
             rospy.loginfo('test_node_death: %d kills of %s: hold worst %.3f m, back after '
                           '%s s, resumed after %s s' % (

@@ -18,9 +18,9 @@ from vision_tracking.params import configure
 SCHEMA = P.Schema('live', pid.gains(1.2, 0.0, 0.05, 1.5, 'the reference velocity') + [
     P.nonneg('feedforward', 1.0, "times the target's filtered velocity", '-'),
     P.pos('timeout', 0.5, 'no estimate for this long: the target is lost', 's'),
-    P.nonneg('coast', 0.2, 'no estimate for this long: the target is no longer extrapolated; '
-             'the tracker brakes over where it would then be (a dead detector moves it little; '
-             '0: extrapolated until timeout)', 's'),
+    P.nonneg('coast', 0.15, 'no estimate for this long: the target is no longer extrapolated; '
+             'the tracker brakes to a stop at max_accel (a dead detector moves it little; 0: '
+             'extrapolated until timeout)', 's'),
     P.nonneg('lead', 0.0, "aim this far ahead along the target's velocity", 's'),
     P.nonneg('velocity_gain', 0.0, "inner loop on the tracker's own velocity from its poses, "
              'u = v_ref + gain (v_ref - v) (0: off)', '-'),
@@ -56,8 +56,9 @@ class LiveController(object):
     (v_ref - v) with v the tracker's velocity from its poses (``pose(t, xy)``, smoothed by
     ``pose_filter``); |u| <= 2 ``max_speed``.
     ``target(t, xy)`` feeds an estimate; ``step(t, pos)`` -> (vx, vy) or None when the
-    target is lost (no estimate for ``timeout`` s); after ``coast`` s without one the
-    target is taken to stand where it would then be (v_t = 0): the tracker brakes there.
+    target is lost (no estimate for ``timeout`` s); after ``coast`` s without one the target
+    is no longer extrapolated and the reference brakes to zero at ``max_accel`` (with the
+    lag fed forward): the tracker stops where it is.
     Params: :data:`SCHEMA`.
     """
 
@@ -127,6 +128,18 @@ class LiveController(object):
             return np.asarray(pos, dtype=float)[:2]
         return self.ab[1] + self.ab[2] * (t - self.ab[0])
 
+    def _brake(self, dt):
+        """Not seen for ``coast`` s: the target is no longer extrapolated and the reference
+        is brought to zero at ``max_accel``, the vehicle's lag fed forward: the tracker stops
+        where it is (no aim to overshoot, no PID to swing back)."""
+        p = self.p
+        v0 = self.v_ref
+        v = limit_rate(np.zeros(2), v0, p.max_accel if p.max_accel > 0 else 2.5, dt)
+        self.v_ref = v.copy()
+        if p.vehicle_lag > 0 and dt > 0:
+            v = v + p.vehicle_lag * (v - v0) / dt
+        return limit_norm(v, 2.0 * p.max_speed)
+
     def lost(self, t):
         return self.last is None or t - self.last[0] > self.p.timeout
 
@@ -146,9 +159,9 @@ class LiveController(object):
             return None
         p = self.p
         # where the target is now (the filter's state moved on to t), and ``lead`` s ahead
+        if p.coast > 0 and t - self.last[0] > p.coast and self.v_ref is not None:
+            return self._brake(dt)
         xy, vt = self.filter.predict(t)
-        if p.coast > 0 and t - self.last[0] > p.coast:
-            xy, vt = self.filter.predict(self.last[0] + p.coast)[0], np.zeros(2)
         self.setpoint = xy + vt * p.lead + np.asarray(p.offset, dtype=float)
         e = self.setpoint - self.position(t, pos)
         c = np.array([self.pid[0].update(e[0], dt), self.pid[1].update(e[1], dt)])

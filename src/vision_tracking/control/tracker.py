@@ -107,6 +107,7 @@ class TrackerController(object):
         self.hold_xy = None
         self.v_prev = np.zeros(2)
         self.brake_v = None              # the braking velocity while no pose is trusted
+        self.brake_u = None              # and its last command
         self.t = None
         self.alt_target = None           # the search altitude while searching (m)
         self.lost_t = None               # since when live mode has had no target (s)
@@ -292,7 +293,7 @@ class TrackerController(object):
             if self.mode == 'live' or self.state == 'following':
                 self._set_state('holding', why)
             return self._brake(dt, x, y, yaw)
-        self.brake_v = None
+        self.brake_v = self.brake_u = None
         if self.mode == 'paper':
             vxy = np.zeros(2)
             if self.state == 'capturing' and self.capture_done(t):
@@ -310,6 +311,10 @@ class TrackerController(object):
             v = self.live.step(t, (x, y))
             if v is None:
                 if self.state not in ('holding', 'searching'):
+                    # the hold's rate limit starts from the velocity the loop asked for,
+                    # not from its command (which has the lag fed forward)
+                    if self.live.v_ref is not None:
+                        self.v_prev = self.live.v_ref.copy()
                     self.live.reset()
                     self.lost_t = t
                 if self.lost_t is None:
@@ -347,9 +352,13 @@ class TrackerController(object):
             self.brake_v = np.array(own if own is not None else self.v_prev, dtype=float)
         accel = self.live.p.max_accel if self.mode == 'live' and self.live.p.max_accel > 0 \
             else self.p.max_accel
-        v = limit_rate(np.zeros(2), self.brake_v, accel, dt)
-        u = v + (self.live.p.vehicle_lag * (v - self.brake_v) / dt if dt > 0 else 0.0)
-        self.brake_v = v
+        if dt <= 0:                      # a command at the same (or an earlier) time: again
+            u = self.brake_u if self.brake_u is not None else self.brake_v
+        else:
+            v = limit_rate(np.zeros(2), self.brake_v, accel, dt)
+            u = v + self.live.p.vehicle_lag * (v - self.brake_v) / dt
+            self.brake_v = v
+        self.brake_u = u
         self.v_prev = np.zeros(2)
         if not np.all(np.isfinite(u)):
             return Command(0.0, 0.0, 0.0, 0.0)

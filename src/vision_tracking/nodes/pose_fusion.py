@@ -21,6 +21,7 @@ A 2D pose waits for the IMU to reach its stamp (at most ~sync_depth 2D poses); o
 without an IMU attitude near its stamp is not published (localization_ok false); bad input is logged (throttled),
 counted and dropped. Params: SCHEMA below.
 """
+import math
 import threading
 
 import rospy
@@ -72,6 +73,23 @@ class PoseFusionNode(object):
                         timeout=p.pose_timeout),
         ]
         self.timer = rospy.Timer(rospy.Duration(p.check_period), quiet_at_shutdown(self.check))
+        rospy.on_shutdown(self.at_shutdown)
+
+    def at_shutdown(self):
+        """Going down (``rosnode kill``): localization_ok false (the follower brakes now),
+        and the altitude, once anchored, in ~initial_z, where a respawned node starts (a
+        launch sets it at each launch)."""
+        try:
+            self.ok_pub.publish(Bool(False))
+        except Exception:  # the topic already closed
+            pass
+        with self.lock:
+            x = self.fusion.alt.x
+        if x is not None and math.isfinite(x[0]):
+            try:
+                rospy.set_param('~initial_z', round(float(x[0]), 4))
+            except Exception as e:  # the master gone first
+                rospy.logwarn('pose_fusion: altitude not kept at shutdown: %s' % e)
 
     def on_imu(self, m):
         q = m.orientation

@@ -79,6 +79,17 @@ class PoseOutputs(object):
         self.pose_pub = sync_publisher('slam_out_pose', PoseStamped)
         self.cov_pub = sync_publisher('poseupdate', PoseWithCovarianceStamped)
         self.ok_pub = sync_publisher('localization_ok', Bool, latch=True)
+        self.down = False                # shutting down: localization_ok stays false
+        rospy.on_shutdown(self.at_shutdown)
+
+    def at_shutdown(self):
+        """Going down (``rosnode kill``, the launch's end): localization_ok false, so that
+        the follower brakes now, not a ~pose_timeout after the last pose."""
+        self.down = True
+        try:
+            self.ok_pub.publish(Bool(False))
+        except Exception:  # the topic already closed: the pose's age will tell
+            pass
 
     def publish(self, e, max_jump):
         """Estimate ``e`` (localizer.Estimate); a jump beyond ``max_jump`` m is logged as a
@@ -102,7 +113,7 @@ class PoseOutputs(object):
                                    'pose' % res.reason)
         elif res.jump > max_jump:
             rospy.logwarn('scan_matcher: relocalized: the pose jumped %.2f m' % res.jump)
-        self.ok_pub.publish(Bool(bool(res.ok)))
+        self.ok_pub.publish(Bool(bool(res.ok) and not self.down))
         return ps
 
     def publish_map_to_odom(self, T_map_base, stamp):

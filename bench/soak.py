@@ -266,7 +266,10 @@ def main():
     laps_rmse = lap_rmse(out, laps)
     eval_s = m.get('evaluation_s')
     peak = m.get('evaluator_peak_rss_mb')
-    res = {'laps': laps, 'sim_minutes': laps * lap_s / 60.0, 'wall_s': wall,
+    # the run's own sim time (a lap takes longer than length / speed: the target stops at
+    # each corner)
+    res = {'laps': laps, 'sim_minutes': m.get('sim_duration_s', laps * lap_s) / 60.0,
+           'wall_s': wall,
            'completed': bool(m.get('completed')), 'tracking_rmse_m': m.get('tracking_rmse_m'),
            'lap_rmse_m': laps_rmse, 'memory': growth, 'evaluation_s': eval_s,
            'evaluator_peak_rss_mb': peak, 'samples': samples}

@@ -133,6 +133,15 @@
   replace: None
   tests: [test/node/test_scan_matcher_node.py]
 
+- name: late_baro_resets_localization
+  component: estimation
+  what: a barometer reading that comes late (a starved callback) resets the scan matcher to its initial pose
+  file: src/vision_tracking/estimation/localizer.py
+  scope: Localizer.baro
+  find: self.last_t is not None and t < self.last_t - self.p.time_jump_back
+  replace: self._check_time(t) and False
+  tests: [test/unit/test_localizer.py]
+
 - name: baro_gate_removed
   component: estimation
   what: a barometer jump (a door opened, a gust) enters the altitude

@@ -111,6 +111,20 @@ def test_time_going_back_resets():
     assert math.isfinite(out[0].z_var)
 
 
+def test_a_late_barometer_reading_is_dropped_not_a_reset():
+    """A starved callback hands a barometer reading 0.53 s older than the last scan: it
+    is dropped; the map and the pose stay (in a soak such a reset put the scan matcher
+    back at its initial pose, 0.47 m off for the rest of the run)."""
+    loc, warnings, resets = _loc(imu_required=False)
+    for k in range(5):
+        _scan(loc, 10.0 + 0.025 * k, (0.01 * k, 0.0, 0.0))
+    n = len(loc.matcher.map)
+    assert loc.baro(9.575, 2.5) is False
+    assert resets == [] and any('older than the last scan' in w for w in warnings)
+    out = _scan(loc, 10.125, (0.05, 0.0, 0.0))
+    assert len(loc.matcher.map) >= n and out[0].xyz[0] == pytest.approx(0.05, abs=0.005)
+
+
 def test_set_pose_starts_again_there():
     loc, _, _ = _loc(imu_required=False)
     _scan(loc, 0.0, (0.0, 0.0, 0.0))

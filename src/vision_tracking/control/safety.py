@@ -27,8 +27,8 @@ SCHEMA = P.Schema('safety', [
           'cannot be true: dropped', 'm'),
     P.pos('pose_margin', 2.0, 'a pose farther than this outside the geofence or the altitude '
           'band cannot be true: dropped', 'm'),
-    P.pos('pose_timeout', 0.15, 'a pose older than this (sim time): brake and hover (3 '
-          'periods of a 20 Hz pose: at 0.5 m/s the vehicle flies 0.08 m before it brakes)', 's'),
+    P.pos('pose_timeout', 0.4, 'a pose older than this (sim time): brake and hover (a pose '
+          'source that crashed; one going down says localization_ok false first)', 's'),
     P.pos('localization_timeout', 0.5, 'localization_ok not refreshed for this long, once '
           'heard: brake and hover', 's'),
 ])

@@ -35,8 +35,8 @@ SCHEMA = P.Schema('localizer', [
            'lidar alone, as hector_mapping)'),
     P.pos('max_attitude_age', 0.1, 'the IMU sample nearest a scan may be this far from its '
           'stamp', 's'),
-    P.pos('time_jump_back', 0.5, 'a stamp this much older than the last scan resets '
-          'localization (a bag looped)', 's'),
+    P.pos('time_jump_back', 0.5, 'a scan stamped this much before the last resets '
+          'localization (a bag looped); a barometer reading that old is dropped (late)', 's'),
 ] + sm.SCHEMA.prefixed(''))
 
 Estimate = collections.namedtuple('Estimate', 'stamp result xyz rpy rp_var z_var')
@@ -101,8 +101,13 @@ class Localizer(object):
         return self._drain()
 
     def baro(self, t, z):
-        """A barometer altitude ``z`` (m) at ``t``; False when it was dropped."""
-        self._check_time(t)
+        """A barometer altitude ``z`` (m) at ``t``; False when it was dropped. Only the
+        scans tell that time went back: a reading ``time_jump_back`` s older than the last
+        scan is a late one (a starved callback), dropped, not a reason to reset."""
+        if self.last_t is not None and t < self.last_t - self.p.time_jump_back:
+            self.warn('a barometer reading %.2f s older than the last scan: dropped'
+                      % (self.last_t - t))
+            return False
         return take_baro(self.alt, t, z, self.warn)
 
     def sonar(self, t, r, r_min, r_max):

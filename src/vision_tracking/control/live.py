@@ -18,7 +18,7 @@ from vision_tracking.params import configure
 SCHEMA = P.Schema('live', pid.gains(1.2, 0.0, 0.05, 1.5, 'the reference velocity') + [
     P.nonneg('feedforward', 1.0, "times the target's filtered velocity", '-'),
     P.pos('timeout', 0.5, 'no estimate for this long: the target is lost', 's'),
-    P.nonneg('coast', 0.15, 'no estimate for this long: the target is no longer extrapolated; '
+    P.nonneg('coast', 0.1, 'no estimate for this long: the target is no longer extrapolated; '
              'the tracker brakes to a stop at max_accel (a dead detector moves it little; 0: '
              'extrapolated until timeout)', 's'),
     P.nonneg('lead', 0.0, "aim this far ahead along the target's velocity", 's'),

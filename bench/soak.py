@@ -64,6 +64,14 @@ def node_name(proc):
     return (ns.rstrip('/') + '/' + name) if ns else name
 
 
+def lap_seconds(drv):
+    """Sim s of one lap of ``drv`` (a TargetDriver): its reference slows into every corner
+    (the rectangle's 7.2 m at 0.5 m/s take 17.9 s, not 14.4)."""
+    s = np.linspace(0.0, drv.path.length, 20001)
+    v = np.maximum([drv.driver.ref_speed(x) for x in s], 0.03)
+    return float(np.trapz(1.0 / v, s))
+
+
 def ground_truths(out):
     return (np.loadtxt(os.path.join(out, 'tracker_ground_truth.tum')),
             np.loadtxt(os.path.join(out, 'target_ground_truth.tum')))
@@ -177,9 +185,11 @@ def main():
     ap.add_argument('--path', default='rectangle')
     ap.add_argument('--out', default=os.path.join(HERE, '..', 'output', 'soak'))
     ap.add_argument('--sample', type=float, default=2.0, help='wall s between samples')
-    ap.add_argument('--max-rtf', type=float, default=0.0,
-                    help='cap on the real-time factor (0: as fast as it goes; another load on '
-                         'the machine then starves the follower and the error per lap grows)')
+    ap.add_argument('--max-rtf', type=float, default=1.0,
+                    help='cap on the real-time factor (1, as the node-death tests; 0: as fast '
+                         'as it goes: another load on the machine then starves the follower '
+                         'and the error per lap grows: laps of 0.08-0.16 m among 0.04 beside a '
+                         'make test)')
     ap.add_argument('--chaos', action='store_true',
                     help='kill a random node of the pipeline every 2-3 simulated minutes')
     ap.add_argument('--seed', type=int, default=0, help="the chaos' choice of nodes and times")
@@ -188,7 +198,7 @@ def main():
     args = ap.parse_args()
     from vision_tracking.control.driver import TargetDriver
     drv = TargetDriver(path=args.path, speed=args.speed)
-    lap_s = drv.path.length / args.speed
+    lap_s = lap_seconds(drv)
     laps = int(math.ceil(args.sim_minutes * 60.0 / lap_s))
     out = os.path.abspath(args.out)
     os.makedirs(out, exist_ok=True)

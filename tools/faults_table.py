@@ -25,8 +25,9 @@ def table(rows, kills, seed, commit='?'):
         else:
             groups.setdefault(key, []).append(r)
     out = ['`make faults` at %s: %s kills per node at random moments (seed %s), `rosnode '
-           'kill` of the running node, at real time (`max_rtf` 1); hold: the tracker\'s greatest horizontal distance from where it was until the node '
-           'was back (ground truth); back and resumed: sim s after the kill (live: within '
+           'kill` of the running node, at real time (`max_rtf` 1); hold: the tracker\'s '
+           'greatest horizontal distance from where it was until the node was back (ground '
+           'truth); back and resumed: sim s after the kill (live: within '
            '0.3 m of the target; paper: the next waypoint reached).' % (commit, kills, seed), '',
            '| node | mode | kills | hold worst (m) | hold median (m) | back median / worst (s) '
            '| resumed median / worst (s) | paper: path_rmse_m after the kills, per run |',

@@ -43,7 +43,7 @@ for n in "${names[@]}"; do
     *) run "$n" "$KILLS" "$SEED" $(( (KILLS * 13) / 14 + 3 )) ;;
   esac
 done
-./env.sh python tools/faults_table.py "$OUT/faults.jsonl" "$KILLS" "$SEED" \
-  "$(git rev-parse --short HEAD)$(git diff --quiet HEAD || echo ' (modified)')" > "$OUT/faults.md"
+./env.sh python tools/faults_table.py "$OUT/faults.jsonl" "$KILLS" "$SEED" > "$OUT/faults.md"
+echo "faults: at $(git rev-parse --short HEAD)$(git diff --quiet HEAD || echo ' (modified)')"
 cat "$OUT/faults.md"
 exit $status

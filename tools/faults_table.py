@@ -1,10 +1,11 @@
-"""The table of make faults (tools/faults.sh): per node and mode, from the node-death
+"""The table of make faults (tools/faults.sh; the commit it ran at is printed apart: a
+hash belongs in CHANGELOG.rst, not in the docs): per node and mode, from the node-death
 rostests' JSON rows (one per kill; a paper run's path_rmse_m after its kills), the kills,
 the hold while the node was down (the tracker's greatest horizontal distance from where it
 was, ground truth: worst and median), when the node was back and when the job resumed (sim
 s after the kill: median and worst).
 
-  ./env.sh python tools/faults_table.py FAULTS.jsonl KILLS SEED [COMMIT] > faults.md
+  ./env.sh python tools/faults_table.py FAULTS.jsonl KILLS SEED > faults.md
 """
 import json
 import sys
@@ -16,7 +17,7 @@ def fmt(v, spec='%.2f'):
     return '-' if v is None else spec % v
 
 
-def table(rows, kills, seed, commit='?'):
+def table(rows, kills, seed):
     groups, paths = {}, {}
     for r in rows:
         key = (r['node'].split('/')[-1], r['mode'])
@@ -24,11 +25,11 @@ def table(rows, kills, seed, commit='?'):
             paths.setdefault(key, []).append(r['path_rmse_m'])
         else:
             groups.setdefault(key, []).append(r)
-    out = ['`make faults` at %s: %s kills per node at random moments (seed %s), `rosnode '
+    out = ['`make faults`: %s kills per node at random moments (seed %s), `rosnode '
            'kill` of the running node, at real time (`max_rtf` 1); hold: the tracker\'s '
            'greatest horizontal distance from where it was until the node was back (ground '
            'truth); back and resumed: sim s after the kill (live: within '
-           '0.3 m of the target; paper: the next waypoint reached).' % (commit, kills, seed), '',
+           '0.3 m of the target; paper: the next waypoint reached).' % (kills, seed), '',
            '| node | mode | kills | hold worst (m) | hold median (m) | back median / worst (s) '
            '| resumed median / worst (s) | paper: path_rmse_m after the kills, per run |',
            '| --- | --- | --- | --- | --- | --- | --- | --- |']
@@ -52,7 +53,7 @@ def table(rows, kills, seed, commit='?'):
 
 def main(argv):
     rows = [json.loads(line) for line in open(argv[1]) if line.strip()]
-    sys.stdout.write(table(rows, *(argv[2:5] + ['?'] * (5 - len(argv[:5])))))
+    sys.stdout.write(table(rows, *(argv[2:4] + ['?'] * (4 - len(argv[:4])))))
     return 0
 
 

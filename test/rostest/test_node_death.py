@@ -207,7 +207,6 @@ class NodeDeath(unittest.TestCase):
         rng = np.random.default_rng(int(rospy.get_param('~seed', 0)))
         fence = rospy.get_param('~geofence', [-8.8, -2.0, 6.8, 7.6])
         timeout = rospy.get_param('~timeout', 240.0)
-        report = rospy.get_param('~report', '')
         self.wait(lambda: self.reached(state), timeout,
                   'the follower to be %s after the target started' % state)
         rows, t_next = [], self.reached(state)[0]
@@ -233,11 +232,8 @@ class NodeDeath(unittest.TestCase):
             self.assertIsNotNone(m, 'no metrics from the evaluator')
             rospy.loginfo('test_node_death: path_rmse_m %.4f (bound %.4f), success %s'
                           % (m['path_rmse_m'], max_path, m.get('success')))
-            if report:
-                with open(report, 'a') as f:
-                    f.write(json.dumps({'node': node, 'mode': 'paper', 'kills': len(rows),
-                                        'path_rmse_m': m['path_rmse_m'],
-                                        'success': m.get('success')}) + '\n')
+            self.report({'node': node, 'mode': 'paper', 'kills': len(rows),
+                         'path_rmse_m': m['path_rmse_m'], 'success': m.get('success')}, p)
             self.assertLessEqual(m['path_rmse_m'], max_path, 'path_rmse_m %.4f over %.4f '
                                  'after %d kills' % (m['path_rmse_m'], max_path, len(rows)))
         with self.lock:

@@ -10,7 +10,7 @@ import numpy as np
 
 from vision_tracking import params as P
 from vision_tracking.control import pid
-from vision_tracking.control.pid import PID, limit_norm, limit_rate
+from vision_tracking.control.pid import PID, brake_step, limit_norm, limit_rate
 from vision_tracking.estimation import target_filter
 from vision_tracking.estimation.target_filter import TargetFilter
 from vision_tracking.params import configure
@@ -133,12 +133,9 @@ class LiveController(object):
         is brought to zero at ``max_accel``, the vehicle's lag fed forward: the tracker stops
         where it is (no aim to overshoot, no PID to swing back)."""
         p = self.p
-        v0 = self.v_ref
-        v = limit_rate(np.zeros(2), v0, p.max_accel if p.max_accel > 0 else 2.5, dt)
-        self.v_ref = v.copy()
-        if p.vehicle_lag > 0 and dt > 0:
-            v = v + p.vehicle_lag * (v - v0) / dt
-        return limit_norm(v, 2.0 * p.max_speed)
+        self.v_ref, u = brake_step(self.v_ref, p.max_accel if p.max_accel > 0 else 2.5,
+                                   p.vehicle_lag, dt)
+        return limit_norm(u, 2.0 * p.max_speed)
 
     def lost(self, t):
         return self.last is None or t - self.last[0] > self.p.timeout

@@ -61,6 +61,14 @@ def limit_rate(v, v_prev, max_accel, dt):
     return v
 
 
+def brake_step(v0, accel, lag, dt):
+    """One step of a brake: the velocity ``v0`` (2,) m/s ramped toward zero at ``accel``
+    (m/s^2) over ``dt`` s; returns (the new velocity, the command: with the vehicle's
+    velocity lag ``lag`` s fed forward, as the live loop does)."""
+    v = limit_rate(np.zeros(2), v0, accel, dt)
+    return v, (v + lag * (v - v0) / dt if lag > 0 and dt > 0 else v)
+
+
 def limit_norm(v, limit):
     """``v`` scaled down so that |v| <= ``limit``."""
     v = np.asarray(v, dtype=float)

@@ -27,7 +27,7 @@ from vision_tracking.control import live as live_mod
 from vision_tracking.control import waypoints as ptp_mod
 from vision_tracking.control.live import LiveController
 from vision_tracking.control import safety
-from vision_tracking.control.pid import limit_rate
+from vision_tracking.control.pid import brake_step, limit_rate
 from vision_tracking.control.safety import Envelope
 from vision_tracking.control.waypoints import PointToPoint, pick_frames, rebase
 from vision_tracking.geometry import wrap_angle
@@ -355,9 +355,7 @@ class TrackerController(object):
         if dt <= 0:                      # a command at the same (or an earlier) time: again
             u = self.brake_u if self.brake_u is not None else self.brake_v
         else:
-            v = limit_rate(np.zeros(2), self.brake_v, accel, dt)
-            u = v + self.live.p.vehicle_lag * (v - self.brake_v) / dt
-            self.brake_v = v
+            self.brake_v, u = brake_step(self.brake_v, accel, self.live.p.vehicle_lag, dt)
         self.brake_u = u
         self.v_prev = np.zeros(2)
         if not np.all(np.isfinite(u)):

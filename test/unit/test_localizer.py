@@ -167,3 +167,35 @@ def test_the_map_is_kept_when_it_changed_at_most_every_period():
     assert memory.map_due(6.0, 130)
     assert memory.map_due(1.0, 140)                        # time went back: at once
     assert not PoseMemory(1.0).map_due(0.0, 100)           # map_period 0: never
+
+
+@pytest.mark.parametrize('min_return_height, ok', [(0.6, True), (10.0, False)])
+def test_a_tilted_scan_high_up_keeps_the_far_walls(min_return_height, ok):
+    """The indoor world at 2.68 m, the tracker tilted 16 deg braking along x (the soak's
+    degenerate scans, 35 in 30 min): the beams that go down hit the far west wall 1.3 m
+    below the base. Dropped by a 1 m band alone (min_return_height 10 m: the band only),
+    x is fixed by nothing and the match is degenerate; kept down to 0.6 m above the floor,
+    it holds."""
+    from sim_helpers import make_sim
+    from vision_tracking.geometry import rpy_to_matrix
+    sim = make_sim()
+    cfg, rng = sim.cfg, np.random.default_rng(0)
+    lid, mount = cfg.lidar, cfg.lidar_mount
+    angles = lid.angle_min + lid.increment * np.arange(lid.beams)
+    x0, y0, z0, yaw = -1.9, -0.98, 2.68, math.pi / 2
+    loc = Localizer(initial_pose=(x0, y0, z0, yaw), min_return_height=min_return_height)
+    res = []
+    for k, roll in enumerate((0.0, 0.0, -0.28, -0.28)):
+        t = 0.025 * k
+        T = Transform(rpy_to_matrix(roll, 0.0, yaw), np.array([x0, y0, z0])) * mount
+        r = lid.scan(sim._p, sim.client, T, sim._mask('tracker'), rng)
+        loc.imu(t, rpy_to_quat(roll, 0.0, yaw), 1e-6)
+        res += [e.result for e in loc.scan(t, angles, r, lid.range_min, lid.range_max,
+                                           mount)]
+        loc.imu(t + 0.01, rpy_to_quat(roll, 0.0, yaw), 1e-6)
+    assert len(res) >= 3 and all(r.ok for r in res[:2])
+    tilted = res[2:]
+    assert all(r.ok for r in tilted) == ok, [(r.reason, r.degeneracy) for r in tilted]
+    if ok:
+        assert min(r.degeneracy for r in tilted) > 0.05
+        assert np.hypot(tilted[-1].pose[0] - x0, tilted[-1].pose[1] - y0) < 0.02

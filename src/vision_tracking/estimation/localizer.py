@@ -35,6 +35,14 @@ SCHEMA = P.Schema('localizer', [
            'lidar alone, as hector_mapping)'),
     P.pos('max_attitude_age', 0.1, 'the IMU sample nearest a scan may be this far from its '
           'stamp', 's'),
+    P.pos('laser_z_band', 1.0, 'levelled returns farther than this above the base, or below '
+          'it (unless still ~min_return_height above the floor), are dropped (hector\'s '
+          'laser_z_min/max_value)', 'm'),
+    P.nonneg('min_return_height', 0.6, 'levelled returns lower than this above the floor '
+             '(the altitude estimate) are dropped: the floor, and what a tilted scan hits of '
+             'low furniture. Above 2 m a band of 1 m below the base alone dropped the far '
+             'walls a 12-19 deg tilt (the follower braking) hits: the scans went degenerate',
+             'm'),
     P.pos('time_jump_back', 0.5, 'a scan stamped this much before the last resets '
           'localization (a bag looped); a barometer reading that old is dropped (late)', 's'),
 ] + sm.SCHEMA.prefixed(''))
@@ -147,7 +155,9 @@ class Localizer(object):
                 if behind:
                     self.warn('the IMU is behind the scans; levelling with its latest attitude')
                 roll, pitch, rp_var = self.attitude.at(t) or (0.0, 0.0, 1e-2)
-                pts = sm.level_points(angles, ranges, rmin, rmax, T.R, T.t, roll, pitch)
+                below = max(p.laser_z_band, self.alt.z - p.min_return_height)
+                pts = sm.level_points(angles, ranges, rmin, rmax, T.R, T.t, roll, pitch,
+                                      -below, p.laser_z_band)
                 res = self.matcher.process(t, pts)
             self.last = res
             x, y, yaw = res.pose

@@ -62,14 +62,14 @@ def rot2(yaw):
 
 
 def level_points(angles, ranges, range_min, range_max, R_base_laser, t_base_laser,
-                 roll=0.0, pitch=0.0, z_band=1.0):
+                 roll=0.0, pitch=0.0, z_min=-1.0, z_max=1.0):
     """Valid returns as (N, 2) points in the levelled body frame (yaw only), in beam order.
 
     ``angles``, ``ranges`` (M,); returns outside (range_min, range_max) or not finite
     are dropped. ``R_base_laser`` (3, 3), ``t_base_laser`` (3,): the laser in base_link.
     ``roll``, ``pitch`` (rad): the body's attitude, removed so the points are level.
-    Returns farther than ``z_band`` m above or below the base once levelled (the floor,
-    hit by a steeply tilted scan) are dropped, like hector's laser_z_min/max.
+    Returns outside (``z_min``, ``z_max``) m above the base once levelled (the floor, hit
+    by a steeply tilted scan) are dropped, like hector's laser_z_min/max_value.
     """
     r = np.asarray(ranges, dtype=float)
     a = np.asarray(angles, dtype=float)
@@ -80,7 +80,7 @@ def level_points(angles, ranges, range_min, range_max, R_base_laser, t_base_lase
     cr, sr, cp, sp = math.cos(roll), math.sin(roll), math.cos(pitch), math.sin(pitch)
     R_rp = np.array([[cp, sp * sr, sp * cr], [0, cr, -sr], [-sp, cp * sr, cp * cr]])
     p = p @ R_rp.T
-    return p[np.abs(p[:, 2]) < z_band, :2]
+    return p[(p[:, 2] > z_min) & (p[:, 2] < z_max), :2]
 
 
 def normals(points, window=5, max_spread=0.6, max_thickness=0.015):

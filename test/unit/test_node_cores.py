@@ -62,6 +62,19 @@ def test_pacer_clock_and_real_time_factor():
     assert pacing.Pacer(50.0, 0.0).sleep_for(10.0, 0.0) == 0.0        # uncapped
 
 
+def test_the_pacer_makes_up_at_most_max_catch_up():
+    # real time; a slow stretch leaves it 5 s behind at 10 s sim (15 s wall)
+    p = pacing.Pacer(clock_rate=50.0, max_rtf=1.0, max_catch_up=0.1)
+    assert p.sleep_for(10.0, 15.0) == 0.0
+    # then it runs at real time from there, not at full speed until 5 s are made up: a
+    # step of 0.1 s sim done in 0.01 s wall sleeps 0.1 s less the 0.1 s it may make up
+    assert p.sleep_for(10.1, 15.01) == pytest.approx(0.0, abs=1e-9)
+    assert p.sleep_for(10.2, 15.02) == pytest.approx(0.08)
+    # in full (no bound): 5 s at full speed
+    q = pacing.Pacer(clock_rate=50.0, max_rtf=1.0)
+    assert q.sleep_for(10.2, 15.02) == 0.0 and q.sleep_for(14.9, 15.5) == 0.0
+
+
 def test_trail_decimates_caps_and_restarts():
     tr = Trail(min_distance=0.1, max_poses=3)
     kept = [tr.add(0.1 * k, (0.04 * k, 0.0, 1.0), k) for k in range(12)]

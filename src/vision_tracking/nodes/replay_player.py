@@ -105,7 +105,7 @@ class ReplayPlayer(object):
     def run(self):
         self.wait_for_subscribers()
         rospy.rostime.wallsleep(self.p.start_delay)
-        pacer = pacing.Pacer(self.p.clock_rate, self.p.max_rtf)
+        pacer = pacing.Pacer(self.p.clock_rate, self.p.max_rtf, max_catch_up=self.p.max_catch_up)
         clock, t_first, wall0, n = Clock(), None, time.perf_counter(), 0
         for topic, raw, stamp in self.bag.read_messages(topics=self.topics, raw=True):
             if rospy.is_shutdown():

@@ -56,6 +56,7 @@ class SimBridge(object):
     def __init__(self, params):
         params = SCHEMA.resolve(params)
         self.max_rtf = params.max_rtf
+        self.max_catch_up = params.max_catch_up
         sys.setswitchinterval(params.switch_interval)
         self.duration = params.duration
         self.clock_rate = params.clock_rate
@@ -133,7 +134,8 @@ class SimBridge(object):
         wall0 = time.perf_counter()
         clock = Clock()
         next_log = 10.0
-        pacer = pacing.Pacer(self.clock_rate, self.max_rtf)
+        pacer = pacing.Pacer(self.clock_rate, self.max_rtf,
+                             max_catch_up=self.max_catch_up)
         while not rospy.is_shutdown():
             with self._lock:
                 pending, self._pending = self._pending, {}

@@ -12,6 +12,10 @@ from vision_tracking.config import ConfigError
 #: lag, the nodes it waits for before it starts
 SCHEMA = P.Schema('pacing', [
     P.nonneg('max_rtf', 0.0, 'cap on the real-time factor (0: as fast as possible)', '-'),
+    P.nonneg('max_catch_up', 0.1, 'wall time the clock may make up at most after it fell '
+             'behind ~max_rtf (a slow step, a hold): the rest is forgiven, so the cap holds '
+             'over any stretch. Made up in full, 5 s behind after a slow start ran the next '
+             'seconds at 1.7x: a node respawning then missed 1.7x as much sim time', 's'),
     P.nonneg('duration', 0.0, 'sim time after which the node exits (0: never)', 's'),
     P.pos('clock_rate', 50.0, 'rate of /clock (each message is a write to every node)', 'Hz'),
     P.items('lag_topics', [], 'stamped outputs of the pipeline (e.g. tracker/slam_out_pose, '
@@ -84,12 +88,16 @@ def missing(wait_for, connected, registered, peers=None):
 
 class Pacer(object):
     """/clock every 1/``clock_rate`` s of sim time, and the wall time to sleep so that the
-    real-time factor stays at most ``max_rtf`` (0: as fast as possible)."""
+    real-time factor stays at most ``max_rtf`` (0: as fast as possible) over any stretch:
+    behind by more than ``max_catch_up`` s of wall time, the rest is forgiven (the run goes
+    on at ``max_rtf`` from there, it does not race to make it up)."""
 
-    def __init__(self, clock_rate, max_rtf, min_sleep=0.002):
+    def __init__(self, clock_rate, max_rtf, min_sleep=0.002, max_catch_up=float('inf')):
         self.period_ns = int(1e9 / clock_rate)
         self.max_rtf = float(max_rtf)
         self.min_sleep = min_sleep
+        self.max_catch_up = float(max_catch_up)
+        self.forgiven = 0.0              # wall s the pace was behind and will not make up
         self.last_ns = -self.period_ns
 
     def clock_due(self, now_ns):
@@ -103,7 +111,10 @@ class Pacer(object):
         """Wall seconds to sleep now (0: none) at ``sim_s`` after ``wall_elapsed_s``."""
         if self.max_rtf <= 0:
             return 0.0
-        ahead = sim_s / self.max_rtf - wall_elapsed_s
+        ahead = sim_s / self.max_rtf + self.forgiven - wall_elapsed_s
+        if ahead < -self.max_catch_up:
+            self.forgiven += -self.max_catch_up - ahead
+            ahead = -self.max_catch_up
         return ahead if ahead > self.min_sleep else 0.0
 
 

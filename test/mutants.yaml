@@ -142,6 +142,24 @@
   replace: self._check_time(t) and False
   tests: [test/unit/test_localizer.py]
 
+- name: tilted_scan_loses_far_walls
+  component: estimation
+  what: levelled returns only 1 m below the base (hector's default band) at any altitude; at 2.7 m a tilted scan drops the far walls and goes degenerate
+  file: src/vision_tracking/estimation/localizer.py
+  scope: Localizer._drain
+  find: max(p.laser_z_band, self.alt.z - p.min_return_height)
+  replace: p.laser_z_band
+  tests: [test/unit/test_localizer.py]
+
+- name: pacer_makes_up_everything
+  component: testbed
+  what: the simulator's pace makes up in full what it fell behind (a slow start, holds), racing at full speed after
+  file: src/vision_tracking/sim/pacing.py
+  scope: Pacer.sleep_for
+  find: ahead < -self.max_catch_up
+  replace: ahead < -1e9
+  tests: [test/unit/test_node_cores.py]
+
 - name: baro_gate_removed
   component: estimation
   what: a barometer jump (a door opened, a gust) enters the altitude

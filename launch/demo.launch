@@ -38,7 +38,7 @@
   <arg name="evaluator_required" default="true" doc="end the launch when the run is evaluated"/>
   <arg name="respawn" default="true"
        doc="restart every node of the pipeline if it dies (the simulator and the evaluator end the run)"/>
-  <arg name="respawn_delay" default="0.5" doc="s (wall) before such a restart"/>
+  <arg name="respawn_delay" default="0.2" doc="s (wall) before such a restart"/>
   <arg name="ground_truth_listeners" default="0"
        doc="more subscribers of both ground truths (a test) that the clock waits for"/>
   <arg name="config" default="$(eval find('vision_tracking') + ('/config/paper.yaml' if arg('mode') == 'paper' else '/config/live.yaml'))"/>

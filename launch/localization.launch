@@ -27,7 +27,7 @@
   <arg name="world_to_map" default="true" doc="publish world -> map_frame (identity)"/>
   <arg name="use_sim_time" default="true"/>
   <arg name="respawn" default="false" doc="restart scan_matcher / pose_fusion if they die (the scan matcher then starts at its last pose, in its map)"/>
-  <arg name="respawn_delay" default="0.5" doc="s (wall) before such a restart"/>
+  <arg name="respawn_delay" default="0.2" doc="s (wall) before such a restart"/>
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
   <group ns="$(arg ns)">
     <!-- Debian's tf2-tools ships tf2_ros's static_transform_publisher (x y z yaw pitch roll) -->

@@ -9,7 +9,7 @@
   <arg name="selection" default="" doc="the detector's ~selection ('': the config's)"/>
   <arg name="map_frame" default="map" doc="the frame of target_position (the tracker's map frame)"/>
   <arg name="respawn" default="true" doc="restart the detector and the localizer if they die"/>
-  <arg name="respawn_delay" default="0.5" doc="s (wall) before a restart"/>
+  <arg name="respawn_delay" default="0.2" doc="s (wall) before a restart"/>
   <arg name="use_sim_time" default="true"/>
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
   <group ns="$(arg ns)">

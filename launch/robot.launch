@@ -26,7 +26,7 @@
   <arg name="target_state" default="target_state" doc="paper mode: the capture window (std_msgs/String running | done)"/>
   <arg name="use_sim_time" default="false" doc="true when the clock is a bag's (rosbag play --clock)"/>
   <arg name="respawn" default="true" doc="restart a node of the pipeline that dies (it takes up its kept state)"/>
-  <arg name="respawn_delay" default="0.5" doc="s (wall) before such a restart"/>
+  <arg name="respawn_delay" default="0.2" doc="s (wall) before such a restart"/>
 
   <arg name="_ns" value="$(eval '/' + arg('ns').strip('/'))" doc="absolute: the includes' groups nest in this one"/>
   <group ns="$(arg ns)">

@@ -42,7 +42,7 @@
   </include>
   <group ns="$(arg ns)">
     <node pkg="vision_tracking" type="trajectory_follower" name="trajectory_follower"
-          output="screen" respawn="true" respawn_delay="0.5">
+          output="screen" respawn="true" respawn_delay="0.2">
       <param name="mode" value="live"/>
       <param name="map_frame" value="$(arg map_frame)"/>
       <rosparam param="live_offset" subst_value="true">[$(arg offset_x), $(arg offset_y)]</rosparam>

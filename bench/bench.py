@@ -80,7 +80,9 @@ def bench_sim(seconds, renderer, params=None):
              'lidar': parts.get('lidar', 0.0), 'publishing': parts.get('publishing', 0.0)}
     costs['other sensors'] = sum(v for k, v in parts.items() if k not in costs)
     costs['loop overhead'] = max(0.0, wall - sum(costs.values()))
-    return {'renderer': renderer, 'sim_s': sim.time, 'wall_s': wall,
+    label = renderer + ('' if (params or {}).get('lidar/caster', 'boxes') == 'boxes'
+                        else ' + bullet rays')
+    return {'renderer': label, 'sim_s': sim.time, 'wall_s': wall,
             'rtf': sim.time / wall,
             'ms_per_sim_s': {k: 1000.0 * v / sim.time for k, v in costs.items()}}
 
@@ -110,23 +112,28 @@ def bench_node(seconds, renderer):
 
 
 def section_sim(args, results):
-    runs = [bench_sim(args.sim_seconds, 'raster'), bench_sim(args.sim_seconds, 'tiny')]
+    # ours; plain PyBullet (TinyRenderer camera, rayTestBatch lidar: what a user would
+    # write without this package); ours with PyBullet's rays (the lidar's own gain)
+    bullet = {'lidar/caster': 'bullet'}
+    runs = [bench_sim(args.sim_seconds, 'raster'), bench_sim(args.sim_seconds, 'tiny', bullet),
+            bench_sim(args.sim_seconds, 'raster', bullet)]
     try:
-        runs.append(bench_sim(args.sim_seconds, 'egl'))
+        runs.append(bench_sim(args.sim_seconds, 'egl', bullet))
     except Exception as e:  # EGL is optional: say why it is missing
         print('  (egl renderer not measured: %s)' % e)
     print('\n== simulator: %.0f s of sim time, tracker sensors at default rates '
           '(camera 20 Hz 640x480, lidar 40 Hz 1081 beams, imu 100 Hz, baro/sonar 10 Hz), '
           'physics 400 Hz' % args.sim_seconds)
-    names = [r['renderer'] + (' (ours)' if r['renderer'] == 'raster' else ' (baseline)')
+    names = [r['renderer'] + (' (ours)' if r['renderer'] == 'raster' else
+                              ' (plain PyBullet)' if r['renderer'].startswith('tiny') else '')
              for r in runs]
-    print('  %-28s' % 'ms per simulated second' + ''.join('%18s' % n for n in names))
+    print('  %-28s' % 'ms per simulated second' + ''.join('%26s' % n for n in names))
     for part in runs[0]['ms_per_sim_s']:
-        print('  %-28s' % part + ''.join('%18.1f' % r['ms_per_sim_s'][part] for r in runs))
-    print('  %-28s' % 'real-time factor' + ''.join('%18.2f' % r['rtf'] for r in runs))
+        print('  %-28s' % part + ''.join('%26.1f' % r['ms_per_sim_s'][part] for r in runs))
+    print('  %-28s' % 'real-time factor' + ''.join('%26.2f' % r['rtf'] for r in runs))
     base = runs[1]['rtf']
-    print('  %-28s' % 'gain over TinyRenderer' + ''.join('%17.2fx' % (r['rtf'] / base)
-                                                       for r in runs))
+    print('  %-28s' % 'gain over plain PyBullet' + ''.join('%25.2fx' % (r['rtf'] / base)
+                                                         for r in runs))
     node = [bench_node(args.sim_seconds, 'raster'), bench_node(args.sim_seconds, 'tiny')]
     print('  %-28s%18.2f%18.2f' % ('sim_bridge node under roslaunch', node[0], node[1])
           + '   (real-time factor, rospy publishing included)')

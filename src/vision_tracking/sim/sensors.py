@@ -80,15 +80,22 @@ class LidarModel(object):
         a = self.angle_min + self.increment * np.arange(self.beams)
         self.dirs = np.stack([np.cos(a), np.sin(a), np.zeros_like(a)], axis=1)
 
-    def scan(self, p, client, T_world_laser, mask, rng):
-        """Cast the beams from ``T_world_laser`` in PyBullet ``client``; (beams,) float32."""
+    def scan(self, p, client, T_world_laser, mask, rng, scene=None, movers=()):
+        """Cast the beams from ``T_world_laser``; (beams,) float32. With ``scene`` (a
+        :class:`vision_tracking.sim.raycast.BoxScene`) against it and ``movers`` (the other
+        vehicles' boxes) in numpy, else in PyBullet ``client`` (``rayTestBatch``, the bodies
+        of ``mask``)."""
         origin = T_world_laser.t
         d = self.dirs @ T_world_laser.R.T
-        to = origin + d * self.range_max
-        frm = np.broadcast_to(origin, to.shape)
-        hits = p.rayTestBatch(frm, to, numThreads=self.threads, collisionFilterMask=mask,
-                              physicsClientId=client)
-        frac = np.array([h[2] if h[0] >= 0 else 2.0 for h in hits])
+        if scene is not None:
+            r = scene.distances(origin, d, movers)
+            frac = np.where(r <= self.range_max, r / self.range_max, 2.0)
+        else:
+            to = origin + d * self.range_max
+            frm = np.broadcast_to(origin, to.shape)
+            hits = p.rayTestBatch(frm, to, numThreads=self.threads, collisionFilterMask=mask,
+                                  physicsClientId=client)
+            frac = np.array([h[2] if h[0] >= 0 else 2.0 for h in hits])
         r = frac * self.range_max
         if self.noise > 0:
             r = r + rng.normal(0.0, self.noise, self.beams)

@@ -18,6 +18,7 @@ from vision_tracking.geometry import Transform, matrix_to_quat, rpy_to_matrix
 from vision_tracking.resources import data_path
 from vision_tracking.sim import quadrotor as quad
 from vision_tracking.sim.raster import RasterCamera
+from vision_tracking.sim.raycast import BoxScene
 from vision_tracking.sim.sensors import (R_BASE_OPTICAL, BaroModel, CameraEffects, CameraModel,
                                          ImuModel, LidarModel, SonarModel, gl_view)
 from vision_tracking.sim.world import WORLD_GROUP, load_world
@@ -83,7 +84,11 @@ SCHEMA = P.Schema('simulator', [
     P.vector('lidar/rpy', [math.pi, 0.0, 0.0], 3, "mount rotation (upside down, as in "
              "hector's model)", 'rad'),
     P.integer('lidar/threads', 2, lo=0, unit='-', doc='Bullet ray-test threads (0: Bullet '
-              'decides)'),
+              'decides; lidar/caster bullet)'),
+    P.choice('lidar/caster', 'boxes', ('boxes', 'bullet'), "the beams: boxes (cast in numpy "
+             "against the world's boxes, the ground and the other vehicles' collision boxes: "
+             "10x cheaper) or bullet (PyBullet's rayTestBatch; the ranges agree to under 1 mm "
+             "but at grazing edges)"),
     P.pos('baro/rate', 10.0, 'pressure_height rate (z + bias + drift + noise)', 'Hz'),
     P.nonneg('baro/noise', 0.1, 'white noise sigma', 'm'),
     P.nonneg('baro/bias_sigma', 1.0, 'sigma of the per-run bias', 'm'),
@@ -174,6 +179,7 @@ class SimConfig(object):
         self.lidar = LidarModel(d['lidar/beams'], math.radians(amin), math.radians(amax),
                                 rmin, rmax, d['lidar/noise'], d['lidar/threads'])
         self.lidar_mount = Transform(rpy_to_matrix(*d['lidar/rpy']), d['lidar/xyz'])
+        self.lidar_caster = d['lidar/caster']
         self.baro_rate = d['baro/rate']
         self.baro = {k: d['baro/' + k] for k in ('noise', 'bias_sigma', 'drift_sigma',
                                                   'drift_tau')}
@@ -249,6 +255,9 @@ class Simulator(object):
             else 0
         p.setTimeStep(self.dt, physicsClientId=self.client)
         self.world_ids = config.world.build(self.client)
+        self.scene = BoxScene.of_world(config.world) if config.lidar_caster == 'boxes' \
+            else None
+        self._half = np.asarray(config.quad_params['collision_size'], dtype=float) / 2.0
         self.world_meshes = config.world.meshes()
         cam = config.camera
         self.effects = CameraEffects(cam, **config.camera_effects)
@@ -378,8 +387,10 @@ class Simulator(object):
 
     def _read_lidar(self, role):
         T = self.body_transform(role) * self.cfg.lidar_mount
+        movers = [(d.R, d.pos, self._half) for r, d in self.drones.items() if r != role] \
+            if self.scene is not None else ()
         return self.cfg.lidar.scan(self._p, self.client, T, self._mask(role),
-                                   self.rngs[role, 'lidar'])
+                                   self.rngs[role, 'lidar'], self.scene, movers)
 
     def _image_flow(self, role):
         """(du, dv) px: how far the ground under the camera moves in the image during the

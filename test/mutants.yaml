@@ -160,6 +160,15 @@
   replace: ahead < -1e9
   tests: [test/unit/test_node_cores.py]
 
+- name: tick_between_estimates
+  component: control
+  what: the follower's tick also commands 0.75 periods after an estimate's command (at some timer phases a second command between two estimates)
+  file: src/vision_tracking/control/tracker.py
+  scope: tick_commands
+  find: fill_after * period
+  replace: 0.75 * period
+  tests: [test/unit/test_control.py]
+
 - name: baro_gate_removed
   component: estimation
   what: a barometer jump (a door opened, a gust) enters the altitude

@@ -1,6 +1,7 @@
 """The PID, the paper's point-to-point law, the live controller and the tracker's state
 machine (no ROS master)."""
 import math
+import os
 
 import numpy as np
 import pytest
@@ -607,3 +608,76 @@ def test_a_dead_pose_source_brakes_the_moving_tracker_within_a_short_distance():
                 far[lag] = max(far.get(lag, 0.0), float(np.linalg.norm(pos - p0)))
         assert c.state == 'holding' and np.linalg.norm(vel) < 0.01
     assert far[1.0 / 3.0] < 0.15 and far[0.0] > far[1.0 / 3.0] + 0.03, far
+
+
+def test_a_tick_fills_in_only_when_estimates_stop():
+    from vision_tracking.control.tracker import tick_commands
+    assert tick_commands(1.0, None, 0.05, 1.5)
+    assert not tick_commands(1.0375, 1.0, 0.05, 1.5)    # 0.75 periods after an estimate
+    assert not tick_commands(1.07, 1.0, 0.05, 1.5)
+    assert tick_commands(1.08, 1.0, 0.05, 1.5)           # 1.6 periods: the estimates stopped
+    assert not tick_commands(0.99, 1.0, 0.05, 1.5)       # the clock behind the estimate
+
+
+def _live_lap(phase, fill_after, seed=0):
+    """tracking RMSE (m) over one lap of the rectangle at 0.5 m/s in the model of the live
+    loop (tools/live_model.py's: physics, estimates at 20 Hz with 8 mm of noise 30 ms
+    late, poses at 40 Hz), commanded as trajectory_follower does: on each estimate, and by
+    its 20 Hz tick (``phase`` of 400 Hz steps into the estimates' period) where
+    tick_commands says so."""
+    import math
+    import yaml
+    from vision_tracking.control.driver import TargetDriver
+    from vision_tracking.control.tracker import TrackerController, tick_commands
+    from vision_tracking.sim.simulator import SimConfig, Simulator
+    root = os.path.join(os.path.dirname(__file__), '..', '..')
+    with open(os.path.join(root, 'config', 'live.yaml')) as f:
+        fp = dict(yaml.safe_load(f)['trajectory_follower'])
+    sim = Simulator(SimConfig({'tracker': {'sensors': []}, 'target': {'sensors': []},
+                               'seed': seed}))
+    rng = np.random.default_rng(seed)
+    drv = TargetDriver(path='rectangle', speed=0.5, repeats=1, start_delay=2.0)
+    ctl = TrackerController(fp, mode='live')
+    trk, tgt = sim.drones['tracker'], sim.drones['target']
+    pending, err, last_cmd = [], [], None
+    for k in range(int(24.0 * 400)):
+        t = sim.time
+        if k % 8 == 0:
+            c = drv.step(t, tgt.pos, 0.0)
+            if c is not None:
+                sim.set_command('target', c[0], c[1], c[2], 0.0)
+        if k % 20 == 0:
+            pending.append((t + 0.03, 'target', t, tgt.pos[:2] + rng.normal(0, 0.008, 2)))
+        if k % 10 == 0:
+            xy = trk.pos[:2] + rng.normal(0, 0.002, 2)
+            pending.append((t + 0.005, 'pose', t, (xy[0], xy[1], trk.pos[2],
+                                                   math.atan2(trk.R[1, 0], trk.R[0, 0]))))
+        pending.sort(key=lambda e: e[0])
+        cmds = []
+        while pending and pending[0][0] <= t:
+            _, kind, stamp, data = pending.pop(0)
+            if kind == 'target':
+                ctl.target(stamp, data)
+                cmds.append(ctl.step(t))
+                last_cmd = t
+            else:
+                ctl.pose(stamp, data[:3], data[3])
+        if k % 20 == phase and tick_commands(t, last_cmd, 0.05, fill_after):
+            cmds.append(ctl.step(t))
+        for cmd in cmds:
+            if cmd is not None:
+                sim.set_command('tracker', *cmd)
+        sim.step()
+        if k % 4 == 0 and drv.state == 'running':
+            err.append(float(np.linalg.norm(trk.pos[:2] - tgt.pos[:2])))
+    sim.close()
+    return float(np.sqrt(np.mean(np.square(err))))
+
+
+def test_live_tracking_does_not_depend_on_the_ticks_phase():
+    """Estimates delivered at step 12 of each 20: a tick at step 10 comes 0.9 periods after
+    the last estimate's command. It does not command (fill_after 1.5): one lap tracks as
+    with a tick just after the estimate; with 0.75 it commanded, 40 % worse or more."""
+    good = _live_lap(14, 1.5)
+    assert _live_lap(10, 1.5) <= 1.1 * good
+    assert _live_lap(10, 0.75) > 1.3 * good

@@ -18,7 +18,7 @@ from visualization_msgs.msg import Marker
 from vision_tracking import conversions as conv
 from vision_tracking import params as P
 from vision_tracking.control import safety, tracker
-from vision_tracking.control.tracker import TrackerController
+from vision_tracking.control.tracker import TrackerController, tick_commands
 from vision_tracking.geometry import yaw_of_quat
 from vision_tracking.health import OK, WARN
 from vision_tracking.nodes.common import (HEALTH, STAMPS, Health, TfPoses, Warnings, base_frame,
@@ -33,7 +33,10 @@ SCHEMA = P.Schema('trajectory_follower', [
     P.items('progress', [], 'paper mode: where a restarted follower resumes (written by the '
             'node: altitude, yaw, waypoints reached, the frames; a launch sets it empty)'),
     P.flag('act_on_target', True, 'live: a command on each new target estimate, at once '
-           '(the ~rate tick then fills in only when none came for 0.75 of its period)'),
+           '(the ~rate tick then fills in only when none came for ~fill_after periods)'),
+    P.num('fill_after', 1.5, 'live, ~act_on_target: periods without an estimate before the '
+          'tick commands (0.75: some timer phases made a second command between two '
+          'estimates, tracking 40-90 % worse)', '-', lo=1.0),
 ] + safety.WORLD.prefixed('') + tracker.SCHEMA.prefixed('') + HEALTH + STAMPS)
 
 
@@ -59,6 +62,7 @@ class FollowerNode(object):
         self.target_z = 0.0              # m: the latest target position's height
         self.estimates = 0               # target estimates taken (live)
         self.act_on_target = p.act_on_target and p.mode == 'live'
+        self.fill_after = p.fill_after
         self.period = 1.0 / p.rate
         self.target_cmd_t = None         # sim time of the last command made on an estimate
         self.ctl = TrackerController(p.section(''), on_state=self.on_state,
@@ -170,9 +174,9 @@ class FollowerNode(object):
             if on_target is not None:
                 now = max(now, on_target)
                 self.target_cmd_t = now
-            elif self.act_on_target and self.target_cmd_t is not None and \
-                    -self.period <= now - self.target_cmd_t < 0.75 * self.period:
-                return                   # an estimate just made the command
+            elif self.act_on_target and not tick_commands(now, self.target_cmd_t,
+                                                          self.period, self.fill_after):
+                return                   # an estimate made the last command
             cmd = self.ctl.step(now)
             aim, ref, alt, filt = self.ctl.live_outputs(now)
             self.progress.update()

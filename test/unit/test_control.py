@@ -620,63 +620,23 @@ def test_a_tick_fills_in_only_when_estimates_stop():
 
 
 def _live_lap(phase, fill_after, seed=0):
-    """tracking RMSE (m) over one lap of the rectangle at 0.5 m/s in the model of the live
-    loop (tools/live_model.py's: physics, estimates at 20 Hz with 8 mm of noise 30 ms
-    late, poses at 40 Hz), commanded as trajectory_follower does: on each estimate, and by
-    its 20 Hz tick (``phase`` of 400 Hz steps into the estimates' period) where
-    tick_commands says so."""
-    import math
+    """tracking RMSE (m) of tools/live_model.py's model of the live loop (physics,
+    estimates at 20 Hz with 8 mm of noise 30 ms late, poses at 40 Hz), commanded as
+    trajectory_follower does: on each estimate, and by its 20 Hz tick (``phase`` of 400 Hz
+    steps into the estimates' period) where tick_commands says so."""
+    import sys
     import yaml
-    from vision_tracking.control.driver import TargetDriver
-    from vision_tracking.control.tracker import TrackerController, tick_commands
-    from vision_tracking.sim.simulator import SimConfig, Simulator
     root = os.path.join(os.path.dirname(__file__), '..', '..')
+    sys.path.insert(0, os.path.join(root, 'tools'))
+    import live_model
     with open(os.path.join(root, 'config', 'live.yaml')) as f:
-        fp = dict(yaml.safe_load(f)['trajectory_follower'])
-    sim = Simulator(SimConfig({'tracker': {'sensors': []}, 'target': {'sensors': []},
-                               'seed': seed}))
-    rng = np.random.default_rng(seed)
-    drv = TargetDriver(path='rectangle', speed=0.5, repeats=1, start_delay=2.0)
-    ctl = TrackerController(fp, mode='live')
-    trk, tgt = sim.drones['tracker'], sim.drones['target']
-    pending, err, last_cmd = [], [], None
-    for k in range(int(24.0 * 400)):
-        t = sim.time
-        if k % 8 == 0:
-            c = drv.step(t, tgt.pos, 0.0)
-            if c is not None:
-                sim.set_command('target', c[0], c[1], c[2], 0.0)
-        if k % 20 == 0:
-            pending.append((t + 0.03, 'target', t, tgt.pos[:2] + rng.normal(0, 0.008, 2)))
-        if k % 10 == 0:
-            xy = trk.pos[:2] + rng.normal(0, 0.002, 2)
-            pending.append((t + 0.005, 'pose', t, (xy[0], xy[1], trk.pos[2],
-                                                   math.atan2(trk.R[1, 0], trk.R[0, 0]))))
-        pending.sort(key=lambda e: e[0])
-        cmds = []
-        while pending and pending[0][0] <= t:
-            _, kind, stamp, data = pending.pop(0)
-            if kind == 'target':
-                ctl.target(stamp, data)
-                cmds.append(ctl.step(t))
-                last_cmd = t
-            else:
-                ctl.pose(stamp, data[:3], data[3])
-        if k % 20 == phase and tick_commands(t, last_cmd, 0.05, fill_after):
-            cmds.append(ctl.step(t))
-        for cmd in cmds:
-            if cmd is not None:
-                sim.set_command('tracker', *cmd)
-        sim.step()
-        if k % 4 == 0 and drv.state == 'running':
-            err.append(float(np.linalg.norm(trk.pos[:2] - tgt.pos[:2])))
-    sim.close()
-    return float(np.sqrt(np.mean(np.square(err))))
+        fp = dict(yaml.safe_load(f)['trajectory_follower'], fill_after=fill_after)
+    return live_model.run(fp, seed=seed, phase=phase)[0]
 
 
 def test_live_tracking_does_not_depend_on_the_ticks_phase():
     """Estimates delivered at step 12 of each 20: a tick at step 10 comes 0.9 periods after
-    the last estimate's command. It does not command (fill_after 1.5): one lap tracks as
+    the last estimate's command. It does not command (fill_after 1.5): the run tracks as
     with a tick just after the estimate; with 0.75 it commanded, 40 % worse or more."""
     good = _live_lap(14, 1.5)
     assert _live_lap(10, 1.5) <= 1.1 * good

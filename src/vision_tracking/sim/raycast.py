@@ -32,6 +32,11 @@ def _slab(o, d, half):
     return np.where(hit, t_in, np.inf)
 
 
+def _unyaw(c, s, x, y):
+    """(x, y) turned by -yaw (``c``, ``s`` its cosine and sine): world into a box's frame."""
+    return c * x + s * y, -s * x + c * y
+
+
 class BoxScene(object):
     """Static boxes (``centers`` (B, 3), ``halves`` (B, 3) half extents, ``yaws`` (B,) rad)
     and, with ``ground``, the plane z = 0 (an infinite plane, as PyBullet's).
@@ -49,10 +54,8 @@ class BoxScene(object):
         # the footprints' corners (B, 4, 2) in world
         u = np.array([[-1, -1], [1, -1], [1, 1], [-1, 1]], dtype=float)
         local = u[None, :, :] * self.halves[:, None, :2]
-        self.corners = np.stack([self.cos[:, None] * local[..., 0] - self.sin[:, None] *
-                                 local[..., 1], self.sin[:, None] * local[..., 0] +
-                                 self.cos[:, None] * local[..., 1]], axis=2) + \
-            self.centers[:, None, :2]
+        self.corners = np.stack(_unyaw(self.cos[:, None], -self.sin[:, None], local[..., 0],
+                                       local[..., 1]), axis=2) + self.centers[:, None, :2]
 
     @classmethod
     def of_world(cls, world):
@@ -70,8 +73,7 @@ class BoxScene(object):
         lo, hi = az.min(axis=1) - 1e-9, az.max(axis=1) + 1e-9
         # the origin over a footprint: every beam
         rel = o[:2] - self.centers[:, :2]
-        lx = self.cos * rel[:, 0] + self.sin * rel[:, 1]
-        ly = -self.sin * rel[:, 0] + self.cos * rel[:, 1]
+        lx, ly = _unyaw(self.cos, self.sin, rel[:, 0], rel[:, 1])
         over = (np.abs(lx) <= self.halves[:, 0]) & (np.abs(ly) <= self.halves[:, 1])
         lo[over], hi[over] = -np.inf, np.inf
         beam = np.arctan2(D[:, 1], D[:, 0])
@@ -90,11 +92,9 @@ class BoxScene(object):
             if len(bi):
                 rel = o - self.centers[bi]                                 # (P, 3)
                 c, s = self.cos[bi], self.sin[bi]
-                ob = np.stack([c * rel[:, 0] + s * rel[:, 1], -s * rel[:, 0] + c * rel[:, 1],
-                               rel[:, 2]], axis=1)
                 Dm = D[mi]
-                db = np.stack([c * Dm[:, 0] + s * Dm[:, 1], -s * Dm[:, 0] + c * Dm[:, 1],
-                               Dm[:, 2]], axis=1)
+                ob = np.stack(_unyaw(c, s, rel[:, 0], rel[:, 1]) + (rel[:, 2],), axis=1)
+                db = np.stack(_unyaw(c, s, Dm[:, 0], Dm[:, 1]) + (Dm[:, 2],), axis=1)
                 t = _slab(ob, db[:, None, :], self.halves[bi])[:, 0]
                 np.minimum.at(best, mi, t)
         if self.ground and o[2] > 0.0:

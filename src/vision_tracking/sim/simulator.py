@@ -87,7 +87,7 @@ SCHEMA = P.Schema('simulator', [
               'decides; lidar/caster bullet)'),
     P.choice('lidar/caster', 'boxes', ('boxes', 'bullet'), "the beams: boxes (cast in numpy "
              "against the world's boxes, the ground and the other vehicles' collision boxes: "
-             "10x cheaper) or bullet (PyBullet's rayTestBatch; the ranges agree to under 1 mm "
+             "6-10x cheaper) or bullet (PyBullet's rayTestBatch; the ranges agree to under 1 mm "
              "but at grazing edges)"),
     P.pos('baro/rate', 10.0, 'pressure_height rate (z + bias + drift + noise)', 'Hz'),
     P.nonneg('baro/noise', 0.1, 'white noise sigma', 'm'),

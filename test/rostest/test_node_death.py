@@ -159,7 +159,11 @@ class NodeDeath(unittest.TestCase):
                          '%.3f' % late[:, 4].max() if len(late) else '-'))
         if dist.max() > p['near']:           # what failed, with the ground truth after it
             self.report(dict(row, trace=np.round(win[::5, :5], 3).tolist()), p)
-        self.assertGreater(len(win), 50, 'no ground truth after the fault')
+        # the ground truth (100 Hz) covers the window: a quick return (0.2 s respawn_delay,
+        # a slow machine's sim) makes it short, never empty or full of holes
+        self.assertGreater(len(win), 5, 'no ground truth after the fault')
+        self.assertLess(float(np.max(np.diff(np.r_[t_fault, win[:, 0], end]))), 0.1,
+                        'the ground truth has a hole after the fault')
         self.assertLessEqual(dist.max(), p['near'], 'the tracker went %.2f m from where it '
                              'was when %s died (before it was back)' % (dist.max(), node))
         if end - t_fault >= p['settle'] + 0.5:   # slow by ~settle (if it was gone that long)

@@ -4,6 +4,11 @@
   python bench/bench.py [--only sim,...] [--sim-seconds S] [--out DIR]
 
 Sections:
+  ratios  the performance issue's figures, each against its baseline in this run: the whole
+        demo (paper; live, 3 laps) against sim.launch alone for the same sim time (CPU s
+        per sim s, start-up included; real-time factor); sim.launch against plain
+        PyBullet (TinyRenderer, rayTestBatch); each node's CPU against its core work at
+        its rate; the machine's calibration (a plain Python loop) on every line.
   perception  Algorithm 1 per 640x480 frame (median, p95) against a scipy.ndimage.label
         implementation of the same algorithm on the same frames; latency from an
         image to its target_position (p95, wall time) in the running system.
@@ -511,6 +516,135 @@ def section_system(args, results):
     results['system']['latency_ms'] = lat
 
 
+# the performance issue's acceptance: ratios measured side by side in this run
+RATIO_TARGETS = {'demo_cpu_over_sim': 1.5, 'demo_rtf_over_sim': 0.75,
+                 'sim_over_plain_pybullet': 8.0, 'plumbing_over_work': 2.0}
+
+
+def core_work(args):
+    """CPU s per sim s of each node's core work at its rate, measured here on one thread:
+    the simulator core (physics, camera, lidar, other sensors; message building and
+    serialization are plumbing), Algorithm 1 on the demo's mono8 frames at the camera's
+    20 Hz, levelling and matching a scan at the lidar's 40 Hz. Means, not medians: CPU
+    adds up."""
+    import numpy as np
+    from vision_tracking.estimation.scan_matcher import level_points
+    from vision_tracking.geometry import matrix_to_rpy, quat_to_matrix
+    from vision_tracking.perception.detector import SCHEMA, algorithm1, to_gray
+    sim = bench_sim(args.sim_seconds, 'raster')
+    ms = sim['ms_per_sim_s']
+    bridge = sum(v for k, v in ms.items() if k not in ('publishing', 'loop overhead')) / 1e3
+    p = SCHEMA.resolve()
+    grays = [to_gray(f, 'rgb8') for f in sim_frames(5.0)]
+    ts = []
+    for _ in range(3):
+        for g in grays:
+            t0 = time.perf_counter()
+            algorithm1(to_gray(g, 'mono8'), p.level, p.connectivity, p.rank, p.min_area)
+            ts.append(time.perf_counter() - t0)
+    detector = float(np.mean(ts)) * 20.0
+    rec, lid, mount, spawn = record_flight()
+    angles = lid.angle_min + lid.increment * np.arange(lid.beams)
+    from vision_tracking.estimation.scan_matcher import ScanMatcher
+    m = ScanMatcher(None, (spawn[0], spawn[1], spawn[3]))
+    imu, i, ts = rec['imu'], 0, []
+    for t, ranges, _, _ in rec['scan']:
+        while i + 1 < len(imu) and imu[i + 1][0] <= t + 1e-9:
+            i += 1
+        roll, pitch, _ = matrix_to_rpy(quat_to_matrix(imu[i][1].quat))
+        t0 = time.perf_counter()
+        m.process(t, level_points(angles, ranges, lid.range_min, lid.range_max, mount.R,
+                                  mount.t, roll, pitch))
+        ts.append(time.perf_counter() - t0)
+    matcher = float(np.mean(ts)) * 40.0
+    return {'sim_bridge': bridge, 'tracker/target_detector': detector,
+            'tracker/scan_matcher': matcher}, sim
+
+
+def section_ratios(args, results):
+    """The whole demo against the simulator alone, the simulator alone against plain
+    PyBullet, each node's CPU against its work: ratios of runs made side by side here."""
+    import system
+    calib = system.calibration()
+    cal = 'calibration: 5M "s += i * i" in %.2f s' % calib
+    runs = {}
+    for mode, extra in (('paper', ['mode:=paper']),
+                        ('live', ['mode:=live', 'target_speed:=0.5', 'repeats:=3'])):
+        m, nodes, wall = system.cpu_run(os.path.join(args.out, 'ratios_demo_' + mode), *extra)
+        sim_s = m['sim_duration_s']
+        alone = system.sim_alone_run(os.path.join(args.out, 'ratios_sim_' + mode), sim_s)
+        runs[mode] = {'demo': {'sim_s': sim_s, 'rtf': m['real_time_factor'],
+                               'cpu_running': sum(v[0] for v in nodes.values()) / sim_s,
+                               'cpu_launch': sum(v[1] for v in nodes.values()) / sim_s,
+                               'nodes': {n: v[0] / sim_s for n, v in nodes.items()},
+                               'success': m.get('success')},
+                      'sim': alone}
+    plain = bench_sim(args.sim_seconds, 'tiny', {'lidar/caster': 'bullet'})
+    node_rtf = bench_node(args.sim_seconds, 'raster')
+    work, ours = core_work(args)
+    print('\n== ratios, measured side by side in this run (%s)' % cal)
+    print('  demo.launch against sim.launch alone (the same sensors and rates, for the '
+          'demo\'s sim time; nobody subscribed)')
+    print('  %-44s%26s%26s' % ('', 'paper', 'live, 3 laps 0.5 m/s'))
+
+    def row(name, f):
+        print('  %-44s%26s%26s' % (name, f(runs['paper']), f(runs['live'])))
+    row('sim s', lambda r: '%.1f' % r['demo']['sim_s'])
+    for k, what in (('cpu_launch', 'CPU s per sim s, whole launch'),
+                    ('cpu_running', 'CPU s per sim s, clock running')):
+        row(what + ': demo | sim', lambda r: '%.3f | %.3f' % (r['demo'][k], r['sim'][k]))
+    row('  ratio (target <= %.1f, whole launch)' % RATIO_TARGETS['demo_cpu_over_sim'],
+        lambda r: '%.2f | %.2f' % (r['demo']['cpu_launch'] / r['sim']['cpu_launch'],
+                                   r['demo']['cpu_running'] / r['sim']['cpu_running']))
+    row('real-time factor: demo | sim', lambda r: '%.2f | %.2f' % (r['demo']['rtf'],
+                                                                   r['sim']['rtf']))
+    row('  ratio (target >= %.2f)' % RATIO_TARGETS['demo_rtf_over_sim'],
+        lambda r: '%.2f' % (r['demo']['rtf'] / r['sim']['rtf']))
+    gain = node_rtf / plain['rtf']
+    print('  sim.launch alone against plain PyBullet (TinyRenderer 640x480 20 Hz, rayTestBatch '
+          '1081 beams 40 Hz, 400 Hz physics, the same messages built and serialized): '
+          'real-time factor %.2f vs %.2f: %.2fx (target >= %.0fx); our core alone %.2f'
+          % (node_rtf, plain['rtf'], gain, RATIO_TARGETS['sim_over_plain_pybullet'],
+             ours['rtf']))
+    print('  each node, live: CPU s per sim s once running against its core work at its rate '
+          '(measured here, one thread)')
+    print('  %-36s%12s%12s%22s' % ('node', 'CPU', 'work', 'plumbing / work'))
+    live = runs['live']['demo']['nodes']
+    plumbing = {}
+    for n in sorted(live, key=lambda k: -live[k]):
+        w = work.get(n)
+        if w:
+            plumbing[n] = (live[n] - w) / w
+        print('  %-36s%12.3f%12s%22s' % (n, live[n], '%.3f' % w if w else '-',
+                                          '%.2f' % plumbing[n] if w else
+                                          '(work: microseconds)'))
+    checks = [
+        ('demo CPU per sim s <= %.1fx the simulator alone\'s (whole launch)'
+         % RATIO_TARGETS['demo_cpu_over_sim'],
+         max(r['demo']['cpu_launch'] / r['sim']['cpu_launch'] for r in runs.values()) <=
+         RATIO_TARGETS['demo_cpu_over_sim'],
+         ', '.join('%s %.2f' % (k, r['demo']['cpu_launch'] / r['sim']['cpu_launch'])
+                   for k, r in runs.items())),
+        ('demo real-time factor >= %.2fx the simulator alone\'s'
+         % RATIO_TARGETS['demo_rtf_over_sim'],
+         min(r['demo']['rtf'] / r['sim']['rtf'] for r in runs.values()) >=
+         RATIO_TARGETS['demo_rtf_over_sim'],
+         ', '.join('%s %.2f' % (k, r['demo']['rtf'] / r['sim']['rtf'])
+                   for k, r in runs.items())),
+        ('sim.launch >= %.0fx plain PyBullet' % RATIO_TARGETS['sim_over_plain_pybullet'],
+         gain >= RATIO_TARGETS['sim_over_plain_pybullet'], '%.2fx' % gain),
+        ('no measured node spends more than %.0fx its work in plumbing'
+         % RATIO_TARGETS['plumbing_over_work'],
+         max(plumbing.values()) <= RATIO_TARGETS['plumbing_over_work'],
+         ', '.join('%s %.2f' % kv for kv in plumbing.items()))]
+    for name, ok, v in checks:
+        print('  target: %s: %s (%s; %s)' % (name, 'MET' if ok else 'NOT MET', v, cal))
+    results['ratios'] = {'calibration_s': calib, 'runs': runs, 'plain_pybullet_rtf':
+                         plain['rtf'], 'sim_node_rtf': node_rtf, 'core_rtf': ours['rtf'],
+                         'work': work, 'plumbing_over_work': plumbing,
+                         'met': {name: ok for name, ok, _ in checks}}
+
+
 # gym-pybullet-drones' README: one drone with 64x48 vision at 24 Hz, 240 Hz physics
 GYM_PUBLISHED = {'tiny': 1.3, 'opengl': 10.8}
 
@@ -546,7 +680,7 @@ def section_scaling(args, results):
     results['scaling'] = {'sim_seconds': s, 'rtf': table, 'gym_published': GYM_PUBLISHED}
 
 
-SECTIONS = {'sim': section_sim, 'perception': section_perception,
+SECTIONS = {'ratios': section_ratios, 'sim': section_sim, 'perception': section_perception,
             'localization': section_localization, 'demo': section_demo,
             'system': section_system, 'scaling': section_scaling}
 

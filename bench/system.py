@@ -91,42 +91,82 @@ class CpuMonitor(object):
         self.thread.join(5)
 
 
-def cpu_run(out, *launch_args, timeout=900):
-    """One demo.launch run watched by a CpuMonitor: (metrics dict, {node: (running cpu s,
-    whole-launch cpu s)}, launch wall s)."""
-    import json
+def launch_cpu(out, launch, launch_args, marks, timeout=900):
+    """``roslaunch vision_tracking <launch> <launch_args>`` watched by a CpuMonitor; a
+    snapshot of every node's CPU s when a line holding ``marks[name]`` first shows.
+    Returns (output lines, {mark: {node: cpu s}}, {node: cpu s} at the end, launch wall s)."""
     port = free_port()
     env = dict(os.environ, ROS_MASTER_URI='http://127.0.0.1:%d' % port)
     os.makedirs(out, exist_ok=True)
     t0 = time.time()
-    proc = subprocess.Popen(['roslaunch', '-p', str(port), 'vision_tracking', 'demo.launch',
-                             'output_dir:=%s' % out] + list(launch_args), env=env,
-                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    proc = subprocess.Popen(['roslaunch', '-p', str(port), 'vision_tracking', launch]
+                            + list(launch_args), env=env, stdout=subprocess.PIPE,
+                            stderr=subprocess.STDOUT, text=True)
     mon = CpuMonitor(proc.pid)
-    tail = []
+    lines = []
     for line in proc.stdout:
-        tail = (tail + [line])[-50:]
-        if 'starting the clock' in line and 'start' not in mon.marks:
-            mon.mark('start')
-        elif 'evaluator: the run is over' in line and 'end' not in mon.marks:
-            mon.mark('end')
-        elif 'evaluator: results in' in line and 'evaluated' not in mon.marks:
-            mon.mark('evaluated')
+        lines.append(line)
+        for name, text in marks.items():
+            if text in line and name not in mon.marks:
+                mon.mark(name)
     proc.wait(timeout)
     mon.sample()
     mon.stop()
-    wall = time.time() - t0
+    return lines, mon.marks, mon.totals(), time.time() - t0
+
+
+def cpu_run(out, *launch_args, timeout=900):
+    """One demo.launch run watched by a CpuMonitor: (metrics dict, {node: (running cpu s,
+    whole-launch cpu s)}, launch wall s)."""
+    lines, marks, final, wall = launch_cpu(
+        out, 'demo.launch', ['output_dir:=%s' % out] + list(launch_args),
+        {'start': 'starting the clock', 'end': 'evaluator: the run is over',
+         'evaluated': 'evaluator: results in'}, timeout)
     path = os.path.join(out, 'metrics.json')
-    if not os.path.exists(path) or any(k not in mon.marks for k in ('start', 'end',
-                                                                     'evaluated')):
-        raise RuntimeError('the demo did not finish:\n' + ''.join(tail))
+    if not os.path.exists(path) or any(k not in marks for k in ('start', 'end',
+                                                                 'evaluated')):
+        raise RuntimeError('the demo did not finish:\n' + ''.join(lines[-50:]))
     with open(path) as f:
         m = json.load(f)
-    final = mon.totals()
-    s, e, ev = mon.marks['start'], mon.marks['end'], mon.marks['evaluated']
+    s, e, ev = marks['start'], marks['end'], marks['evaluated']
     nodes = {n: (e.get(n, 0.0) - s.get(n, 0.0), final.get(n, 0.0)) for n in final}
     m['evaluation_cpu_s'] = sum(ev.values()) - sum(e.values())
     return m, nodes, wall
+
+
+def sim_alone_run(out, duration, *launch_args, timeout=900):
+    """``sim.launch`` alone (the demo's sensors and rates, nobody subscribed) for
+    ``duration`` sim s, watched by a CpuMonitor: {'sim_s', 'rtf' (the bridge's summary:
+    sim s over wall s from the clock's start), 'cpu_running', 'cpu_launch' (CPU s of every
+    process, from the bridge's imports done (it waits for nobody) / over the whole
+    launch), 'wall_s', 'nodes'}."""
+    import re
+    lines, marks, final, wall = launch_cpu(
+        out, 'sim.launch', ['duration:=%g' % duration] + list(launch_args),
+        {'start': 'pybullet build time', 'end': 's simulated in'}, timeout)
+    m = [re.search(r'([0-9.]+) s simulated in ([0-9.]+) s wall', x) for x in lines]
+    m = [x for x in m if x]
+    if not m or 'start' not in marks:
+        raise RuntimeError('no summary from sim_bridge:\n' + ''.join(lines[-50:]))
+    sim_s, wall_s = float(m[-1].group(1)), float(m[-1].group(2))
+    s, e = marks['start'], marks.get('end', final)
+    return {'sim_s': sim_s, 'rtf': sim_s / wall_s, 'wall_s': wall,
+            'cpu_running': sum(e.get(n, 0.0) - s.get(n, 0.0) for n in e) / sim_s,
+            'cpu_launch': sum(final.values()) / sim_s,
+            'nodes': {n: v / sim_s for n, v in final.items()}}
+
+
+def calibration(n=5000000, repeat=3):
+    """The machine's speed: the best wall s of a plain Python loop of ``n`` ``s += i * i``
+    (the figure the performance issue quotes: 0.86-1.25 s on its slow machine)."""
+    best = float('inf')
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        s = 0
+        for i in range(n):
+            s += i * i
+        best = min(best, time.perf_counter() - t0)
+    return best
 
 
 def wait_for_sim_time_param(timeout=60.0):

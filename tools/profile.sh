@@ -15,7 +15,7 @@ ROS_MASTER_URI="http://127.0.0.1:$port" ./env.sh roslaunch -p "$port" vision_tra
 launch=$!
 sleep 10
 pids=()
-for n in sim_bridge scan_matcher target_detector target_localizer evaluator; do
+for n in sim_bridge scan_matcher target_detector target_localizer trajectory_follower target_driver evaluator; do
   pid=$(pgrep -f "__name:=$n( |$)" | head -1 || true)
   [ -n "$pid" ] || { echo "profile: no $n running"; continue; }
   "$ROOT/.venv/bin/py-spy" record -p "$pid" -d "$SECONDS_" -r 200 -f raw --nonblocking \
@@ -24,7 +24,7 @@ for n in sim_bridge scan_matcher target_detector target_localizer evaluator; do
 done
 wait "${pids[@]}" || true
 wait "$launch" || true
-for n in sim_bridge scan_matcher target_detector target_localizer evaluator; do
+for n in sim_bridge scan_matcher target_detector target_localizer trajectory_follower target_driver evaluator; do
   [ -f "$OUT/$n.txt" ] || continue
   echo "== $n"
   ./env.sh python tools/pyspy_top.py "$OUT/$n.txt" 12

@@ -618,6 +618,16 @@ def section_ratios(args, results):
         print('  %-36s%12.3f%12s%22s' % (n, live[n], '%.3f' % w if w else '-',
                                           '%.2f' % plumbing[n] if w else
                                           '(work: microseconds)'))
+    import subprocess
+    costs = json.loads(subprocess.run([sys.executable, os.path.join(ROOT, 'bench',
+                                                                   'msgcost.py')],
+                                      stdout=subprocess.PIPE, text=True,
+                                      timeout=600).stdout.strip().splitlines()[-1])
+    print('  rospy per message received (us CPU of the subscriber process, 200 Hz, nothing '
+          'done with it): ' + ', '.join('%s %.0f' % kv for kv in costs.items()))
+    print('  (so /clock at 50 Hz alone costs a rospy node %.1f ms per sim s, and a scan at '
+          '40 Hz, the IMU at 100 Hz and the /tf traffic as much again per subscriber)'
+          % (50 * costs['clock'] / 1e3))
     checks = [
         ('demo CPU per sim s <= %.1fx the simulator alone\'s (whole launch)'
          % RATIO_TARGETS['demo_cpu_over_sim'],
@@ -642,6 +652,7 @@ def section_ratios(args, results):
     results['ratios'] = {'calibration_s': calib, 'runs': runs, 'plain_pybullet_rtf':
                          plain['rtf'], 'sim_node_rtf': node_rtf, 'core_rtf': ours['rtf'],
                          'work': work, 'plumbing_over_work': plumbing,
+                         'rospy_us_per_message': costs,
                          'met': {name: ok for name, ok, _ in checks}}
 
 

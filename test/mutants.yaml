@@ -441,3 +441,12 @@
   element: {tag: rosparam, attrs: {param: live_offset}}
   delete: true
   tests: ["rostest:two_trackers.test"]
+
+- name: replay_in_bag_order
+  component: testbed
+  what: the replay plays a bag in its recorder's order of arrival, not of the stamps (a loaded machine's recorder wrote the IMU up to 0.47 s after the scans of the same instant)
+  file: src/vision_tracking/sim/pacing.py
+  scope: in_stamp_order
+  find: heapq.heappush(heap, (key, n, item))
+  replace: heapq.heappush(heap, (n, n, item))
+  tests: [test/unit/test_node_cores.py]

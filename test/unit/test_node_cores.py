@@ -75,6 +75,30 @@ def test_the_pacer_makes_up_at_most_max_catch_up():
     assert q.sleep_for(10.2, 15.02) == 0.0 and q.sleep_for(14.9, 15.5) == 0.0
 
 
+def test_a_replay_plays_in_stamp_order_what_a_loaded_recorder_wrote_late():
+    # a bag as a starved recorder wrote it: the IMU of 1.00-1.04 s arrived after the scan
+    # of 1.025 s and the one of 1.05 s (0.47 s late at worst, as measured), one headerless
+    # message (keyed by its bag time) between them
+    bag = [(1.025, 'scan 1.025'), (1.05, 'scan 1.05'), (1.0, 'imu 1.00'), (1.01, 'imu 1.01'),
+           (1.02, 'imu 1.02'), (1.03, 'imu 1.03'), (1.03, 'state 1.03'), (1.04, 'imu 1.04'),
+           (1.52, 'imu 1.52')]
+    out = list(pacing.in_stamp_order(iter(bag), 1.0))
+    assert out == ['imu 1.00', 'imu 1.01', 'imu 1.02', 'scan 1.025', 'imu 1.03',
+                   'state 1.03', 'imu 1.04', 'scan 1.05', 'imu 1.52']   # equal keys: as read
+    # a message is held only until the bag is a window past it, not to the end
+    seen = []
+
+    def bag_stream():
+        for k in range(40):
+            seen.append(k)
+            yield 0.1 * k, k
+    first = next(pacing.in_stamp_order(bag_stream(), 1.0))
+    assert first == 0 and len(seen) == 11          # 0.0 s released once 1.0 s was read
+    # window 0: the bag's order
+    assert [x for x in pacing.in_stamp_order(iter([(2.0, 'a'), (1.0, 'b')]), 0.0)] == \
+        ['a', 'b']
+
+
 def test_trail_decimates_caps_and_restarts():
     tr = Trail(min_distance=0.1, max_poses=3)
     kept = [tr.add(0.1 * k, (0.04 * k, 0.0, 1.0), k) for k in range(12)]

@@ -31,6 +31,10 @@ SCHEMA = P.Schema('replay_player', [
     P.items('answers', [], "'output:input' pairs: play on only once the stamped output "
             "(e.g. /tracker/slam_out_pose) has answered the latest input played (e.g. "
             "/tracker/scan: the same stamp)"),
+    P.nonneg('reorder_window', 1.0, "messages played in the order of their header stamps, "
+             "each held back until the bag is this far past it (a bag is in the order its "
+             "recorder received them, which a loaded machine delays unevenly; 0: the bag's "
+             'order)', 's'),
 ] + pacing.SCHEMA.prefixed('', exclude=('duration', 'wait_for', 'lag_topics', 'max_lag')))
 
 
@@ -39,6 +43,16 @@ def raw_class(datatype, md5sum, definition):
     serialize writes its _buff) under the bag connection's type."""
     return type('Raw', (rospy.AnyMsg,), {'_type': datatype, '_md5sum': md5sum,
                                          '_full_text': definition})
+
+
+def has_header(definition):
+    """Whether a message of the full text ``definition`` (a bag connection's) begins with
+    a std_msgs/Header: its first field, comments and blank lines aside."""
+    for line in definition.splitlines():
+        line = line.split('#', 1)[0].strip()
+        if line:
+            return line.split()[0] in ('Header', 'std_msgs/Header')
+    return False
 
 
 class ReplayPlayer(object):
@@ -54,6 +68,7 @@ class ReplayPlayer(object):
             raise ConfigError('~bag: %s' % e)
         conns = {c.topic: c for c in self.bag._get_connections()}
         self.topics = [t for t in (p.topics or sorted(conns)) if t in conns]
+        self.stamped = {t for t in self.topics if has_header(conns[t].msg_def)}
         missing = sorted(set(p.topics) - set(conns))
         if missing:
             rospy.logwarn('replay_player: not in the bag: %s' % ', '.join(missing))
@@ -71,6 +86,20 @@ class ReplayPlayer(object):
         self.static = {}                 # child frame -> its /tf_static transform
         self.subs = [rospy.Subscriber(o, rospy.AnyMsg, lambda m, t=o: self.on_lag(m, t),
                                       queue_size=5) for o in self.gate.pairs]
+
+    def messages(self):
+        """(topic, raw, t): the bag's messages, t (s) the header stamp of those with one
+        within 2 ~reorder_window of their time in the bag (else that time: no header, an
+        unset stamp or another clock's), in the order of t within ~reorder_window."""
+        far = 2.0 * self.p.reorder_window
+
+        def keyed():
+            for topic, raw, stamp in self.bag.read_messages(topics=self.topics, raw=True):
+                t = conv.raw_header_stamp(raw[1]) if topic in self.stamped else None
+                if t is None or abs(t - stamp.to_sec()) > far:
+                    t = stamp.to_sec()
+                yield t, (topic, raw, t)
+        return pacing.in_stamp_order(keyed(), self.p.reorder_window)
 
     def on_lag(self, msg, topic):
         stamp = conv.raw_header_stamp(msg._buff)
@@ -107,10 +136,10 @@ class ReplayPlayer(object):
         rospy.rostime.wallsleep(self.p.start_delay)
         pacer = pacing.Pacer(self.p.clock_rate, self.p.max_rtf, max_catch_up=self.p.max_catch_up)
         clock, t_first, wall0, n = Clock(), None, time.perf_counter(), 0
-        for topic, raw, stamp in self.bag.read_messages(topics=self.topics, raw=True):
+        for topic, raw, t in self.messages():
             if rospy.is_shutdown():
                 break
-            t = stamp.to_sec()
+            stamp = rospy.Time.from_sec(t)
             t_first = t if t_first is None else t_first
             if self.gate.latest:
                 self.held += pacing.hold(lambda: self.gate.lagging(time.perf_counter()),

@@ -285,6 +285,18 @@ def record_flight():
         sim.close()
 
 
+def scans_with_attitude(rec):
+    """(t, ranges, position, roll, pitch) of each recorded scan, with the attitude of the
+    last IMU reading at or before it (the IMU's, noisy): a scan matcher's inputs."""
+    from vision_tracking.geometry import matrix_to_rpy, quat_to_matrix
+    imu, i = rec['imu'], 0
+    for t, ranges, pos, _ in rec['scan']:
+        while i + 1 < len(imu) and imu[i + 1][0] <= t + 1e-9:
+            i += 1
+        roll, pitch, _ = matrix_to_rpy(quat_to_matrix(imu[i][1].quat))
+        yield t, ranges, pos, roll, pitch
+
+
 def run_matcher(levelled, spawn):
     import math
     import numpy as np
@@ -323,16 +335,11 @@ def run_kiss(levelled, spawn, voxel_size):
 
 def section_localization(args, results):
     import numpy as np
-    from vision_tracking.geometry import matrix_to_rpy, quat_to_matrix
     from vision_tracking.estimation.scan_matcher import level_points
     rec, lid, mount, spawn = record_flight()
     angles = lid.angle_min + lid.increment * np.arange(lid.beams)
-    imu = rec['imu']
-    levelled, truth, i = [], [], 0
-    for t, ranges, pos, _ in rec['scan']:
-        while i + 1 < len(imu) and imu[i + 1][0] <= t + 1e-9:
-            i += 1
-        roll, pitch, _ = matrix_to_rpy(quat_to_matrix(imu[i][1].quat))   # the IMU's, noisy
+    levelled, truth = [], []
+    for t, ranges, pos, roll, pitch in scans_with_attitude(rec):
         levelled.append((t, level_points(angles, ranges, lid.range_min, lid.range_max,
                                          mount.R, mount.t, roll, pitch)))
         truth.append(pos[:2])
@@ -528,8 +535,7 @@ def core_work(args):
     20 Hz, levelling and matching a scan at the lidar's 40 Hz. Means, not medians: CPU
     adds up."""
     import numpy as np
-    from vision_tracking.estimation.scan_matcher import level_points
-    from vision_tracking.geometry import matrix_to_rpy, quat_to_matrix
+    from vision_tracking.estimation.scan_matcher import ScanMatcher, level_points
     from vision_tracking.perception.detector import SCHEMA, algorithm1, to_gray
     sim = bench_sim(args.sim_seconds, 'raster')
     ms = sim['ms_per_sim_s']
@@ -545,13 +551,9 @@ def core_work(args):
     detector = float(np.mean(ts)) * 20.0
     rec, lid, mount, spawn = record_flight()
     angles = lid.angle_min + lid.increment * np.arange(lid.beams)
-    from vision_tracking.estimation.scan_matcher import ScanMatcher
     m = ScanMatcher(None, (spawn[0], spawn[1], spawn[3]))
-    imu, i, ts = rec['imu'], 0, []
-    for t, ranges, _, _ in rec['scan']:
-        while i + 1 < len(imu) and imu[i + 1][0] <= t + 1e-9:
-            i += 1
-        roll, pitch, _ = matrix_to_rpy(quat_to_matrix(imu[i][1].quat))
+    ts = []
+    for t, ranges, _, roll, pitch in scans_with_attitude(rec):
         t0 = time.perf_counter()
         m.process(t, level_points(angles, ranges, lid.range_min, lid.range_max, mount.R,
                                   mount.t, roll, pitch))

@@ -294,15 +294,21 @@ def marker_msg(frame_id, stamp, kind, xyz, scale, rgba, ns='', marker_id=0, text
     return m
 
 
-def raw_header_stamp(buff):
-    """The header stamp (s) of a serialized message that begins with a std_msgs/Header
-    (seq uint32, then stamp secs and nsecs uint32, little-endian), or None when ``buff``
-    is too short: a stamp without deserializing the message."""
+def raw_header_secs_nsecs(buff):
+    """(secs, nsecs) of the header stamp of a serialized message that begins with a
+    std_msgs/Header (seq uint32, then stamp secs and nsecs uint32, little-endian), or None
+    when ``buff`` is too short: a stamp without deserializing the message."""
     import struct
     if buff is None or len(buff) < 12:
         return None
-    secs, nsecs = struct.unpack_from('<II', buff, 4)
-    return secs + 1e-9 * nsecs
+    return struct.unpack_from('<II', buff, 4)
+
+
+def raw_header_stamp(buff):
+    """The header stamp (s) of a serialized Header-first message, or None
+    (:func:`raw_header_secs_nsecs`)."""
+    st = raw_header_secs_nsecs(buff)
+    return None if st is None else st[0] + 1e-9 * st[1]
 def occupancy_grid_msg(grid, frame_id, stamp):
     """nav_msgs/OccupancyGrid of an estimation.grid.OccupancyGrid (its info is the
     map_metadata), stamped ``stamp`` in ``frame_id``."""

@@ -88,17 +88,17 @@ class ReplayPlayer(object):
                                       queue_size=5) for o in self.gate.pairs]
 
     def messages(self):
-        """(topic, raw, t): the bag's messages, t (s) the header stamp of those with one
+        """(topic, raw, stamp): the bag's messages, stamp the header's of those with one
         within 2 ~reorder_window of their time in the bag (else that time: no header, an
-        unset stamp or another clock's), in the order of t within ~reorder_window."""
+        unset stamp or another clock's), in the order of the stamps within ~reorder_window."""
         far = 2.0 * self.p.reorder_window
 
         def keyed():
             for topic, raw, stamp in self.bag.read_messages(topics=self.topics, raw=True):
-                t = conv.raw_header_stamp(raw[1]) if topic in self.stamped else None
-                if t is None or abs(t - stamp.to_sec()) > far:
-                    t = stamp.to_sec()
-                yield t, (topic, raw, t)
+                st = conv.raw_header_secs_nsecs(raw[1]) if topic in self.stamped else None
+                if st is not None and abs(genpy.Time(*st).to_sec() - stamp.to_sec()) <= far:
+                    stamp = genpy.Time(*st)
+                yield stamp.to_sec(), (topic, raw, stamp)
         return pacing.in_stamp_order(keyed(), self.p.reorder_window)
 
     def on_lag(self, msg, topic):
@@ -136,10 +136,10 @@ class ReplayPlayer(object):
         rospy.rostime.wallsleep(self.p.start_delay)
         pacer = pacing.Pacer(self.p.clock_rate, self.p.max_rtf, max_catch_up=self.p.max_catch_up)
         clock, t_first, wall0, n = Clock(), None, time.perf_counter(), 0
-        for topic, raw, t in self.messages():
+        for topic, raw, stamp in self.messages():
             if rospy.is_shutdown():
                 break
-            stamp = rospy.Time.from_sec(t)
+            t = stamp.to_sec()
             t_first = t if t_first is None else t_first
             if self.gate.latest:
                 self.held += pacing.hold(lambda: self.gate.lagging(time.perf_counter()),

@@ -166,11 +166,11 @@ def summary(sim_s, wall_s, held_s, counts):
 def in_stamp_order(messages, window):
     """The ``messages`` (an iterable of (key, item), keys in s: a message's header stamp,
     or its time in the bag when it has none) in the order of their keys, each held back
-    until a message ``window`` s later has come or the input ends (0: the input's order): a bag's order is that of
-    the recorder's arrivals, and a recorder starved on a loaded machine wrote the IMU up to
-    0.47 s after scans of the same instant (replayed in that order, the scan matcher
-    levelled those scans with an old attitude: slam_ate_m 10.8 mm against the live run's
-    1.1). Equal keys keep the input's order. Yields the items."""
+    until a message ``window`` s later has come or the input ends (0: the input's order).
+    A bag's order is that of the recorder's arrivals, and a recorder starved on a loaded
+    machine wrote the IMU up to 0.47 s after scans of the same instant (replayed in that
+    order, the scan matcher levelled those scans with an old attitude: slam_ate_m 10.8 mm
+    against the live run's 1.1). Equal keys keep the input's order. Yields the items."""
     import heapq
     heap, n = [], 0
     for key, item in messages:

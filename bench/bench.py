@@ -630,6 +630,15 @@ def section_ratios(args, results):
     print('  (so /clock at 50 Hz alone costs a rospy node %.1f ms per sim s, and a scan at '
           '40 Hz, the IMU at 100 Hz and the /tf traffic as much again per subscriber)'
           % (50 * costs['clock'] / 1e3))
+    floor = demo_floor(runs, work, costs)
+    print('  the floor of this design (the simulator alone, once running, + the nodes\' core '
+          'work + /clock at %.0f Hz into each of the %d other rospy nodes, nothing else): '
+          'paper %.3f, live %.3f CPU s per sim s: %.2f | %.2f x the simulator alone (the '
+          'target %.1f lies %s it)' % (floor['clock_hz'], floor['nodes'], floor['paper'],
+                                       floor['live'], floor['paper_ratio'],
+                                       floor['live_ratio'], RATIO_TARGETS['demo_cpu_over_sim'],
+                                       'below' if min(floor['paper_ratio'], floor['live_ratio'])
+                                       > RATIO_TARGETS['demo_cpu_over_sim'] else 'above'))
     checks = [
         ('demo CPU per sim s <= %.1fx the simulator alone\'s (whole launch)'
          % RATIO_TARGETS['demo_cpu_over_sim'],
@@ -654,8 +663,30 @@ def section_ratios(args, results):
     results['ratios'] = {'calibration_s': calib, 'runs': runs, 'plain_pybullet_rtf':
                          plain['rtf'], 'sim_node_rtf': node_rtf, 'core_rtf': ours['rtf'],
                          'work': work, 'plumbing_over_work': plumbing,
-                         'rospy_us_per_message': costs,
+                         'rospy_us_per_message': costs, 'floor': floor,
                          'met': {name: ok for name, ok, _ in checks}}
+
+
+def demo_floor(runs, work, costs):
+    """The least the demo could cost in CPU s per sim s as it is built (rospy nodes, one
+    process each, as #25's respawns need): the simulator alone once its clock runs, plus
+    the measured core work of the nodes beside the bridge, plus /clock at its rate into
+    every other rospy node of the pipeline (what a rospy node pays before it takes any
+    input). Against the simulator alone: a ratio target below it cannot be met without
+    fewer processes or cheaper work."""
+    from vision_tracking.sim import pacing
+    hz = pacing.SCHEMA.resolve().clock_rate
+    nodes = [n for n in runs['live']['demo']['nodes']
+             if n.split('/')[-1] in ('scan_matcher', 'target_detector', 'target_localizer',
+                                     'trajectory_follower', 'evaluator', 'target_driver')]
+    extra = sum(w for n, w in work.items() if n != 'sim_bridge') + \
+        len(nodes) * hz * costs['clock'] * 1e-6
+    out = {'clock_hz': hz, 'nodes': len(nodes)}
+    for mode in ('paper', 'live'):
+        sim = runs[mode]['sim']['cpu_running']
+        out[mode] = sim + extra
+        out[mode + '_ratio'] = (sim + extra) / sim
+    return out
 
 
 # gym-pybullet-drones' README: one drone with 64x48 vision at 24 Hz, 240 Hz physics

@@ -30,6 +30,8 @@
   <arg name="ground_truth_paths" default="$(arg rviz)"
        doc="the ground-truth paths for rviz (two ground_truth_path nodes, 100 Hz odometry each)"/>
   <arg name="record" default="false" doc="record a bag of the run in output_dir"/>
+  <arg name="target_tf" default="$(eval arg('rviz') or arg('record'))"
+       doc="world -> target/base_link from ground truth on /tf, for rviz (on with rviz or record: at 20 Hz into every tf listener of the pipeline it cost them 0.02 CPU s per sim s)"/>
   <arg name="output_dir" default="$(optenv VT_OUTPUT_DIR /tmp/vision_tracking)"/>
   <arg name="seed" default="0"/>
   <arg name="max_rtf" default="0" doc="cap on the real-time factor (0 = none)"/>
@@ -57,6 +59,7 @@
     <arg name="world_file" value="$(arg world_file)"/>
     <arg name="tracker_tf" value="$(eval 'ground_truth' if arg('localization') == 'tf' else 'none')"/>
     <!-- tf: the pose at a motion capture's rate (the ground-truth tf's 20 Hz is for rviz) -->
+    <arg name="target_tf" value="$(arg target_tf)"/>
     <arg name="ground_truth_tf_rate" value="$(eval 100.0 if arg('localization') == 'tf' else 20.0)"/>
     <arg name="camera_noise" value="$(arg camera_noise)"/>
     <arg name="camera_exposure" value="$(arg camera_exposure)"/>

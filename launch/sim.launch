@@ -29,6 +29,7 @@
   <arg name="baro_rate" default="10.0"/>
   <arg name="sonar_rate" default="10.0"/>
   <arg name="ground_truth_rate" default="100.0"/>
+  <arg name="target_tf" default="true" doc="publish world -> target/base_link from ground truth on /tf (rviz shows the target by it; every tf listener pays for it)"/>
   <arg name="ground_truth_tf_rate" default="20.0" doc="Hz of the ground-truth tf (world -> ns/base_link; as a pose source with tracker_tf:=ground_truth, mocap's rate)"/>
   <arg name="camera_noise" default="0.0" doc="sensor noise, grey levels (normal)"/>
   <arg name="camera_exposure" default="0.0" doc="s: motion blur of a moving camera (0: none)"/>
@@ -51,6 +52,7 @@
     <param name="duration" value="$(arg duration)"/>
     <param name="renderer" value="$(arg renderer)"/>
     <param name="tracker/ground_truth_tf" value="$(eval arg('tracker_tf') == 'ground_truth')"/>
+    <param name="target/ground_truth_tf" value="$(arg target_tf)"/>
     <param name="world_file" value="$(arg world_file)"/>
     <param name="tracker/ns" value="$(arg tracker_ns)"/>
     <param name="target/ns" value="$(arg target_ns)"/>

@@ -377,3 +377,44 @@ def test_the_recorder_keeps_series_in_flat_arrays_and_refuses_the_impossible():
     rows, quats = r.arrays()
     assert rows['tracker'].tolist() == [[1.5, 0.0, 0.0, 2.5]]
     assert quats['target'].tolist() == [[0, 0, 0, 1]] and rows['estimate'].shape == (0, 4)
+
+
+def test_the_recorder_counts_how_late_the_pipelines_outputs_come():
+    """Lag = the clock at arrival - the stamp, per output stream, in fixed memory: the
+    percentiles within a bin (1 ms) of numpy's, the maximum exact, early stamps as 0,
+    ground truth not counted."""
+    from vision_tracking.evaluation.recorder import Lags, Recorder
+    rng = np.random.default_rng(3)
+    lags = rng.gamma(2.0, 0.02, 5000)             # s: a long tail, like a starved node
+    r = Recorder(max_abs_position=100.0)
+    for i, lag in enumerate(lags):
+        r.add('target_estimates', 0.05 * i, (0.0, 0.0, 0.3), now=0.05 * i + lag)
+        r.add('tracker', 0.05 * i, (0.0, 0.0, 2.5), now=0.05 * i + 9.0)
+    r.add('estimate', 1.0, (0.0, 0.0, 2.5), now=0.99)   # the clock behind the stamp
+    figs = r.lags.figures()
+    assert set(figs) == {'target_position', 'pose'}
+    p50, p95, top = figs['target_position']
+    assert abs(p50 - np.percentile(lags, 50)) < 1.5e-3
+    assert abs(p95 - np.percentile(lags, 95)) < 1.5e-3
+    assert top == pytest.approx(lags.max())
+    assert figs['pose'] == (0.0, 0.0, 0.0)
+    big = Lags(top=0.5)
+    for lag in (0.1, 7.0, float('nan'), float('inf')):
+        big.add('s', lag)
+    assert big.figures()['s'][2] == 7.0 and big.hist['s'].sum() == 2
+    assert len(big.hist['s']) == 501                 # fixed memory, whatever the run
+
+
+def test_run_metrics_give_the_share_of_the_clock_held_and_the_lags():
+    from vision_tracking.evaluation.recorder import Recorder
+    import time
+    r = Recorder(max_abs_position=100.0)
+    r.add('target_estimates', 1.0, (0.0, 0.0, 0.3), now=1.2)
+    m = r.run_metrics({'success': True}, time.time() - 10.0, 30.0, False,
+                      {'sim_s': 30.0, 'wall_s': 10.0, 'held_s': 2.5})
+    assert m['clock_held_share'] == pytest.approx(0.25)
+    assert m['real_time_factor'] == pytest.approx(3.0, rel=0.01) and m['success']
+    assert m['target_position_lag_max_s'] == pytest.approx(0.2)
+    assert m['target_position_lag_p50_s'] == pytest.approx(0.2, abs=1e-3)
+    off = r.run_metrics({'success': True}, None, 30.0, True, None)
+    assert math.isnan(off['clock_held_share']) and not off['success'] and not off['completed']

@@ -37,6 +37,8 @@ SCHEMA = P.Schema('evaluator', [
     P.items('end_with', [], "other evaluators' ~metrics topics to wait for before shutting "
             'down (several trackers: the required evaluator waits for the others)'),
     P.pos('end_timeout', 120.0, 'wall time to wait for them at most', 's'),
+    P.text('pacing_param', '/sim_bridge/pacing', "the simulator's pacing report (sim_s, wall_s, "
+           "held_s): metrics' clock_held_share ('': none, as off the testbed)"),
 ] + sum((s.prefixed('') for s in (ev.WINDOWS, recorder.SCHEMA, ev.SCHEMA)), []) + HEALTH + STAMPS)
 
 
@@ -87,7 +89,7 @@ class Evaluator(object):
             return self._drop(who, why)
         if not self.health.fresh(t, who):        # the stamp gate keeps each series in order
             return
-        self.rec.add(who, t, pos, quat)
+        self.rec.add(who, t, pos, quat, rospy.get_time())
         return True
 
     def _drop(self, what, e):
@@ -176,11 +178,9 @@ class Evaluator(object):
                            rows['target_estimates'], self.waypoints, self.reached,
                            self.windows.follow, self.windows.run, now)
         m = ev.evaluate(series, self.p.section(''))
-        # sim seconds per wall second, from when this node first saw the clock run
-        wall = float(time.time() - (self.wall0 or time.time()))
-        m.update({'wall_duration_s': wall, 'completed': not timed_out,
-                  'success': bool(m['success'] and not timed_out),
-                  'real_time_factor': (now - self.sim0) / max(wall, 1e-9)})
+        m.update(self.rec.run_metrics(m, self.wall0, now - self.sim0, timed_out,
+                                      self.p.pacing_param and rospy.get_param(
+                                          self.p.pacing_param, None)))
         table = ev.write_results(self.out, series, m, quats, '%s mode, %s path (%s transform)'
                                  % (self.p.mode, self.p.path, self.p.transform))
         # what the evaluation cost (the soak benchmark's figures), added to metrics.json

@@ -3,7 +3,8 @@ The reference (every topic, frame and param) is doc/testbed.md.
 
 Out: /clock; per vehicle <ns>/ground_truth/state, downward_cam/camera/image and
      camera_info, scan, pressure_height, sonar_height, raw_imu; /tf (the vehicles with
-     ground_truth_tf), /tf_static (each sensor's mount); /diagnostics
+     ground_truth_tf), /tf_static (each sensor's mount); /diagnostics; ~pacing (param, each
+     10 s of sim time: sim_s, wall_s, held_s: the wall s the clock was held for the pipeline)
 In:  <ns>/cmd_vel (geometry_msgs/Twist, yaw-aligned frame): one that is not finite or
      absurd is dropped (the command in force stays, its timeout runs on)
 """
@@ -171,9 +172,10 @@ class SimBridge(object):
                 for topic in self.gate.unheard(self.lag_topics) if t < 11.0 else ():
                     rospy.logwarn('sim_bridge: ~lag_topics %s: nothing heard in 10 s; the '
                                   'clock does not wait for it (is the name right?)' % topic)
-                self.rtf = t / max(time.perf_counter() - wall0, 1e-9)
-                rospy.loginfo('sim_bridge: t = %.0f s sim, real-time factor %.2f'
-                              % (t, t / max(time.perf_counter() - wall0, 1e-9)))
+                wall = time.perf_counter() - wall0
+                self.rtf = t / max(wall, 1e-9)
+                rospy.loginfo('sim_bridge: t = %.0f s sim, real-time factor %.2f' % (t, self.rtf))
+                rospy.set_param('~pacing', {'sim_s': t, 'wall_s': wall, 'held_s': self.held})
             if self.duration and t >= self.duration:
                 break
         wall = time.perf_counter() - wall0

@@ -31,7 +31,7 @@
        doc="the ground-truth paths for rviz (two ground_truth_path nodes, 100 Hz odometry each)"/>
   <arg name="record" default="false" doc="record a bag of the run in output_dir"/>
   <arg name="target_tf" default="$(eval arg('rviz') or arg('record'))"
-       doc="world -> target/base_link from ground truth on /tf, for rviz (on with rviz or record: at 20 Hz into every tf listener of the pipeline it cost them 0.02 CPU s per sim s)"/>
+       doc="world -> target/base_link from ground truth on /tf, for rviz (on with rviz or record; off, the pipeline's four tf listeners do not take it at 20 Hz)"/>
   <arg name="output_dir" default="$(optenv VT_OUTPUT_DIR /tmp/vision_tracking)"/>
   <arg name="seed" default="0"/>
   <arg name="max_rtf" default="0" doc="cap on the real-time factor (0 = none)"/>

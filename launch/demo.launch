@@ -32,6 +32,7 @@
   <arg name="record" default="false" doc="record a bag of the run in output_dir"/>
   <arg name="target_tf" default="$(eval arg('rviz') or arg('record'))"
        doc="world -> target/base_link from ground truth on /tf, for rviz (on with rviz or record; off, the pipeline's four tf listeners do not take it at 20 Hz)"/>
+  <arg name="wait_for_follower" default="true" doc="live: the clock also waits for the follower's ~reference (stamped with the estimate it was made on): a loaded machine tracks as an idle one, later"/>
   <arg name="output_dir" default="$(optenv VT_OUTPUT_DIR /tmp/vision_tracking)"/>
   <arg name="seed" default="0"/>
   <arg name="max_rtf" default="0" doc="cap on the real-time factor (0 = none)"/>
@@ -76,7 +77,7 @@
          but not yet connected would miss the start) -->
     <!-- as fast as it goes, but never faster than the scan matcher and the detector keep
          up (beyond about 3x on 2 cores they fell behind and tracking failed) -->
-    <arg name="lag_topics" value="$(eval '[%stracker/target_detection]' % {'scan_matcher': 'tracker/slam_out_pose, ', 'external_2d': 'tracker/pose, '}.get(arg('localization'), ''))"/>
+    <arg name="lag_topics" value="$(eval '[%stracker/target_detection%s]' % ({'scan_matcher': 'tracker/slam_out_pose, ', 'external_2d': 'tracker/pose, '}.get(arg('localization'), ''), ', tracker/trajectory_follower/reference' if arg('mode') == 'live' and arg('wait_for_follower') else ''))"/>
     <arg name="wait_for" value="$(eval '[tracker/cmd_vel, target/cmd_vel, tracker/scan:%d, tracker/downward_cam/camera/image:%d, tracker/downward_cam/camera/camera_info:%d, target/ground_truth/state:%d, tracker/ground_truth/state:%d, tracker/raw_imu:%d, tracker/pressure_height:%d, tracker/sonar_height:%d, /tf_static:%d, /clock:%d]' % (int(arg('localization') == 'scan_matcher') + int(arg('record')), 1 + int(arg('record')), 1 + int(arg('record')), 2 + int(arg('ground_truth_paths')) + int(arg('record')) + int(arg('ground_truth_listeners')), 1 + int(arg('ground_truth_paths')) + int(arg('record')) + int(arg('ground_truth_listeners')) + int(arg('localization') == 'external_2d' and arg('external_pose') == 'stand_in'), int(arg('localization') != 'tf') + int(arg('record')), int(arg('localization') != 'tf') + int(arg('record')), int(arg('localization') != 'tf') + int(arg('record')), 2 + int(arg('record')), 6 + int(arg('localization') != 'tf') + int(arg('localization') == 'external_2d' and arg('external_pose') == 'stand_in') + 2 * int(arg('ground_truth_paths'))))"/>
   </include>
   <include file="$(find vision_tracking)/launch/localization.launch">

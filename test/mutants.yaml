@@ -386,6 +386,24 @@
   tests: ["test/unit/test_sweep.py::test_quantiles_and_cells",
           "test/unit/test_sweep.py::test_the_summary_counts_successes_not_finished_runs"]
 
+- name: lag_early_stamps_count_as_late
+  component: evaluation
+  what: a stamp ahead of the evaluator's clock (/clock at 50 Hz trails it) counts as that late, not as 0
+  file: src/vision_tracking/evaluation/recorder.py
+  scope: Lags.add
+  find: lag = max(0.0, lag)
+  replace: lag = abs(lag)
+  tests: [test/unit/test_evaluation.py]
+
+- name: clock_held_share_of_sim_time
+  component: evaluation
+  what: clock_held_share divides the wall time held by the sim time, not the wall time
+  file: src/vision_tracking/evaluation/recorder.py
+  scope: pacing_metrics
+  find: m['clock_held_share'] = float(pacing['held_s']) / float(pacing['wall_s'])
+  replace: m['clock_held_share'] = float(pacing['held_s']) / float(pacing['sim_s'])
+  tests: [test/unit/test_evaluation.py]
+
 # -- nodes ---------------------------------------------------------------------------------
 - name: detector_node_drops_spread
   component: nodes

@@ -468,3 +468,21 @@
   find: heapq.heappush(heap, (key, n, item))
   replace: heapq.heappush(heap, (n, n, item))
   tests: [test/unit/test_node_cores.py]
+
+- name: reconnect_on_first_shortfall
+  component: nodes
+  what: a subscriber short of a publisher at one check is connected again at once (a connection still being made is taken for a lost one, and asked for twice)
+  file: src/vision_tracking/health.py
+  scope: Connections.short_of
+  find: both, self.short = now & self.short, now
+  replace: both, self.short = now, now
+  tests: [test/unit/test_health.py]
+
+- name: reconnect_lost_update_ignored
+  component: nodes
+  what: the node finds the publisher rospy lost the update for but does not ask for it again (the subscriber hears nothing, as before)
+  file: src/vision_tracking/nodes/common.py
+  scope: Reconnect.step
+  find: node.publisherUpdate('/master', topic, uris)
+  replace: pass
+  tests: [test/node/test_reconnect.py]

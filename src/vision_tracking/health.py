@@ -160,3 +160,36 @@ class Steady(object):
             self.value, self.changed = value, True
             self._candidate, self._count = None, 0
         return self.value
+
+
+class Connections(object):
+    """Finds the publishers a subscriber should be connected to and is not.
+
+    rospy can lose the master's update for a publisher that registers while the
+    subscriber itself is registering: the master's publisherUpdate (with the new
+    publisher) and the reply to registerSubscriber (without it) reach the node's update
+    queue in either order, and the queue keeps only the last one per topic. The
+    subscriber then never connects, and says nothing. ``step`` compares, for each topic
+    this node subscribes to, the publishers the master lists with the ones it is connected
+    to (two checks in a row, so that a connection still being made is not counted) and
+    returns what to connect to again, each (topic, publisher) once."""
+
+    def __init__(self):
+        self.short = set()       # topics short of publishers at the last check
+        self.tried = set()       # (topic, publisher uri) already asked for again
+
+    def short_of(self, published, connected):
+        """The topics (set) that the master lists more publishers for than the node is
+        connected to, seen at this check and the one before. ``published``: topic ->
+        publishers' names (master's getSystemState); ``connected``: topic -> the number of
+        connections to publishers, for every topic the node subscribes to."""
+        now = {t for t, n in connected.items() if len(published.get(t, ())) > n}
+        both, self.short = now & self.short, now
+        return both
+
+    def missing(self, topic, uris, connected_uris):
+        """The publishers' XML-RPC ``uris`` of ``topic`` this node is not connected to
+        (``connected_uris``) and has not asked for before: a list, in ``uris``' order."""
+        new = [u for u in uris if u not in connected_uris and (topic, u) not in self.tried]
+        self.tried.update((topic, u) for u in new)
+        return new

@@ -7,6 +7,7 @@ import pytest
 from geometry_msgs.msg import Pose, TransformStamped
 
 from vision_tracking import conversions as conv
+from vision_tracking import health
 from vision_tracking.control.safety import Envelope
 from vision_tracking.control.tracker import TrackerController
 from vision_tracking.health import OK, WARN, StampGate, Steady, Streams
@@ -167,3 +168,27 @@ def test_the_stamp_gate_keeps_each_stream_in_order_unless_the_clock_went_back():
     # a bag looping: the clock and the stamps go back together: every stream starts over
     assert g.admit(0.2, 0.25, 'scan') is None
     assert g.admit(0.21, 0.25, 'imu') is None
+
+
+def test_connections_short_of_needs_two_checks_in_a_row():
+    c = health.Connections()
+    published = {'/a': ['/p1'], '/b': ['/p1', '/p2'], '/other': ['/p3']}
+    # a connection still being made is not a lost one: the first check only notes it
+    assert c.short_of(published, {'/a': 0, '/b': 2}) == set()
+    assert c.short_of(published, {'/a': 0, '/b': 1}) == {'/a'}
+    # /b short at two checks in a row now; /a connected meanwhile: forgotten
+    assert c.short_of(published, {'/a': 1, '/b': 1}) == {'/b'}
+    assert c.short_of(published, {'/a': 1, '/b': 2}) == set()
+    # a topic nobody publishes, or that this node does not subscribe to, is never short
+    assert c.short_of({}, {'/a': 0}) == set() and c.short_of({}, {'/a': 0}) == set()
+
+
+def test_connections_missing_asks_each_publisher_once():
+    c = health.Connections()
+    uris = ['http://h:1/', 'http://h:2/', 'http://h:3/']
+    assert c.missing('/a', uris, {'http://h:2/'}) == ['http://h:1/', 'http://h:3/']
+    # asked for already (a dead publisher the master still lists is not asked for forever)
+    assert c.missing('/a', uris, set()) == ['http://h:2/']
+    assert c.missing('/a', uris, set()) == []
+    # the same publisher on another topic is another connection
+    assert c.missing('/b', uris[:1], set()) == ['http://h:1/']

@@ -3,6 +3,7 @@ import re
 import sys
 import time
 
+import rosgraph
 import rospy
 import tf2_ros
 
@@ -15,6 +16,9 @@ from vision_tracking.config import ConfigError
 HEALTH = [
     P.pos('diagnostic_period', 1.0, 'period of the /diagnostics report (diagnostic_updater)',
           's'),
+    P.num('reconnect_period', 5.0, 'period (wall time) of the check that this node is '
+          'connected to every publisher the master lists for its inputs (rospy can lose '
+          'an update at start-up); 0: no check', 's', lo=0.0),
 ]
 #: ~params of the nodes that judge their inputs' stamps
 STAMPS = [
@@ -110,6 +114,8 @@ class Health(object):
             self.updater.add('state', self._state)
         self.timer = rospy.Timer(rospy.Duration(params.get('diagnostic_period', _DEFAULTS['diagnostic_period'])),
                                  quiet_at_shutdown(lambda e: self.updater.force_update()))
+        period = params.get('reconnect_period', _DEFAULTS['reconnect_period'])
+        self.reconnect = Reconnect(period, warn) if period > 0 else None
 
     def subscribe(self, topic, cls, callback, queue_size, timeout=0.0, required=True,
                   once_heard=False, **kw):
@@ -163,6 +169,54 @@ class Health(object):
         for k, v in values:
             stat.add(k, str(v))
         return stat
+
+
+class Reconnect(object):
+    """Connects this node again to a publisher of its inputs that rospy lost the master's
+    update for (health.Connections says why), every ``period`` s of wall time (the clock
+    may be held waiting for this very node), in a thread of its own; ``warn`` names what
+    it connected. It asks through the node's own XML-RPC publisherUpdate, as the master
+    would have; ``reconnected``: how many publishers it asked for."""
+
+    def __init__(self, period, warn):
+        import threading
+        self.period, self.warn = period, warn
+        self.connections = health.Connections()
+        self.reconnected = 0
+        threading.Thread(target=self._run, name='reconnect', daemon=True).start()
+
+    def _run(self):
+        from xmlrpc.client import ServerProxy
+        master, node = rosgraph.Master(rospy.get_name()), ServerProxy(rospy.get_node_uri())
+        while not rospy.core.is_shutdown_requested():
+            rospy.rostime.wallsleep(self.period)
+            try:
+                self.step(master, node)
+            except (OSError, rosgraph.MasterException):
+                pass                     # the master is away: rospy says so itself
+
+    def step(self, master, node):
+        """One check: ask ``node`` (its XML-RPC API) to connect to the publishers of its
+        inputs that ``master`` (a rosgraph.Master) lists and it is not connected to."""
+        impls = {name: rospy.impl.registration.get_topic_manager().get_subscriber_impl(name)
+                 for name, _ in rospy.impl.registration.get_topic_manager().get_subscriptions()}
+        impls = {name: impl for name, impl in impls.items() if impl is not None}
+        published = dict(master.getSystemState()[0])
+        for topic in self.connections.short_of(
+                published, {t: len(i.connections) for t, i in impls.items()}):
+            uris = []
+            for name in published[topic]:
+                try:
+                    uris.append(master.lookupNode(name))
+                except rosgraph.MasterError:
+                    pass                 # gone meanwhile
+            new = self.connections.missing(
+                topic, uris, {c.endpoint_id for c in impls[topic].connections})
+            if new:
+                self.reconnected += len(new)
+                self.warn('%s: not connected to %d of its publishers the master lists (%s): '
+                          'connecting again' % (topic, len(new), ', '.join(new)))
+                node.publisherUpdate('/master', topic, uris)
 
 
 def base_frame(given):

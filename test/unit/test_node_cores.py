@@ -193,6 +193,10 @@ def test_the_lag_gate_holds_for_a_stream_behind_and_names_one_never_heard():
     assert g.lagging(1.06, 0.1) == ['/a']       # 60 ms behind: holds
     assert g.lagging(1.06, 0.6) == []           # silent 0.6 s (its node died): holds nothing
     assert g.unheard(['/a', '/b']) == ['/b']
+    # the warning tells a wrong name from a publisher with nothing to say yet
+    assert 'is the name right' in pacing.unheard('/b', 0)
+    quiet = pacing.unheard('/b', 1)
+    assert '1 publisher(s) connected' in quiet and 'name' not in quiet
 
 
 def test_the_hold_waits_while_something_lags_at_most_max_hold():

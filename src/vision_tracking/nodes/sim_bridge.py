@@ -170,8 +170,8 @@ class SimBridge(object):
             if t >= next_log:
                 next_log += 10.0
                 for topic in self.gate.unheard(self.lag_topics) if t < 11.0 else ():
-                    rospy.logwarn('sim_bridge: ~lag_topics %s: nothing heard in 10 s; the '
-                                  'clock does not wait for it (is the name right?)' % topic)
+                    n = self._lag_subs[self.lag_topics.index(topic)].get_num_connections()
+                    rospy.logwarn('sim_bridge: ' + pacing.unheard(topic, n))
                 wall = time.perf_counter() - wall0
                 self.rtf = t / max(wall, 1e-9)
                 rospy.loginfo('sim_bridge: t = %.0f s sim, real-time factor %.2f' % (t, self.rtf))

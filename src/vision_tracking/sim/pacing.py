@@ -142,6 +142,16 @@ class LagGate(object):
         return [t for t in topics if t not in self.latest]
 
 
+def unheard(topic, publishers):
+    """The warning for a ~lag_topics ``topic`` nothing was heard on in the first 10 s,
+    ``publishers``: how many this node is connected to (none: the name is likely wrong;
+    some: they have nothing to say yet, as the follower before it sees a target)."""
+    why = ('%d publisher(s) connected, nothing sent yet' % publishers if publishers else
+           'nobody publishes it: is the name right?')
+    return ('~lag_topics %s: nothing heard in 10 s (%s); the clock waits for it from its '
+            'first message' % (topic, why))
+
+
 def hold(lagging, max_hold, sleep, clock=time.perf_counter, period=0.0005):
     """Wait while ``lagging()`` (a list, empty when nothing lags) names something, at
     most ``max_hold`` s of ``clock`` (wall s), polling every ``period`` s with

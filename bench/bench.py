@@ -639,6 +639,10 @@ def section_ratios(args, results):
                                        floor['live_ratio'], RATIO_TARGETS['demo_cpu_over_sim'],
                                        'below' if min(floor['paper_ratio'], floor['live_ratio'])
                                        > RATIO_TARGETS['demo_cpu_over_sim'] else 'above'))
+    whole = demo_plumbing(runs, work)
+    print("  the whole demo's plumbing over its work, once running (the work: %.3f CPU s per "
+          "sim s; the performance issue's slow machine: about 3.3): paper %.2f, live %.2f"
+          % (sum(work.values()), whole['paper'], whole['live']))
     checks = [
         ('demo CPU per sim s <= %.1fx the simulator alone\'s (whole launch)'
          % RATIO_TARGETS['demo_cpu_over_sim'],
@@ -664,6 +668,7 @@ def section_ratios(args, results):
                          plain['rtf'], 'sim_node_rtf': node_rtf, 'core_rtf': ours['rtf'],
                          'work': work, 'plumbing_over_work': plumbing,
                          'rospy_us_per_message': costs, 'floor': floor,
+                         'demo_plumbing_over_work': whole,
                          'met': {name: ok for name, ok, _ in checks}}
 
 
@@ -687,6 +692,16 @@ def demo_floor(runs, work, costs):
         out[mode] = sim + extra
         out[mode + '_ratio'] = (sim + extra) / sim
     return out
+
+
+def demo_plumbing(runs, work):
+    """The whole demo's plumbing over its work, once the clock runs, per mode: its CPU s per
+    sim s beyond the measured core work (the simulator's without publishing, scan
+    matching, Algorithm 1) over that work. The performance issue measured about 3.3 on its
+    slow machine (all nodes 1.91 against a simulator core of 0.44 and a matching of
+    0.04 x 40 Hz of work: "the plumbing costs three times the work")."""
+    total = sum(work.values())
+    return {mode: (runs[mode]['demo']['cpu_running'] - total) / total for mode in runs}
 
 
 # gym-pybullet-drones' README: one drone with 64x48 vision at 24 Hz, 240 Hz physics

@@ -569,20 +569,30 @@ def section_ratios(args, results):
     import system
     calib = system.calibration()
     cal = 'calibration: 5M "s += i * i" in %.2f s' % calib
-    runs = {}
+    runs, drift = {}, {}
     for mode, extra in (('paper', ['mode:=paper']),
                         ('live', ['mode:=live', 'target_speed:=0.5', 'repeats:=3'])):
-        m, nodes, wall = system.cpu_run(os.path.join(args.out, 'ratios_demo_' + mode), *extra)
-        sim_s = m['sim_duration_s']
-        alone = system.sim_alone_run(os.path.join(args.out, 'ratios_sim_' + mode), sim_s)
-        runs[mode] = {'demo': {'sim_s': sim_s, 'rtf': m['real_time_factor'],
-                               'cpu_running': sum(v[0] for v in nodes.values()) / sim_s,
-                               'cpu_launch': sum(v[1] for v in nodes.values()) / sim_s,
-                               'nodes': {n: v[0] / sim_s for n, v in nodes.items()},
-                               'success': m.get('success')},
-                      'sim': alone}
-    plain = bench_sim(args.sim_seconds, 'tiny', {'lidar/caster': 'bullet'})
-    node_rtf = bench_node(args.sim_seconds, 'raster')
+        def pair():
+            m, nodes, wall = system.cpu_run(os.path.join(args.out, 'ratios_demo_' + mode),
+                                            *extra)
+            sim_s = m['sim_duration_s']
+            alone = system.sim_alone_run(os.path.join(args.out, 'ratios_sim_' + mode), sim_s)
+            return {'demo': {'sim_s': sim_s, 'rtf': m['real_time_factor'],
+                             'cpu_running': sum(v[0] for v in nodes.values()) / sim_s,
+                             'cpu_launch': sum(v[1] for v in nodes.values()) / sim_s,
+                             'nodes': {n: v[0] / sim_s for n, v in nodes.items()},
+                             'success': m.get('success')},
+                    'sim': alone}
+        runs[mode], drift[mode] = steady_pair(pair, system.calibration)
+    # plain PyBullet and sim.launch alone, three pairs back to back: the median pair's
+    pairs = []
+    for _ in range(3):
+        c0 = system.calibration()
+        p, n = bench_sim(args.sim_seconds, 'tiny', {'lidar/caster': 'bullet'}), \
+            bench_node(args.sim_seconds, 'raster')
+        pairs.append((n / p['rtf'], p, n, system.calibration() / c0 - 1.0))
+    pairs.sort(key=lambda x: x[0])
+    _, plain, node_rtf, drift['plain_pybullet'] = pairs[1]
     work, ours = core_work(args)
     print('\n== ratios, measured side by side in this run (%s)' % cal)
     print('  demo.launch against sim.launch alone (the same sensors and rates, for the '
@@ -603,6 +613,11 @@ def section_ratios(args, results):
     row('  ratio (target >= %.2f)' % RATIO_TARGETS['demo_rtf_over_sim'],
         lambda r: '%.2f' % (r['demo']['rtf'] / r['sim']['rtf']))
     gain = node_rtf / plain['rtf']
+    print('  the machine\'s speed during each measured pair (calibration after / before - 1; '
+          'beyond %.0f %% a pair was measured again): %s' % (
+              100 * MAX_DRIFT, ', '.join('%s %+.0f %%' % (k, 100 * v) for k, v in drift.items())))
+    print('  sim.launch / plain PyBullet, the three pairs: %s'
+          % ', '.join('%.2f' % x[0] for x in pairs))
     print('  sim.launch alone against plain PyBullet (TinyRenderer 640x480 20 Hz, rayTestBatch '
           '1081 beams 40 Hz, 400 Hz physics, the same messages built and serialized): '
           'real-time factor %.2f vs %.2f: %.2fx (target >= %.0fx); our core alone %.2f'
@@ -668,7 +683,8 @@ def section_ratios(args, results):
                          plain['rtf'], 'sim_node_rtf': node_rtf, 'core_rtf': ours['rtf'],
                          'work': work, 'plumbing_over_work': plumbing,
                          'rospy_us_per_message': costs, 'floor': floor,
-                         'demo_plumbing_over_work': whole,
+                         'demo_plumbing_over_work': whole, 'drift': drift,
+                         'sim_over_plain_pairs': [x[0] for x in pairs],
                          'met': {name: ok for name, ok, _ in checks}}
 
 
@@ -692,6 +708,26 @@ def demo_floor(runs, work, costs):
         out[mode] = sim + extra
         out[mode + '_ratio'] = (sim + extra) / sim
     return out
+
+
+#: a pair of runs is measured again (once) when the machine's speed changed more than this
+#: between its start and its end (calibration after / before - 1): the host's load varies
+MAX_DRIFT = 0.25
+
+
+def steady_pair(measure, calibration):
+    """``measure()`` between two ``calibration()`` s, measured again once when they differ by
+    more than MAX_DRIFT: (its result, the drift of the one kept: after / before - 1)."""
+    best = None
+    for _ in range(2):
+        c0 = calibration()
+        result = measure()
+        d = calibration() / c0 - 1.0
+        if best is None or abs(d) < abs(best[1]):
+            best = (result, d)
+        if abs(d) <= MAX_DRIFT:
+            break
+    return best
 
 
 def demo_plumbing(runs, work):

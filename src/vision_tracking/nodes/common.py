@@ -12,14 +12,17 @@ from vision_tracking import health
 from vision_tracking import params as P
 from vision_tracking.config import ConfigError
 
-#: ~params of every node's health report (composed into each node's SCHEMA)
-HEALTH = [
-    P.pos('diagnostic_period', 1.0, 'period of the /diagnostics report (diagnostic_updater)',
-          's'),
+#: ~param of the check that a node hears every publisher of its inputs (Reconnect)
+RECONNECT = [
     P.num('reconnect_period', 5.0, 'period (wall time) of the check that this node is '
           'connected to every publisher the master lists for its inputs (rospy can lose '
           'an update at start-up); 0: no check', 's', lo=0.0),
 ]
+#: ~params of every node's health report (composed into each node's SCHEMA)
+HEALTH = [
+    P.pos('diagnostic_period', 1.0, 'period of the /diagnostics report (diagnostic_updater)',
+          's'),
+] + RECONNECT
 #: ~params of the nodes that judge their inputs' stamps
 STAMPS = [
     P.pos('max_stamp_age', 1.0, 'an input stamped longer ago than this is dropped', 's'),

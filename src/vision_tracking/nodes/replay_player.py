@@ -21,6 +21,7 @@ from rosgraph_msgs.msg import Clock
 from vision_tracking import conversions as conv
 from vision_tracking import params as P
 from vision_tracking.config import ConfigError
+from vision_tracking.nodes.common import RECONNECT, Reconnect, Warnings
 from vision_tracking.sim import pacing
 
 SCHEMA = P.Schema('replay_player', [
@@ -35,7 +36,8 @@ SCHEMA = P.Schema('replay_player', [
              "each held back until the bag is this far past it (a bag is in the order its "
              "recorder received them, which a loaded machine delays unevenly; 0: the bag's "
              'order)', 's'),
-] + pacing.SCHEMA.prefixed('', exclude=('duration', 'wait_for', 'lag_topics', 'max_lag')))
+] + pacing.SCHEMA.prefixed('', exclude=('duration', 'wait_for', 'lag_topics', 'max_lag'))
+    + RECONNECT)
 
 
 def raw_class(datatype, md5sum, definition):
@@ -86,6 +88,8 @@ class ReplayPlayer(object):
         self.static = {}                 # child frame -> its /tf_static transform
         self.subs = [rospy.Subscriber(o, rospy.AnyMsg, lambda m, t=o: self.on_lag(m, t),
                                       queue_size=5) for o in self.gate.pairs]
+        if p.reconnect_period > 0:
+            self.reconnect = Reconnect(p.reconnect_period, Warnings('replay_player'))
 
     def messages(self):
         """(topic, raw, stamp): the bag's messages, stamp the header's of those with one

@@ -654,6 +654,9 @@ def section_ratios(args, results):
                                        floor['live_ratio'], RATIO_TARGETS['demo_cpu_over_sim'],
                                        'below' if min(floor['paper_ratio'], floor['live_ratio'])
                                        > RATIO_TARGETS['demo_cpu_over_sim'] else 'above'))
+    print('  with no plumbing at all (no /clock, no message: the simulator alone and the '
+          "nodes' core work): paper %.2f, live %.2f x the simulator alone"
+          % (floor['paper_work_only_ratio'], floor['live_work_only_ratio']))
     whole = demo_plumbing(runs, work)
     print("  the whole demo's plumbing over its work, once running (the work: %.3f CPU s per "
           "sim s; the performance issue's slow machine: about 3.3): paper %.2f, live %.2f"
@@ -703,10 +706,13 @@ def demo_floor(runs, work, costs):
     extra = sum(w for n, w in work.items() if n != 'sim_bridge') + \
         len(nodes) * hz * costs['clock'] * 1e-6
     out = {'clock_hz': hz, 'nodes': len(nodes)}
+    work_only = sum(w for n, w in work.items() if n != 'sim_bridge')
     for mode in ('paper', 'live'):
         sim = runs[mode]['sim']['cpu_running']
         out[mode] = sim + extra
         out[mode + '_ratio'] = (sim + extra) / sim
+        # no plumbing at all: the simulator alone and the nodes' core work
+        out[mode + '_work_only_ratio'] = (sim + work_only) / sim
     return out
 
 

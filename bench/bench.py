@@ -587,10 +587,11 @@ def section_ratios(args, results):
     # plain PyBullet and sim.launch alone, three pairs back to back: the median pair's
     pairs = []
     for _ in range(3):
-        c0 = system.calibration()
-        p, n = bench_sim(args.sim_seconds, 'tiny', {'lidar/caster': 'bullet'}), \
-            bench_node(args.sim_seconds, 'raster')
-        pairs.append((n / p['rtf'], p, n, system.calibration() / c0 - 1.0))
+        (p, n), d = bracketed(lambda: (bench_sim(args.sim_seconds, 'tiny',
+                                                 {'lidar/caster': 'bullet'}),
+                                       bench_node(args.sim_seconds, 'raster')),
+                              system.calibration)
+        pairs.append((n / p['rtf'], p, n, d))
     pairs.sort(key=lambda x: x[0])
     _, plain, node_rtf, drift['plain_pybullet'] = pairs[1]
     work, ours = core_work(args)
@@ -703,10 +704,9 @@ def demo_floor(runs, work, costs):
     nodes = [n for n in runs['live']['demo']['nodes']
              if n.split('/')[-1] in ('scan_matcher', 'target_detector', 'target_localizer',
                                      'trajectory_follower', 'evaluator', 'target_driver')]
-    extra = sum(w for n, w in work.items() if n != 'sim_bridge') + \
-        len(nodes) * hz * costs['clock'] * 1e-6
-    out = {'clock_hz': hz, 'nodes': len(nodes)}
     work_only = sum(w for n, w in work.items() if n != 'sim_bridge')
+    extra = work_only + len(nodes) * hz * costs['clock'] * 1e-6
+    out = {'clock_hz': hz, 'nodes': len(nodes)}
     for mode in ('paper', 'live'):
         sim = runs[mode]['sim']['cpu_running']
         out[mode] = sim + extra
@@ -721,18 +721,20 @@ def demo_floor(runs, work, costs):
 MAX_DRIFT = 0.25
 
 
+def bracketed(measure, calibration):
+    """``measure()`` between two ``calibration()`` s: (its result, the machine's drift
+    meanwhile: after / before - 1)."""
+    c0 = calibration()
+    result = measure()
+    return result, calibration() / c0 - 1.0
+
+
 def steady_pair(measure, calibration):
-    """``measure()`` between two ``calibration()`` s, measured again once when they differ by
-    more than MAX_DRIFT: (its result, the drift of the one kept: after / before - 1)."""
-    best = None
-    for _ in range(2):
-        c0 = calibration()
-        result = measure()
-        d = calibration() / c0 - 1.0
-        if best is None or abs(d) < abs(best[1]):
-            best = (result, d)
-        if abs(d) <= MAX_DRIFT:
-            break
+    """``bracketed(measure, calibration)``, measured again once when the drift is beyond
+    MAX_DRIFT: (its result, its drift) of the steadier one."""
+    best = bracketed(measure, calibration)
+    if abs(best[1]) > MAX_DRIFT:
+        best = min(best, bracketed(measure, calibration), key=lambda r: abs(r[1]))
     return best
 
 

@@ -169,10 +169,10 @@ class Connections(object):
     subscriber itself is registering: the master's publisherUpdate (with the new
     publisher) and the reply to registerSubscriber (without it) reach the node's update
     queue in either order, and the queue keeps only the last one per topic. The
-    subscriber then never connects, and says nothing. ``step`` compares, for each topic
-    this node subscribes to, the publishers the master lists with the ones it is connected
-    to (two checks in a row, so that a connection still being made is not counted) and
-    returns what to connect to again, each (topic, publisher) once."""
+    subscriber then never connects, and says nothing. ``short_of`` compares, for each
+    topic this node subscribes to, how many publishers the master lists with how many it
+    is connected to (two checks in a row, so that a connection still being made is not
+    counted); ``missing`` names what to connect to again, each (topic, publisher) once."""
 
     def __init__(self):
         self.short = set()       # topics short of publishers at the last check

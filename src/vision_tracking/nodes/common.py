@@ -201,8 +201,8 @@ class Reconnect(object):
     def step(self, master, node):
         """One check: ask ``node`` (its XML-RPC API) to connect to the publishers of its
         inputs that ``master`` (a rosgraph.Master) lists and it is not connected to."""
-        impls = {name: rospy.impl.registration.get_topic_manager().get_subscriber_impl(name)
-                 for name, _ in rospy.impl.registration.get_topic_manager().get_subscriptions()}
+        topics = rospy.impl.registration.get_topic_manager()
+        impls = {name: topics.get_subscriber_impl(name) for name, _ in topics.get_subscriptions()}
         impls = {name: impl for name, impl in impls.items() if impl is not None}
         published = dict(master.getSystemState()[0])
         for topic in self.connections.short_of(

@@ -71,6 +71,7 @@ faults-doc: build
 SPEC ?= config/sweeps/smoke.yaml
 OUT ?= $(CURDIR)/output/sweep
 sweep: build
+	tools/setup.sh sweep-deps
 	./env.sh rosrun vision_tracking sweep "$(SPEC)" --out "$(OUT)" $(if $(WORKERS),--workers $(WORKERS)) $(if $(SCHEDULER),--scheduler $(SCHEDULER))
 
 # the envelope into doc/sweeps.md (its summary.md) and its two figures: a sweep of

@@ -40,15 +40,15 @@
   <exec_depend>dynamic_reconfigure</exec_depend>
   <exec_depend>rviz</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
-  <!-- Pinned in requirements.txt and installed into the venv by `make build`
-       (numpy < 2 for Debian's compiled ROS extensions). -->
+  <!-- The distribution's packages (rosdep installs them with apt); pybullet has no
+       distribution package: its key installs it with pip (requirements-ros.txt gives the
+       version that works beside the distribution's numpy, doc/setup.md). -->
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-opencv</exec_depend>
   <exec_depend>python3-pybullet-pip</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-scipy</exec_depend>
-  <!-- sweeps (make sweep): Dask distributed -->
-  <exec_depend>python3-dask</exec_depend>
+  <!-- Dask (sweeps: make sweep) has no rosdep key: requirements-sweep.txt -->
 
   <test_depend>rostest</test_depend>
   <test_depend>roslaunch</test_depend>

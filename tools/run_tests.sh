@@ -42,11 +42,11 @@ done
 
 stop_if_failed
 echo "== pytest"
-xflag=(); [ "${VT_FAIL_FAST:-0}" = 1 ] && xflag=(-x)
-./env.sh python -m pytest -q -rfEs "${xflag[@]}" --junitxml="$log/pytest.xml" 2>&1 | tee "$log/pytest.txt"
-rc=${PIPESTATUS[0]}
-if [ -f "$log/pytest.xml" ]; then
-  read -r n f e s < <(/usr/bin/python3 - "$log/pytest.xml" <<'PY'
+# count_junit FILE: a pytest run's results into the totals (0 tests run is a failure)
+count_junit() {
+  if [ -f "$1" ]; then
+    local n f e s
+    read -r n f e s < <(/usr/bin/python3 - "$1" <<'PY'
 import sys, xml.etree.ElementTree as ET
 r = ET.parse(sys.argv[1]).getroot()
 suites = [r] if r.tag == 'testsuite' else list(r)
@@ -54,12 +54,32 @@ tot = [sum(int(x.get(k, 0)) for x in suites) for k in ('tests', 'failures', 'err
 print(*tot)
 PY
 )
-  passed=$((passed + n - f - e - s)); failed=$((failed + f + e)); skipped=$((skipped + s))
-  [ "$n" -eq 0 ] && { failed=$((failed + 1)); echo "pytest ran no test"; }
-else
-  failed=$((failed + 1)); echo "pytest wrote no results"
-fi
+    passed=$((passed + n - f - e - s)); failed=$((failed + f + e)); skipped=$((skipped + s))
+    [ "$n" -eq 0 ] && { failed=$((failed + 1)); echo "pytest ran no test ($1)"; }
+  else
+    failed=$((failed + 1)); echo "pytest wrote no results ($1)"
+  fi
+}
+xflag=(); [ "${VT_FAIL_FAST:-0}" = 1 ] && xflag=(-x)
+# VT_CCL_RECORD: the detector's connected components, compared with the Python 3.8 tier's
+VT_CCL_RECORD="$log/ccl.txt" ./env.sh python -m pytest -q -rfEs "${xflag[@]}" \
+  --junitxml="$log/pytest.xml" 2>&1 | tee "$log/pytest.txt"
+rc=${PIPESTATUS[0]}
+count_junit "$log/pytest.xml"
 [ "$rc" -ne 0 ] && status=1
+stop_if_failed
+
+# Ubuntu 20.04's Python 3.8 and library versions (ROS Noetic): tools/py38.sh
+echo "== Python 3.8 tier (ROS Noetic's Python and libraries)"
+./env.sh tools/py38.sh "$log/py38" "$log/ccl.txt" > "$log/py38.txt" 2>&1
+rc38=$?
+grep -vE '^WARNING: Location|DEPRECATION: PyYAML|build time' "$log/py38.txt" | tail -40
+count_junit "$log/py38/py38.xml"
+if [ "$rc38" -ne 0 ]; then
+  status=1; failed=$((failed + 1)); echo "  FAIL  Python 3.8 tier (exit $rc38)"
+else
+  passed=$((passed + 1)); echo "  ok    Python 3.8 tier: versions, imports, vermin, api_check, labels"
+fi
 stop_if_failed
 
 # the mutation check's fast tier (test/mutants.yaml: the mutants that unit and node tests

@@ -51,7 +51,7 @@ class Param(object):
             v = _number(label, value)
         elif k == 'int':
             if isinstance(value, bool) or not isinstance(value, int):
-                if isinstance(value, float) and value.is_integer():
+                if isinstance(value, float) and value.is_integer():  # novermin (float.is_integer)
                     value = int(value)
                 else:
                     raise ConfigError('%s must be an integer, got %r' % (label, value))

@@ -189,12 +189,25 @@ def _read_metrics(path):
 
 
 # -- many runs on Dask ----------------------------------------------------------------
+def dask_distributed():
+    """(Client, LocalCluster, as_completed) of dask.distributed, or ConfigError saying how
+    to install it: Dask is the sweeps' own requirement (requirements-sweep.txt; it has no
+    rosdep key), not one of the package's."""
+    try:
+        from dask.distributed import Client, LocalCluster, as_completed
+    except ImportError as e:
+        raise ConfigError('sweeps run on Dask distributed, which does not import here (%s): '
+                          'pip install -r requirements-sweep.txt (in the venv: make sweep '
+                          'does it; doc/sweeps.md)' % e)
+    return Client, LocalCluster, as_completed
+
+
 def run_all(runs, out, timeout, workers=None, scheduler=None, runner=run_one,
             progress=print):
     """Every run through Dask distributed: an existing cluster at ``scheduler``, or a
     LocalCluster of ``workers`` single-thread workers (default: the machine's cores).
     Returns the results in the runs' order; prints progress (done, failed, ETA)."""
-    from dask.distributed import Client, LocalCluster, as_completed
+    Client, LocalCluster, as_completed = dask_distributed()
     cluster = None
     if scheduler:
         client = Client(scheduler)

@@ -1,34 +1,45 @@
-"""package.xml as a ROS toolchain reads it: every rosdep key valid, every import of the
-package's code declared, every script executable in git.
-
-A key is valid when it is a ROS package that rospkg finds here, or in the project's own
-list ``test/rosdep_keys.yaml`` (checked against rosdistro's rosdep files by hand:
-catkin_lint has no rosdep database here)."""
+"""package.xml as a ROS toolchain reads it: every rosdep key resolves in rosdistro's
+database (test/rosdep/, as `rosdep install` would on Ubuntu focal with ROS Noetic and on
+Debian bookworm), every import of the package's code declared, every script executable
+in git."""
 import ast
+import filecmp
 import os
 import subprocess
 import sys
 import xml.etree.ElementTree as ET
 
-import yaml
+import pytest
+import rosdep_db
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), '..', '..'))
-KEYS = yaml.safe_load(open(os.path.join(ROOT, 'test', 'rosdep_keys.yaml')))
+#: the project's shared reference, where a copy lies beside the checkout
+SHARED = os.path.join(ROOT, '..', 'shared', 'reference', 'rosdep')
+#: Python modules imported under another name than their rosdep key
+MODULE_KEYS = {
+    'yaml': 'python3-yaml', 'numpy': 'python3-numpy', 'cv2': 'python3-opencv',
+    'scipy': 'python3-scipy', 'matplotlib': 'python3-matplotlib', 'rospkg': 'python3-rospkg',
+    'pybullet': 'python3-pybullet-pip', 'pytest': 'python3-pytest', 'Xlib': 'python3-xlib',
+    'psutil': 'python3-psutil',
+}
+#: modules of a feature's own pip requirements (no rosdep key): module -> the file
+FEATURE_REQUIREMENTS = {'dask': 'requirements-sweep.txt', 'distributed': 'requirements-sweep.txt'}
 
 
-def depends():
+@pytest.fixture(scope='module')
+def db():
+    """(system keys, Noetic's ROS packages)."""
+    return rosdep_db.system_keys(), rosdep_db.ros_packages()
+
+
+def depends(path=os.path.join(ROOT, 'package.xml')):
     """{tag: set of keys} of package.xml (depend counts as build, exec and test)."""
-    root = ET.parse(os.path.join(ROOT, 'package.xml')).getroot()
+    root = ET.parse(path).getroot()
     out = {}
     for e in root:
         if e.tag.endswith('depend'):
             out.setdefault(e.tag, set()).add(e.text.strip())
     return out
-
-
-def ros_packages():
-    import rospkg
-    return set(rospkg.RosPack().list())
 
 
 def imports(folder):
@@ -49,7 +60,7 @@ def imports(folder):
 
 
 def key_of(module):
-    return KEYS['modules'].get(module, module)
+    return MODULE_KEYS.get(module, module)
 
 
 def undeclared(folders, declared):
@@ -61,24 +72,60 @@ def undeclared(folders, declared):
     out = {}
     for folder in folders:
         for m in imports(folder):
-            if m in sys.stdlib_module_names or m == 'vision_tracking' or m in local:
+            if stdlib(m) or m == 'vision_tracking' or m in local:
+                continue
+            if m in FEATURE_REQUIREMENTS and module_required(m, FEATURE_REQUIREMENTS[m]):
                 continue
             if key_of(m) not in declared:
                 out[m] = key_of(m)
     return out
 
 
-def test_every_rosdep_key_is_valid():
-    valid = ros_packages() | set(KEYS['ros']) | set(KEYS['system'])
-    bad = {tag: sorted(keys - valid) for tag, keys in depends().items() if keys - valid}
-    assert not bad, 'unknown rosdep keys in package.xml (not a ROS package here, not in ' \
-        'test/rosdep_keys.yaml): %s' % bad
+def test_every_rosdep_key_resolves_on_focal_and_bookworm(db):
+    system, ros = db
+    keys = set().union(*depends().values())
+    assert len(keys) > 20
+    bad = rosdep_db.unresolved(keys, system, ros)
+    assert not bad, 'package.xml keys that rosdep cannot resolve (test/rosdep/): %s' % bad
 
 
-def test_the_list_of_keys_catches_a_wrong_one():
-    valid = ros_packages() | set(KEYS['ros']) | set(KEYS['system'])
-    assert 'rospkg' not in valid          # the Python module's name, not its rosdep key
-    assert 'python3-rospkg' in valid and 'tf2_msgs' in valid and 'rospy' in valid
+def test_an_unknown_key_fails(db, tmp_path):
+    """The check is shown to fail: package.xml with python3-dask (no rosdep key) and a
+    Python module's name instead of its key."""
+    system, ros = db
+    xml = open(os.path.join(ROOT, 'package.xml')).read().replace(
+        '</package>', '<exec_depend>python3-dask</exec_depend>'
+        '<exec_depend>rospkg</exec_depend><exec_depend>hector_mapping</exec_depend>'
+        '</package>')
+    (tmp_path / 'package.xml').write_text(xml)
+    bad = rosdep_db.unresolved(set().union(*depends(str(tmp_path / 'package.xml')).values()),
+                               system, ros)
+    assert bad == {'python3-dask': ['ubuntu focal', 'debian bookworm'],
+                   'rospkg': ['ubuntu focal', 'debian bookworm']}
+    # hector_mapping is a Noetic package: it resolves
+    assert 'hector_mapping' in ros and 'tf2_ros' in ros and 'rospy' in ros
+
+
+def test_the_resolution_reads_rosdeps_forms(db):
+    """A list, an installer dict, releases with a '*' and a null."""
+    system, _ = db
+    assert rosdep_db.resolve('python3-numpy', system['python3-numpy'], 'ubuntu', 'focal') \
+        == ('apt', ['python3-numpy'])
+    assert rosdep_db.resolve('python3-pybullet-pip', system['python3-pybullet-pip'],
+                             'debian', 'bookworm') == ('pip', ['pybullet'])
+    assert rosdep_db.resolve('python3-catkin-lint', system['python3-catkin-lint'], 'debian',
+                             'bookworm') == ('apt', ['catkin-lint'])
+    assert rosdep_db.resolve('python3-catkin-lint', system['python3-catkin-lint'], 'debian',
+                             'stretch') is None
+    assert rosdep_db.resolve('x', {'ubuntu': ['a']}, 'debian', 'bookworm') is None
+
+
+@pytest.mark.skipif(not os.path.isdir(SHARED), reason='no shared reference beside the checkout')
+def test_the_database_is_the_shared_reference():
+    names = ('base.yaml', 'python.yaml', 'noetic-distribution.yaml')
+    _, mismatch, errors = filecmp.cmpfiles(SHARED, rosdep_db.DB, names, shallow=False)
+    assert not mismatch and not errors, 'test/rosdep/ differs from %s: %s' % (
+        SHARED, mismatch + errors)
 
 
 def test_every_import_is_declared():
@@ -92,9 +139,39 @@ def test_every_import_is_declared():
     assert not missing, 'imported by the tests but not declared in package.xml: %s' % missing
 
 
+def stdlib(module):
+    """Whether ``module`` is of the standard library (Python 3.8 has no
+    sys.stdlib_module_names: there, its import path decides)."""
+    names = getattr(sys, 'stdlib_module_names', None)
+    if names is not None:
+        return module in names
+    if module in sys.builtin_module_names:
+        return True
+    import importlib.util
+    import sysconfig
+    try:
+        spec = importlib.util.find_spec(module)
+    except (ImportError, ValueError):
+        return False
+    if spec is None or not spec.origin or spec.origin in ('built-in', 'frozen'):
+        return spec is not None
+    lib = os.path.realpath(sysconfig.get_paths()['stdlib'])
+    origin = os.path.realpath(spec.origin)
+    return origin.startswith(lib + os.sep) and 'site-packages' not in origin and \
+        'dist-packages' not in origin
+
+
+def module_required(module, requirements):
+    """Whether the pip requirements file ``requirements`` names ``module``."""
+    with open(os.path.join(ROOT, requirements)) as f:
+        return any(line.split('#')[0].strip().lower().startswith(module.lower())
+                   for line in f)
+
+
 def test_an_undeclared_import_is_found(tmp_path):
     assert undeclared(['src'], set()) and 'tf2_msgs' in undeclared(['src'], set()).values()
     assert key_of('cv2') == 'python3-opencv'
+    assert stdlib('json') and stdlib('os') and stdlib('sys') and not stdlib('numpy')
 
 
 def test_every_script_is_executable_in_git():

@@ -69,6 +69,7 @@ def test_markdown_table():
 
 
 # -- agreement with the rest of the package -----------------------------------------------
+@pytest.mark.needs_tf2
 def test_the_doc_tables_are_the_schemas():
     import doc_params
     from vision_tracking.nodes.schemas import NODES
@@ -80,6 +81,7 @@ def test_the_doc_tables_are_the_schemas():
             '%s: parameter tables disagree with the schemas: run tools/doc_params.py' % path
 
 
+@pytest.mark.needs_tf2
 def test_every_config_file_fits_its_schema():
     from vision_tracking.nodes.schemas import CONFIGS, NODES
     files = sorted(f for f in os.listdir(os.path.join(ROOT, 'config')) if f.endswith('.yaml'))
@@ -94,6 +96,7 @@ def test_every_config_file_fits_its_schema():
             assert sorted(data) == sorted(target), name
 
 
+@pytest.mark.needs_tf2
 def test_no_config_file_repeats_a_default():
     """Every default is written once, in its schema: a config value equal to it says
     nothing and goes stale when the default changes (tools/config_defaults.py --drop)."""
@@ -144,6 +147,7 @@ def test_the_readme_layout_is_the_tree():
             assert word in files, '%s in the README layout does not exist' % word
 
 
+@pytest.mark.needs_tf2
 def test_the_dynamic_reconfigure_description_is_the_schema():
     """nodes/reconfigure builds dynamic_reconfigure's config type from a schema: types,
     defaults (the node's values), bounds and docs are the schema's; dynamic_reconfigure

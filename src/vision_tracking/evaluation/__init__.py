@@ -2,7 +2,8 @@
 (:mod:`.metrics`), its files (:mod:`.files`) and the paper's figures (:mod:`.figures`)."""
 from vision_tracking.evaluation.figures import plot_2d, plot_3d  # noqa: F401
 from vision_tracking.evaluation.files import (add_cost, save_metrics,  # noqa: F401
-                                              summary_table, write_results, write_tum)
+                                              summary_table, write_figures, write_results,
+                                              write_tum)
 from vision_tracking.evaluation.metrics import (SCHEMA, WINDOWS, RunWindows,  # noqa: F401
                                                 Series, distances, evaluate, interpolate,
                                                 matched_error,

@@ -44,9 +44,10 @@ def summary_table(metrics):
 
 
 def write_results(out, series, metrics, quats=None, title=''):
-    """Everything a run leaves in the folder ``out``: metrics.json, summary.txt (the table,
-    returned), the TUM files (tracker/target ground truth and estimates) and the two
-    figures. ``quats``: {'tracker', 'target', 'estimate'} -> [(x, y, z, w)] per sample."""
+    """What a run leaves in the folder ``out`` but its figures: metrics.json, summary.txt
+    (the table, returned) and the TUM files (tracker/target ground truth and estimates).
+    ``quats``: {'tracker', 'target', 'estimate'} -> [(x, y, z, w)] per sample. The figures
+    are write_figures', apart, so that a broken plotting library loses no metric."""
     quats = quats or {}
     os.makedirs(out, exist_ok=True)
     save_metrics(os.path.join(out, 'metrics.json'), metrics)
@@ -57,6 +58,16 @@ def write_results(out, series, metrics, quats=None, title=''):
                           ('target_estimate', s.target_estimates, None)):
         write_tum(os.path.join(out, name + '.tum'), traj,
                   q[:len(traj)] if q is not None else None)
+    table = summary_table(metrics)
+    with open(os.path.join(out, 'summary.txt'), 'w') as f:
+        f.write(table + '\n')
+    return table
+
+
+def write_figures(out, series, metrics, title=''):
+    """The run's two figures in ``out``: trajectories_3d.png (the paper's Fig. 7) and
+    trajectories_2d.png (Fig. 8). Raises what the plotting library raises."""
+    s = series
     paper = metrics.get('mode') == 'paper'
     tpos = s.target_estimates
     desired = s.waypoints if paper else \
@@ -64,10 +75,6 @@ def write_results(out, series, metrics, quats=None, title=''):
     plot_3d(os.path.join(out, 'trajectories_3d.png'), s.target, s.tracker,
             s.waypoints if paper else None, title)
     plot_2d(os.path.join(out, 'trajectories_2d.png'), s.target, s.tracker, desired, title)
-    table = summary_table(metrics)
-    with open(os.path.join(out, 'summary.txt'), 'w') as f:
-        f.write(table + '\n')
-    return table
 
 
 def add_cost(path, evaluation_s):

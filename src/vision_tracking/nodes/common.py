@@ -8,6 +8,7 @@ import rospy
 import tf2_ros
 
 from vision_tracking import conversions as conv
+from vision_tracking import environment
 from vision_tracking import health
 from vision_tracking import params as P
 from vision_tracking.config import ConfigError
@@ -51,14 +52,35 @@ def fail(name, error):
     sys.exit(2)
 
 
+def init(name, **kwargs):
+    """rospy.init_node, then the environment's check (one copy of each library on the
+    path, vision_tracking.environment): a mixed environment stops the node (exit status
+    2) with a message naming the copies."""
+    rospy.init_node(name, **kwargs)
+    try:
+        environment.check()
+    except environment.EnvironmentProblem as e:
+        rospy.logfatal('%s: %s' % (name, e))
+        sys.exit(2)
+
+
 def start(name, factory):
-    """init_node, build the node object with ``factory()``, stop on ConfigError, spin."""
-    rospy.init_node(name)
+    """init, build the node object with ``factory()``, stop on ConfigError, spin.
+
+    A node whose ``failed`` attribute is set (a reason, logged where it happened, e.g. the
+    evaluator's figures) exits with status 1 once it has shut down: never a clean finish."""
+    init(name)
     try:
         node = factory()
     except ConfigError as e:
         fail(name, e)
+    except environment.EnvironmentProblem as e:
+        rospy.logfatal('%s: %s' % (name, e))
+        sys.exit(2)
     rospy.spin()
+    if getattr(node, 'failed', None):
+        rospy.logfatal('%s: exits with status 1: %s' % (name, node.failed))
+        sys.exit(1)
     return node
 
 

@@ -11,6 +11,7 @@ Out: ~output_dir (metrics.json, figures, TUM files, summary.txt), ~metrics (latc
 """
 import os
 import time
+import traceback
 
 import numpy as np
 import rospy
@@ -54,6 +55,7 @@ class Evaluator(object):
         self.reached = 0
         self.windows = ev.RunWindows(p.mode, p.settle, p.max_duration)
         self.finished = False
+        self.failed = None               # what went wrong in the evaluation (exit status 1)
         self.warn = Warnings('evaluator')
         self.health = h = Health('evaluator', p, self.warn, self.state)
         tn, gn = p.tracker_ns, p.target_ns
@@ -162,6 +164,9 @@ class Evaluator(object):
                               % self.p.max_duration)
             try:
                 self.finish(now, timed_out)
+            except Exception:            # logged whole; the process then exits non-zero
+                self.failed = 'the evaluation failed'
+                rospy.logerr('evaluator: the evaluation failed:\n%s' % traceback.format_exc())
             finally:
                 # give latched ~metrics a moment to reach its subscribers (tests)
                 rospy.rostime.wallsleep(1.0)
@@ -181,8 +186,14 @@ class Evaluator(object):
         m.update(self.rec.run_metrics(m, self.wall0, now - self.sim0, timed_out,
                                       self.p.pacing_param and rospy.get_param(
                                           self.p.pacing_param, None)))
-        table = ev.write_results(self.out, series, m, quats, '%s mode, %s path (%s transform)'
-                                 % (self.p.mode, self.p.path, self.p.transform))
+        title = '%s mode, %s path (%s transform)' % (self.p.mode, self.p.path, self.p.transform)
+        table = ev.write_results(self.out, series, m, quats, title)
+        try:
+            ev.write_figures(self.out, series, m, title)
+        except Exception:                # the metrics are kept and published all the same
+            self.failed = 'the figures failed (the metrics were written and published)'
+            rospy.logerr('evaluator: the figures failed, the metrics are kept:\n%s'
+                         % traceback.format_exc())
         # what the evaluation cost (the soak benchmark's figures), added to metrics.json
         path = os.path.join(self.out, 'metrics.json')
         m = ev.add_cost(path, time.perf_counter() - t0)

@@ -21,7 +21,7 @@ from rosgraph_msgs.msg import Clock
 from vision_tracking import conversions as conv
 from vision_tracking import params as P
 from vision_tracking.config import ConfigError
-from vision_tracking.nodes.common import RECONNECT, Reconnect, Warnings
+from vision_tracking.nodes.common import RECONNECT, Reconnect, Warnings, init
 from vision_tracking.sim import pacing
 
 SCHEMA = P.Schema('replay_player', [
@@ -169,7 +169,7 @@ class ReplayPlayer(object):
 
 
 def main():
-    rospy.init_node('replay_player')
+    init('replay_player')
     try:
         node = ReplayPlayer(rospy.get_param('~', {}))
     except ConfigError as e:

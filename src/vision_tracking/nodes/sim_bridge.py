@@ -23,9 +23,10 @@ from tf2_msgs.msg import TFMessage
 from vision_tracking import conversions as conv
 from vision_tracking import params as P
 from vision_tracking.config import ConfigError
+from vision_tracking.environment import EnvironmentProblem
 from vision_tracking.health import OK
 from vision_tracking.nodes import startup
-from vision_tracking.nodes.common import HEALTH, Health, Warnings, sync_publisher
+from vision_tracking.nodes.common import HEALTH, Health, Warnings, init, sync_publisher
 from vision_tracking.sim import pacing, simulator
 from vision_tracking.sim.messages import Publishers
 from vision_tracking.sim.simulator import SimConfig, Simulator
@@ -188,11 +189,14 @@ class SimBridge(object):
 
 
 def main():
-    rospy.init_node('sim_bridge')
+    init('sim_bridge')
     try:
         node = SimBridge(rospy.get_param('~', {}))
     except ConfigError as e:
         rospy.logfatal('sim_bridge: bad parameter: %s' % e)
+        sys.exit(2)
+    except EnvironmentProblem as e:        # pybullet cannot work beside this numpy
+        rospy.logfatal('sim_bridge: %s' % e)
         sys.exit(2)
     node.run()
     if not rospy.is_shutdown():

@@ -124,12 +124,13 @@ def dark_areas(gray, level, connectivity, boxes=False, labels=False):
     ``gray`` (H, W) uint8; ``level`` in [0, 1]. F = grey <= level * 255.
     """
     # BBDT (Grana) is the fastest 8-connected labelling here (0.4 ms at 640x480, 1 core);
-    # OpenCV uses SAUF for 4-connectivity.
+    # OpenCV uses SAUF for 4-connectivity. CCL_GRANA is BBDT's name since OpenCV 3.3 (4.2,
+    # Noetic's, has no CCL_BBDT; newer ones have both, the same algorithm).
     # THRESH_BINARY_INV: 1 where grey <= thresh; on uint8 thresh is floored, so this is
     # exactly not (grey > level * 255).
     _, F = cv2.threshold(gray, level * 255.0, 1, cv2.THRESH_BINARY_INV)
     n, lab, stats, cents = cv2.connectedComponentsWithStatsWithAlgorithm(
-        F, connectivity, cv2.CV_32S, cv2.CCL_BBDT)
+        F, connectivity, cv2.CV_32S, cv2.CCL_GRANA)
     out = (stats[1:, cv2.CC_STAT_AREA], cents[1:])
     if boxes:
         out += (stats[1:, [cv2.CC_STAT_LEFT, cv2.CC_STAT_TOP, cv2.CC_STAT_WIDTH,

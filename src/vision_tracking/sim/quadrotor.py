@@ -15,6 +15,7 @@ import math
 
 import numpy as np
 
+from vision_tracking import environment
 from vision_tracking import params as P
 from vision_tracking.geometry import quat_to_matrix, rpy_to_quat, wrap_angle
 from vision_tracking.sim.raster import box_mesh, merge_meshes, prism_mesh
@@ -104,7 +105,7 @@ class Quadrotor(object):
     """
 
     def __init__(self, client, name, params, spawn, group):
-        import pybullet as p
+        p = environment.pybullet()
         self._p = p
         self.client = client
         self.name = name

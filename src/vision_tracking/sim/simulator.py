@@ -11,7 +11,7 @@ import time
 
 import numpy as np
 
-from vision_tracking import constants
+from vision_tracking import constants, environment
 from vision_tracking import params as P
 from vision_tracking.config import ConfigError, existing_file
 from vision_tracking.geometry import Transform, matrix_to_quat, rpy_to_matrix
@@ -236,7 +236,7 @@ class Simulator(object):
     """
 
     def __init__(self, config, warn=None):
-        import pybullet as p
+        p = environment.pybullet()
         self._p = p
         self.cfg = config
         self.warn = warn or (lambda text: None)

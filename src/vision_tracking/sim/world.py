@@ -16,6 +16,7 @@ import cv2
 import numpy as np
 import yaml
 
+from vision_tracking import environment
 from vision_tracking.config import ConfigError, existing_file, positive, vector, finite
 from vision_tracking.geometry import rpy_to_matrix
 from vision_tracking.sim.raster import Mesh, box_mesh
@@ -125,7 +126,7 @@ class World(object):
 
         Returns the list of body ids.
         """
-        import pybullet as p
+        p = environment.pybullet()
         ids = []
         plane = p.createCollisionShape(p.GEOM_PLANE, physicsClientId=client)
         vis = p.createVisualShape(p.GEOM_BOX, halfExtents=[self.ground_size[0] / 2,

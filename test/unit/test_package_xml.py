@@ -82,6 +82,13 @@ def undeclared(folders, declared):
 
 
 def test_every_rosdep_key_resolves_on_focal_and_bookworm(db):
+    """In test/rosdep/, which is the project's shared reference where a copy of it lies
+    beside the checkout (as in CI)."""
+    if os.path.isdir(SHARED):
+        names = ('base.yaml', 'python.yaml', 'noetic-distribution.yaml')
+        _, mismatch, errors = filecmp.cmpfiles(SHARED, rosdep_db.DB, names, shallow=False)
+        assert not mismatch and not errors, 'test/rosdep/ differs from %s: %s' % (
+            SHARED, mismatch + errors)
     system, ros = db
     keys = set().union(*depends().values())
     assert len(keys) > 20
@@ -118,14 +125,6 @@ def test_the_resolution_reads_rosdeps_forms(db):
     assert rosdep_db.resolve('python3-catkin-lint', system['python3-catkin-lint'], 'debian',
                              'stretch') is None
     assert rosdep_db.resolve('x', {'ubuntu': ['a']}, 'debian', 'bookworm') is None
-
-
-@pytest.mark.skipif(not os.path.isdir(SHARED), reason='no shared reference beside the checkout')
-def test_the_database_is_the_shared_reference():
-    names = ('base.yaml', 'python.yaml', 'noetic-distribution.yaml')
-    _, mismatch, errors = filecmp.cmpfiles(SHARED, rosdep_db.DB, names, shallow=False)
-    assert not mismatch and not errors, 'test/rosdep/ differs from %s: %s' % (
-        SHARED, mismatch + errors)
 
 
 def test_every_import_is_declared():

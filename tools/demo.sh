@@ -20,6 +20,11 @@ if [ ! -f "$OUT/metrics.json" ]; then
 fi
 echo
 cat "$OUT/summary.txt"
+# the evaluator exits non-zero when a part of its work failed (its figures): it said why
+if grep -qE "\[evaluator-[0-9]+\] process has died \[pid [0-9]+, exit code [1-9]" "$OUT/demo.log"; then
+  grep -E "evaluator: |Error|Traceback" "$OUT/demo.log" | tail -20
+  echo "demo: the evaluator failed (above; the metrics were kept); see $OUT/demo.log"; exit 1
+fi
 echo
 echo "demo: results in $OUT:"
 ls -1 "$OUT" | sed 's/^/  /'

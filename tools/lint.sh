@@ -19,6 +19,6 @@ fi
 out=$(./env.sh catkin_lint -W2 --strict --ignore uninstalled_script \
       "$tmp/vision_tracking" 2>&1) || { echo "$out"; echo "lint: catkin_lint failed"; exit 1; }
 # rosdep findings are shown: here catkin_lint has no rosdep database (it says so), and
-# test/unit/test_package_xml.py checks the keys against test/rosdep_keys.yaml instead
+# test/unit/test_package_xml.py resolves the keys in rosdistro's database (test/rosdep/)
 echo "$out"
 echo "lint: catkin_lint -W2 clean"

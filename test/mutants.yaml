@@ -486,3 +486,22 @@
   find: node.publisherUpdate('/master', topic, uris)
   replace: pass
   tests: [test/node/test_reconnect.py]
+
+# -- environment and failures (the Noetic issue) -------------------------------------------
+- name: evaluator_figure_failure_exits_clean
+  component: nodes
+  what: the evaluator logs its failed figures but finishes cleanly (exit 0), as before
+  file: src/vision_tracking/nodes/evaluator.py
+  scope: Evaluator.finish
+  find: self.failed = 'the figures failed (the metrics were written and published)'
+  replace: pass
+  tests: [test/node/test_evaluator_failure.py]
+
+- name: environment_namespace_copy_ignored
+  component: nodes
+  what: a namespace portion never counts as a copy (pip's mpl_toolkits beside Debian's, the Axes3D failure, goes unseen)
+  file: src/vision_tracking/environment.py
+  scope: copies
+  find: regular or _has_code(full) and version_at(base, name) != '?'
+  replace: regular
+  tests: [test/unit/test_environment.py]

@@ -31,20 +31,21 @@ if [ -z "$PY" ]; then
   exit 1
 fi
 
-hash=$(cat requirements.txt requirements-ros.txt requirements-sweep.txt test/focal-constraints.txt \
-       tools/py38.sh | sha1sum | cut -c1-12)
+# requirements.txt as a user of it would install it, with focal's versions as constraints;
+# rosbag's pure-Python modules need pycryptodomex and python-gnupg (the distribution's are
+# compiled for its own Python)
+PIP_ARGS=(-r requirements.txt -r requirements-sweep.txt 'pytest>=7' 'vermin>=1.6' pycryptodomex
+          python-gnupg -c test/focal-constraints.txt)
+hash=$( (cat requirements.txt requirements-ros.txt requirements-sweep.txt \
+         test/focal-constraints.txt; echo "${PIP_ARGS[*]}") | sha1sum | cut -c1-12)
 VENV="${XDG_CACHE_HOME:-$HOME/.cache}/vision_tracking/py38-$hash"
 if [ ! -f "$VENV/.complete" ]; then
   echo "py38: building $VENV with $PY ($("$PY" --version))"
-  rm -rf "$VENV"
+  rm -rf "$VENV" "$(dirname "$VENV")"/py38-*     # the venvs of older requirements too
   mkdir -p "$(dirname "$VENV")"
   "$PY" -m venv "$VENV"
-  # requirements.txt as a user of it would install it, with focal's versions as constraints;
-  # rosbag's pure-Python modules need pycryptodomex and python-gnupg (the distribution's are
-  # compiled for its own Python)
-  "$VENV/bin/python" -m pip install -q --disable-pip-version-check \
-    -r requirements.txt -r requirements-sweep.txt 'pytest>=7' 'vermin>=1.6' pycryptodomex \
-    python-gnupg -c test/focal-constraints.txt
+  "$VENV/bin/python" -m pip install -q --disable-pip-version-check "${PIP_ARGS[@]}" \
+    || { echo "py38: requirements.txt does not install on Python 3.8"; exit 1; }
   touch "$VENV/.complete"
 fi
 PY38="$VENV/bin/python"

@@ -13,7 +13,8 @@ WS="$ROOT/.build/ws"
 # Which ROS 1 this is: ROS Noetic (Ubuntu 20.04, /opt/ros/noetic) or Debian 12's own ROS
 # packages (bookworm). VT_PLATFORM=noetic|debian overrides the guess.
 platform() {
-  if [ -n "${VT_PLATFORM:-}" ]; then echo "$VT_PLATFORM"
+  if [ -n "${VT_PLATFORM:-}" ]; then
+    case "$VT_PLATFORM" in noetic|debian) echo "$VT_PLATFORM" ;; *) echo unknown ;; esac
   elif [ -f /opt/ros/noetic/setup.bash ] || grep -qs 'VERSION_CODENAME=focal' /etc/os-release
   then echo noetic
   elif grep -qs 'VERSION_CODENAME=bookworm' /etc/os-release; then echo debian

@@ -71,8 +71,12 @@ step_apt() {
     echo "  (http://wiki.ros.org/noetic/Installation/Ubuntu, steps 1.2-1.3), then run again"
     exit 1
   fi
+  apt_install "${APT_PKGS[@]}"
+}
+
+apt_install() {   # apt_install PKG...: those not installed yet
   local missing=()
-  for p in "${APT_PKGS[@]}"; do
+  for p in "$@"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" \
       || missing+=("$p")
   done
@@ -163,6 +167,8 @@ step_build() {
 }
 
 step_test_deps() {
+  # rosdep itself (test_package_xml.py resolves package.xml with it, offline)
+  case "$PLATFORM" in debian) apt_install python3-rosdep2 ;; noetic) apt_install python3-rosdep ;; esac
   pip_requirements test
 }
 

@@ -5,6 +5,7 @@ in git."""
 import ast
 import filecmp
 import os
+import shutil
 import subprocess
 import sys
 import xml.etree.ElementTree as ET
@@ -111,6 +112,57 @@ def test_an_unknown_key_fails(db, tmp_path):
                    'rospkg': ['ubuntu focal', 'debian bookworm']}
     # hector_mapping is a Noetic package: it resolves
     assert 'hector_mapping' in ros and 'tf2_ros' in ros and 'rospy' in ros
+
+
+def rosdep_env(tmp_path):
+    """An environment in which rosdep itself reads test/rosdep/ (file:// sources and a
+    rosdistro index of Noetic alone), its cache in ``tmp_path``: rosdep updated."""
+    sources = tmp_path / 'sources.list.d'
+    sources.mkdir()
+    (sources / '20-default.list').write_text(''.join(
+        'yaml file://%s\n' % os.path.join(rosdep_db.DB, f) for f in ('base.yaml', 'python.yaml')))
+    (tmp_path / 'index.yaml').write_text(
+        'distributions:\n  noetic:\n    distribution: [file://%s]\n'
+        '    distribution_status: end-of-life\n    distribution_type: ros1\n'
+        '    python_version: 3\ntype: index\nversion: 4\n'
+        % os.path.join(rosdep_db.DB, 'noetic-distribution.yaml'))
+    env = dict(os.environ, ROSDEP_SOURCE_PATH=str(sources), ROS_HOME=str(tmp_path / 'home'),
+               ROSDISTRO_INDEX_URL='file://%s' % (tmp_path / 'index.yaml'),
+               ROS_DISTRO='noetic', ROS_PYTHON_VERSION='3')
+    rosdep = shutil.which('rosdep')
+    assert rosdep, 'rosdep is not installed (make test installs it: tools/setup.sh test-deps)'
+    r = subprocess.run([rosdep, 'update', '--include-eol-distros'], env=env,
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stdout + r.stderr
+    return rosdep, env
+
+
+def test_rosdep_itself_resolves_the_package_on_focal_and_bookworm(tmp_path):
+    """rosdep's own resolution (not ours) on the same database: `rosdep install
+    --simulate` for Ubuntu focal with Noetic, every system key for Debian bookworm; and
+    package.xml with python3-dask (as it was) fails so."""
+    rosdep, env = rosdep_env(tmp_path)
+    focal = ['--os=ubuntu:focal', '--rosdistro', 'noetic']
+    r = subprocess.run([rosdep, 'install', '--simulate', '--from-paths', ROOT, '--ignore-src']
+                       + focal, env=env, capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0 and 'Cannot locate' not in r.stdout + r.stderr, \
+        r.stdout + r.stderr
+    system, ros = rosdep_db.system_keys(), rosdep_db.ros_packages()
+    keys = sorted(k for k in set().union(*depends().values()) if k not in ros)
+    assert 'python3-pybullet-pip' in keys and len(keys) >= 8
+    r = subprocess.run([rosdep, 'resolve'] + keys + ['--os=debian:bookworm'], env=env,
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert '#pip\npybullet' in r.stdout and '#apt\npython3-matplotlib' in r.stdout, r.stdout
+    old = tmp_path / 'old' / 'vision_tracking'
+    old.mkdir(parents=True)
+    (old / 'package.xml').write_text(open(os.path.join(ROOT, 'package.xml')).read().replace(
+        '</package>', '<exec_depend>python3-dask</exec_depend></package>'))
+    r = subprocess.run([rosdep, 'install', '--simulate', '--from-paths', str(old.parent),
+                        '--ignore-src'] + focal, env=env, capture_output=True, text=True,
+                       timeout=120)
+    assert r.returncode != 0 and 'Cannot locate rosdep definition for [python3-dask]' in \
+        r.stdout + r.stderr, r.stdout + r.stderr
 
 
 def test_the_resolution_reads_rosdeps_forms(db):

@@ -133,3 +133,13 @@ def test_the_summary_counts_successes_not_finished_runs():
     assert cells['circle'][4] == pytest.approx(0.115)          # median of 0.03, 0.2
     assert cells['rectangle'][1:4] == (2, 1, 0.5)
     assert cells['rectangle'][4] == pytest.approx(0.05)       # the failed run left out
+
+
+def test_a_sweep_without_dask_says_how_to_install_it(monkeypatch):
+    """Dask is the sweeps' own requirement (no rosdep key): missing, the sweep stops with
+    what to install, not an ImportError from inside."""
+    for m in ('dask', 'dask.distributed'):
+        monkeypatch.setitem(sys.modules, m, None)
+    with pytest.raises(ConfigError) as e:
+        sw.dask_distributed()
+    assert 'requirements-sweep.txt' in str(e.value)

@@ -46,9 +46,10 @@ def node_params(schema, name=None):
         fail(name, e)
 
 
-def fail(name, error):
-    """Log a bad parameter and stop the node (exit status 2)."""
-    rospy.logfatal('%s: bad parameter: %s' % (name, error))
+def fail(name, error, kind='bad parameter'):
+    """Log a bad parameter (or another ``kind`` of error at start) and stop the node (exit
+    status 2)."""
+    rospy.logfatal('%s: %s: %s' % (name, kind, error))
     sys.exit(2)
 
 
@@ -60,8 +61,7 @@ def init(name, **kwargs):
     try:
         environment.check()
     except environment.EnvironmentProblem as e:
-        rospy.logfatal('%s: %s' % (name, e))
-        sys.exit(2)
+        fail(name, e, 'environment')
 
 
 def start(name, factory):
@@ -75,8 +75,7 @@ def start(name, factory):
     except ConfigError as e:
         fail(name, e)
     except environment.EnvironmentProblem as e:
-        rospy.logfatal('%s: %s' % (name, e))
-        sys.exit(2)
+        fail(name, e, 'environment')
     rospy.spin()
     if getattr(node, 'failed', None):
         rospy.logfatal('%s: exits with status 1: %s' % (name, node.failed))

@@ -26,7 +26,7 @@ from vision_tracking.config import ConfigError
 from vision_tracking.environment import EnvironmentProblem
 from vision_tracking.health import OK
 from vision_tracking.nodes import startup
-from vision_tracking.nodes.common import HEALTH, Health, Warnings, init, sync_publisher
+from vision_tracking.nodes.common import HEALTH, Health, Warnings, fail, init, sync_publisher
 from vision_tracking.sim import pacing, simulator
 from vision_tracking.sim.messages import Publishers
 from vision_tracking.sim.simulator import SimConfig, Simulator
@@ -193,11 +193,9 @@ def main():
     try:
         node = SimBridge(rospy.get_param('~', {}))
     except ConfigError as e:
-        rospy.logfatal('sim_bridge: bad parameter: %s' % e)
-        sys.exit(2)
+        fail('sim_bridge', e)
     except EnvironmentProblem as e:        # pybullet cannot work beside this numpy
-        rospy.logfatal('sim_bridge: %s' % e)
-        sys.exit(2)
+        fail('sim_bridge', e, 'environment')
     node.run()
     if not rospy.is_shutdown():
         rospy.signal_shutdown('duration reached')

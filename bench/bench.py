@@ -235,12 +235,11 @@ def bench_latency(seconds=20.0):
 
 
 def section_perception(args, results):
-    import numpy as np
     from vision_tracking.perception.detector import SCHEMA, algorithm1, to_gray
     frames = sim_frames()
     p = SCHEMA.resolve()             # the paper's level, connectivity, R and min_area
-    ours = lambda f: algorithm1(to_gray(f, 'rgb8'), p.level, p.connectivity, p.rank,
-                                p.min_area)
+    def ours(f):
+        return algorithm1(to_gray(f, 'rgb8'), p.level, p.connectivity, p.rank, p.min_area)
     agree = 0
     for f in frames:
         a, b = ours(f), scipy_algorithm1(f, p.level, p.rank, p.min_area)
@@ -298,7 +297,6 @@ def scans_with_attitude(rec):
 
 
 def run_matcher(levelled, spawn):
-    import math
     import numpy as np
     from vision_tracking.estimation.scan_matcher import ScanMatcher
     m = ScanMatcher(None, (spawn[0], spawn[1], spawn[3]))
@@ -417,7 +415,8 @@ def section_demo(args, results):
         print('  %-34s%20s%20s%16s' % (k, row[0], row[1], base))
     print('  %-34s%20s%20s' % ('roslaunch wall time incl. start-up [s]',
                                spread(paper, 'launch_wall_s'), spread(live, 'launch_wall_s')))
-    worst = lambda runs, k, f: f(r[k] for r in runs)
+    def worst(runs, k, f):
+        return f(r[k] for r in runs)
     checks = [('paper path_rmse (tracker -> target path) <= %.2f' % TARGETS['paper_path_rmse'],
                worst(paper, 'path_rmse_tracker_to_target_m', max) <= TARGETS['paper_path_rmse'],
                worst(paper, 'path_rmse_tracker_to_target_m', max)),
@@ -489,7 +488,8 @@ def section_system(args, results):
     for k in next(iter(lat.values())):
         print('  %-30s' % k + ''.join('%26s' % ('median %.2f p95 %.2f (%d)' % lat[w][k])
                                       for w in lat))
-    worst = lambda k: max(lat[w][k][1] for w in lat)
+    def worst(k):
+        return max(lat[w][k][1] for w in lat)
     checks = [
         ('paper and live >= %.1fx real time' % TARGETS['system_rtf'],
          min(pm['real_time_factor'], lm['real_time_factor']) >= TARGETS['system_rtf'],

@@ -258,7 +258,6 @@ def main():
     wall = time.time() - wall0
     if chaos is not None:
         chaos.stop.set()
-    text = open(os.path.join(out, 'launch.log')).read()
     with open(os.path.join(out, 'metrics.json')) as f:
         m = json.load(f)
 

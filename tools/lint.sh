@@ -22,3 +22,6 @@ out=$(./env.sh catkin_lint -W2 --strict --ignore uninstalled_script \
 # test/unit/test_package_xml.py resolves the keys in rosdistro's database (test/rosdep/)
 echo "$out"
 echo "lint: catkin_lint -W2 clean"
+# the Python linter: pyflakes' and pycodestyle's checks (ruff.toml), every Python file
+./env.sh ruff check --no-cache src scripts test tools bench || { echo "lint: ruff failed"; exit 1; }
+echo "lint: ruff clean"

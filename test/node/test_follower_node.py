@@ -45,8 +45,9 @@ def test_watchdog_and_services(follower):
     # the poses stop (the scan matcher died): holding, zero command; /diagnostics names it
     assert wait_for(lambda: feed(poses=False) or (states[-1] == 'holding' and cmds[-1] == 0.0),
                     5, 0.05), (states, cmds[-5:])
+    stale = 'stale: tf map -> fw_test/base_link'
     assert wait_for(lambda: feed(poses=False) or (diags and diags[-1][0] == 1 and
-                                                   diags[-1][1] == 'stale: tf map -> fw_test/base_link'),
+                                                   diags[-1][1] == stale),
                     5, 0.05), diags[-3:]
     # a pose that cannot be true is dropped and counted
     pose.publish(tf_pose(rospy.Time.now(), 'fw_test/base_link', z=float('nan')))

@@ -28,7 +28,8 @@ def test_a_live_gain_changed_by_dynamic_reconfigure_is_used(follower):
     target = rospy.Publisher('/rc_test/target_position', PointStamped, queue_size=10)
 
     def feed():
-        return feed_follower(pose, target, 0.2, base='rc_test/base_link')          # 0.2 m ahead, still
+        # 0.2 m ahead, still
+        return feed_follower(pose, target, 0.2, base='rc_test/base_link')
     assert wait_for(lambda: pose.get_num_connections() and target.get_num_connections() and
                     sub.get_num_connections(), 30)
     # kp 3 on 0.2 m: 0.6 m/s

@@ -2,15 +2,16 @@
 """rostest: malformed messages on every topic that a node of the running live demo
 subscribes to; the system must not notice more than a clean run does.
 
-While the target moves (until ~duration s or the run's end), each topic that any node other than this one subscribes to (found
-on the master; /clock and /rosout left out: the time source, and the master's log) gets
-~rate malformed messages per second of its own type, made from the latest real message
-on it (or an empty one), each with one thing that cannot be true: a NaN, an inf or a huge
-number in one field, a zero or non-unit quaternion, an empty or shortened array, a stamp
-10 s in the past or future or at 0, a wrong encoding, a width that does not fit the data, a
-consistent image or camera_info of another size, a 100 kB string. On /tf the huge and inf
-values go to a frame nobody uses (tf2 takes any finite number: no listener can tell a huge
-one from the truth); NaNs and bad quaternions go to the real frames (tf2 refuses them).
+While the target moves (until ~duration s or the run's end), each topic that any node other
+than this one subscribes to (found on the master; /clock and /rosout left out: the time
+source, and the master's log) gets ~rate malformed messages per second of its own type, made
+from the latest real message on it (or an empty one), each with one thing that cannot be
+true: a NaN, an inf or a huge number in one field, a zero or non-unit quaternion, an empty
+or shortened array, a stamp 10 s in the past or future or at 0, a wrong encoding, a width
+that does not fit the data, a consistent image or camera_info of another size, a 100 kB
+string. On /tf the huge and inf values go to a frame nobody uses (tf2 takes any finite
+number: no listener can tell a huge one from the truth); NaNs and bad quaternions go to the
+real frames (tf2 refuses them).
 
 Asserted: no node died or restarted (each still registered, with the same pid); no message
 that a node published during the run holds a non-finite float (every float of every message
@@ -20,7 +21,7 @@ on every topic a node publishes, messages from this node left out by their calle
 every slam_out_pose is within ~max_slam_error m (xy and z) of the ground truth at its stamp;
 the run's tracking_rmse_m is at most ~max_tracking_rmse (about 2x a clean run of the same
 scenario, demo_live_rectangle.test's).
-Params: ~rate (Hz per topic), ~duration (sim s of fuzzing), 
+Params: ~rate (Hz per topic), ~duration (sim s of fuzzing),
         ~metrics (path of this run's metrics.json), ~max_slam_error, ~max_tracking_rmse,
         ~timeout (wall s)."""
 import copy

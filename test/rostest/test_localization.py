@@ -193,8 +193,8 @@ class Localization(unittest.TestCase):
         c = np.floor((path - (ox, oy)) / res).astype(int)
         on_path = float((v[c[:, 1], c[:, 0]] == 0).mean())
         rospy.loginfo('localization metric: grid %d occupied cells, %.4f within 2 cells of a '
-                      'wall; %d free cells, %.4f more than a cell inside a box; the flown cells %.3f '
-                      'free',
+                      'wall; %d free cells, %.4f more than a cell inside a box; the flown cells '
+                      '%.3f free',
                       len(occ), near, len(free), inside, on_path)
         self.assertGreater(len(occ), 500)
         self.assertGreater(len(free), 20000)

@@ -1,8 +1,6 @@
 #!/usr/bin/env python3
 """rostest: target_position (pinhole) against the target's ground truth while the target
 flies its rectangle under the hovering tracker."""
-import json
-import os
 import threading
 import unittest
 
@@ -11,7 +9,6 @@ import rospy
 import rostest
 from geometry_msgs.msg import PointStamped
 from nav_msgs.msg import Odometry
-from sensor_msgs.msg import Image
 from std_msgs.msg import String
 
 from vision_tracking.msg import TargetDetection

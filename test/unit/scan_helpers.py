@@ -1,5 +1,4 @@
 """Synthetic 2D lidar scans of polygonal worlds, for the scan matcher tests."""
-import math
 
 import numpy as np
 

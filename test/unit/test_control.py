@@ -191,8 +191,8 @@ def test_the_vehicle_lag_feed_forward_cuts_the_tracking_error_at_a_turn():
 
 
 def test_the_inner_velocity_loop_uses_the_measured_velocity():
-    f = LiveController(kp=1.0, kd=0.0, feedforward=0.0, velocity_gain=1.0, pose_filter=1.0, pose_alpha=1.0,
-                       max_accel=0.0)
+    f = LiveController(kp=1.0, kd=0.0, feedforward=0.0, velocity_gain=1.0, pose_filter=1.0,
+                       pose_alpha=1.0, max_accel=0.0)
     f.target(0.0, [1.0, 0.0])
     f.pose(0.0, [0.0, 0.0])
     f.pose(0.1, [0.02, 0.0])                       # moving at 0.2 m/s
@@ -518,8 +518,9 @@ def test_point_to_point_passes_every_waypoint_already_within_the_radius_at_once(
 
 def test_the_pose_alpha_beta_filter_smooths_jitter_without_lagging_a_steady_motion():
     """Poses at 40 Hz of a tracker flying 0.5 m/s along x with 2 mm of jitter (an external
-    SLAM's): with pose_alpha 0.5 (the default) the position the loop uses is within 1 mm of the truth on
-    average (no lag) and jitters at most 80 % as much as the poses (70 % measured); with pose_alpha 1 it is the pose itself."""
+    SLAM's): with pose_alpha 0.5 (the default) the position the loop uses is within 1 mm of the
+    truth on average (no lag) and jitters at most 80 % as much as the poses (70 % measured);
+    with pose_alpha 1 it is the pose itself."""
     rng = np.random.default_rng(0)
     smooth, raw = LiveController(), LiveController(pose_alpha=1.0)
     err_s, err_r = [], []

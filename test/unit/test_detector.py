@@ -165,7 +165,7 @@ def test_acquisition_by_the_expected_size_picks_the_target(case, tmp_path):
     of about its size (solid: its shape is not the target's), and with the wall in view at
     1.5 m and 2.8 m."""
     import yaml
-    from vision_tracking.perception.detector import TargetDetector, algorithm1
+    from vision_tracking.perception.detector import TargetDetector
     world = None
     if case in ('no wall', 'larger distractor', 'box of its size'):
         boxes = {'no wall': [], 'larger distractor': [

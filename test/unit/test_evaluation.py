@@ -56,7 +56,7 @@ def test_matched_error():
 def test_files(tmp_path):
     traj = _traj([[1, 2], [3, 4]], z=2.5)
     ev.write_tum(str(tmp_path / 'a.tum'), traj)
-    rows = [l.split() for l in open(tmp_path / 'a.tum')]
+    rows = [line.split() for line in open(tmp_path / 'a.tum')]
     assert len(rows) == 2 and len(rows[0]) == 8 and float(rows[1][1]) == 3.0
     ev.save_metrics(str(tmp_path / 'm.json'), {'a': 1.0, 'b': float('nan')})
     import json

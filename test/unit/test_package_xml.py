@@ -147,7 +147,7 @@ def test_rosdep_itself_resolves_the_package_on_focal_and_bookworm(tmp_path):
                        + focal, env=env, capture_output=True, text=True, timeout=120)
     assert r.returncode == 0 and 'Cannot locate' not in r.stdout + r.stderr, \
         r.stdout + r.stderr
-    system, ros = rosdep_db.system_keys(), rosdep_db.ros_packages()
+    ros = rosdep_db.ros_packages()
     keys = sorted(k for k in set().union(*depends().values()) if k not in ros)
     assert 'python3-pybullet-pip' in keys and len(keys) >= 8
     r = subprocess.run([rosdep, 'resolve'] + keys + ['--os=debian:bookworm'], env=env,

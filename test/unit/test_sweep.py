@@ -1,7 +1,6 @@
 """The sweep tool without roslaunch: the spec, the grid's expansion, resume, failures and
 hangs recorded, the outputs, on a Dask LocalCluster with a stand-in for demo.launch."""
 import csv
-import json
 import math
 import os
 import sys

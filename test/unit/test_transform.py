@@ -135,7 +135,6 @@ def test_undistortion_recovers_a_ground_point_within_1cm(marker_xy):
 def _tilted_view(sim, z, roll, pitch, distortion=None):
     """(detection, camera pose, true xy) of the testbed's target under a tracker at ``z``
     tilted by roll/pitch (rad), its camera 0.4 m ahead of the target (as while tracking)."""
-    import cv2
     from vision_tracking.geometry import rpy_to_quat
     from vision_tracking.perception.detector import TargetDetector, expected_area
     from vision_tracking import constants

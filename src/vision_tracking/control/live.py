@@ -46,7 +46,8 @@ class LiveController(object):
     The target's position and velocity v_t come from a :class:`TargetFilter` of its
     estimates (params ``target_*``).
     Reference: v_ref = ff v_t + PID(e), e = the filter's prediction at t (plus ``lead`` s
-    along v_t, plus ``offset``) - tracker (m, map); the PID part limited to sqrt(2 ``approach_accel`` |e|)
+    along v_t, plus ``offset``) - tracker (m, map); the PID part limited to
+    sqrt(2 ``approach_accel`` |e|)
     so that the tracker brakes in time and does not overshoot a target it approaches
     (0: no limit); |v_ref| <= ``max_speed``, and v_ref changes by at most ``max_accel``
     (m/s^2, 0: off) per s, which bounds the tilt.

@@ -8,7 +8,8 @@ import math
 class Trail(object):
     """Keeps a pose when it is at least ``min_distance`` (xy distance + |dz|, m) from the
     last kept one, at most ``max_poses`` (the oldest go first); time going back (a bag
-    looped) starts a new trail (as ``reset()`` does). ``add(t, xyz, item)`` -> True when ``item`` was kept;
+    looped) starts a new trail (as ``reset()`` does). ``add(t, xyz, item)`` -> True when
+    ``item`` was kept;
     ``items`` the kept ones, oldest first."""
 
     def __init__(self, min_distance, max_poses):

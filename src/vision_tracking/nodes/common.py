@@ -118,7 +118,8 @@ class Warnings(object):
 
 class Health(object):
     """One node's health on /diagnostics (diagnostic_updater, every ~diagnostic_period):
-    status '<node>: inputs' (e.g. 'tracker/scan_matcher: inputs') has the rate and age (sim s) of each input subscribed through
+    status '<node>: inputs' (e.g. 'tracker/scan_matcher: inputs') has the rate and age
+    (sim s) of each input subscribed through
     ``subscribe`` (a stale required one is WARN, named) and the messages dropped, by kind
     (the node's Warnings); status '<node>: state' is ``state()`` -> (level, message,
     [(key, value)]) when given. ``fresh(t, what)`` is the stamp gate (~max_stamp_age,
@@ -136,7 +137,8 @@ class Health(object):
         self.updater.add('inputs', self._inputs)
         if state is not None:
             self.updater.add('state', self._state)
-        self.timer = rospy.Timer(rospy.Duration(params.get('diagnostic_period', _DEFAULTS['diagnostic_period'])),
+        period = params.get('diagnostic_period', _DEFAULTS['diagnostic_period'])
+        self.timer = rospy.Timer(rospy.Duration(period),
                                  quiet_at_shutdown(lambda e: self.updater.force_update()))
         period = params.get('reconnect_period', _DEFAULTS['reconnect_period'])
         self.reconnect = Reconnect(period, warn) if period > 0 else None

@@ -113,7 +113,6 @@ class FollowerActions(object):
             now = rospy.get_time()
             with lock:
                 err, view = self.error(now)
-                seen = self.node.estimates - n0
             ticks += 1
             in_view += int(view)
             if err is not None:

@@ -18,8 +18,8 @@ Publishes:  tf ~map_frame -> ~base_frame at each 2D pose's stamp
             pose is localization lost; the follower holds)
             /diagnostics: the inputs' rate and age, dropped messages, the state
 A 2D pose waits for the IMU to reach its stamp (at most ~sync_depth 2D poses); one
-without an IMU attitude near its stamp is not published (localization_ok false); bad input is logged (throttled),
-counted and dropped. Params: SCHEMA below.
+without an IMU attitude near its stamp is not published (localization_ok false); bad input
+is logged (throttled), counted and dropped. Params: SCHEMA below.
 """
 import math
 import threading

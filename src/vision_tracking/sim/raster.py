@@ -121,8 +121,8 @@ class RasterCamera(object):
         self.fx, self.fy, self.cx, self.cy = float(fx), float(fy), float(cx), float(cy)
         self.near = float(near)
         self.ambient, self.diffuse = float(ambient), float(diffuse)
-        l = np.asarray(light, dtype=float)
-        self.light = l / np.linalg.norm(l)
+        direction = np.asarray(light, dtype=float)
+        self.light = direction / np.linalg.norm(direction)
         self.background = tuple(int(round(255 * c)) for c in background)
         # Clip planes in the camera frame, a: a . [x, y, z, 1] >= 0 inside; a margin of
         # 2 px keeps edges exact at the borders.

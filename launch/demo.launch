@@ -21,6 +21,9 @@
        doc="scan_matcher (this package's) | external_2d (another SLAM's 2D pose + pose_fusion) | tf (the pose from tf: here the testbed's ground truth)"/>
   <arg name="external_pose" default="stand_in"
        doc="external_2d: stand_in (the testbed's 2D pose, ground truth with noise) | none (a 2D SLAM of yours publishes tracker/slam_out_pose)"/>
+  <arg name="wind_speed" default="0.0" doc="m/s: mean wind on the tracker (0 and no gusts: still air)"/>
+  <arg name="wind_direction" default="0.0" doc="deg: where it blows to, counterclockwise from world +x"/>
+  <arg name="wind_gust" default="0.0" doc="m/s: gusts' standard deviation per horizontal axis"/>
   <arg name="camera_noise" default="0.0" doc="grey levels"/>
   <arg name="camera_exposure" default="0.0" doc="s, motion blur"/>
   <arg name="camera_brightness" default="0.0" doc="std of the gain per image"/>
@@ -62,6 +65,9 @@
     <!-- tf: the pose at a motion capture's rate (the ground-truth tf's 20 Hz is for rviz) -->
     <arg name="target_tf" value="$(arg target_tf)"/>
     <arg name="ground_truth_tf_rate" value="$(eval 100.0 if arg('localization') == 'tf' else 20.0)"/>
+    <arg name="wind_speed" value="$(arg wind_speed)"/>
+    <arg name="wind_direction" value="$(arg wind_direction)"/>
+    <arg name="wind_gust" value="$(arg wind_gust)"/>
     <arg name="camera_noise" value="$(arg camera_noise)"/>
     <arg name="camera_exposure" value="$(arg camera_exposure)"/>
     <arg name="camera_brightness" value="$(arg camera_brightness)"/>

@@ -35,6 +35,10 @@
   <arg name="camera_exposure" default="0.0" doc="s: motion blur of a moving camera (0: none)"/>
   <arg name="camera_brightness" default="0.0" doc="std of the brightness gain per image"/>
   <arg name="camera_k1" default="0.0" doc="radial lens distortion k1 (plumb_bob, in camera_info's D)"/>
+  <arg name="wind_speed" default="0.0" doc="m/s: mean wind on the tracker (0 and no gusts: still air)"/>
+  <arg name="wind_direction" default="0.0" doc="deg: where the mean wind blows to, counterclockwise from world +x"/>
+  <arg name="wind_gust" default="0.0" doc="m/s: gusts' standard deviation per horizontal axis (Ornstein-Uhlenbeck)"/>
+  <arg name="wind_gust_tau" default="2.0" doc="s: the gusts' correlation time"/>
   <arg name="required" default="true" doc="end the launch when the simulator exits"/>
   <arg name="lag_topics" default="[]"
        doc="YAML list of the pipeline's stamped outputs the clock waits for (~lag_topics)"/>
@@ -67,6 +71,10 @@
     <param name="camera/exposure" value="$(arg camera_exposure)"/>
     <param name="camera/brightness_std" value="$(arg camera_brightness)"/>
     <rosparam param="camera/distortion" subst_value="true">[$(arg camera_k1), 0.0, 0.0, 0.0, 0.0]</rosparam>
+    <param name="wind/speed" value="$(arg wind_speed)"/>
+    <param name="wind/direction_deg" value="$(arg wind_direction)"/>
+    <param name="wind/gust_std" value="$(arg wind_gust)"/>
+    <param name="wind/gust_tau" value="$(arg wind_gust_tau)"/>
     <param name="lidar/rate" value="$(arg lidar_rate)"/>
     <param name="imu/rate" value="$(arg imu_rate)"/>
     <param name="baro/rate" value="$(arg baro_rate)"/>

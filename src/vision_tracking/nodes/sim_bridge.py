@@ -6,7 +6,8 @@ Out: /clock; per vehicle <ns>/ground_truth/state, downward_cam/camera/image and
      ground_truth_tf), /tf_static (each sensor's mount); /diagnostics; ~pacing (param, each
      10 s of sim time: sim_s, wall_s, held_s: the wall s the clock was held for the pipeline)
 In:  <ns>/cmd_vel (geometry_msgs/Twist, yaw-aligned frame): one that is not finite or
-     absurd is dropped (the command in force stays, its timeout runs on)
+     absurd is dropped (the command in force stays, its timeout runs on); ~set_wind
+     (geometry_msgs/Vector3, m/s in world): the mean wind from now on (doc/testbed.md)
 """
 import sys
 import threading
@@ -15,7 +16,7 @@ import time
 import genpy
 import rospy
 import tf2_ros
-from geometry_msgs.msg import Twist
+from geometry_msgs.msg import Twist, Vector3
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import Image
 from tf2_msgs.msg import TFMessage
@@ -100,6 +101,7 @@ class SimBridge(object):
                                             lambda m, r=r: self._on_cmd(m, r), queue_size=5,
                                             required=False)
                       for r, v in self.cfg.vehicles.items()]
+        self._wind_sub = rospy.Subscriber('~set_wind', Vector3, self._on_wind, queue_size=5)
 
     def state(self):
         return OK, 'running', [('sim time [s]', '%.2f' % self.sim.time),
@@ -129,6 +131,14 @@ class SimBridge(object):
             return self.warn('cmd_vel for %s dropped: %s' % (role, e))
         with self._lock:
             self._pending[role] = cmd
+
+    def _on_wind(self, msg):
+        try:
+            self.sim.wind.set_mean(msg.x, msg.y, msg.z)
+        except ValueError as e:
+            return self.warn('~set_wind dropped: %s' % e)
+        rospy.loginfo('sim_bridge: the mean wind is now (%.2f, %.2f, %.2f) m/s'
+                      % self.sim.wind.mean)
 
     def run(self):
         """Step until shutdown (or ~duration of sim time); log a summary at the end."""

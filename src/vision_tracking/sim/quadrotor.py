@@ -190,8 +190,10 @@ class Quadrotor(object):
         return reason
 
     # -- control and physics ---------------------------------------------------
-    def apply_controls(self, now, dt):
+    def apply_controls(self, now, dt, air=None):
         """Compute and apply this step's thrust, torque and drag (before stepSimulation).
+        ``air``: the air's velocity (vx, vy, vz) m/s, world (sim.wind), which the drag acts
+        against; None: still air.
 
         In plain floats, component by component (numpy on 3-vectors cost ~35 us a call,
         at 400 Hz per vehicle a tenth of the bridge's time): velocity PI -> desired
@@ -270,6 +272,8 @@ class Quadrotor(object):
         t2 += w0 * h1 - w1 * h0
         thrust = min(max(fx * r02 + fy * r12 + fz * r22, 0.0), prm['max_thrust'])
         cxy, cz = prm['drag_xy'], prm['drag_z']
+        if air is not None:                                  # velocity relative to the air
+            vx, vy, vz = vx - air[0], vy - air[1], vz - air[2]
         gx = r02 * thrust - cxy * vx * abs(vx)
         gy = r12 * thrust - cxy * vy * abs(vy)
         gz = r22 * thrust - cz * vz * abs(vz)

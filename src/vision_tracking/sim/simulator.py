@@ -21,6 +21,8 @@ from vision_tracking.sim.raster import RasterCamera
 from vision_tracking.sim.raycast import BoxScene
 from vision_tracking.sim.sensors import (R_BASE_OPTICAL, BaroModel, CameraEffects, CameraModel,
                                          ImuModel, LidarModel, SonarModel, gl_view)
+from vision_tracking.sim.wind import SCHEMA as WIND_SCHEMA
+from vision_tracking.sim.wind import Wind
 from vision_tracking.sim.world import WORLD_GROUP, load_world
 
 SENSORS = ('camera', 'lidar', 'baro', 'sonar', 'imu')
@@ -108,7 +110,7 @@ SCHEMA = P.Schema('simulator', [
     P.pos('ground_truth/tf_rate', 20.0, 'rate of the ground-truth tf (world -> <ns>/base_link, '
           'for rviz and the ground-truth mode): every tf listener receives each one; at '
           'most ~ground_truth/rate', 'Hz'),
-] + quad.SCHEMA.prefixed('quadrotor/'))
+] + WIND_SCHEMA.prefixed('') + quad.SCHEMA.prefixed('quadrotor/'))
 
 
 VEHICLE = P.Schema('vehicle', [
@@ -194,6 +196,14 @@ class SimConfig(object):
         self.gt_rate = d['ground_truth/rate']
         self.gt_tf_rate = min(d['ground_truth/tf_rate'], self.gt_rate)
         self.quad_params = quad.validate_params(d.section('quadrotor/'))
+        names = {r: v['ns'] for r, v in self.vehicles.items()}
+        for w in d['wind/vehicles']:
+            if w not in names and w not in names.values():
+                raise ConfigError('~wind/vehicles: %r is no vehicle (%s)'
+                                  % (w, ', '.join(sorted(names))))
+        #: the roles the wind acts on
+        self.windy = [r for r, ns in names.items()
+                      if r in d['wind/vehicles'] or ns in d['wind/vehicles']]
         self.world = load_world(self.world_file, param='~world_file')
 
     def _add_vehicle(self, name, v, label):
@@ -284,6 +294,8 @@ class Simulator(object):
             b = self.cfg.baro
             self.baro[role] = BaroModel(b['noise'], b['bias_sigma'], b['drift_sigma'],
                                         b['drift_tau'], self.rngs[role, 'baro'])
+        # the wind's own stream: [seed, i, j] are the sensors'
+        self.wind = Wind.of(self.cfg.raw, np.random.default_rng([self.cfg.seed, 1000]))
         self._due = {}
         for role, v in self.cfg.vehicles.items():
             # ground truth first: its tf then precedes the images of the same stamp; then
@@ -332,8 +344,9 @@ class Simulator(object):
         """Advance one physics step; then :meth:`readings` has the readings due."""
         t0 = time.perf_counter()
         now = self.time
-        for d in self.drones.values():
-            d.apply_controls(now, self.dt)
+        air = self.wind.step(self.dt) if self.wind.active else None
+        for role, d in self.drones.items():
+            d.apply_controls(now, self.dt, air if role in self.cfg.windy else None)
         self._p.stepSimulation(physicsClientId=self.client)
         self.steps += 1
         for d in self.drones.values():

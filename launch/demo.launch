@@ -2,7 +2,7 @@
   <!-- The whole system: the testbed, localization, perception, the target's path, the
        follower and the evaluation; ends by itself when the scenario is done. -->
   <arg name="mode" default="paper" doc="paper | live"/>
-  <arg name="path" default="rectangle" doc="rectangle | circle | figure8 | waypoints | teleop"/>
+  <arg name="path" default="rectangle" doc="rectangle | circle | figure8 | star (sharp turns) | random (seeded by seed) | waypoints | teleop"/>
   <arg name="transform" default="$(eval 'scale' if arg('mode') == 'paper' else 'pinhole')"
        doc="scale (default in paper mode) | pinhole (default in live mode)"/>
   <arg name="selection" default="$(eval 'rank' if arg('mode') == 'paper' and arg('transform') == 'scale' else 'expected')"
@@ -109,6 +109,7 @@
   </include>
   <include file="$(find vision_tracking)/launch/target.launch">
     <arg name="path" value="$(arg path)"/>
+    <arg name="seed" value="$(arg seed)"/>
     <arg name="speed" value="$(arg target_speed)"/>
     <arg name="repeats" value="$(arg repeats)"/>
   </include>

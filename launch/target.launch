@@ -1,7 +1,8 @@
 <launch>
   <!-- Moves the target along a path (config/target.yaml). -->
   <arg name="ns" default="target"/>
-  <arg name="path" default="rectangle" doc="rectangle | circle | figure8 | waypoints | teleop"/>
+  <arg name="path" default="rectangle" doc="rectangle | circle | figure8 | star | random | waypoints | teleop"/>
+  <arg name="seed" default="0" doc="path:=random: the seed of its shape"/>
   <arg name="speed" default="0.3" doc="m/s"/>
   <arg name="repeats" default="1"/>
   <arg name="start_delay" default="2.0" doc="s of sim time before moving"/>
@@ -15,5 +16,6 @@
     <param name="speed" value="$(arg speed)"/>
     <param name="repeats" value="$(arg repeats)"/>
     <param name="start_delay" value="$(arg start_delay)"/>
+    <param name="random/seed" value="$(arg seed)"/>
   </node>
 </launch>

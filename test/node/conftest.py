@@ -11,7 +11,7 @@ import pytest
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), '..', '..'))
 #: tests of the checkout's make path (env.sh, make install): skipped in a catkin workspace
 #: of the ROS user's own (catkin_make run_tests), where no `make build` made .build/
-make_path = pytest.mark.skipif(
+built_by_make = pytest.mark.skipif(
     not os.path.exists(os.path.join(ROOT, '.build', 'ws', 'devel', 'setup.bash')),
     reason="the make path's own test (./env.sh, make install): this checkout was not "
            "built by make build")

@@ -5,13 +5,13 @@ import os
 import socket
 import subprocess
 
-from conftest import make_path
+from conftest import built_by_make
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), '..', '..'))
 CLEAN = {'HOME': os.environ.get('HOME', '/root'), 'PATH': '/usr/bin:/bin'}
 
 
-@make_path
+@built_by_make
 def test_install_space_runs_the_demo(tmp_path):
     prefix = tmp_path / 'install'
     # (errors='replace': a log line may carry bytes that are not UTF-8)

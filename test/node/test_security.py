@@ -5,7 +5,7 @@ import subprocess
 
 import psutil
 
-from conftest import ROOT, free_port, make_path, node_cmd, wait_for
+from conftest import ROOT, built_by_make, free_port, node_cmd, wait_for
 
 
 def listening(pid):
@@ -14,7 +14,7 @@ def listening(pid):
             if c.status == psutil.CONN_LISTEN]
 
 
-@make_path
+@built_by_make
 def test_env_sh_binds_the_master_and_the_nodes_to_loopback():
     out = subprocess.run([os.path.join(ROOT, 'env.sh'), 'bash', '-c',
                           'echo "$ROS_IP|$ROS_HOSTNAME|$ROS_MASTER_URI"'],

@@ -95,3 +95,56 @@ def test_teleop_keys():
     assert t.step(1.4) == pytest.approx([0, 0, 0.5])
     assert not t.key('x', 1.5)
     assert t.key(' ', 1.5) and t.step(1.6) == pytest.approx([0, 0, 0])
+
+
+def _turns(points):
+    d = np.diff(points, axis=0)
+    h = np.arctan2(d[:, 1], d[:, 0])
+    return np.abs((np.diff(h) + math.pi) % (2 * math.pi) - math.pi)
+
+
+def test_the_star_turns_sharply_at_each_vertex():
+    from vision_tracking.control.paths import star
+    s = star((0.0, 0.0), (2.0, 2.0))
+    assert s.closed and len(s.points) == 6
+    turns = np.degrees(_turns(np.vstack([s.points, s.points[1:2]])))
+    assert turns == pytest.approx([144.0] * 5, abs=1e-6)
+    assert np.abs(s.points).max() <= 1.0 + 1e-9
+
+
+@pytest.mark.parametrize('seed', [0, 1, 2])
+def test_the_random_path_stays_in_its_box_within_its_curvature(seed):
+    """40 m inside the 2 x 1.6 m box, no turn sharper than ~random/min_radius (0.4 m),
+    the same path for the same seed and another for another."""
+    from vision_tracking.control.driver import target_path
+    p = target_path({'path': 'random', 'random/seed': seed})
+    assert not p.closed and p.length == pytest.approx(40.0, abs=0.05)
+    c = np.array([-2.4, -0.2])
+    assert np.all(np.abs(p.points - c) <= np.array([1.0, 0.8]) + 1e-9)
+    assert (_turns(p.points) / 0.02).max() <= 1 / 0.4 + 1e-6
+    again = target_path({'path': 'random', 'random/seed': seed})
+    other = target_path({'path': 'random', 'random/seed': seed + 10})
+    assert np.array_equal(p.points, again.points)
+    assert not np.allclose(p.points[:200], other.points[:200])
+    # it wanders: its heading covers every direction
+    d = np.diff(p.points, axis=0)
+    assert np.ptp(np.arctan2(d[:, 1], d[:, 0])) > 5.0
+
+
+def test_a_fast_driver_on_the_random_path_keeps_its_lateral_acceleration():
+    """At 2 m/s with ~accel 3 m/s^2 the reference slows where the path curves: its
+    lateral acceleration v^2 kappa stays within 10 % of ~accel at every vertex, and it
+    is fast where the path is straight enough."""
+    from vision_tracking.control.driver import target_path
+    p = target_path({'path': 'random'})
+    f = PathDriver(p, speed=2.0, altitude=0.3, accel=3.0)
+    kappa = _turns(p.points) / 0.02
+    v = np.array([f.ref_speed(x) for x in p.s[1:-1]])
+    assert (v ** 2 * kappa).max() <= 3.0 * 1.1, (v ** 2 * kappa).max()
+    assert v.max() > 1.5 and v.min() < 1.5
+
+
+def test_a_random_path_too_tight_for_its_box_is_named():
+    with pytest.raises(ConfigError) as e:
+        make_path('random', (0, 0), (1.0, 1.0), 0.8, random=(10.0, 0.5, 0))
+    assert '~random/min_radius' in str(e.value)

@@ -23,6 +23,10 @@ SCHEMA = P.Schema('target_driver', [
              'centre of the rectangle, circle and figure eight', 'm'),
     P.vector('size', (2.0, 1.6), 2, 'rectangle and figure-eight extents (x, y)', 'm'),
     P.pos('radius', 0.8, 'circle radius', 'm'),
+    P.pos('random/length', 40.0, 'path = random: its length (an open path, walked once)', 'm'),
+    P.pos('random/min_radius', 0.4, 'path = random: its sharpest turn (the curvature '
+          "limit; the driver's ~accel caps the speed there)", 'm'),
+    P.integer('random/seed', 0, unit='-', doc='path = random: the seed of its shape'),
     P.text('waypoints_file', '', 'path = waypoints: a YAML file {waypoints: [[x, y], ...], '
            'closed: bool}'),
     P.pos('speed', 0.3, 'constant speed along the path', 'm/s'),
@@ -42,7 +46,8 @@ def target_path(params=None, **overrides):
     """The target's path (a Path2D) from :data:`SCHEMA`'s params (``path``, ``center``,
     ``size``, ``radius``, ``waypoints_file``; the defaults but ``params`` and ``overrides``)."""
     p = configure(SCHEMA, params, overrides)
-    return make_path(p.path, p.center, p.size, p.radius, p.waypoints_file)
+    return make_path(p.path, p.center, p.size, p.radius, p.waypoints_file,
+                     (p['random/length'], p['random/min_radius'], p['random/seed']))
 
 
 class PathDriver(object):

@@ -11,7 +11,7 @@ import yaml
 
 from vision_tracking.config import ConfigError, existing_file, positive, vector
 
-SHAPES = ('rectangle', 'circle', 'figure8', 'waypoints')
+SHAPES = ('rectangle', 'circle', 'figure8', 'star', 'random', 'waypoints')
 
 
 class Path2D(object):
@@ -70,6 +70,43 @@ def figure8(center, size, n=1440):
                             center[1] + size[1] / 2 * np.sin(2 * t)], 1), True, 'figure8')
 
 
+def star(center, size, points=5):
+    """A closed star polygon {points/2} inscribed in the ellipse of extents ``size`` (w, h)
+    around ``center``, from its top vertex: a sharp turn at each vertex (144 degrees for
+    five points on a circle); its edges cross near the centre."""
+    k = np.arange(points) * 2 * (2 * math.pi / points) + math.pi / 2
+    return Path2D(np.stack([center[0] + size[0] / 2 * np.cos(k),
+                            center[1] + size[1] / 2 * np.sin(k)], 1), True, 'star')
+
+
+def random_path(center, size, length, min_radius, seed, step=0.02, wander=1.0):
+    """An open path of ``length`` m that wanders inside the box ``size`` (w, h) around
+    ``center`` from its centre, seeded by ``seed``: its curvature a Gauss-Markov process
+    (correlation length ``wander`` m, standard deviation 0.35/``min_radius``) within
+    +-1/``min_radius`` (its sharpest turn), and
+    at the curvature limit towards the centre wherever the next ``min_radius`` m would
+    leave the box. Points every ``step`` m."""
+    rng = np.random.default_rng([int(seed), 4242])
+    kmax = 1.0 / min_radius
+    half = np.array(size, dtype=float) / 2.0
+    c = np.array(center, dtype=float)
+    pos, heading, kappa = c.copy(), float(rng.uniform(-math.pi, math.pi)), 0.0
+    a = math.exp(-step / wander)
+    pts = [pos.copy()]
+    for _ in range(int(math.ceil(length / step))):
+        kappa = a * kappa + math.sqrt(1.0 - a * a) * 0.35 * kmax * float(rng.standard_normal())
+        kappa = min(max(kappa, -kmax), kmax)
+        ahead = pos + min_radius * np.array([math.cos(heading), math.sin(heading)])
+        if np.any(np.abs(ahead - c) > half - min_radius):
+            # turn towards the centre, as sharply as allowed
+            to_c = math.atan2(c[1] - pos[1], c[0] - pos[0])
+            kappa = kmax if math.sin(to_c - heading) >= 0 else -kmax
+        heading += kappa * step
+        pos = pos + step * np.array([math.cos(heading), math.sin(heading)])
+        pts.append(pos.copy())
+    return Path2D(np.array(pts), False, 'random')
+
+
 def load_waypoints(path):
     """(points (N, 2), closed) from a YAML file ``{waypoints: [[x, y], ...], closed: bool}``."""
     existing_file('~waypoints_file', path)
@@ -83,10 +120,11 @@ def load_waypoints(path):
     return pts, bool(data.get('closed', False))
 
 
-def make_path(shape, center, size, radius, waypoints_file=None):
+def make_path(shape, center, size, radius, waypoints_file=None, random=None):
     """The named path (``center`` (2,) m, ``size`` (2,) m, ``radius`` m: the target
     driver's params; :func:`vision_tracking.control.driver.target_path` takes its
-    defaults); a bad shape or size raises ConfigError naming the param."""
+    defaults; ``random``: (length m, min_radius m, seed) of the random path); a bad shape
+    or size raises ConfigError naming the param."""
     center = vector('~center', center, 2)
     if shape == 'rectangle':
         return rectangle(center, [positive('~size', s) for s in vector('~size', size, 2)])
@@ -94,6 +132,15 @@ def make_path(shape, center, size, radius, waypoints_file=None):
         return circle(center, positive('~radius', radius))
     if shape == 'figure8':
         return figure8(center, [positive('~size', s) for s in vector('~size', size, 2)])
+    if shape == 'star':
+        return star(center, [positive('~size', s) for s in vector('~size', size, 2)])
+    if shape == 'random':
+        length, min_radius, seed = random
+        size = [positive('~size', s) for s in vector('~size', size, 2)]
+        if 2.5 * positive('~random/min_radius', min_radius) > min(size):
+            raise ConfigError('~random/min_radius %g is too large for ~size %s (at most '
+                              'min(size) / 2.5)' % (min_radius, size))
+        return random_path(center, size, positive('~random/length', length), min_radius, seed)
     if shape == 'waypoints':
         pts, closed = load_waypoints(waypoints_file)
         return Path2D(pts, closed, 'waypoints')

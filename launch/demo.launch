@@ -8,6 +8,7 @@
   <arg name="selection" default="$(eval 'rank' if arg('mode') == 'paper' and arg('transform') == 'scale' else 'expected')"
        doc="the detector's: rank (the paper's R, with its Eq. (1)) | nearest | expected (by the target's expected size: any altitude)"/>
   <arg name="target_speed" default="0.3" doc="m/s"/>
+  <arg name="target_accel" default="0.5" doc="m/s^2: how hard the target brakes into corners and curves, and its lateral acceleration (a fast ground robot: 2-3)"/>
   <arg name="tracker_x" default="-2.3744"/>
   <arg name="tracker_y" default="-0.6065"/>
   <arg name="tracker_z" default="2.68734" doc="m, the tracker's altitude"/>
@@ -111,6 +112,7 @@
     <arg name="path" value="$(arg path)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="speed" value="$(arg target_speed)"/>
+    <arg name="accel" value="$(arg target_accel)"/>
     <arg name="repeats" value="$(arg repeats)"/>
   </include>
   <group ns="tracker">

@@ -5,6 +5,7 @@
   <arg name="seed" default="0" doc="path:=random: the seed of its shape"/>
   <arg name="speed" default="0.3" doc="m/s"/>
   <arg name="repeats" default="1"/>
+  <arg name="accel" default="0.5" doc="m/s^2: how hard it brakes into corners and curves (its lateral acceleration too)"/>
   <arg name="start_delay" default="2.0" doc="s of sim time before moving"/>
   <arg name="config" default="$(find vision_tracking)/config/target.yaml"/>
   <arg name="use_sim_time" default="true"/>
@@ -15,6 +16,7 @@
     <param name="path" value="$(arg path)"/>
     <param name="speed" value="$(arg speed)"/>
     <param name="repeats" value="$(arg repeats)"/>
+    <param name="accel" value="$(arg accel)"/>
     <param name="start_delay" value="$(arg start_delay)"/>
     <param name="random/seed" value="$(arg seed)"/>
   </node>

@@ -142,3 +142,20 @@ def test_a_sweep_without_dask_says_how_to_install_it(monkeypatch):
     with pytest.raises(ConfigError) as e:
         sw.dask_distributed()
     assert 'requirements-sweep.txt' in str(e.value)
+
+
+def test_every_sweep_spec_loads_and_names_demo_launch_args():
+    """config/sweeps/*.yaml: each loads, and every arg it sets is one demo.launch has (a
+    misspelt one would run the default silently)."""
+    import glob
+    import xml.etree.ElementTree as ET
+    root = os.path.join(os.path.dirname(__file__), '..', '..')
+    declared = {a.get('name') for a in ET.parse(os.path.join(root, 'launch', 'demo.launch'))
+                .getroot().iter('arg')}
+    specs = sorted(glob.glob(os.path.join(root, 'config', 'sweeps', '*.yaml')))
+    assert len(specs) >= 6
+    for path in specs:
+        spec = sw.load_spec(path)
+        unknown = (set(spec['base']) | set(spec['grid'])) - declared
+        assert not unknown, '%s sets args demo.launch does not have: %s' % (path, unknown)
+        assert sw.expand(spec)

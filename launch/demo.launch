@@ -25,6 +25,13 @@
   <arg name="wind_speed" default="0.0" doc="m/s: mean wind on the tracker (0 and no gusts: still air)"/>
   <arg name="wind_direction" default="0.0" doc="deg: where it blows to, counterclockwise from world +x"/>
   <arg name="wind_gust" default="0.0" doc="m/s: gusts' standard deviation per horizontal axis"/>
+  <arg name="camera_delay" default="0.0" doc="s: capture to delivery of an image, fixed part (it keeps its capture stamp)"/>
+  <arg name="camera_jitter" default="0.0" doc="s: capture to delivery, uniform random part in [0, this]"/>
+  <arg name="camera_drop" default="0.0" doc="share of images lost, each on its own"/>
+  <arg name="camera_burst_rate" default="0.0" doc="1/s: bursts of 5 lost images"/>
+  <arg name="camera_freeze_rate" default="0.0" doc="1/s: freezes of 1 s (the last image again, new stamps)"/>
+  <arg name="lidar_delay" default="0.0" doc="s: capture to delivery of a scan"/>
+  <arg name="lidar_blackout_rate" default="0.0" doc="1/s: lidar blackouts of 0.5 s"/>
   <arg name="camera_noise" default="0.0" doc="grey levels"/>
   <arg name="camera_exposure" default="0.0" doc="s, motion blur"/>
   <arg name="camera_brightness" default="0.0" doc="std of the gain per image"/>
@@ -69,6 +76,13 @@
     <arg name="wind_speed" value="$(arg wind_speed)"/>
     <arg name="wind_direction" value="$(arg wind_direction)"/>
     <arg name="wind_gust" value="$(arg wind_gust)"/>
+    <arg name="camera_delay" value="$(arg camera_delay)"/>
+    <arg name="camera_jitter" value="$(arg camera_jitter)"/>
+    <arg name="camera_drop" value="$(arg camera_drop)"/>
+    <arg name="camera_burst_rate" value="$(arg camera_burst_rate)"/>
+    <arg name="camera_freeze_rate" value="$(arg camera_freeze_rate)"/>
+    <arg name="lidar_delay" value="$(arg lidar_delay)"/>
+    <arg name="lidar_blackout_rate" value="$(arg lidar_blackout_rate)"/>
     <arg name="camera_noise" value="$(arg camera_noise)"/>
     <arg name="camera_exposure" value="$(arg camera_exposure)"/>
     <arg name="camera_brightness" value="$(arg camera_brightness)"/>

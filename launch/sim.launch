@@ -39,6 +39,17 @@
   <arg name="wind_direction" default="0.0" doc="deg: where the mean wind blows to, counterclockwise from world +x"/>
   <arg name="wind_gust" default="0.0" doc="m/s: gusts' standard deviation per horizontal axis (Ornstein-Uhlenbeck)"/>
   <arg name="wind_gust_tau" default="2.0" doc="s: the gusts' correlation time"/>
+  <arg name="camera_delay" default="0.0" doc="s: capture to delivery of an image, fixed part (stamped at capture)"/>
+  <arg name="camera_jitter" default="0.0" doc="s: capture to delivery, uniform random part in [0, this]"/>
+  <arg name="camera_drop" default="0.0" doc="share of images lost, each on its own"/>
+  <arg name="camera_burst_rate" default="0.0" doc="1/s: bursts of lost images"/>
+  <arg name="camera_burst_frames" default="5" doc="images a burst loses"/>
+  <arg name="camera_freeze_rate" default="0.0" doc="1/s: freezes (the last image again, new stamps)"/>
+  <arg name="camera_freeze_duration" default="1.0" doc="s: how long a freeze lasts"/>
+  <arg name="lidar_delay" default="0.0" doc="s: capture to delivery of a scan, fixed part"/>
+  <arg name="lidar_jitter" default="0.0" doc="s: capture to delivery of a scan, uniform in [0, this]"/>
+  <arg name="lidar_blackout_rate" default="0.0" doc="1/s: lidar blackouts"/>
+  <arg name="lidar_blackout_duration" default="0.5" doc="s: how long a blackout lasts"/>
   <arg name="required" default="true" doc="end the launch when the simulator exits"/>
   <arg name="lag_topics" default="[]"
        doc="YAML list of the pipeline's stamped outputs the clock waits for (~lag_topics)"/>
@@ -75,6 +86,17 @@
     <param name="wind/direction_deg" value="$(arg wind_direction)"/>
     <param name="wind/gust_std" value="$(arg wind_gust)"/>
     <param name="wind/gust_tau" value="$(arg wind_gust_tau)"/>
+    <param name="camera/delay" value="$(arg camera_delay)"/>
+    <param name="camera/delay_jitter" value="$(arg camera_jitter)"/>
+    <param name="camera/drop_rate" value="$(arg camera_drop)"/>
+    <param name="camera/burst_rate" value="$(arg camera_burst_rate)"/>
+    <param name="camera/burst_frames" value="$(arg camera_burst_frames)"/>
+    <param name="camera/freeze_rate" value="$(arg camera_freeze_rate)"/>
+    <param name="camera/freeze_duration" value="$(arg camera_freeze_duration)"/>
+    <param name="lidar/delay" value="$(arg lidar_delay)"/>
+    <param name="lidar/delay_jitter" value="$(arg lidar_jitter)"/>
+    <param name="lidar/blackout_rate" value="$(arg lidar_blackout_rate)"/>
+    <param name="lidar/blackout_duration" value="$(arg lidar_blackout_duration)"/>
     <param name="lidar/rate" value="$(arg lidar_rate)"/>
     <param name="imu/rate" value="$(arg imu_rate)"/>
     <param name="baro/rate" value="$(arg baro_rate)"/>

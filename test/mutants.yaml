@@ -505,3 +505,31 @@
   find: regular or _has_code(full) and version_at(base, name) != '?'
   replace: regular
   tests: [test/unit/test_environment.py]
+
+# -- the unkind testbed (#36) ---------------------------------------------------------------
+- name: link_bypassed
+  component: testbed
+  what: sim_bridge publishes every reading as it is captured, its sensor's link ignored (no delay, nothing lost)
+  file: src/vision_tracking/nodes/sim_bridge.py
+  scope: SimBridge.run
+  find: link.offer(r.stamp_ns, r.data)
+  replace: self.out.handle(r)
+  tests: [test/node/test_sim_links.py]
+
+- name: link_frames_overtake
+  component: testbed
+  what: a delayed frame with less jitter overtakes the one before it (no first in, first out)
+  file: src/vision_tracking/sim/links.py
+  scope: Link.offer
+  find: at = max(at, self.last_at)
+  replace: at = at
+  tests: [test/unit/test_links.py]
+
+- name: wind_on_ground_velocity
+  component: testbed
+  what: the drag acts on the ground velocity, not on the velocity relative to the air (the wind pushes nothing)
+  file: src/vision_tracking/sim/quadrotor.py
+  scope: Quadrotor.apply_controls
+  find: vx, vy, vz = vx - air[0], vy - air[1], vz - air[2]
+  replace: vx, vy, vz = vx, vy, vz
+  tests: [test/unit/test_wind.py]

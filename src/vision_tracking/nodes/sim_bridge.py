@@ -28,7 +28,7 @@ from vision_tracking.environment import EnvironmentProblem
 from vision_tracking.health import OK
 from vision_tracking.nodes import startup
 from vision_tracking.nodes.common import HEALTH, Health, Warnings, fail, init, sync_publisher
-from vision_tracking.sim import pacing, simulator
+from vision_tracking.sim import links, pacing, simulator
 from vision_tracking.sim.messages import Publishers
 from vision_tracking.sim.simulator import SimConfig, Simulator
 
@@ -50,7 +50,8 @@ SCHEMA = P.Schema('sim_bridge', [
           'threads) wait up to this long for the interpreter while the loop runs (writer '
           'threads, one pair of runs: an image reached its target_position at p95 3.6 ms '
           "with the default, 2.5 ms with 0.0005; runs spread by 1-2 ms)", 's'),
-] + pacing.SCHEMA.prefixed('') + simulator.SCHEMA.prefixed('') + HEALTH)
+] + pacing.SCHEMA.prefixed('') + simulator.SCHEMA.prefixed('') + links.SCHEMA.prefixed('') +
+    HEALTH)
 
 
 class SimBridge(object):
@@ -68,6 +69,11 @@ class SimBridge(object):
         self.cfg = SimConfig(params)
         self.warn = Warnings('sim_bridge')
         self.sim = Simulator(self.cfg, warn=self.warn)
+        # what lies between the sensors and their topics (sim/links.py; none by default)
+        self.links = links.links(
+            params, [(r, s) for r, v in self.cfg.vehicles.items() for s in v['sensors']],
+            {'camera': self.cfg.camera_rate, 'lidar': self.cfg.lidar_rate}, self.cfg.seed)
+        self.answers = links.Answers(self.links)
         self.rtf = 0.0
         self._lock = threading.Lock()
         self._pending = {}
@@ -120,9 +126,11 @@ class SimBridge(object):
     def _on_lag(self, msg, topic):
         """A ~lag_topics message: only its header's stamp is read (the first 12 bytes
         after seq of a serialized Header-first message)."""
-        stamp = conv.raw_header_stamp(msg._buff)
-        if stamp is not None:
-            self.gate.heard(topic, stamp, time.perf_counter())
+        st = conv.raw_header_secs_nsecs(msg._buff)
+        if st is not None:
+            if self.links:
+                self.answers.heard(topic, st[0] * 1000000000 + st[1])
+            self.gate.heard(topic, st[0] + 1e-9 * st[1], time.perf_counter())
 
     def _on_cmd(self, msg, role):
         try:
@@ -167,12 +175,24 @@ class SimBridge(object):
             # image) is out while the image is drawn, and its pose comes sooner
             for r in self.sim.readings():
                 t0 = time.perf_counter()
-                self.out.handle(r)
+                link = self.links.get((r.role, r.sensor))
+                if link is None:
+                    self.out.handle(r)
+                else:                    # delivered when its link says (maybe never)
+                    link.offer(r.stamp_ns, r.data)
                 publishing += time.perf_counter() - t0
+            for (role, sensor), link in self.links.items():
+                for d in link.due(now_ns):
+                    t0 = time.perf_counter()
+                    self.out.handle(simulator.Reading(role, sensor, d.stamp_ns, d.data))
+                    publishing += time.perf_counter() - t0
             self.sim.profile.add('publishing', publishing)
             t = self.sim.time
             if self.gate.latest and self.gate.max_lag > 0:
-                self.held += pacing.hold(lambda: self.gate.lagging(t, time.perf_counter()),
+                # with links: a topic made from a delayed sensor lags behind what the
+                # pipeline was given, not behind the clock
+                refs = self.answers.refs() if self.links else None
+                self.held += pacing.hold(lambda: self.gate.lagging(t, time.perf_counter(), refs),
                                          self.max_hold, rospy.rostime.wallsleep)
             ahead = pacer.sleep_for(t, time.perf_counter() - wall0)
             if ahead > 0:
@@ -196,6 +216,9 @@ class SimBridge(object):
     def summary(self, wall):
         counts = dict(self.out.counts, **{'/clock': self.clock_count})
         rospy.loginfo('sim_bridge: ' + pacing.summary(self.sim.time, wall, self.held, counts))
+        for (role, sensor), link in sorted(self.links.items()):
+            rospy.loginfo('sim_bridge: the %s %s link: %s' % (role, sensor, ', '.join(
+                '%s %d' % kv for kv in sorted(link.counts.items()))))
 
 
 def main():

@@ -133,9 +133,12 @@ class LagGate(object):
     def heard(self, topic, stamp_s, wall_s):
         self.latest[topic] = (stamp_s, wall_s)
 
-    def lagging(self, sim_s, wall_s):
+    def lagging(self, sim_s, wall_s, refs=None):
+        """``refs``: {topic: sim s} that a topic lags behind instead of ``sim_s`` (a topic
+        made from a delayed sensor's readings: sim.links.Answers)."""
+        refs = refs or {}
         return [t for t, (s, w) in self.latest.items()
-                if wall_s - w < self.silence and sim_s - s > self.max_lag]
+                if wall_s - w < self.silence and refs.get(t, sim_s) - s > self.max_lag]
 
     def unheard(self, topics):
         """The ``topics`` never heard (a wrong name holds nothing, silently)."""

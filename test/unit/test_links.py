@@ -1,0 +1,160 @@
+"""The testbed's sensor links (vision_tracking.sim.links): the statistics of each model with
+a seed (the delay's range and mean, first in first out; the drop rate; the bursts'
+lengths; the freezes; the lidar's blackouts), nothing by default, the same seed the same
+decisions, and the clock's wait measured against what the pipeline was given."""
+import numpy as np
+import pytest
+
+from vision_tracking import params as P
+from vision_tracking.sim import links as L
+
+NS = 1000000000
+
+
+def link(period=0.05, seed=0, **given):
+    p = dict(delay=0.0, delay_jitter=0.0, drop_rate=0.0, burst_rate=0.0, burst_frames=1,
+             freeze_rate=0.0, freeze_duration=1.0, blackout_rate=0.0, blackout_duration=0.5)
+    p.update(given)
+    return L.Link(period, np.random.default_rng(seed), **p)
+
+
+def run(lk, frames, period=0.05):
+    """Offer ``frames`` readings (data: their index) and step the clock to the end and
+    1 s beyond: the deliveries, in the order they came."""
+    out = []
+    step = int(period * NS)
+    for k in range(frames + int(1.0 / period)):
+        now = k * step
+        if k < frames:
+            lk.offer(now, k)
+        out += lk.due(now)
+    return out
+
+
+def test_nothing_by_default():
+    params = L.SCHEMA.defaults()
+    assert L.links(params, [('tracker', 'camera'), ('tracker', 'lidar'), ('tracker', 'imu')],
+                   {'camera': 20.0, 'lidar': 40.0}, 0) == {}
+    lk = link()
+    assert not lk.active
+    got = run(lk, 10)
+    assert [d.data for d in got] == list(range(10))
+    assert all(d.at_ns == d.stamp_ns for d in got)
+
+
+@pytest.mark.parametrize('seed', [0, 3])
+def test_delay_and_jitter(seed):
+    """0.2 s plus uniform jitter in [0, 0.1] s: every delay in [0.2, 0.3] s but for the
+    wait behind an earlier frame (first in, first out), the mean 0.25 s within 5 ms, the
+    capture stamps kept, nothing lost."""
+    lk = link(seed=seed, delay=0.2, delay_jitter=0.1)
+    got = run(lk, 4000)
+    assert len(got) == 4000 and [d.data for d in got] == list(range(4000))
+    lag = np.array([d.at_ns - d.stamp_ns for d in got]) / NS
+    assert lag.min() >= 0.2 - 1e-9 and lag.max() <= 0.3 + 1e-9
+    assert abs(lag.mean() - 0.25) < 0.005, lag.mean()
+    at = [d.at_ns for d in got]
+    assert at == sorted(at)
+    assert lk.max_delay == pytest.approx(0.3)
+
+
+@pytest.mark.parametrize('seed', [0, 1])
+def test_independent_drops(seed):
+    """10 % of 20 000 frames lost, within 3 sigma; the others delivered in order."""
+    lk = link(seed=seed, drop_rate=0.1)
+    got = run(lk, 20000)
+    lost = 20000 - len(got)
+    sigma = np.sqrt(20000 * 0.1 * 0.9)
+    assert abs(lost - 2000) < 3 * sigma, lost
+    assert lk.counts == {'offered': 20000, 'delivered': len(got), 'dropped': lost, 'frozen': 0}
+
+
+def test_bursts_lose_runs_of_frames():
+    """0.5 bursts per second of 6 frames at 20 Hz: the runs of lost frames are 6 long
+    (two may join), about 0.5 a second start, and 0.5 * 6 / 20 of the frames are lost."""
+    lk = link(seed=2, burst_rate=0.5, burst_frames=6)
+    got = run(lk, 20000)                         # 1000 s
+    kept = np.zeros(20000, bool)
+    kept[[d.data for d in got]] = True
+    runs, n = [], 0
+    for k in kept:
+        if not k:
+            n += 1
+        elif n:
+            runs.append(n)
+            n = 0
+    runs = np.array(runs)
+    assert np.all(runs % 6 == 0), set(runs.tolist())
+    bursts = (runs // 6).sum()
+    assert abs(bursts - 500) < 3 * np.sqrt(500), bursts
+    assert abs((~kept).mean() - bursts * 6 / 20000.0) < 1e-9
+
+
+def test_a_frozen_camera_repeats_its_last_frame():
+    """0.1 freezes per second of 2 s: the frames of a freeze carry the data of the frame
+    before it with their own stamps, for 2 s (40 frames at 20 Hz); about 0.1 a second."""
+    lk = link(seed=4, freeze_rate=0.1, freeze_duration=2.0)
+    got = run(lk, 20000)
+    assert len(got) == 20000
+    frozen = [d for d in got if d.kind == 'frozen']
+    assert frozen and all(d.data < d.stamp_ns // int(0.05 * NS) for d in frozen)
+    spans, start, last = [], None, None
+    for d in got:
+        k = d.stamp_ns // int(0.05 * NS)
+        if d.kind == 'frozen':
+            if start is None or d.data != last:
+                if start is not None:
+                    spans.append(n)
+                start, last, n = k, d.data, 0
+            n += 1
+    spans.append(n)
+    assert np.median(spans) == 40, spans[:10]
+    assert abs(len(spans) - 100) < 3 * np.sqrt(100) + 10, len(spans)
+
+
+def test_lidar_blackouts():
+    """0.2 blackouts per second of 0.5 s at 40 Hz: gaps of 20 scans, about 0.2 a second."""
+    lk = link(period=0.025, seed=5, blackout_rate=0.2, blackout_duration=0.5)
+    got = run(lk, 40000, period=0.025)           # 1000 s
+    k = np.array([d.data for d in got])
+    gaps = np.diff(k)[np.diff(k) > 1] - 1
+    assert np.median(gaps) == 20, gaps[:10]
+    assert abs(len(gaps) - 200) < 3 * np.sqrt(200) + 10, len(gaps)
+
+
+def test_the_same_seed_gives_the_same_decisions():
+    a = run(link(seed=7, delay=0.1, delay_jitter=0.05, drop_rate=0.2, burst_rate=0.3,
+                 burst_frames=3), 2000)
+    b = run(link(seed=7, delay=0.1, delay_jitter=0.05, drop_rate=0.2, burst_rate=0.3,
+                 burst_frames=3), 2000)
+    c = run(link(seed=8, delay=0.1, delay_jitter=0.05, drop_rate=0.2, burst_rate=0.3,
+                 burst_frames=3), 2000)
+    assert a == b and a != c
+
+
+def test_links_for_the_vehicles_and_what_each_lag_topic_answers():
+    """A lag topic whose first stamp is a delivered image's follows the camera's link (it
+    lags behind what the link delivered); one with another stamp follows the clock."""
+    params = P.Params(dict(L.SCHEMA.defaults(), **{'camera/delay': 0.2, 'lidar/delay': 0.01}))
+    got = L.links(params, [('tracker', 'camera'), ('tracker', 'lidar'), ('tracker', 'imu'),
+                           ('tracker2', 'camera')], {'camera': 20.0, 'lidar': 40.0}, 0)
+    assert sorted(got) == [('tracker', 'camera'), ('tracker', 'lidar'), ('tracker2', 'camera')]
+    cam = got['tracker', 'camera']
+    answers = L.Answers(got)
+    cam.offer(1 * NS, 'a')
+    cam.offer(int(1.05 * NS), 'b')
+    assert cam.due(int(1.1 * NS)) == []
+    assert [d.data for d in cam.due(int(1.2 * NS))] == ['a']
+    answers.heard('tracker/target_detection', 1 * NS)
+    answers.heard('tracker/slam_out_pose', int(1.225 * NS))
+    assert answers.refs() == {'tracker/target_detection': pytest.approx(1.0)}
+    assert [d.data for d in cam.due(int(1.25 * NS))] == ['b']
+    assert answers.refs() == {'tracker/target_detection': pytest.approx(1.05)}
+    # the clock's gate: the detection lags behind the image, the pose behind the clock
+    from vision_tracking.sim.pacing import LagGate
+    gate = LagGate(0.05, 10.0)
+    gate.heard('tracker/target_detection', 1.05, 0.0)    # it answered 'b'
+    gate.heard('tracker/slam_out_pose', 1.0, 0.0)
+    assert gate.lagging(1.26, 0.0, answers.refs()) == ['tracker/slam_out_pose']
+    assert sorted(gate.lagging(1.26, 0.0)) == ['tracker/slam_out_pose',
+                                                'tracker/target_detection']

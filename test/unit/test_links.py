@@ -98,16 +98,13 @@ def test_a_frozen_camera_repeats_its_last_frame():
     assert len(got) == 20000
     frozen = [d for d in got if d.kind == 'frozen']
     assert frozen and all(d.data < d.stamp_ns // int(0.05 * NS) for d in frozen)
-    spans, start, last = [], None, None
-    for d in got:
-        k = d.stamp_ns // int(0.05 * NS)
-        if d.kind == 'frozen':
-            if start is None or d.data != last:
-                if start is not None:
-                    spans.append(n)
-                start, last, n = k, d.data, 0
-            n += 1
-    spans.append(n)
+    spans = []                  # the lengths of the runs of frames with the same frozen data
+    last = None
+    for d in frozen:
+        if d.data != last:
+            spans.append(0)
+            last = d.data
+        spans[-1] += 1
     assert np.median(spans) == 40, spans[:10]
     assert abs(len(spans) - 100) < 3 * np.sqrt(100) + 10, len(spans)
 

@@ -32,6 +32,7 @@
   <arg name="camera_freeze_rate" default="0.0" doc="1/s: freezes of 1 s (the last image again, new stamps)"/>
   <arg name="lidar_delay" default="0.0" doc="s: capture to delivery of a scan"/>
   <arg name="lidar_blackout_rate" default="0.0" doc="1/s: lidar blackouts of 0.5 s"/>
+  <arg name="command_delay" default="0.0" doc="s: a cmd_vel's arrival to the vehicle acting on it (compute time, the flight controller's link)"/>
   <arg name="camera_noise" default="0.0" doc="grey levels"/>
   <arg name="camera_exposure" default="0.0" doc="s, motion blur"/>
   <arg name="camera_brightness" default="0.0" doc="std of the gain per image"/>
@@ -83,6 +84,7 @@
     <arg name="camera_freeze_rate" value="$(arg camera_freeze_rate)"/>
     <arg name="lidar_delay" value="$(arg lidar_delay)"/>
     <arg name="lidar_blackout_rate" value="$(arg lidar_blackout_rate)"/>
+    <arg name="command_delay" value="$(arg command_delay)"/>
     <arg name="camera_noise" value="$(arg camera_noise)"/>
     <arg name="camera_exposure" value="$(arg camera_exposure)"/>
     <arg name="camera_brightness" value="$(arg camera_brightness)"/>

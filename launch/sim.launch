@@ -50,6 +50,7 @@
   <arg name="lidar_jitter" default="0.0" doc="s: capture to delivery of a scan, uniform in [0, this]"/>
   <arg name="lidar_blackout_rate" default="0.0" doc="1/s: lidar blackouts"/>
   <arg name="lidar_blackout_duration" default="0.5" doc="s: how long a blackout lasts"/>
+  <arg name="command_delay" default="0.0" doc="s: a cmd_vel's arrival to the vehicle acting on it (compute time, the flight controller's link)"/>
   <arg name="required" default="true" doc="end the launch when the simulator exits"/>
   <arg name="lag_topics" default="[]"
        doc="YAML list of the pipeline's stamped outputs the clock waits for (~lag_topics)"/>
@@ -97,6 +98,7 @@
     <param name="lidar/delay_jitter" value="$(arg lidar_jitter)"/>
     <param name="lidar/blackout_rate" value="$(arg lidar_blackout_rate)"/>
     <param name="lidar/blackout_duration" value="$(arg lidar_blackout_duration)"/>
+    <param name="command/delay" value="$(arg command_delay)"/>
     <param name="lidar/rate" value="$(arg lidar_rate)"/>
     <param name="imu/rate" value="$(arg imu_rate)"/>
     <param name="baro/rate" value="$(arg baro_rate)"/>

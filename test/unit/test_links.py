@@ -155,3 +155,14 @@ def test_links_for_the_vehicles_and_what_each_lag_topic_answers():
     assert gate.lagging(1.26, 0.0, answers.refs()) == ['tracker/slam_out_pose']
     assert sorted(gate.lagging(1.26, 0.0)) == ['tracker/slam_out_pose',
                                                 'tracker/target_detection']
+
+
+def test_commands_take_their_delay():
+    c = L.Commands(0.1)
+    c.put(1.0, 'tracker', (1.0, 0.0, 0.0, 0.0))
+    c.put(1.02, 'tracker', (2.0, 0.0, 0.0, 0.0))
+    c.put(1.03, 'target', (0.5, 0.0, 0.0, 0.0))
+    assert c.due(1.09) == []
+    assert c.due(1.1) == [('tracker', (1.0, 0.0, 0.0, 0.0))]
+    assert c.due(1.2) == [('tracker', (2.0, 0.0, 0.0, 0.0)), ('target', (0.5, 0.0, 0.0, 0.0))]
+    assert c.due(5.0) == []

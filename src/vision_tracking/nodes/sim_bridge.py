@@ -74,6 +74,8 @@ class SimBridge(object):
             params, [(r, s) for r, v in self.cfg.vehicles.items() for s in v['sensors']],
             {'camera': self.cfg.camera_rate, 'lidar': self.cfg.lidar_rate}, self.cfg.seed)
         self.answers = links.Answers(self.links)
+        self.commands = links.Commands(params['command/delay']) \
+            if params['command/delay'] > 0 else None
         self.rtf = 0.0
         self._lock = threading.Lock()
         self._pending = {}
@@ -138,7 +140,10 @@ class SimBridge(object):
         except ValueError as e:
             return self.warn('cmd_vel for %s dropped: %s' % (role, e))
         with self._lock:
-            self._pending[role] = cmd
+            if self.commands is not None:        # applied ~command/delay s of sim time on
+                self.commands.put(self.sim.time, role, cmd)
+            else:
+                self._pending[role] = cmd
 
     def _on_wind(self, msg):
         try:
@@ -159,6 +164,8 @@ class SimBridge(object):
         while not rospy.is_shutdown():
             with self._lock:
                 pending, self._pending = self._pending, {}
+                if self.commands is not None:
+                    pending = dict(self.commands.due(self.sim.time))
             for role, cmd in pending.items():
                 self.sim.set_command(role, *cmd)
             self.sim.step_physics()

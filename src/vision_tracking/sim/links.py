@@ -33,6 +33,8 @@ SCHEMA = P.Schema('links', [
     P.nonneg('lidar/blackout_rate', 0.0, 'lidar blackouts per second: no scan for a while',
              '1/s'),
     P.pos('lidar/blackout_duration', 0.5, 'how long a blackout lasts', 's'),
+    P.nonneg('command/delay', 0.0, "a cmd_vel's arrival to the vehicle acting on it: the "
+             "pipeline's compute time and the flight controller's link, in sim time", 's'),
 ])
 
 #: the sensors a link can sit on
@@ -139,6 +141,24 @@ class Link(object):
             self.recent.append(d.stamp_ns)
             self.counts['delivered'] += 1
             out.append(d)
+        return out
+
+
+class Commands(object):
+    """Commands that take ``delay`` s (sim time) from their arrival to the vehicle:
+    ``put(t, role, cmd)`` at arrival, ``due(t)`` the (role, cmd) to apply now, in order."""
+
+    def __init__(self, delay):
+        self.delay = float(delay)
+        self.queue = collections.deque()
+
+    def put(self, t, role, cmd):
+        self.queue.append((t + self.delay, role, cmd))
+
+    def due(self, t):
+        out = []
+        while self.queue and self.queue[0][0] <= t + 1e-12:
+            out.append(self.queue.popleft()[1:])
         return out
 
 

@@ -293,3 +293,19 @@ def test_acquisition_takes_the_candidate_nearest_the_expected_size(first):
     assert areas[1] > 1.4 * areas[0]
     d = TargetDetector(selection='expected').detect(g, expected)
     assert d.found and abs(d.u - u_s) < 0.6 and abs(d.v - v_s) < 0.6, (d, u_s, v_s)
+
+
+@pytest.mark.parametrize('under, visible', [((-2.4, -1.0), False), ((-1.4, 0.0), False),
+                                            ((-3.4, -1.0), True), ((-2.4, 0.6), True)])
+def test_the_occluders_world_hides_the_target_under_its_table_and_bridge(under, visible):
+    """config/worlds/occluders.yaml: from 2.2 m the target under the table or the
+    footbridge is not found (their tops are light: nothing of the target's size is dark);
+    beside them it is."""
+    from vision_tracking.perception.detector import TargetDetector
+    from vision_tracking.resources import data_path
+    gray, expected, (u, v) = _scene(2.2, data_path('config', 'worlds', 'occluders.yaml'),
+                                    target_xy=under)
+    det = TargetDetector(selection='expected', target_area=0.254).detect(gray, expected)
+    assert det.found == visible, (under, det)
+    if visible:
+        assert math.hypot(det.u - u, det.v - v) < 6.0

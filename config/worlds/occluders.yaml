@@ -1,0 +1,160 @@
+# The indoor world (indoor.yaml) with two occluders on the target's default rectangle
+# (centre (-2.4, -0.2), 2 x 1.6 m): a table over its south edge and a footbridge over its
+# east edge, light, high enough for the target (0.3 m) to pass under and low enough for the
+# tracker (2.7 m) to pass over; the camera cannot see through them (#36). At 0.5 m/s the
+# target is hidden for about 2 s under each.
+name: occluders
+ground:
+  size: [40.0, 40.0]
+  color: [0.86, 0.84, 0.8]
+boxes:
+- name: wall_south
+  center: [-1.0, -2.3, 1.5]
+  size: [16.4, 0.2, 3.0]
+  yaw: 0.0
+  color: [0.3, 0.3, 0.34]
+- name: wall_north
+  center: [-1.0, 7.9, 1.5]
+  size: [16.4, 0.2, 3.0]
+  yaw: 0.0
+  color: [0.3, 0.3, 0.34]
+- name: wall_west
+  center: [-9.1, 2.8, 1.5]
+  size: [0.2, 10.0, 3.0]
+  yaw: 0.0
+  color: [0.3, 0.3, 0.34]
+- name: wall_east
+  center: [7.1, 2.8, 1.5]
+  size: [0.2, 10.0, 3.0]
+  yaw: 0.0
+  color: [0.3, 0.3, 0.34]
+- name: partition_a
+  center: [-6.5, 3.7, 1.5]
+  size: [5.0, 0.15, 3.0]
+  yaw: 0.0
+  color: [0.78, 0.76, 0.72]
+- name: partition_b
+  center: [0.25, 3.7, 1.5]
+  size: [3.5, 0.15, 3.0]
+  yaw: 0.0
+  color: [0.78, 0.76, 0.72]
+- name: partition_c
+  center: [2.0, 5.75, 1.5]
+  size: [0.15, 4.1, 3.0]
+  yaw: 0.0
+  color: [0.78, 0.76, 0.72]
+- name: partition_d
+  center: [4.5, 1.0, 1.5]
+  size: [0.15, 2.4, 3.0]
+  yaw: 0.0
+  color: [0.78, 0.76, 0.72]
+- name: pillar_0
+  center: [-6.5, 0.5, 1.5]
+  size: [0.35, 0.35, 3.0]
+  yaw: 0.0
+  color: [0.8, 0.8, 0.78]
+- name: pillar_1
+  center: [-0.2, 1.6, 1.5]
+  size: [0.35, 0.35, 3.0]
+  yaw: 0.0
+  color: [0.8, 0.8, 0.78]
+- name: pillar_2
+  center: [-6.0, -1.2, 1.5]
+  size: [0.35, 0.35, 3.0]
+  yaw: 0.0
+  color: [0.8, 0.8, 0.78]
+- name: pillar_3
+  center: [1.2, -1.0, 1.5]
+  size: [0.35, 0.35, 3.0]
+  yaw: 0.0
+  color: [0.8, 0.8, 0.78]
+- name: pillar_4
+  center: [4.5, -1.0, 1.5]
+  size: [0.35, 0.35, 3.0]
+  yaw: 0.0
+  color: [0.8, 0.8, 0.78]
+- name: pillar_5
+  center: [-3.0, 5.5, 1.5]
+  size: [0.35, 0.35, 3.0]
+  yaw: 0.0
+  color: [0.8, 0.8, 0.78]
+- name: pillar_6
+  center: [5.0, 5.5, 1.5]
+  size: [0.35, 0.35, 3.0]
+  yaw: 0.0
+  color: [0.8, 0.8, 0.78]
+- name: table_0
+  center: [-7.5, -1.2, 0.375]
+  size: [1.6, 0.8, 0.75]
+  yaw: 0.0
+  color: [0.86, 0.78, 0.62]
+- name: table_1
+  center: [2.8, 0.2, 0.375]
+  size: [1.2, 1.2, 0.75]
+  yaw: 0.0
+  color: [0.86, 0.78, 0.62]
+- name: desk_0
+  center: [-6.0, 5.0, 0.375]
+  size: [1.8, 0.9, 0.75]
+  yaw: 0.0
+  color: [0.86, 0.78, 0.62]
+- name: shelf_0
+  center: [6.6, 2.0, 0.9]
+  size: [0.5, 2.0, 1.8]
+  yaw: 0.0
+  color: [0.88, 0.86, 0.8]
+- name: shelf_1
+  center: [-8.6, 2.0, 0.9]
+  size: [0.5, 1.6, 1.8]
+  yaw: 0.0
+  color: [0.88, 0.86, 0.8]
+- name: cabinet_0
+  center: [0.5, 7.3, 0.6]
+  size: [2.0, 0.6, 1.2]
+  yaw: 0.0
+  color: [0.88, 0.86, 0.8]
+- name: sofa_0
+  center: [4.0, 6.5, 0.4]
+  size: [2.2, 0.9, 0.8]
+  yaw: 0.0
+  color: [0.86, 0.78, 0.62]
+- name: occluder_table_top
+  center: [-2.4, -1.0, 0.95]
+  size: [1.0, 1.1, 0.06]
+  yaw: 0.0
+  color: [0.86, 0.78, 0.62]
+- name: occluder_table_leg_sw
+  center: [-2.85, -1.5, 0.46]
+  size: [0.06, 0.06, 0.92]
+  yaw: 0.0
+  color: [0.86, 0.78, 0.62]
+- name: occluder_table_leg_se
+  center: [-1.95, -1.5, 0.46]
+  size: [0.06, 0.06, 0.92]
+  yaw: 0.0
+  color: [0.86, 0.78, 0.62]
+- name: occluder_table_leg_nw
+  center: [-2.85, -0.5, 0.46]
+  size: [0.06, 0.06, 0.92]
+  yaw: 0.0
+  color: [0.86, 0.78, 0.62]
+- name: occluder_table_leg_ne
+  center: [-1.95, -0.5, 0.46]
+  size: [0.06, 0.06, 0.92]
+  yaw: 0.0
+  color: [0.86, 0.78, 0.62]
+- name: occluder_bridge_deck
+  center: [-1.4, 0.0, 1.05]
+  size: [1.3, 1.0, 0.08]
+  yaw: 0.0
+  color: [0.8, 0.8, 0.78]
+- name: occluder_bridge_side_w
+  center: [-2.0, 0.0, 0.5]
+  size: [0.08, 1.0, 1.0]
+  yaw: 0.0
+  color: [0.8, 0.8, 0.78]
+- name: occluder_bridge_side_e
+  center: [-0.8, 0.0, 0.5]
+  size: [0.08, 1.0, 1.0]
+  yaw: 0.0
+  color: [0.8, 0.8, 0.78]

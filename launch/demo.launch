@@ -33,6 +33,7 @@
   <arg name="lidar_delay" default="0.0" doc="s: capture to delivery of a scan"/>
   <arg name="lidar_blackout_rate" default="0.0" doc="1/s: lidar blackouts of 0.5 s"/>
   <arg name="command_delay" default="0.0" doc="s: a cmd_vel's arrival to the vehicle acting on it (compute time, the flight controller's link)"/>
+  <arg name="lookalike" default="false" doc="one more vehicle of the target's look (ns lookalike) on a circle of 1.05 m around the target's rectangle's centre at target_speed, crossing its path; the evaluator reports whom the tracker followed"/>
   <arg name="camera_noise" default="0.0" doc="grey levels"/>
   <arg name="camera_exposure" default="0.0" doc="s, motion blur"/>
   <arg name="camera_brightness" default="0.0" doc="std of the gain per image"/>
@@ -85,6 +86,7 @@
     <arg name="lidar_delay" value="$(arg lidar_delay)"/>
     <arg name="lidar_blackout_rate" value="$(arg lidar_blackout_rate)"/>
     <arg name="command_delay" value="$(arg command_delay)"/>
+    <arg if="$(arg lookalike)" name="vehicles" value="[{ns: lookalike, spawn: [-2.4, -1.25, 0.3, 0.0], sensors: []}]"/>
     <arg name="camera_noise" value="$(arg camera_noise)"/>
     <arg name="camera_exposure" value="$(arg camera_exposure)"/>
     <arg name="camera_brightness" value="$(arg camera_brightness)"/>
@@ -153,6 +155,16 @@
     <param name="transform" value="$(arg transform)"/>
     <param name="output_dir" value="$(arg output_dir)"/>
     <param name="max_duration" value="$(arg max_duration)"/>
+    <rosparam if="$(arg lookalike)" param="lookalike_ns">[lookalike]</rosparam>
+  </node>
+  <!-- a look-alike (#36): crosses the target's rectangle eight times a lap -->
+  <node if="$(arg lookalike)" pkg="vision_tracking" type="target_driver" name="target_driver"
+        ns="lookalike" output="screen">
+    <param name="path" value="circle"/>
+    <param name="radius" value="1.05"/>
+    <param name="speed" value="$(arg target_speed)"/>
+    <param name="accel" value="$(arg target_accel)"/>
+    <param name="repeats" value="$(arg repeats)"/>
   </node>
   <node if="$(arg record)" pkg="rosbag" type="record" name="record"
         args="--lz4 --tcpnodelay -O $(arg output_dir)/run.bag

@@ -418,3 +418,34 @@ def test_run_metrics_give_the_share_of_the_clock_held_and_the_lags():
     assert m['target_position_lag_p50_s'] == pytest.approx(0.2, abs=1e-3)
     off = r.run_metrics({'success': True}, None, 30.0, True, None)
     assert math.isnan(off['clock_held_share']) and not off['success'] and not off['completed']
+
+
+def test_identity_counts_the_time_on_a_lookalike_and_the_switches():
+    """A target along +x at 0.5 m/s and a look-alike along +y crossing its path at t = 4 s
+    (x = 2): a tracker that follows the target to the crossing, then the look-alike for
+    3 s, then the target again (it flew back: 2 switches, 3 s on the look-alike); a
+    tracker that stays on the target: none. The closest approach is 0 (they cross)."""
+    t = np.arange(0.0, 10.0, 0.01)
+    target = np.column_stack([t, 0.5 * t, np.zeros_like(t), np.zeros_like(t)])
+    other = np.column_stack([t, np.full_like(t, 2.0), 0.5 * (t - 4.0), np.zeros_like(t)])
+    wrong = target.copy()
+    on = (t >= 4.0) & (t < 7.0)
+    wrong[on] = other[on]
+    m = ev.identity(wrong, target, {'lookalike': other}, 0.25)
+    assert m['lookalike_time_s'] == pytest.approx(3.0, abs=0.02)
+    assert m['identity_switches'] == 2
+    assert m['lookalike_min_distance_m'] == pytest.approx(0.0, abs=0.01)
+    right = ev.identity(target, target, {'lookalike': other}, 0.25)
+    assert right['lookalike_time_s'] < 0.6 and right['identity_switches'] == 0
+    empty = ev.identity(target, target, {}, 0.25)
+    assert empty['lookalike_time_s'] == 0.0 and empty['identity_switches'] == 0
+    assert math.isnan(empty['lookalike_min_distance_m'])
+    # in the run's metrics (live), from the recorded series
+    s = ev.Series(tracker=wrong, target=target, estimate=wrong, target_estimates=target,
+                  run=(0.0, 10.0), end=10.0, lookalikes={'lookalike': other})
+    got = ev.evaluate(s, mode='live')
+    assert got['identity_switches'] == 2 and got['lookalike_time_s'] == pytest.approx(3.0,
+                                                                                     abs=0.02)
+    assert 'identity_switches' not in ev.evaluate(ev.Series(
+        tracker=wrong, target=target, estimate=wrong, target_estimates=target,
+        run=(0.0, 10.0), end=10.0), mode='live')

@@ -6,7 +6,7 @@ from vision_tracking.evaluation.files import (add_cost, save_metrics,  # noqa: F
                                               write_tum)
 from vision_tracking.evaluation.metrics import (SCHEMA, WINDOWS, RunWindows,  # noqa: F401
                                                 Series, distances, evaluate, interpolate,
-                                                matched_error,
+                                                identity, matched_error,
                                                 path_errors, path_rmse, point_to_polyline,
                                                 rms, tracking_rmse, waypoints_reached,
                                                 window)

@@ -48,6 +48,7 @@ EMPTY = np.zeros((0, 4))
 
 class Series(object):
     """What a run recorded; every trajectory (N, 4) of (t, x, y, z), world/map, m.
+    lookalikes: {name: trajectory} of other vehicles of the target's look.
 
     tracker, target: ground truth; estimate: the tracker's pose estimate;
     target_estimates: the target positions the pipeline gave; waypoints (W, 3): the
@@ -57,10 +58,13 @@ class Series(object):
     """
 
     def __init__(self, tracker=EMPTY, target=EMPTY, estimate=EMPTY, target_estimates=EMPTY,
-                 waypoints=None, reached=0, follow=(None, None), run=(None, None), end=0.0):
+                 waypoints=None, reached=0, follow=(None, None), run=(None, None), end=0.0,
+                 lookalikes=None):
         def arr(a):
             a = np.asarray(a, dtype=float)
             return a.reshape(-1, 4) if a.size else EMPTY
+        #: {name: (N, 4)} the ground truth of vehicles of the target's look (#36)
+        self.lookalikes = {k: arr(v) for k, v in (lookalikes or {}).items()}
         self.tracker, self.target = arr(tracker), arr(target)
         self.estimate, self.target_estimates = arr(estimate), arr(target_estimates)
         self.waypoints = None if waypoints is None else np.asarray(waypoints, dtype=float)
@@ -203,6 +207,36 @@ def distances(tracker, target, t0=-np.inf, t1=np.inf):
     sel = (tracker[:, 0] >= t0) & (tracker[:, 0] <= t1)
     tt = interpolate(target, tracker[sel, 0])
     return tracker[sel, 0], np.linalg.norm(tracker[sel, 1:3] - tt[:, :2], axis=1)
+
+
+def identity(tracker, target, lookalikes, radius, t0=-np.inf, t1=np.inf):
+    """Whom the tracker followed, from ground truth: at each tracker sample in [t0, t1] s,
+    the nearest of the target and the ``lookalikes`` ({name: (N, 4)}) if within
+    ``radius`` m (xy), else nobody. {'lookalike_time_s': the time spent on a look-alike,
+    'identity_switches': how often whom it followed changed from one vehicle to another
+    (a stretch on nobody between keeps the last), 'lookalike_min_distance_m': the
+    closest a look-alike came to the target}."""
+    tracker = np.asarray(tracker, dtype=float)
+    sel = (tracker[:, 0] >= t0) & (tracker[:, 0] <= t1) if len(tracker) else []
+    trk = tracker[sel] if len(tracker) else tracker
+    out = {'lookalike_time_s': 0.0, 'identity_switches': 0,
+           'lookalike_min_distance_m': float('nan')}
+    if len(trk) < 2 or len(target) < 1 or not lookalikes:
+        return out
+    t = trk[:, 0]
+    others = [interpolate(target, t)] + [interpolate(v, t) for _, v in sorted(
+        lookalikes.items()) if len(v)]
+    d = np.stack([np.linalg.norm(trk[:, 1:3] - o[:, :2], axis=1) for o in others], axis=1)
+    near = np.argmin(d, axis=1)
+    who = np.where(d[np.arange(len(t)), near] <= radius, near, -1)
+    dt = np.diff(t, append=t[-1])
+    out['lookalike_time_s'] = float(np.sum(dt[who > 0]))
+    seen = who[who >= 0]
+    out['identity_switches'] = int(np.count_nonzero(np.diff(seen))) if len(seen) else 0
+    gaps = [np.linalg.norm(others[0][:, :2] - o[:, :2], axis=1) for o in others[1:]]
+    out['lookalike_min_distance_m'] = float(min(g.min() for g in gaps)) if gaps else \
+        float('nan')
+    return out
 
 
 def tracking_rmse(tracker, target, t_from, t_to=np.inf):
@@ -388,6 +422,10 @@ def _live(s, p, run0, run1, tgt_run):
         float('nan')
     m['waypoints_total'] = 0
     m['waypoints_reached'] = 0
+    if s.lookalikes:             # whom it followed: the target, or one of its look-alikes
+        m.update(identity(s.tracker, goal, {k: shifted(v, p.follow_offset)
+                                            for k, v in s.lookalikes.items()},
+                          p.acquire_radius, run0, run1))
     m['success'] = bool(m['acquired'] and math.isfinite(m['tracking_rmse_m']) and
                         m['tracking_rmse_m'] <= p.success_tracking_rmse and
                         m['tracked_fraction'] >= p.success_tracked_fraction)

@@ -33,10 +33,11 @@ class Recorder(object):
     why not); ``arrays()`` -> ({who: (N, 4) t, x, y, z}, {who: (N, 4) quaternions});
     thread-safe. The stamps' order is the caller's gate (Health.fresh)."""
 
-    def __init__(self, max_abs_position):
+    def __init__(self, max_abs_position, extra=()):
+        """``extra``: more series to keep (positions only: the look-alikes' ground truth)."""
         self.max_abs = float(max_abs_position)
         self.lock = threading.Lock()
-        self.rows = {k: array('d') for k in SERIES}
+        self.rows = {k: array('d') for k in SERIES + tuple(extra)}
         self.quats = {k: array('d') for k in ORIENTED}
         self.lags = Lags()
 
@@ -51,7 +52,7 @@ class Recorder(object):
         target_position) come is counted (:attr:`lags`)."""
         with self.lock:
             self.rows[who].extend((t, pos[0], pos[1], pos[2]))
-            if quat is not None:
+            if quat is not None and who in self.quats:
                 self.quats[who].extend(quat)
         if now is not None and who in LAGGED:
             self.lags.add(LAGGED[who], now - t)

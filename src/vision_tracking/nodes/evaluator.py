@@ -31,6 +31,9 @@ SCHEMA = P.Schema('evaluator', [
     P.text('output_dir', '/tmp/vision_tracking', 'where the results go'),
     P.text('tracker_ns', 'tracker', "the tracker's namespace"),
     P.text('target_ns', 'target', "the target's namespace"),
+    P.items('lookalike_ns', [], "namespaces of vehicles of the target's look (their "
+            'ground_truth/state): whom the tracker followed, metrics identity_switches, '
+            'lookalike_time_s, lookalike_min_distance_m'),
     P.text('map_frame', 'map', "the frame of the tracker's pose estimate in tf (world -> it: "
            'identity)'),
     P.nonneg('error_rate', 20.0, 'rate of ~tracking_error, the live distance to the target '
@@ -50,7 +53,8 @@ class Evaluator(object):
         self.out = os.path.abspath(os.path.expanduser(p.output_dir))
         os.makedirs(self.out, exist_ok=True)
         self.wall0, self.sim0 = None, 0.0   # wall, sim time when the clock was first seen run
-        self.rec = recorder.Recorder(p.max_abs_position)
+        self.lookalikes = ['lookalike:%s' % ns for ns in p.lookalike_ns]
+        self.rec = recorder.Recorder(p.max_abs_position, self.lookalikes)
         self.waypoints = None
         self.reached = 0
         self.windows = ev.RunWindows(p.mode, p.settle, p.max_duration)
@@ -70,7 +74,10 @@ class Evaluator(object):
             optional('%s/trajectory_follower/state' % tn, String, self.on_follow, 10),
             optional('%s/trajectory_follower/waypoints' % tn, Path, self.on_wp, 2),
             optional('%s/trajectory_follower/reached' % tn, Int32, self.on_reached, 10),
-            optional('%s/target_driver/state' % gn, String, self.on_driver, 10)]
+            optional('%s/target_driver/state' % gn, String, self.on_driver, 10)] + [
+            h.subscribe('%s/ground_truth/state' % ns, Odometry,
+                        lambda m, k=k: self.on_odom(m, k), queue_size=200, timeout=0.5)
+            for ns, k in zip(p.lookalike_ns, self.lookalikes)]
         self.poses = TfPoses(p.map_frame, '%s/base_link' % tn, self.on_est, h, required=False)
         self.metrics_pub = rospy.Publisher('~metrics', String, queue_size=1, latch=True)
         self.error_pub = rospy.Publisher('~tracking_error', Float64, queue_size=10)
@@ -181,7 +188,8 @@ class Evaluator(object):
         t0 = time.perf_counter()
         series = ev.Series(rows['tracker'], rows['target'], rows['estimate'],
                            rows['target_estimates'], self.waypoints, self.reached,
-                           self.windows.follow, self.windows.run, now)
+                           self.windows.follow, self.windows.run, now,
+                           {k: rows[k] for k in self.lookalikes})
         m = ev.evaluate(series, self.p.section(''))
         m.update(self.rec.run_metrics(m, self.wall0, now - self.sim0, timed_out,
                                       self.p.pacing_param and rospy.get_param(

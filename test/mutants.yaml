@@ -533,3 +533,12 @@
   find: vx, vy, vz = vx - air[0], vy - air[1], vz - air[2]
   replace: vx, vy, vz = vx, vy, vz
   tests: [test/unit/test_wind.py]
+
+- name: identity_counts_the_target
+  component: evaluation
+  what: the time on a look-alike counts the time on the target too
+  file: src/vision_tracking/evaluation/metrics.py
+  scope: identity
+  find: float(np.sum(dt[who > 0]))
+  replace: float(np.sum(dt[who >= 0]))
+  tests: [test/unit/test_evaluation.py]

@@ -84,8 +84,10 @@ def master():
 
 
 def node_cmd(script, *args):
-    """Command line that runs scripts/<script> with ``args``."""
-    return [sys.executable, os.path.join(ROOT, 'scripts', script)] + list(args)
+    """Command line that runs scripts/<script> with ``args``, its output unbuffered (-u):
+    a test that reads what a running node logs must not wait for a block of it (a
+    shell with PYTHONUNBUFFERED set hid that: without it a pipe's reader waited forever)."""
+    return [sys.executable, '-u', os.path.join(ROOT, 'scripts', script)] + list(args)
 
 
 def node_process(env, script, *args):

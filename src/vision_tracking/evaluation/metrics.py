@@ -216,9 +216,7 @@ def identity(tracker, target, lookalikes, radius, t0=-np.inf, t1=np.inf):
     'identity_switches': how often whom it followed changed from one vehicle to another
     (a stretch on nobody between keeps the last), 'lookalike_min_distance_m': the
     closest a look-alike came to the target}."""
-    tracker = np.asarray(tracker, dtype=float)
-    sel = (tracker[:, 0] >= t0) & (tracker[:, 0] <= t1) if len(tracker) else []
-    trk = tracker[sel] if len(tracker) else tracker
+    trk = window(np.asarray(tracker, dtype=float), t0, t1)
     out = {'lookalike_time_s': 0.0, 'identity_switches': 0,
            'lookalike_min_distance_m': float('nan')}
     if len(trk) < 2 or len(target) < 1 or not lookalikes:

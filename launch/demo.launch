@@ -33,7 +33,8 @@
   <arg name="lidar_delay" default="0.0" doc="s: capture to delivery of a scan"/>
   <arg name="lidar_blackout_rate" default="0.0" doc="1/s: lidar blackouts of 0.5 s"/>
   <arg name="command_delay" default="0.0" doc="s: a cmd_vel's arrival to the vehicle acting on it (compute time, the flight controller's link)"/>
-  <arg name="lookalike" default="false" doc="one more vehicle of the target's look (ns lookalike) on a circle of 1.05 m around the target's rectangle's centre at target_speed, crossing its path; the evaluator reports whom the tracker followed"/>
+  <arg name="lookalikes" default="0" doc="0-3 more vehicles of the target's look (ns lookalike1..3), each crossing the target's path again and again, lookalike_distance ahead of or behind it (seeded by seed); the evaluator reports whom the tracker followed"/>
+  <arg name="lookalike_distance" default="0.5" doc="m: how near each of their passes comes to the target"/>
   <arg name="camera_noise" default="0.0" doc="grey levels"/>
   <arg name="camera_exposure" default="0.0" doc="s, motion blur"/>
   <arg name="camera_brightness" default="0.0" doc="std of the gain per image"/>
@@ -86,7 +87,7 @@
     <arg name="lidar_delay" value="$(arg lidar_delay)"/>
     <arg name="lidar_blackout_rate" value="$(arg lidar_blackout_rate)"/>
     <arg name="command_delay" value="$(arg command_delay)"/>
-    <arg if="$(arg lookalike)" name="vehicles" value="[{ns: lookalike, spawn: [-2.4, -1.25, 0.3, 0.0], sensors: []}]"/>
+    <arg name="vehicles" value="$(eval str([{'ns': 'lookalike%d' % i, 'spawn': s, 'sensors': []} for i, s in zip((1, 2, 3), ([-2.4, -1.25, 0.3, 0.0], [-1.2, 0.8, 0.3, 0.0], [-3.6, 0.8, 0.3, 0.0]))][:int(arg('lookalikes'))]))"/>
     <arg name="camera_noise" value="$(arg camera_noise)"/>
     <arg name="camera_exposure" value="$(arg camera_exposure)"/>
     <arg name="camera_brightness" value="$(arg camera_brightness)"/>
@@ -155,17 +156,24 @@
     <param name="transform" value="$(arg transform)"/>
     <param name="output_dir" value="$(arg output_dir)"/>
     <param name="max_duration" value="$(arg max_duration)"/>
-    <rosparam if="$(arg lookalike)" param="lookalike_ns">[lookalike]</rosparam>
+    <rosparam param="lookalike_ns" subst_value="true">$(eval str(['lookalike%d' % i for i in range(1, int(arg('lookalikes')) + 1)]))</rosparam>
   </node>
-  <!-- a look-alike (#36): crosses the target's rectangle eight times a lap -->
-  <node if="$(arg lookalike)" pkg="vision_tracking" type="target_driver" name="target_driver"
-        ns="lookalike" output="screen">
-    <param name="path" value="circle"/>
-    <param name="radius" value="1.05"/>
-    <param name="speed" value="$(arg target_speed)"/>
-    <param name="accel" value="$(arg target_accel)"/>
-    <param name="repeats" value="$(arg repeats)"/>
-  </node>
+  <!-- look-alikes (#36): each crosses the target's path, lookalike_distance ahead or behind -->
+  <include file="$(find vision_tracking)/launch/lookalike.launch" if="$(eval int(arg('lookalikes')) >= 1)">
+    <arg name="ns" value="lookalike1"/>
+    <arg name="distance" value="$(arg lookalike_distance)"/>
+    <arg name="seed" value="$(eval 3 * int(arg('seed')) + 1)"/>
+  </include>
+  <include file="$(find vision_tracking)/launch/lookalike.launch" if="$(eval int(arg('lookalikes')) >= 2)">
+    <arg name="ns" value="lookalike2"/>
+    <arg name="distance" value="$(arg lookalike_distance)"/>
+    <arg name="seed" value="$(eval 3 * int(arg('seed')) + 2)"/>
+  </include>
+  <include file="$(find vision_tracking)/launch/lookalike.launch" if="$(eval int(arg('lookalikes')) >= 3)">
+    <arg name="ns" value="lookalike3"/>
+    <arg name="distance" value="$(arg lookalike_distance)"/>
+    <arg name="seed" value="$(eval 3 * int(arg('seed')) + 3)"/>
+  </include>
   <node if="$(arg record)" pkg="rosbag" type="record" name="record"
         args="--lz4 --tcpnodelay -O $(arg output_dir)/run.bag
               /tf /tf_static

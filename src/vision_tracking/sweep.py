@@ -6,6 +6,9 @@ SPEC (YAML)::
 
     base: {mode: live, path: rectangle}     # demo.launch args of every run
     grid: {tracker_z: [1.6, 2.2, 2.7], target_speed: [0.2, 0.4]}   # cartesian product
+    cases:                                  # optional: named conditions, times the grid
+      ideal: {}
+      delay: {camera_delay: 0.2}            # a case's args override base's
     seeds: [0, 1]
     timeout: 600                            # wall s per run (optional)
 
@@ -17,7 +20,9 @@ worker, each worker one thread: a run is a subprocess) or to an existing Dask cl
 recorded with its reason and does not stop the sweep; a rerun skips the runs whose
 metrics.json exists. Outputs: ``DIR/runs.csv`` (one row per run: every spec arg,
 ``seed``, every metric, ``status`` ok | failed, ``reason``, ``run_dir``), ``DIR/summary.md``
-(per grid cell: runs, success rate, tracking and path RMSE median and p90) and plots.
+(per grid cell: runs, success rate, tracking and path RMSE median and p90; with cases, per
+case too, with the spread and what went wrong: lost time, re-acquisition, identity
+switches, capture-to-command delay, wind) and plots. ``case`` is then a grid column.
 
 ROS-free but for the roslaunch subprocess it starts; the Dask part is in :func:`run_all`.
 """
@@ -58,12 +63,25 @@ def load_spec(path_or_dict):
             raise ConfigError('sweep spec: %s' % e)
     if not isinstance(spec, dict):
         raise ConfigError('sweep spec must be a mapping with base, grid, seeds')
-    unknown = set(spec) - {'base', 'grid', 'seeds', 'timeout'}
+    unknown = set(spec) - {'base', 'grid', 'cases', 'seeds', 'timeout'}
     if unknown:
-        raise ConfigError('sweep spec: unknown keys %s (known: base, grid, seeds, timeout)'
-                          % ', '.join(sorted(unknown)))
+        raise ConfigError('sweep spec: unknown keys %s (known: base, grid, cases, seeds, '
+                          'timeout)' % ', '.join(sorted(unknown)))
     base = spec.get('base') or {}
-    grid = spec.get('grid') or {}
+    grid = dict(spec.get('grid') or {})
+    cases = spec.get('cases') or {}
+    if not isinstance(cases, dict) or not all(
+            isinstance(k, str) and isinstance(v, (dict, type(None))) for k, v in cases.items()):
+        raise ConfigError('sweep spec: cases must map names to mappings of demo.launch args')
+    cases = {k: dict(v or {}) for k, v in cases.items()}
+    if cases:
+        if 'case' in grid or 'case' in base:
+            raise ConfigError('sweep spec: "case" is the cases\' column, not an arg')
+        for name, args in cases.items():
+            clash = set(args) & set(grid)
+            if clash:
+                raise ConfigError('sweep spec: case %s sets %s, which the grid varies'
+                                  % (name, ', '.join(sorted(clash))))
     seeds = spec.get('seeds', [0])
     if not isinstance(base, dict) or not isinstance(grid, dict):
         raise ConfigError('sweep spec: base and grid must be mappings of demo.launch args')
@@ -80,11 +98,19 @@ def load_spec(path_or_dict):
     timeout = spec.get('timeout', DEFAULT_TIMEOUT)
     if not isinstance(timeout, (int, float)) or not timeout > 0:
         raise ConfigError('sweep spec: timeout must be a number of seconds > 0')
-    for k in list(base) + list(grid):
-        if not isinstance(k, str) or not k or ':' in k or k in ('output_dir',):
+    for k in list(base) + list(grid) + [k for v in cases.values() for k in v]:
+        if not isinstance(k, str) or not k or ':' in k or k in ('output_dir', 'seed'):
             raise ConfigError('sweep spec: %r is not an arg a run may set' % (k,))
-    return {'base': dict(base), 'grid': {k: list(v) for k, v in grid.items()},
-            'seeds': list(seeds), 'timeout': float(timeout)}
+    grid = {k: list(v) for k, v in grid.items()}
+    if cases:
+        grid['case'] = list(cases)
+    return {'base': dict(base), 'grid': grid, 'cases': cases, 'seeds': list(seeds),
+            'timeout': float(timeout)}
+
+
+def case_args(spec):
+    """The args any case sets (sorted)."""
+    return sorted(set(k for v in spec.get('cases', {}).values() for k in v))
 
 
 def _text(v):
@@ -105,11 +131,13 @@ def expand(spec):
     """The runs of a spec: a list of {'id', 'args' (demo.launch args, seed included),
     'cell' (the grid values), 'seed'}, the grid's cartesian product times the seeds."""
     keys = sorted(spec['grid'])
+    cases = spec.get('cases', {})
     runs = []
     for values in itertools.product(*(spec['grid'][k] for k in keys)):
         cell = dict(zip(keys, values))
         for seed in spec['seeds']:
-            args = dict(spec['base'], **cell)
+            args = dict(spec['base'], **cases.get(cell.get('case'), {}))
+            args.update((k, v) for k, v in cell.items() if not (cases and k == 'case'))
             args['seed'] = seed
             runs.append({'id': run_id(args), 'args': args, 'cell': cell, 'seed': seed})
     return runs
@@ -247,10 +275,10 @@ def run_all(runs, out, timeout, workers=None, scheduler=None, runner=run_one,
 # -- outputs --------------------------------------------------------------------------
 def rows(spec, runs, results):
     """One dict per run for runs.csv: the spec's args, seed, the metrics, status."""
-    arg_keys = sorted(set(spec['base']) | set(spec['grid']))
+    arg_keys = sorted(set(spec['base']) | set(spec['grid']) | set(case_args(spec)))
     out = []
     for run, res in zip(runs, results):
-        row = {k: run['args'].get(k) for k in arg_keys}
+        row = {k: run['cell'].get(k, run['args'].get(k)) for k in arg_keys}
         row['seed'] = run['seed']
         m = res['metrics']
         for k in sorted(set(METRICS) | set(k for k in m if not isinstance(m[k], (list, dict)))):
@@ -301,6 +329,68 @@ def cells(spec, table):
     return out
 
 
+#: per case: (column, metric, how it is aggregated over the case's ok runs)
+CASE_COLUMNS = (
+    ('tracking p10', 'tracking_rmse_m', 0.1), ('tracking median', 'tracking_rmse_m', 0.5),
+    ('tracking p90', 'tracking_rmse_m', 0.9), ('tracked median', 'tracked_fraction', 0.5),
+    ('lost s median', 'lost_s', 0.5), ('lost episodes', 'lost_episodes', 'sum'),
+    ('re-acq. max s', 'reacquisition_delay_max_s', 'max'),
+    ('id switches', 'identity_switches', 'sum'),
+    ('on look-alike s median', 'lookalike_time_s', 0.5),
+    ('capture to command s median', 'capture_to_command_p50_s', 0.5),
+    ('wind m/s median', 'wind_mean_speed_mps', 0.5),
+    ('gust m/s median', 'wind_gust_std_mps', 0.5))
+
+
+def _number(x):
+    try:
+        x = float(x)
+    except (TypeError, ValueError):
+        return None
+    return x
+
+
+def case_rows(spec, table):
+    """Per case (in the spec's order): (name, runs, ok, success rate, {column: value}) over
+    the grid and the seeds; NaN where no ok run has the metric."""
+    out = []
+    for name in spec.get('cases', {}):
+        rs = [r for r in table if r.get('case') == name]
+        ok = [r for r in rs if r['status'] == 'ok']
+        succ = sum(1 for r in ok if r.get('success') in (True, 'True', 'true'))
+        got = {}
+        for col, key, how in CASE_COLUMNS:
+            v = [x for x in (_number(r.get(key)) for r in ok) if x is not None]
+            if how == 'sum':
+                fin = [x for x in v if math.isfinite(x)]
+                got[col] = float(sum(fin)) if fin else float('nan')
+            elif how == 'max':
+                got[col] = max(v) if v else float('nan')
+            else:
+                got[col] = _quantile(v, how)
+        out.append((name, len(rs), len(ok), succ / len(rs) if rs else float('nan'), got))
+    return out
+
+
+def case_markdown(spec, table):
+    """The per-case table (lines), empty without cases."""
+    if not spec.get('cases'):
+        return []
+    def f(x):
+        return 'n/a' if not isinstance(x, (int, float)) or math.isnan(x) else \
+            ('inf' if math.isinf(x) else '%.3f' % x)
+    cols = [c for c, _, _ in CASE_COLUMNS]
+    lines = ['', '## Per case (over the grid and the seeds)', '',
+             '| case | args | runs | ok | success | %s |' % ' | '.join(cols),
+             '|' + ' --- |' * (len(cols) + 5)]
+    for name, n, n_ok, rate, got in case_rows(spec, table):
+        args = ', '.join('%s %s' % (k, _text(v)) for k, v in spec['cases'][name].items()) \
+            or '-'
+        lines.append('| %s | %s | %d | %d | %s | %s |' % (
+            name, args, n, n_ok, f(rate), ' | '.join(f(got[c]) for c in cols)))
+    return lines
+
+
 def summary_markdown(spec, table, wall_s=None, workers=None):
     """summary.md: the whole sweep, then one row per grid cell."""
     def f(x):
@@ -331,6 +421,7 @@ def summary_markdown(spec, table, wall_s=None, workers=None):
         lines.append('| %s |' % ' | '.join([_text(cell[k]) for k in keys] +
                                            [str(n), str(n_ok), f(rate), f(tm), f(t90), f(pm),
                                             f(p90)]))
+    lines += case_markdown(spec, table)
     return '\n'.join(lines) + '\n'
 
 
@@ -372,8 +463,11 @@ def plots(spec, table, out):
             grid[i][j] = rate if math.isnan(acc) else min(acc, rate)
         fig, ax = plt.subplots(figsize=(6, 4))
         im = ax.imshow(grid, vmin=0, vmax=1, cmap='RdYlGn', origin='lower', aspect='auto')
-        ax.set_xticks(range(len(va)), [_text(v) for v in va])
-        ax.set_yticks(range(len(vb)), [_text(v) for v in vb])
+        # labels apart: Matplotlib before 3.5 (focal's 3.1) takes no labels in set_xticks
+        ax.set_xticks(range(len(va)))
+        ax.set_xticklabels([_text(v) for v in va])
+        ax.set_yticks(range(len(vb)))
+        ax.set_yticklabels([_text(v) for v in vb])
         ax.set_xlabel(a)
         ax.set_ylabel(b)
         ax.set_title('success rate (worst over the other args)')
@@ -383,7 +477,39 @@ def plots(spec, table, out):
         fig.savefig(path, dpi=100)
         plt.close(fig)
         written.append(path)
+    if spec.get('cases'):
+        written.append(case_plot(spec, table, os.path.join(out, 'cases.png'), plt))
     return written
+
+
+def case_plot(spec, table, path, plt):
+    """cases.png: per case, its success rate and its tracking_rmse_m (median, the bar from
+    p10 to p90 over the grid and the seeds), the first case's median as a line."""
+    rows_ = case_rows(spec, table)
+    names = [r[0] for r in rows_]
+    x = list(range(len(names)))
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(max(6, 0.55 * len(names) + 2), 6),
+                                 sharex=True)
+    a1.bar(x, [r[3] for r in rows_], color='tab:green')
+    a1.set_ylim(0, 1.05)
+    a1.set_ylabel('success rate')
+    a1.grid(True, axis='y', alpha=0.3)
+    med = [r[4]['tracking median'] for r in rows_]
+    lo = [m - r[4]['tracking p10'] for m, r in zip(med, rows_)]
+    hi = [r[4]['tracking p90'] - m for m, r in zip(med, rows_)]
+    a2.errorbar(x, med, yerr=[lo, hi], fmt='o', capsize=3)
+    if med and math.isfinite(med[0]):
+        a2.axhline(med[0], color='grey', lw=0.8, ls='--', label='%s median' % names[0])
+        a2.legend(fontsize=7)
+    a2.set_yscale('log')
+    a2.set_ylabel('tracking_rmse_m [m]\n(median, p10-p90)')
+    a2.grid(True, which='both', alpha=0.3)
+    a2.set_xticks(x)
+    a2.set_xticklabels(names, rotation=45, ha='right', fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return path
 
 
 def sweep(spec, out, workers=None, scheduler=None, timeout=None, runner=run_one,

@@ -449,3 +449,88 @@ def test_identity_counts_the_time_on_a_lookalike_and_the_switches():
     assert 'identity_switches' not in ev.evaluate(ev.Series(
         tracker=wrong, target=target, estimate=wrong, target_estimates=target,
         run=(0.0, 10.0), end=10.0), mode='live')
+
+
+def test_lost_episodes_give_each_gap_and_the_time_back_on_the_target():
+    """A target along +x at 0.5 m/s, estimates at 10 Hz but for two gaps (2-4 s, 6-7 s);
+    the tracker on the target but for 4-4.8 s, when it is 1 m off (it flew on after the
+    gap): the first episode's re-acquisition takes 0.8 s, the second none. A gap open at
+    the end is never re-acquired."""
+    t = np.arange(0.0, 10.0, 0.01)
+    target = np.column_stack([t, 0.5 * t, np.zeros_like(t), np.zeros_like(t)])
+    tracker = target.copy()
+    off = (t >= 4.0) & (t < 4.8)
+    tracker[off, 2] += 1.0
+    stamps = np.arange(0.0, 10.0001, 0.1)
+    stamps = stamps[~(((stamps > 2.0) & (stamps < 4.0)) | ((stamps > 6.0) & (stamps < 7.0)))]
+    m = ev.lost_episodes(tracker, target, stamps, 0.0, 10.0, 0.5, 0.25)
+    assert m['lost_episodes'] == 2 and m['reacquired_all']
+    (s1, g1, r1), (s2, g2, r2) = m['lost_episodes_s']
+    assert (s1, g1) == pytest.approx((2.0, 2.0), abs=1e-6)
+    assert (s2, g2) == pytest.approx((6.0, 1.0), abs=1e-6)
+    assert r1 == pytest.approx(0.8, abs=0.02) and r2 == 0.0
+    assert m['lost_episode_max_s'] == pytest.approx(2.0, abs=1e-6)
+    assert m['reacquisition_delay_max_s'] == pytest.approx(0.8, abs=0.02)
+    assert m['reacquisition_delay_median_s'] == pytest.approx(0.4, abs=0.02)
+    # the gap longer than the threshold only; none: no episode, NaN delays
+    assert ev.lost_episodes(tracker, target, stamps, 0.0, 10.0, 2.5, 0.25)['lost_episodes'] == 0
+    none = ev.lost_episodes(tracker, target, np.arange(0.0, 10.0001, 0.1), 0.0, 10.0, 0.5, 0.25)
+    assert none['lost_episodes'] == 0 and math.isnan(none['reacquisition_delay_max_s'])
+    # lost from 8 s to the end: counted, not re-acquired
+    end = ev.lost_episodes(tracker, target, stamps[stamps <= 8.0], 0.0, 10.0, 0.5, 0.25)
+    assert end['lost_episodes'] == 3 and not end['reacquired_all']
+    assert end['lost_episodes_s'][-1][:2] == pytest.approx([8.0, 2.0], abs=1e-6)
+    assert math.isnan(end['lost_episodes_s'][-1][2])
+    # a tracker that never comes back after the first gap: its delay runs to the end
+    gone = tracker.copy()
+    gone[t >= 4.0, 2] += 1.0
+    g = ev.lost_episodes(gone, target, stamps, 0.0, 10.0, 0.5, 0.25)
+    assert not g['reacquired_all']
+    assert g['reacquisition_delay_max_s'] == pytest.approx(6.0, abs=0.02)
+    # in the run's metrics (live)
+    s = ev.Series(tracker=tracker, target=target, estimate=tracker,
+                  target_estimates=np.column_stack([stamps, 0.5 * stamps,
+                                                    np.zeros((len(stamps), 2))]),
+                  run=(0.0, 10.0), end=10.0)
+    got = ev.evaluate(s, mode='live')
+    assert got['lost_episodes'] == 2 and got['reacquisition_delay_max_s'] == pytest.approx(
+        0.8, abs=0.02)
+
+
+def test_command_delays_match_the_references_made_on_estimates():
+    """References stamped with an estimate's stamp (capture) count, their arrival minus
+    the stamp; those of the timer's ticks (stamped with their own time) do not."""
+    est = np.arange(0.0, 5.0, 0.1)
+    refs = [(s, s + 0.2 + 0.01 * (i % 3)) for i, s in enumerate(est)]
+    refs += [(s + 0.05, s + 0.05) for s in est]          # ticks between estimates
+    m = ev.command_delays(est, refs)
+    assert m['commands_on_estimates'] == len(est)
+    assert m['capture_to_command_p50_s'] == pytest.approx(0.21, abs=1e-6)
+    assert m['capture_to_command_max_s'] == pytest.approx(0.22, abs=1e-6)
+    assert m['capture_to_command_p95_s'] == pytest.approx(0.22, abs=1e-6)
+    none = ev.command_delays(est, [])
+    assert none['commands_on_estimates'] == 0 and math.isnan(none['capture_to_command_p50_s'])
+
+
+def test_wind_met_from_the_simulators_report():
+    from vision_tracking.sim.wind import Wind
+    w = Wind(3.0, 0.0, 1.5, 2.0, np.random.default_rng(3))
+    for _ in range(200000):                              # 2000 s at 100 Hz
+        w.step(0.01)
+    m = ev.wind_met(w.report())
+    assert m['wind_mean_speed_mps'] == pytest.approx(3.0, abs=0.25)
+    assert m['wind_gust_std_mps'] == pytest.approx(1.5, rel=0.15)
+    assert m['wind_max_speed_mps'] > 3.0 + 1.5
+    still = ev.wind_met(Wind(0.0, 0.0, 0.0, 2.0).report())
+    assert still == {'wind_mean_speed_mps': 0.0, 'wind_gust_std_mps': 0.0,
+                     'wind_max_speed_mps': 0.0}
+    assert all(math.isnan(v) for v in ev.wind_met(None).values())
+
+
+def test_metrics_json_is_strict_json_with_nan_in_lists(tmp_path):
+    import json
+    path = str(tmp_path / 'm.json')
+    ev.save_metrics(path, {'a': float('nan'), 'b': [[1.0, float('nan')], [float('inf')]]})
+    with open(path) as f:
+        got = json.loads(f.read(), parse_constant=lambda c: pytest.fail('not strict: ' + c))
+    assert got == {'a': None, 'b': [[1.0, None], [None]]}

@@ -156,6 +156,76 @@ def test_every_sweep_spec_loads_and_names_demo_launch_args():
     assert len(specs) >= 6
     for path in specs:
         spec = sw.load_spec(path)
-        unknown = (set(spec['base']) | set(spec['grid'])) - declared
+        unknown = (set(spec['base']) | set(spec['grid']) | set(sw.case_args(spec))) - \
+            declared - ({'case'} if spec['cases'] else set())
         assert not unknown, '%s sets args demo.launch does not have: %s' % (path, unknown)
         assert sw.expand(spec)
+
+
+CASES = {'base': {'mode': 'live', 'target_speed': 0.6},
+         'grid': {'path': ['circle', 'rectangle']},
+         'cases': {'ideal': {}, 'delay': {'camera_delay': 0.2, 'camera_drop': 0.1},
+                   'fast': {'target_speed': 1.5}},
+         'seeds': [0, 1]}
+
+
+def test_cases_are_named_conditions_times_the_grid_and_the_seeds():
+    spec = sw.load_spec(CASES)
+    assert spec['grid']['case'] == ['ideal', 'delay', 'fast']       # the spec's order
+    runs = sw.expand(spec)
+    assert len(runs) == 3 * 2 * 2 and len({r['id'] for r in runs}) == 12
+    by = {(r['cell']['case'], r['cell']['path'], r['seed']): r['args'] for r in runs}
+    assert by[('ideal', 'circle', 0)] == {'mode': 'live', 'target_speed': 0.6,
+                                          'path': 'circle', 'seed': 0}
+    assert by[('delay', 'rectangle', 1)] == {'mode': 'live', 'target_speed': 0.6,
+                                             'path': 'rectangle', 'camera_delay': 0.2,
+                                             'camera_drop': 0.1, 'seed': 1}
+    assert by[('fast', 'circle', 0)]['target_speed'] == 1.5        # a case overrides base
+    assert all('case' not in a for a in by.values())               # not a launch arg
+    # the rows name the case and every arg a case sets
+    results = [{'metrics': {'success': True, 'tracking_rmse_m': 0.05}, 'status': 'ok',
+                'reason': '', 'run_dir': 'x'} for _ in runs]
+    rows = sw.rows(spec, runs, results)
+    assert {r['case'] for r in rows} == {'ideal', 'delay', 'fast'}
+    assert all('camera_delay' in r for r in rows)
+
+
+@pytest.mark.parametrize('spec, words', [
+    ({'cases': ['a']}, 'cases must map'),
+    ({'cases': {'a': {'path': 'circle'}}, 'grid': {'path': ['star']}}, 'grid varies'),
+    ({'cases': {'a': {'seed': 3}}}, 'seed'),
+    ({'cases': {'a': {}}, 'base': {'case': 'x'}}, 'column'),
+])
+def test_a_bad_case_is_named(spec, words):
+    with pytest.raises(ConfigError, match=words):
+        sw.load_spec(spec)
+
+
+def test_the_case_table_gives_the_spread_and_what_went_wrong(tmp_path):
+    """Per case over its grid and seeds: success, tracking p10/median/p90, the lost
+    episodes and identity switches summed, the worst re-acquisition; and cases.png."""
+    spec = sw.load_spec(CASES)
+    table = []
+    for i, r in enumerate(sw.expand(spec)):
+        case = r['cell']['case']
+        e = {'ideal': 0.03, 'delay': 0.06, 'fast': 0.3}[case] + 0.01 * (i % 4)
+        table.append(dict(r['cell'], seed=r['seed'], status='ok',
+                          success=e < 0.15, tracking_rmse_m=e, tracked_fraction=0.9,
+                          lost_s=0.5 if case == 'delay' else 0.0,
+                          lost_episodes=1 if case == 'delay' else 0,
+                          reacquisition_delay_max_s=0.2 * (i % 4) if case == 'delay' else '',
+                          identity_switches=2 if case == 'fast' else 0))
+    got = {name: (n, n_ok, rate, cols) for name, n, n_ok, rate, cols in sw.case_rows(spec, table)}
+    assert got['ideal'][:3] == (4, 4, 1.0) and got['fast'][2] == 0.0
+    d = got['delay'][3]
+    assert d['tracking median'] == pytest.approx(0.075) and d['tracking p10'] < d[
+        'tracking p90']
+    assert d['lost episodes'] == 4 and d['re-acq. max s'] == pytest.approx(0.6)
+    assert got['fast'][3]['id switches'] == 8 and got['ideal'][3]['id switches'] == 0
+    assert math.isnan(got['ideal'][3]['re-acq. max s'])
+    text = sw.summary_markdown(spec, table)
+    assert '## Per case' in text and '| delay | camera_delay 0.2, camera_drop 0.1 | 4 | 4 |' \
+        in text, text
+    written = sw.plots(spec, table, str(tmp_path))
+    assert os.path.join(str(tmp_path), 'cases.png') in written
+    assert os.path.getsize(os.path.join(str(tmp_path), 'cases.png')) > 5000

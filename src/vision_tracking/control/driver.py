@@ -10,6 +10,8 @@ import numpy as np
 from vision_tracking import constants
 from vision_tracking import params as P
 from vision_tracking.config import non_negative, positive
+from vision_tracking.control.lookalike import SCHEMA as CROSSING
+from vision_tracking.control.lookalike import Crossing
 from vision_tracking.control.paths import SHAPES, make_path
 from vision_tracking.control.teleop import Teleop
 from vision_tracking.control.tracker import Command, world_to_body
@@ -17,8 +19,9 @@ from vision_tracking.geometry import wrap_angle
 from vision_tracking.params import configure
 
 SCHEMA = P.Schema('target_driver', [
-    P.choice('path', 'rectangle', SHAPES + ('teleop',), 'the path (teleop: keys in the '
-             "node's terminal)"),
+    P.choice('path', 'rectangle', SHAPES + ('teleop', 'crossing'), 'the path (teleop: keys in '
+             "the node's terminal; crossing: a look-alike crossing the target's path, "
+             'control.lookalike)'),
     P.vector('center', constants.TARGET_PATH_CENTER, 2,
              'centre of the rectangle, circle and figure eight', 'm'),
     P.vector('size', (2.0, 1.6), 2, 'rectangle and figure-eight extents (x, y)', 'm'),
@@ -39,7 +42,7 @@ SCHEMA = P.Schema('target_driver', [
     P.nonneg('vehicle_lag', 0.0, "the vehicle's velocity time constant: the reference's "
              'velocity is commanded that far ahead (1/3 s for hector\'s kp 3)', 's'),
     P.pos('rate', 50.0, 'command rate', 'Hz'),
-])
+] + CROSSING.prefixed(''))
 
 
 def target_path(params=None, **overrides):
@@ -175,30 +178,41 @@ class TargetDriver(object):
     """The target driver: a :class:`PathDriver` (or :class:`Teleop`) after ``start_delay``,
     the yaw held at 0. Params: :data:`SCHEMA`.
 
-    ``step(t, pos, yaw)`` -> Command (body frame) or None while it waits; ``state``:
-    waiting | transit | running | done; ``key(ch, t)`` for teleop.
+    ``step(t, pos, yaw, target)`` -> Command (body frame) or None while it waits;
+    ``state``: waiting | transit | running | done; ``key(ch, t)`` for teleop. Path
+    ``crossing`` (a look-alike, :class:`~vision_tracking.control.lookalike.Crossing`) needs
+    ``target``: (position (3,), velocity (3,)) of the vehicle it crosses, None: it waits.
     """
 
     def __init__(self, params=None, **overrides):
         self.p = p = configure(SCHEMA, params, overrides)
         self.teleop = Teleop(p.speed) if p.path == 'teleop' else None
-        self.path = None if self.teleop else target_path(p)
+        self.crossing = p.path == 'crossing'
+        self.path = None if self.teleop or self.crossing else target_path(p)
         self.reset()
 
     def reset(self):
         p = self.p
         self.state = 'waiting'
-        if self.teleop is None:
+        if self.crossing:
+            self.driver = Crossing(p['crossing/distance'], p['crossing/span'],
+                                   p['crossing/speed'], p['crossing/seed'], kp=p.kp)
+        elif self.teleop is None:
             self.driver = PathDriver(self.path, p.speed, p.altitude, p.repeats, kp=p.kp,
                                      accel=p.accel, lag=p.vehicle_lag)
 
     def key(self, ch, t):
         return self.teleop.key(ch, t) if self.teleop else False
 
-    def step(self, t, pos, yaw):
+    def step(self, t, pos, yaw, target=None):
         """Command for the target at ``pos`` (3,) m with ``yaw`` (rad) at ``t`` (s)."""
         if self.teleop:
             v = self.teleop.step(t)
+            self.state = 'running'
+        elif self.crossing:
+            if target is None:
+                return None
+            v = self.driver.step(t, pos, *target)
             self.state = 'running'
         else:
             if t < self.p.start_delay:

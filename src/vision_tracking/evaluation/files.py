@@ -17,9 +17,11 @@ def write_tum(path, traj, quats=None):
 
 
 def save_metrics(path, metrics):
-    def clean(v):
+    def clean(v):              # NaN and inf, at any depth, as null: strict JSON
         if isinstance(v, float) and not math.isfinite(v):
             return None
+        if isinstance(v, (list, tuple)):
+            return [clean(x) for x in v]
         return v
     with open(path, 'w') as f:
         json.dump({k: clean(v) for k, v in metrics.items()}, f, indent=2, sort_keys=True)

@@ -237,6 +237,84 @@ def identity(tracker, target, lookalikes, radius, t0=-np.inf, t1=np.inf):
     return out
 
 
+def lost_episodes(tracker, goal, stamps, t0, t1, gap, radius):
+    """The stretches in [t0, t1] s with no target estimate for longer than ``gap`` s
+    (``stamps``: the estimates' times), and how long the tracker then took to be back on
+    the goal (``tracker``, ``goal`` (N, 4): within ``radius`` m, xy). {'lost_episodes':
+    their count, 'lost_episode_max_s': the longest, 'reacquisition_delay_max_s' and
+    '_median_s': from each episode's first new estimate to the tracker within ``radius``
+    (0 when it never left; NaN without episodes; to t1 when it never came back),
+    'reacquired_all': every episode ended and the tracker came back, 'lost_episodes_s':
+    [[start, length, reacquisition delay], ...] (a stretch still open at t1: its
+    reacquisition is NaN)}."""
+    ts = np.asarray(stamps, dtype=float)
+    ts = np.sort(ts[(ts >= t0) & (ts <= t1)])
+    out = {'lost_episodes': 0, 'lost_episode_max_s': 0.0,
+           'reacquisition_delay_max_s': float('nan'),
+           'reacquisition_delay_median_s': float('nan'), 'reacquired_all': True,
+           'lost_episodes_s': []}
+    if t1 <= t0:
+        return out
+    edges = np.concatenate([[t0], ts, [t1]])
+    lengths = np.diff(edges)
+    t, d = distances(tracker, goal, t0, t1)
+    episodes, delays = [], []
+    for i in np.nonzero(lengths > gap)[0]:
+        start, end = float(edges[i]), float(edges[i + 1])
+        if i + 1 == len(edges) - 1:           # open at the end: never seen again
+            episodes.append([start, end - start, float('nan')])
+            out['reacquired_all'] = False
+            continue
+        back = np.nonzero((t >= end) & (d <= radius))[0]
+        delay = float(t[back[0]] - end) if len(back) else float(t1 - end)
+        out['reacquired_all'] &= bool(len(back))
+        episodes.append([start, end - start, delay])
+        delays.append(delay)
+    out['lost_episodes'] = len(episodes)
+    out['lost_episodes_s'] = episodes
+    if episodes:
+        out['lost_episode_max_s'] = float(max(e[1] for e in episodes))
+    if delays:
+        out['reacquisition_delay_max_s'] = float(max(delays))
+        out['reacquisition_delay_median_s'] = float(np.median(delays))
+    return out
+
+
+def command_delays(estimates, references):
+    """Capture to command, s of sim time: for each follower reference (``references``
+    (M, 2): its stamp, the clock when the evaluator had it) stamped with a target
+    estimate's stamp (``estimates``: their stamps; the follower stamps a reference made on
+    an estimate with the estimate's, which is the image's capture), the clock minus the
+    stamp. {'capture_to_command_p50_s', '_p95_s', '_max_s', 'commands_on_estimates'};
+    NaN without such references."""
+    est = np.round(np.asarray(estimates, dtype=float) * 1e6)
+    ref = np.asarray(references, dtype=float).reshape(-1, 2)
+    on = np.isin(np.round(ref[:, 0] * 1e6), est) if len(ref) and len(est) else \
+        np.zeros(len(ref), bool)
+    lag = np.maximum(0.0, ref[on, 1] - ref[on, 0])
+    nan = float('nan')
+    return {'capture_to_command_p50_s': float(np.percentile(lag, 50)) if len(lag) else nan,
+            'capture_to_command_p95_s': float(np.percentile(lag, 95)) if len(lag) else nan,
+            'capture_to_command_max_s': float(lag.max()) if len(lag) else nan,
+            'commands_on_estimates': int(len(lag))}
+
+
+def wind_met(report):
+    """The wind the tracker met, from the simulator's report (sim.wind.Wind.report: mean
+    [vx, vy], std [of vx, of vy], max_speed; m/s; None off the testbed: NaN):
+    {'wind_mean_speed_mps', 'wind_gust_std_mps' (RMS of the two axes' deviations),
+    'wind_max_speed_mps'}."""
+    try:
+        mean = [float(v) for v in report['mean']]
+        std = [float(v) for v in report['std']]
+        return {'wind_mean_speed_mps': math.hypot(*mean[:2]),
+                'wind_gust_std_mps': math.sqrt((std[0] ** 2 + std[1] ** 2) / 2.0),
+                'wind_max_speed_mps': float(report['max_speed'])}
+    except (TypeError, KeyError, ValueError, IndexError):
+        return {k: float('nan') for k in ('wind_mean_speed_mps', 'wind_gust_std_mps',
+                                          'wind_max_speed_mps')}
+
+
 def tracking_rmse(tracker, target, t_from, t_to=np.inf):
     """Time-aligned xy distance tracker-target from ``t_from`` to ``t_to`` (s), RMS."""
     return rms(distances(tracker, target, t_from, t_to)[1])
@@ -394,6 +472,9 @@ def _live(s, p, run0, run1, tgt_run):
             np.array([run1 - t_acq])
         lost = float(np.sum(gaps[gaps > p.lost_gap]))
     m['lost_s'] = lost
+    m.update(lost_episodes(s.tracker, goal, tpos[:, 0], t_acq, run1, p.lost_gap,
+                           p.acquire_radius) if acquired else lost_episodes(
+                               EMPTY, EMPTY, [], 0.0, 0.0, p.lost_gap, p.acquire_radius))
     # tracking: the whole time the target moves; only an approach within the bound is
     # left out (reported apart)
     t_from = run0

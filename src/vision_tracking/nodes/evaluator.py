@@ -3,7 +3,8 @@
 topic and param, when a run is over, what it writes) is doc/nodes.md.
 
 In:  both ground_truth/state, tf ~map_frame -> <tracker>/base_link (the estimate, whoever
-     publishes it), target_position, trajectory_follower/{state, waypoints, reached},
+     publishes it), target_position, trajectory_follower/{state, waypoints, reached,
+     reference},
      target_driver/state. What cannot be true is dropped, logged and counted.
 Out: ~output_dir (metrics.json, figures, TUM files, summary.txt), ~metrics (latched),
      ~tracking_error, ~target_estimate_error, /diagnostics; then it shuts down (the
@@ -15,7 +16,7 @@ import traceback
 
 import numpy as np
 import rospy
-from geometry_msgs.msg import PointStamped
+from geometry_msgs.msg import PointStamped, Vector3Stamped
 from nav_msgs.msg import Odometry, Path
 from std_msgs.msg import Float64, Int32, String
 
@@ -43,6 +44,8 @@ SCHEMA = P.Schema('evaluator', [
     P.pos('end_timeout', 120.0, 'wall time to wait for them at most', 's'),
     P.text('pacing_param', '/sim_bridge/pacing', "the simulator's pacing report (sim_s, wall_s, "
            "held_s): metrics' clock_held_share ('': none, as off the testbed)"),
+    P.text('wind_param', '/sim_bridge/wind', "the simulator's report of the wind met: metrics' "
+           "wind_mean_speed_mps, wind_gust_std_mps, wind_max_speed_mps ('': none)"),
 ] + sum((s.prefixed('') for s in (ev.WINDOWS, recorder.SCHEMA, ev.SCHEMA)), []) + HEALTH + STAMPS)
 
 
@@ -57,6 +60,7 @@ class Evaluator(object):
         self.rec = recorder.Recorder(p.max_abs_position, self.lookalikes)
         self.waypoints = None
         self.reached = 0
+        self.references = []             # (stamp, clock at arrival) of the follower's, s
         self.windows = ev.RunWindows(p.mode, p.settle, p.max_duration)
         self.finished = False
         self.failed = None               # what went wrong in the evaluation (exit status 1)
@@ -74,6 +78,7 @@ class Evaluator(object):
             optional('%s/trajectory_follower/state' % tn, String, self.on_follow, 10),
             optional('%s/trajectory_follower/waypoints' % tn, Path, self.on_wp, 2),
             optional('%s/trajectory_follower/reached' % tn, Int32, self.on_reached, 10),
+            optional('%s/trajectory_follower/reference' % tn, Vector3Stamped, self.on_ref, 100),
             optional('%s/target_driver/state' % gn, String, self.on_driver, 10)] + [
             h.subscribe('%s/ground_truth/state' % ns, Odometry,
                         lambda m, k=k: self.on_odom(m, k), queue_size=200, timeout=0.5)
@@ -138,6 +143,13 @@ class Evaluator(object):
     def on_follow(self, m):
         self.windows.follower_state(m.data, self._now('tracker'))
 
+    def on_ref(self, m):
+        # the follower's reference, stamped with the estimate it was made on (capture to
+        # command: metrics.command_delays)
+        t = m.header.stamp.to_sec()
+        if len(self.references) < 10 ** 6:
+            self.references.append((t, max(rospy.get_time(), t)))
+
     def on_wp(self, m):
         try:
             wp = conv.path_arrays(m)
@@ -191,6 +203,8 @@ class Evaluator(object):
                            self.windows.follow, self.windows.run, now,
                            {k: rows[k] for k in self.lookalikes})
         m = ev.evaluate(series, self.p.section(''))
+        m.update(ev.command_delays(rows['target_estimates'][:, 0], self.references))
+        m.update(ev.wind_met(self.p.wind_param and rospy.get_param(self.p.wind_param, None)))
         m.update(self.rec.run_metrics(m, self.wall0, now - self.sim0, timed_out,
                                       self.p.pacing_param and rospy.get_param(
                                           self.p.pacing_param, None)))

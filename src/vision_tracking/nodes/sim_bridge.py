@@ -4,7 +4,8 @@ The reference (every topic, frame and param) is doc/testbed.md.
 Out: /clock; per vehicle <ns>/ground_truth/state, downward_cam/camera/image and
      camera_info, scan, pressure_height, sonar_height, raw_imu; /tf (the vehicles with
      ground_truth_tf), /tf_static (each sensor's mount); /diagnostics; ~pacing (param, each
-     10 s of sim time: sim_s, wall_s, held_s: the wall s the clock was held for the pipeline)
+     10 s of sim time: sim_s, wall_s, held_s: the wall s the clock was held for the pipeline),
+     ~wind (param, as often: the wind met so far, sim.wind.Wind.report)
 In:  <ns>/cmd_vel (geometry_msgs/Twist, yaw-aligned frame): one that is not finite or
      absurd is dropped (the command in force stays, its timeout runs on); ~set_wind
      (geometry_msgs/Vector3, m/s in world): the mean wind from now on (doc/testbed.md)
@@ -214,6 +215,7 @@ class SimBridge(object):
                 self.rtf = t / max(wall, 1e-9)
                 rospy.loginfo('sim_bridge: t = %.0f s sim, real-time factor %.2f' % (t, self.rtf))
                 rospy.set_param('~pacing', {'sim_s': t, 'wall_s': wall, 'held_s': self.held})
+                rospy.set_param('~wind', self.sim.wind.report())
             if self.duration and t >= self.duration:
                 break
         wall = time.perf_counter() - wall0

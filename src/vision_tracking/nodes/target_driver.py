@@ -1,7 +1,9 @@
 """target_driver: moves the target along a path by cmd_vel.
 
 Runs in the target's namespace; the logic is vision_tracking.control.driver.
-Subscribes: ground_truth/state (nav_msgs/Odometry, world): the target's own pose
+Subscribes: ground_truth/state (nav_msgs/Odometry, world): the target's own pose;
+            ~path crossing (a look-alike): target_odom (nav_msgs/Odometry, world), the
+            vehicle it crosses (remap it to /target/ground_truth/state)
 Publishes:  cmd_vel (geometry_msgs/Twist, yaw-aligned frame) at ~rate
             ~state (std_msgs/String, latched): waiting | transit | running | done
             /diagnostics: the input's rate and age, dropped poses, the state
@@ -16,6 +18,7 @@ import select
 import sys
 import threading
 
+import numpy as np
 import rospy
 from geometry_msgs.msg import Twist
 from nav_msgs.msg import Odometry
@@ -25,7 +28,7 @@ from vision_tracking import conversions as conv
 from vision_tracking import params as P
 from vision_tracking.control import driver
 from vision_tracking.control.driver import TargetDriver
-from vision_tracking.geometry import yaw_of_quat
+from vision_tracking.geometry import quat_to_matrix, yaw_of_quat
 from vision_tracking.health import OK, WARN
 from vision_tracking.nodes.common import (HEALTH, STAMPS, Health, Warnings, node_params,
                                           quiet_at_shutdown, start, sync_publisher)
@@ -42,6 +45,7 @@ class DriverNode(object):
         self.driver = TargetDriver(p.section(''))
         self.pose = None
         self.pose_t = None
+        self.target = None               # crossing: (position, velocity) world, and its time
         self.state = None
         self.warn = Warnings('target_driver')
         self.cmd_pub = sync_publisher('cmd_vel', Twist)
@@ -51,6 +55,9 @@ class DriverNode(object):
         self.pose_timeout = p.pose_timeout
         self.sub = self.health.subscribe('ground_truth/state', Odometry, self.on_odom,
                                          queue_size=5, timeout=p.pose_timeout)
+        if self.driver.crossing:
+            self.target_sub = self.health.subscribe('target_odom', Odometry, self.on_target,
+                                                    queue_size=5, timeout=p.pose_timeout)
         if self.driver.teleop:
             threading.Thread(target=self.read_keys, daemon=True).start()
         self.timer = rospy.Timer(rospy.Duration(1.0 / p.rate), quiet_at_shutdown(self.tick))
@@ -73,6 +80,19 @@ class DriverNode(object):
             return
         self.pose, self.pose_t = (pos, yaw_of_quat(quat)), t
 
+    def on_target(self, msg):
+        try:
+            t, pos, quat = conv.odometry_arrays(msg)
+        except ValueError as e:
+            return self.warn('target pose dropped: %s' % e)
+        v = msg.twist.twist.linear            # Odometry's twist: the child (body) frame
+        vel = quat_to_matrix(quat) @ np.array([v.x, v.y, v.z], dtype=float)
+        if not np.all(np.isfinite(vel)) or np.linalg.norm(vel) > 50.0:
+            return self.warn('target pose dropped: velocity %s' % vel)
+        if not self.health.fresh(t, 'target pose'):
+            return
+        self.target = (pos, vel, t)
+
     def read_keys(self):
         if not sys.stdin.isatty():
             rospy.logwarn('target_driver: teleop needs a terminal (run it with rosrun)')
@@ -93,7 +113,10 @@ class DriverNode(object):
     def tick(self, event):
         if self.pose is None or rospy.get_time() - self.pose_t > self.pose_timeout:
             return
-        cmd = self.driver.step(rospy.get_time(), *self.pose)
+        target = None
+        if self.target is not None and rospy.get_time() - self.target[2] <= self.pose_timeout:
+            target = self.target[:2]
+        cmd = self.driver.step(rospy.get_time(), *self.pose, target=target)
         self.publish_state()
         if cmd is not None:
             self.cmd_pub.publish(conv.twist_msg(*cmd))

@@ -45,6 +45,8 @@ class Wind(object):
         self.set_mean(speed * math.cos(direction), speed * math.sin(direction), 0.0)
         self.gust = [0.0, 0.0]
         self.air = self.mean
+        #: what the air did so far, horizontal: samples, sums and squares of vx, vy, top speed
+        self._met = [0, 0.0, 0.0, 0.0, 0.0, 0.0]
 
     @classmethod
     def of(cls, params, rng):
@@ -77,4 +79,22 @@ class Wind(object):
             self.gust = [self.gust[0] * a + s * float(n[0]), self.gust[1] * a + s * float(n[1])]
         mx, my, mz = self.mean
         self.air = (mx + self.gust[0], my + self.gust[1], mz)
+        m, (vx, vy) = self._met, self.air[:2]
+        m[0] += 1
+        m[1] += vx
+        m[2] += vy
+        m[3] += vx * vx
+        m[4] += vy * vy
+        m[5] = max(m[5], math.hypot(vx, vy))
         return self.air
+
+    def report(self):
+        """The wind met so far (every step), horizontal, m/s: {'mean': [vx, vy], 'std':
+        [of vx, of vy], 'max_speed', 'steps'}; zeros in still air (the model not
+        stepped)."""
+        n, sx, sy, qx, qy, top = self._met
+        if not n:
+            return {'mean': [0.0, 0.0], 'std': [0.0, 0.0], 'max_speed': 0.0, 'steps': 0}
+        mean = [sx / n, sy / n]
+        std = [math.sqrt(max(0.0, q / n - mu * mu)) for q, mu in ((qx, mean[0]), (qy, mean[1]))]
+        return {'mean': mean, 'std': std, 'max_speed': top, 'steps': n}

@@ -3,7 +3,7 @@
 SHELL := /bin/bash
 OUTPUT_DIR ?= $(CURDIR)/output/demo
 
-.PHONY: all setup build demo test unit lint install bench profile soak faults faults-doc sweep envelope-doc mutants test-doc clean
+.PHONY: all setup build demo test unit lint install bench profile soak faults faults-doc sweep envelope-doc realism-doc loaded mutants test-doc clean
 
 all: build
 
@@ -83,6 +83,22 @@ envelope-doc: build
 	cp $(or $(ENVELOPE),output/envelope)/success_map.png doc/envelope_success_map.png
 	sed '1,2d' $(or $(ENVELOPE),output/envelope)/summary.md > $(or $(ENVELOPE),output/envelope)/summary_doc.md
 	python3 tools/doc_block.py doc/sweeps.md envelope $(or $(ENVELOPE),output/envelope)/summary_doc.md
+
+# the unkind testbed's envelope (#36) into doc/realism.md (its summary.md) and its two
+# figures: a sweep of config/sweeps/realism.yaml (about an hour on 2 cores), or an
+# existing one: REALISM=DIR
+REALISM ?=
+realism-doc: build
+	$(if $(REALISM),,$(MAKE) sweep SPEC=config/sweeps/realism.yaml OUT=$(CURDIR)/output/realism)
+	cp $(or $(REALISM),output/realism)/cases.png doc/realism_cases.png
+	cp $(or $(REALISM),output/realism)/success_map.png doc/realism_success_map.png
+	sed '1,2d' $(or $(REALISM),output/realism)/summary.md > $(or $(REALISM),output/realism)/summary_doc.md
+	python3 tools/doc_block.py doc/realism.md realism $(or $(REALISM),output/realism)/summary_doc.md
+
+# the same runs (config/sweeps/loaded.yaml: the sensors' links on) idle and beside
+# CPU-bound processes (LOAD, default the cores): output/loaded/loaded.md; exit 1 if unequal
+loaded: build
+	./env.sh python tools/loaded.py --out $(CURDIR)/output/loaded $(if $(LOAD),--load $(LOAD))
 
 clean:
 	rm -rf .build

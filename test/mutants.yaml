@@ -542,3 +542,57 @@
   find: float(np.sum(dt[who > 0]))
   replace: float(np.sum(dt[who >= 0]))
   tests: [test/unit/test_evaluation.py]
+
+- name: reacquisition_from_the_gaps_start
+  component: evaluation
+  what: a re-acquisition's delay counted from the start of the gap, not from the first new estimate
+  file: src/vision_tracking/evaluation/metrics.py
+  scope: lost_episodes
+  find: "delay = float(t[back[0]] - end) if len(back) else float(t1 - end)"
+  replace: "delay = float(t[back[0]] - start) if len(back) else float(t1 - end)"
+  tests: [test/unit/test_evaluation.py]
+
+- name: command_delay_counts_every_reference
+  component: evaluation
+  what: the capture-to-command delay counts the timer's references too (stamped with their own time, not an image's)
+  file: src/vision_tracking/evaluation/metrics.py
+  scope: command_delays
+  find: "lag = np.maximum(0.0, ref[on, 1] - ref[on, 0])"
+  replace: "lag = np.maximum(0.0, ref[:, 1] - ref[:, 0])"
+  tests: [test/unit/test_evaluation.py]
+
+- name: wind_report_std_without_the_mean
+  component: testbed
+  what: the wind met's deviation taken as the RMS of the air speed, the mean wind left in
+  file: src/vision_tracking/sim/wind.py
+  scope: Wind.report
+  find: "std = [math.sqrt(max(0.0, q / n - mu * mu)) for q, mu in ((qx, mean[0]), (qy, mean[1]))]"
+  replace: "std = [math.sqrt(max(0.0, q / n)) for q, mu in ((qx, mean[0]), (qy, mean[1]))]"
+  tests: [test/unit/test_evaluation.py]
+
+- name: lookalike_always_ahead
+  component: testbed
+  what: every pass of a crossing look-alike on the same side of the target (the side's draw ignored)
+  file: src/vision_tracking/control/lookalike.py
+  scope: Crossing.segments
+  find: "x, nx = self.side(k) * d, self.side(k + 1) * d"
+  replace: "x, nx = d, d"
+  tests: [test/unit/test_lookalike.py]
+
+- name: lookalike_passes_through_the_target
+  component: testbed
+  what: a crossing look-alike changes sides by cutting across the target's path (the shift leg dropped)
+  file: src/vision_tracking/control/lookalike.py
+  scope: Crossing.segments
+  find: "yield np.array([x, y1]), np.array([nx, y1])"
+  replace: "yield np.array([x, y1]), np.array([nx, 0.0])"
+  tests: [test/unit/test_lookalike.py]
+
+- name: sweep_case_args_ignored
+  component: tools
+  what: a sweep case's args are not given to its runs (every case runs the base)
+  file: src/vision_tracking/sweep.py
+  scope: expand
+  find: "args = dict(spec['base'], **cases.get(cell.get('case'), {}))"
+  replace: "args = dict(spec['base'])"
+  tests: [test/unit/test_sweep.py]

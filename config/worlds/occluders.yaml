@@ -1,7 +1,10 @@
-# The indoor world (indoor.yaml) with two occluders on the target's default rectangle
-# (centre (-2.4, -0.2), 2 x 1.6 m): a table over its south edge and a footbridge over its
-# east edge, light, high enough for the target (0.3 m) to pass under and low enough for the
-# tracker (2.7 m) to pass over; the camera cannot see through them (#36). At 0.5 m/s the
+# The indoor world (indoor.yaml) with two occluders over the target's default paths
+# (centre (-2.4, -0.2), within 2 x 1.6 m): a shelf over the south edge on two posts south
+# of it, and a canopy over the east edge held by a wall east of it, light, high enough for
+# the target (0.3 m) to pass under and low enough for the tracker (2.7 m) to pass over; the
+# camera cannot see through them, the lidar sees the posts and the wall (#36). Nothing
+# stands where the target's body (0.79 m square) goes on the rectangle, circle, figure 8
+# or star, nor on its way from its start (test/unit/test_detector.py). At 0.5 m/s the
 # target is hidden for about 2 s under each.
 name: occluders
 ground:
@@ -118,42 +121,27 @@ boxes:
   size: [2.2, 0.9, 0.8]
   yaw: 0.0
   color: [0.86, 0.78, 0.62]
-- name: occluder_table_top
+- name: occluder_shelf_top
   center: [-2.4, -1.0, 0.95]
   size: [1.0, 1.1, 0.06]
   yaw: 0.0
   color: [0.86, 0.78, 0.62]
-- name: occluder_table_leg_sw
+- name: occluder_shelf_post_w
   center: [-2.85, -1.5, 0.46]
   size: [0.06, 0.06, 0.92]
   yaw: 0.0
   color: [0.86, 0.78, 0.62]
-- name: occluder_table_leg_se
+- name: occluder_shelf_post_e
   center: [-1.95, -1.5, 0.46]
   size: [0.06, 0.06, 0.92]
   yaw: 0.0
   color: [0.86, 0.78, 0.62]
-- name: occluder_table_leg_nw
-  center: [-2.85, -0.5, 0.46]
-  size: [0.06, 0.06, 0.92]
-  yaw: 0.0
-  color: [0.86, 0.78, 0.62]
-- name: occluder_table_leg_ne
-  center: [-1.95, -0.5, 0.46]
-  size: [0.06, 0.06, 0.92]
-  yaw: 0.0
-  color: [0.86, 0.78, 0.62]
-- name: occluder_bridge_deck
+- name: occluder_canopy
   center: [-1.4, 0.0, 1.05]
   size: [1.3, 1.0, 0.08]
   yaw: 0.0
   color: [0.8, 0.8, 0.78]
-- name: occluder_bridge_side_w
-  center: [-2.0, 0.0, 0.5]
-  size: [0.08, 1.0, 1.0]
-  yaw: 0.0
-  color: [0.8, 0.8, 0.78]
-- name: occluder_bridge_side_e
+- name: occluder_canopy_wall
   center: [-0.8, 0.0, 0.5]
   size: [0.08, 1.0, 1.0]
   yaw: 0.0

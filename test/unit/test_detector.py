@@ -297,9 +297,9 @@ def test_acquisition_takes_the_candidate_nearest_the_expected_size(first):
 
 @pytest.mark.parametrize('under, visible', [((-2.4, -1.0), False), ((-1.4, 0.0), False),
                                             ((-3.4, -1.0), True), ((-2.4, 0.6), True)])
-def test_the_occluders_world_hides_the_target_under_its_table_and_bridge(under, visible):
-    """config/worlds/occluders.yaml: from 2.2 m the target under the table or the
-    footbridge is not found (their tops are light: nothing of the target's size is dark);
+def test_the_occluders_world_hides_the_target_under_its_shelf_and_canopy(under, visible):
+    """config/worlds/occluders.yaml: from 2.2 m the target under the shelf or the
+    canopy is not found (their tops are light: nothing of the target's size is dark);
     beside them it is."""
     from vision_tracking.perception.detector import TargetDetector
     from vision_tracking.resources import data_path
@@ -309,3 +309,27 @@ def test_the_occluders_world_hides_the_target_under_its_table_and_bridge(under, 
     assert det.found == visible, (under, det)
     if visible:
         assert math.hypot(det.u - u, det.v - v) < 6.0
+
+
+@pytest.mark.parametrize('shape', ['rectangle', 'circle', 'figure8', 'star'])
+def test_nothing_in_the_occluders_world_stands_in_the_targets_way(shape):
+    """The target's collision box (0.79 m square at 0.22-0.38 m, yaw 0) along the default
+    path and on its way there from its start clears every box of config/worlds/occluders.yaml
+    at its height: by 5 cm at least (measured 7.5 cm, the shelf's posts; the first version's
+    footbridge wall and table legs overlapped it by up to 0.43 m)."""
+    from vision_tracking.control.driver import target_path
+    from vision_tracking.resources import data_path
+    from vision_tracking.sim.world import load_world
+    half, z0, z1 = 0.395, 0.22, 0.38
+    world = load_world(data_path('config', 'worlds', 'occluders.yaml'))
+    boxes = [b for b in world.boxes if b.center[2] - b.size[2] / 2 < z1 and
+             b.center[2] + b.size[2] / 2 > z0]
+    path = target_path(path=shape)
+    pts = np.array([path.at(x)[0] for x in np.linspace(0.0, path.length, 2000)])
+    start = np.array(constants.TARGET_START[:2])
+    way = start + np.linspace(0.0, 1.0, 200)[:, None] * (path.start - start)
+    pts = np.vstack([way, pts])
+    gaps = [np.maximum(np.abs(pts[:, 0] - b.center[0]) - half - b.size[0] / 2,
+                       np.abs(pts[:, 1] - b.center[1]) - half - b.size[1] / 2).min()
+            for b in boxes if abs(b.yaw) < 1e-9]
+    assert len(gaps) == len(boxes) and min(gaps) >= 0.05, min(gaps)

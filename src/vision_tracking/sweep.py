@@ -461,11 +461,14 @@ def plots(spec, table, out):
             i, j = vb.index(cell[b]), va.index(cell[a])
             acc = grid[i][j]
             grid[i][j] = rate if math.isnan(acc) else min(acc, rate)
-        fig, ax = plt.subplots(figsize=(6, 4))
+        long = len(va) > 6 or max(len(_text(v)) for v in va) > 6
+        fig, ax = plt.subplots(figsize=(max(6, 0.5 * len(va) + 2.5) if long else 6,
+                                        5 if long else 4))
         im = ax.imshow(grid, vmin=0, vmax=1, cmap='RdYlGn', origin='lower', aspect='auto')
         # labels apart: Matplotlib before 3.5 (focal's 3.1) takes no labels in set_xticks
         ax.set_xticks(range(len(va)))
-        ax.set_xticklabels([_text(v) for v in va])
+        ax.set_xticklabels([_text(v) for v in va], rotation=45 if long else 0,
+                           ha='right' if long else 'center', fontsize=8 if long else None)
         ax.set_yticks(range(len(vb)))
         ax.set_yticklabels([_text(v) for v in vb])
         ax.set_xlabel(a)

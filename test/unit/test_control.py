@@ -642,3 +642,131 @@ def test_live_tracking_does_not_depend_on_the_ticks_phase():
     good = _live_lap(14, 1.5)
     assert _live_lap(10, 1.5) <= 1.1 * good
     assert _live_lap(10, 0.75) > 1.3 * good
+
+
+LIVE = dict(kp=3.0, kd=0.2, max_accel=2.5, vehicle_lag=1.0 / 3.0, approach_accel=0.6,
+            target_noise=0.008, target_accel_psd=0.1, timeout=0.5, coast=0.1)
+
+
+def _fly_delayed(follower, truth, seconds, delay, drop=0.0, seed=0, lag=1.0 / 3.0, dt=0.05):
+    """_fly with a camera whose estimates come ``delay`` s after their capture (stamped
+    at it), ``drop`` of them lost (seeded): the RMS xy error to ``truth(t)`` after 3 s."""
+    rng = np.random.default_rng(seed)
+    pos, vel = np.array(truth(0.0), dtype=float), np.zeros(2)
+    errs = []
+    for k in range(int(seconds / dt)):
+        t = k * dt
+        if t >= delay and rng.random() >= drop:
+            follower.target(t - delay, truth(t - delay), now=t)
+        follower.pose(t, pos)
+        u = follower.step(t, pos)
+        u = np.zeros(2) if u is None else u
+        for _ in range(10):
+            vel += (u - vel) * (dt / 10) / lag
+            pos = pos + vel * dt / 10
+        if t > 3.0:
+            errs.append(np.linalg.norm(pos - truth(t)))
+    return float(np.sqrt(np.mean(np.square(errs))))
+
+
+def test_delay_compensation_follows_a_target_seen_late():
+    """A target on a circle (0.8 m, 0.6 m/s) seen 200 ms late with 10 % of the images lost
+    (three seeds): compensated (coast from the estimate's arrival, the filter predicting it
+    from its capture to now) it is tracked within 2.2x the error of a camera with no delay
+    (measured 0.057 against 0.030 m: the constant-velocity prediction lags the turn);
+    uncompensated, every estimate is already older than ``coast`` when it arrives, the
+    tracker brakes and falls behind (measured 1.14 m). The constant-acceleration filter
+    predicts the turn: 0.038 m (bound 0.8x the constant-velocity one's)."""
+    w = 0.6 / 0.8
+
+    def circle(t):
+        return np.array([0.8 * math.cos(w * t), 0.8 * math.sin(w * t)])
+    none = _fly_delayed(LiveController(**LIVE), circle, 20.0, 0.0)
+    errs = {}
+    for comp in (True, False):
+        errs[comp] = [_fly_delayed(LiveController(compensate=comp, **LIVE), circle, 20.0,
+                                   0.2, drop=0.1, seed=s) for s in (0, 1, 2)]
+    assert max(errs[True]) <= 2.2 * none, (none, errs)
+    assert min(errs[False]) > 0.3, errs
+    ca = [_fly_delayed(LiveController(target_model='acceleration', target_jerk_psd=20.0,
+                                      **LIVE), circle, 20.0, 0.2, drop=0.1, seed=s)
+          for s in (0, 1, 2)]
+    assert max(ca) < 0.8 * min(errs[True]), (ca, errs[True])
+    # with no delay, the arrival is the stamp: the same as before
+    assert _fly_delayed(LiveController(compensate=False, **LIVE), circle, 20.0, 0.0) == \
+        pytest.approx(none, rel=1e-9)
+
+
+def test_the_timeout_counts_from_the_arrival_with_compensation():
+    f = LiveController(timeout=0.5, coast=0.1)
+    f.target(10.0, [0.0, 0.0], now=10.4)            # 0.4 s late
+    assert not f.lost(10.8) and f.age(10.8) == pytest.approx(0.4)
+    g = LiveController(timeout=0.5, coast=0.1, compensate=False)
+    g.target(10.0, [0.0, 0.0], now=10.4)
+    assert g.lost(10.8)
+
+
+def test_the_constant_acceleration_filter_finds_a_steady_acceleration():
+    """A target accelerating at 0.5 m/s^2 along x from rest, estimates at 15 Hz with 8 mm
+    noise, eight seeds: at 4 s the acceleration model's velocity (jerk_psd 0.1) is within
+    0.06 m/s of the truth, 2 m/s (measured at most 0.045), and its median error smaller
+    than the velocity model's, which lags the acceleration (measured median -0.037, at
+    most 0.084)."""
+    errs = {'velocity': [], 'acceleration': []}
+    for seed in range(8):
+        for model in errs:
+            rng = np.random.default_rng(seed)
+            f = TargetFilter(noise=0.008, model=model, accel_psd=0.1, jerk_psd=0.1)
+            for k in range(61):
+                t = k / 15.0
+                f.update(t, [0.25 * t * t + rng.normal(0, 0.008), rng.normal(0, 0.008)])
+            errs[model].append(f.velocity[0] - 2.0)
+    assert max(abs(e) for e in errs['acceleration']) < 0.06, errs
+    assert np.median(errs['velocity']) < -0.025, errs           # it lags
+    assert abs(np.median(errs['acceleration'])) < abs(np.median(errs['velocity'])), errs
+
+
+def _fly_hidden(follower, truth, seconds, hidden, images=True, lag=1.0 / 3.0, dt=0.05):
+    """_fly with the target hidden in ``hidden`` (t0, t1) s: no estimate then, and images
+    without it (``images``) or none at all (a dead camera). The tracker's xy (N, 2) and the
+    truth's, every dt."""
+    pos, vel = np.array(truth(0.0), dtype=float), np.zeros(2)
+    out, tru = [], []
+    for k in range(int(seconds / dt)):
+        t = k * dt
+        if not hidden[0] <= t < hidden[1]:
+            follower.target(t, truth(t), now=t)
+        elif images:
+            follower.no_target(t)
+        follower.pose(t, pos)
+        u = follower.step(t, pos)
+        u = np.zeros(2) if u is None else u
+        for _ in range(10):
+            vel += (u - vel) * (dt / 10) / lag
+            pos = pos + vel * dt / 10
+        out.append(pos.copy())
+        tru.append(truth(t))
+    return np.array(out), np.array(tru)
+
+
+def test_a_hidden_target_is_followed_on_its_prediction_a_dead_camera_is_not():
+    """A target along +x at 0.6 m/s hidden for 2 s (5-7 s): with occlusion_coast 2.5 and
+    images still coming, the tracker follows its prediction, within 0.1 m of it when it
+    comes out (measured 0.030 m, its usual lag); without (0), it brakes and is 1.09 m
+    behind; a dead camera (no images) with occlusion_coast on stops as before, within
+    0.25 m of where the estimates stopped (measured 0.055)."""
+    def line(t):
+        return np.array([0.6 * t, 0.0])
+    out = {}
+    for oc in (2.5, 0.0):
+        f = LiveController(occlusion_coast=oc, **LIVE)
+        path, truth = _fly_hidden(f, line, 8.0, (5.0, 7.0))
+        out[oc] = float(np.linalg.norm(path[139] - truth[139]))    # t = 6.95 s
+    assert out[2.5] < 0.1 and out[0.0] > 0.8, out
+    f = LiveController(occlusion_coast=2.5, **LIVE)
+    path, _ = _fly_hidden(f, line, 8.0, (5.0, 9.0), images=False)
+    assert np.linalg.norm(path[-1] - path[100]) < 0.25          # from t = 5 s
+    # a hidden target that never comes back is lost after occlusion_coast
+    g = LiveController(occlusion_coast=2.5, **LIVE)
+    _fly_hidden(g, line, 9.0, (5.0, 9.0))
+    assert g.lost(8.0) and not g.occluded(9.0 + LIVE['timeout'] + 0.1)

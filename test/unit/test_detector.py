@@ -309,3 +309,56 @@ def test_the_occluders_world_hides_the_target_under_its_table_and_bridge(under, 
     assert det.found == visible, (under, det)
     if visible:
         assert math.hypot(det.u - u, det.v - v) < 6.0
+
+
+def test_a_frozen_camera_is_a_lost_camera():
+    """The same image again and again (a frozen camera, new stamps): after frozen_images of
+    them in a row no target, until an image differs; off (0) by default: a still scene of
+    the noiseless testbed camera is detected every time."""
+    moving = [scene(disc=(300.0 + 3 * k, 200.0)) for k in range(3)]
+    still = moving[-1]
+    d = TargetDetector(selection='rank', frozen_images=3)
+    found = [d.step(0.1 * k, img)[0].found for k, img in enumerate(moving + [still] * 5)]
+    # images 3, 4 repeat the last once and twice; 5, 6, 7 are the 3rd-5th repeats
+    assert found == [True] * 5 + [False] * 3 and d.frozen
+    det, _ = d.step(0.8, scene(disc=(320.0, 200.0)))
+    assert det.found and not d.frozen
+    off = TargetDetector(selection='rank')
+    assert all(off.step(0.1 * k, still)[0].found for k in range(8)) and not off.frozen
+
+
+@pytest.mark.parametrize('ahead', [0.5, 0.65])
+def test_two_lookalikes_touching_are_not_taken_for_the_target_while_tracking(ahead):
+    """The testbed's camera 2.3 m over the target with a look-alike ``ahead`` m beside it
+    (their rotors touch: one dark area of about twice the target's): tracking with
+    track_tolerance 1.5 gives no target (the follower coasts on its prediction) rather than
+    the merged area's centroid, which is off the target by about half the gap (measured
+    29 and 39 px with the tolerance off, the merged area 1.80 and 1.89 times the target's;
+    they touch up to 0.8 m apart, and at 1.0 m are two areas again)."""
+    import os
+    import sys
+    sys.path.insert(0, os.path.dirname(__file__))
+    from sim_helpers import make_sim
+    from vision_tracking.perception.detector import expected_area
+    x, y = -2.4, -0.2
+    sim = make_sim(tracker={'spawn': [x - 0.4, y, 2.3 + constants.TARGET_TOP, 0.0]},
+                   target={'spawn': [x, y, 0.3, 0.0]},
+                   vehicles=[{'ns': 'lookalike', 'spawn': [x + ahead, y, 0.3, 0.0],
+                              'sensors': []}])
+    try:
+        gray = cv2.cvtColor(sim.render('tracker'), cv2.COLOR_RGB2GRAY)
+        T = sim.camera_pose('tracker')
+        cam = sim.cfg.camera
+        p = T.inverse().apply(np.array([x, y, constants.TARGET_TOP]))
+        u, v = cam.fx * p[0] / p[2] + cam.cx, cam.fy * p[1] / p[2] + cam.cy
+        expected = expected_area(0.254, cam.fx, cam.fy, T.t[2] - constants.TARGET_TOP)
+    finally:
+        sim.close()
+    off = TargetDetector(selection='expected', target_area=0.254)
+    off.previous = (u, v)                        # tracking: the target was there
+    merged = off.detect(gray, expected)
+    assert merged.found and merged.area > 1.6 * expected, merged
+    assert math.hypot(merged.u - u, merged.v - v) > 20.0
+    on = TargetDetector(selection='expected', target_area=0.254, track_tolerance=1.5)
+    on.previous = (u, v)
+    assert not on.detect(gray, expected).found

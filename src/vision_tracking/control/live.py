@@ -21,6 +21,14 @@ SCHEMA = P.Schema('live', pid.gains(1.2, 0.0, 0.05, 1.5, 'the reference velocity
     P.nonneg('coast', 0.1, 'no estimate for this long: the target is no longer extrapolated; '
              'the tracker brakes to a stop at max_accel (a dead detector moves it little; 0: '
              'extrapolated until timeout)', 's'),
+    P.flag('compensate', True, "delay compensation: coast and timeout count from an "
+           "estimate's arrival, and the filter predicts it from its stamp (its image's "
+           'capture) to now; false: they count from its stamp (an estimate older than coast '
+           'when it arrives is never followed)'),
+    P.nonneg('occlusion_coast', 0.0, 'while images keep coming without the target (the camera '
+             'and detector alive, the target hidden under something), follow its prediction '
+             'this long after its last estimate before braking and losing it; with no image '
+             'at all (a dead camera) coast and timeout as before (0: off)', 's'),
     P.nonneg('lead', 0.0, "aim this far ahead along the target's velocity", 's'),
     P.nonneg('velocity_gain', 0.0, "inner loop on the tracker's own velocity from its poses, "
              'u = v_ref + gain (v_ref - v) (0: off)', '-'),
@@ -59,7 +67,14 @@ class LiveController(object):
     ``target(t, xy)`` feeds an estimate; ``step(t, pos)`` -> (vx, vy) or None when the
     target is lost (no estimate for ``timeout`` s); after ``coast`` s without one the target
     is no longer extrapolated and the reference brakes to zero at ``max_accel`` (with the
-    lag fed forward): the tracker stops where it is.
+    lag fed forward): the tracker stops where it is. Delay compensation (``compensate``):
+    "without one" counts from the estimate's arrival, not its stamp, so that a camera whose
+    images come late (its stamps their capture) is followed, its estimates predicted from
+    their capture to now by the filter. Occlusion (``occlusion_coast``): while images
+    without the target keep coming (:meth:`no_target`), the prediction is followed up to
+    that long after the last estimate, so that a target hidden under a table is where the
+    tracker is when it comes out; then it is lost, and the hold (and the search) starts
+    where it was last predicted.
     Params: :data:`SCHEMA`.
     """
 
@@ -68,6 +83,8 @@ class LiveController(object):
         self.pid = [PID(p.kp, p.ki, p.kd, p.max_speed), PID(p.kp, p.ki, p.kd, p.max_speed)]
         self.filter = TargetFilter(p.section('target_'))
         self.last = None          # (t, xy) of the latest target estimate
+        self.heard = None         # when it came (s): its arrival, or its stamp (compensate)
+        self.blind = None         # when the latest image without the target came (s)
         self.last_pose = None     # (t, xy) of the latest tracker pose
         self.own_velocity = None  # filtered tracker velocity (m/s, map)
         self.ab = None            # (t, xy, v) of the alpha-beta filter of the poses
@@ -89,11 +106,28 @@ class LiveController(object):
             c.kp, c.ki, c.kd, c.limit = (float(self.p.kp), float(self.p.ki), float(self.p.kd),
                                          float(self.p.max_speed))
 
-    def target(self, t, xy):
-        """Take a target estimate ``xy`` (m, map) stamped ``t`` (s)."""
+    def target(self, t, xy, now=None):
+        """Take a target estimate ``xy`` (m, map) stamped ``t`` (s), arrived at ``now``
+        (s; None: at its stamp)."""
         xy = np.asarray(xy, dtype=float)[:2]
         self.filter.update(t, xy)
         self.last = (t, xy)
+        self.heard = max(t, now) if self.p.compensate and now is not None else t
+
+    def no_target(self, now):
+        """An image without the target came at ``now`` (s): the camera is alive."""
+        self.blind = now
+
+    def occluded(self, t):
+        """Hidden, not gone: ``occlusion_coast`` on, images without the target still coming
+        (the latest at most ``timeout`` s old) since the latest estimate."""
+        return self.p.occlusion_coast > 0 and self.blind is not None and \
+            self.heard is not None and self.blind >= self.heard and \
+            0.0 <= t - self.blind <= self.p.timeout
+
+    def age(self, t):
+        """s since the latest estimate (its arrival, or its stamp: ``compensate``)."""
+        return t - self.heard
 
     @property
     def velocity(self):
@@ -139,7 +173,11 @@ class LiveController(object):
         return limit_norm(u, 2.0 * p.max_speed)
 
     def lost(self, t):
-        return self.last is None or t - self.last[0] > self.p.timeout
+        if self.last is None:
+            return True
+        if self.occluded(t):
+            return self.age(t) > max(self.p.timeout, self.p.occlusion_coast)
+        return self.age(t) > self.p.timeout
 
     def reset(self):
         """Forget the loop's memory (PIDs, the last reference); the target's filter and
@@ -157,7 +195,8 @@ class LiveController(object):
             return None
         p = self.p
         # where the target is now (the filter's state moved on to t), and ``lead`` s ahead
-        if p.coast > 0 and t - self.last[0] > p.coast and self.v_ref is not None:
+        if p.coast > 0 and self.age(t) > p.coast and self.v_ref is not None and \
+                not self.occluded(t):
             return self._brake(dt)
         xy, vt = self.filter.predict(t)
         self.setpoint = xy + vt * p.lead + np.asarray(p.offset, dtype=float)

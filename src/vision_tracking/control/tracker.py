@@ -199,16 +199,22 @@ class TrackerController(object):
         elif state == 'done' and self.window[1] is None:
             self.window[1] = now
 
-    def target(self, t, xy):
-        """A target estimate ``xy`` (m, map) stamped ``t`` (s), live mode; one that cannot
-        be true (not finite, far outside the geofence) is dropped: False."""
+    def target(self, t, xy, now=None):
+        """A target estimate ``xy`` (m, map) stamped ``t`` (s), arrived at ``now`` (s;
+        None: at its stamp), live mode; one that cannot be true (not finite, far outside
+        the geofence) is dropped: False."""
         if not self.envelope.plausible_target(xy):
             self.rejected['target'] = self.rejected.get('target', 0) + 1
             self.warn('target estimate (%s) dropped: outside the geofence or not finite'
                       % ', '.join('%.2f' % v for v in xy[:2]))
             return False
-        self.live.target(t, xy)
+        self.live.target(t, xy, now)
         return True
+
+    def no_target(self, now):
+        """An image without the target came at ``now`` (s; live: the camera is alive, the
+        target hidden)."""
+        self.live.no_target(now)
 
     # -- paper mode: capture, then point to point --------------------------------
     def capture_done(self, now):

@@ -1,7 +1,10 @@
-"""The target's constant-velocity Kalman filter, from its position estimates.
+"""The target's Kalman filter, from its position estimates: constant velocity, or constant
+acceleration (which follows a turning target without the velocity lagging the turn).
 
-State (x, y, vx, vy) in map (m, m/s); times in s.
+State (x, y, vx, vy[, ax, ay]) in map (m, m/s, m/s²); times in s.
 """
+import math
+
 import numpy as np
 
 from vision_tracking import params as P
@@ -9,47 +12,66 @@ from vision_tracking.params import configure
 
 SCHEMA = P.Schema('target_filter', [
     P.pos('noise', 0.01, 'sigma of one target estimate, per axis', 'm'),
-    P.pos('accel_psd', 1.0, "spectral density of the target's white acceleration", 'm²/s³'),
+    P.choice('model', 'velocity', ('velocity', 'acceleration'), "the target's motion model: "
+             'constant velocity (white acceleration, accel_psd) or constant acceleration '
+             '(white jerk, jerk_psd: a turning target, and a prediction over a delay, without '
+             'the velocity lagging the turn)'),
+    P.pos('accel_psd', 1.0, "model velocity: spectral density of the target's white "
+          'acceleration', 'm²/s³'),
+    P.pos('jerk_psd', 1.0, "model acceleration: spectral density of the target's white jerk",
+          'm²/s⁵'),
     P.pos('gate', 0.5, 'an estimate this far from the prediction restarts the filter', 'm'),
 ])
 
 
 class TargetFilter(object):
-    """Constant-velocity Kalman filter of the target's xy (map, m) from its estimates.
-
-    White acceleration of spectral density ``accel_psd`` (m^2/s^3) drives the velocity;
-    each estimate has a sigma of ``noise`` (m) per axis. An estimate farther than ``gate``
-    (m) from the prediction (a wrong blob, or the target found again elsewhere) restarts
-    the filter there, with zero velocity. ``update(t, xy)`` feeds an estimate stamped
-    ``t`` (s); ``predict(t)`` -> (xy (2,), v (2,)) at ``t``, without changing the state.
+    """Kalman filter of the target's xy (map, m) from its estimates: constant velocity
+    (``model`` velocity: white acceleration of spectral density ``accel_psd`` m^2/s^3) or
+    constant acceleration (``acceleration``: white jerk, ``jerk_psd`` m^2/s^5); each
+    estimate has a sigma of ``noise`` (m) per axis. An estimate farther than ``gate`` (m)
+    from the prediction (a wrong blob, or the target found again elsewhere) restarts the
+    filter there, at rest. ``update(t, xy)`` feeds an estimate stamped ``t`` (s);
+    ``predict(t)`` -> (xy (2,), v (2,)) at ``t``, without changing the state.
     """
 
     def __init__(self, params=None, **overrides):
         self.p = configure(SCHEMA, params, overrides)
         self.r = self.p.noise ** 2
-        self.q = self.p.accel_psd
+        self.order = 3 if self.p.model == 'acceleration' else 2
+        self.q = self.p.jerk_psd if self.order == 3 else self.p.accel_psd
         self.gate = self.p.gate
         self.reset()
 
     def reset(self):
         self.t = None
-        self.x = np.zeros(4)
-        self.P = np.eye(4)
+        self.x = np.zeros(2 * self.order)
+        self.P = np.eye(2 * self.order)
 
     def _start(self, t, xy):
         self.t = t
-        self.x = np.array([xy[0], xy[1], 0.0, 0.0])
-        self.P = np.diag([self.r, self.r, 0.25, 0.25])   # velocity: +-0.5 m/s
+        self.x = np.zeros(2 * self.order)
+        self.x[:2] = xy
+        # velocity +-0.5 m/s, acceleration +-1 m/s^2
+        self.P = np.diag([self.r, self.r, 0.25, 0.25, 1.0, 1.0][:2 * self.order])
+
+    def _F(self, dt):
+        n = self.order
+        F1 = np.array([[dt ** (j - i) / math.factorial(j - i) if j >= i else 0.0
+                        for j in range(n)] for i in range(n)])
+        return np.kron(F1, np.eye(2))             # state order: (x, y, vx, vy, ax, ay)
+
+    def _Q(self, dt):
+        n, q = self.order, self.q
+        # white noise on the highest derivative: Q1[i][j] = q dt^(k) / (k f_i f_j) with
+        # k = 2n - 1 - i - j and f the factorials of (n - 1 - i), (n - 1 - j)
+        Q1 = np.array([[q * dt ** (2 * n - 1 - i - j) / (
+            (2 * n - 1 - i - j) * math.factorial(n - 1 - i) * math.factorial(n - 1 - j))
+            for j in range(n)] for i in range(n)])
+        return np.kron(Q1, np.eye(2))
 
     def _propagate(self, dt):
-        F = np.eye(4)
-        F[0, 2] = F[1, 3] = dt
-        q = self.q
-        Q1 = q * np.array([[dt ** 3 / 3, dt ** 2 / 2], [dt ** 2 / 2, dt]])
-        Q = np.zeros((4, 4))
-        Q[np.ix_([0, 2], [0, 2])] = Q1
-        Q[np.ix_([1, 3], [1, 3])] = Q1
-        return F @ self.x, F @ self.P @ F.T + Q
+        F = self._F(dt)
+        return F @ self.x, F @ self.P @ F.T + self._Q(dt)
 
     def update(self, t, xy):
         """Take the estimate ``xy`` (m, map) stamped ``t`` (s)."""
@@ -69,9 +91,10 @@ class TargetFilter(object):
 
     @property
     def velocity(self):
-        return self.x[2:].copy()
+        return self.x[2:4].copy()
 
     def predict(self, t):
         """(xy (2,), v (2,)) at ``t`` (s), the state unchanged."""
         dt = max(0.0, t - self.t) if self.t is not None else 0.0
-        return self.x[:2] + self.x[2:] * dt, self.x[2:].copy()
+        x = self._F(dt) @ self.x
+        return x[:2], x[2:4].copy()

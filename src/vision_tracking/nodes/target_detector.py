@@ -61,6 +61,7 @@ class DetectorNode(object):
         self.warn = Warnings('target_detector')
         self.detector = TargetDetector(p)
         self.dropped = 0
+        self.frozen = 0                  # images of a frozen camera (~frozen_images)
         self.seen = None                 # found in the last image (None: no image yet)
         self.size = None                 # (width, height) px of camera_info
         self.camera_size = Steady(3)     # taken when three camera_infos in a row agree
@@ -94,10 +95,11 @@ class DetectorNode(object):
 
     def state(self):
         level = OK if self.seen else WARN
-        return level, {None: 'no image yet', True: 'target in view',
-                       False: 'no target in view'}[self.seen], [
+        what = 'camera frozen' if self.detector.frozen else {
+            None: 'no image yet', True: 'target in view', False: 'no target in view'}[self.seen]
+        return level, what, [
             ('images', self.counts[0]), ('detections', self.counts[1]),
-            ('images dropped', self.dropped)]
+            ('images dropped', self.dropped), ('frozen images', self.frozen)]
 
     def on_info(self, msg):
         fx, fy = float(msg.K[0]), float(msg.K[4])
@@ -151,6 +153,11 @@ class DetectorNode(object):
         self.counts[1] += int(det.found)
         if back:
             rospy.logwarn('target_detector: time went backwards, detector reset')
+        if self.detector.frozen:
+            self.frozen += 1
+            rospy.logwarn_throttle(2.0, 'target_detector: the camera is frozen (%d images in '
+                                   'a row the same): no target until it moves'
+                                   % (self.detector.repeats + 1))
         if det.found != self.seen:
             if det.found:
                 rospy.loginfo('target_detector: target %s at (%.0f, %.0f) px, %d px area'

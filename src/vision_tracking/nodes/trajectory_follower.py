@@ -1,7 +1,8 @@
 """trajectory_follower: the tracker's cmd_vel, paper or live (control.tracker), in the
 tracker's namespace; the reference is doc/nodes.md ("Following").
 In:  tf ~map_frame -> ~base_frame (the pose), localization_ok (once heard), desired_point
-     (paper), target_position (live), target_state
+     (paper), target_position (live), target_state; target_detection (live with
+     ~live_occlusion_coast: images without the target, the camera alive)
 Out: cmd_vel at ~rate (live: on each estimate too; zero at shutdown), ~state, ~waypoints,
      ~reached, ~state_marker, live ~setpoint, ~reference, ~target; /diagnostics; ~progress
      (param: paper mode's, taken up by a restarted follower); services
@@ -21,6 +22,7 @@ from vision_tracking.control import safety, tracker
 from vision_tracking.control.tracker import TrackerController, tick_commands
 from vision_tracking.geometry import yaw_of_quat
 from vision_tracking.health import OK, WARN
+from vision_tracking.msg import TargetDetection
 from vision_tracking.nodes.common import (HEALTH, STAMPS, Health, TfPoses, Warnings, base_frame,
                                           node_params, quiet_at_shutdown, start, sync_publisher)
 
@@ -83,6 +85,9 @@ class FollowerNode(object):
                         required=False) if p.mode == 'paper' else
             h.subscribe('target_position', PointStamped, self.on_target, queue_size=5,
                         timeout=p.live_timeout, required=False)]
+        if p.mode == 'live' and p.live_occlusion_coast > 0:
+            self.subs.append(h.subscribe('target_detection', TargetDetection, self.on_detection,
+                                         queue_size=5, required=False))
         self.services = fa.services(self)
         self.reconfigure = None
         if p.mode == 'live':
@@ -156,11 +161,17 @@ class FollowerNode(object):
         if self.ctl.mode == 'paper':
             self.ctl.target_state(m.data, self.now())
 
+    def on_detection(self, m):
+        # an image without the target: the camera is alive, the target hidden
+        if not m.found:
+            with self.lock:
+                self.ctl.no_target(self.now())
+
     def on_target(self, m):
         got = self.health.point(m, 'target position')
         if got is not None:
             with self.lock:
-                self.estimates += int(bool(self.ctl.target(got[0], got[1][:2])))
+                self.estimates += int(bool(self.ctl.target(got[0], got[1][:2], self.now())))
                 self.target_z = float(got[1][2])
             if self.act_on_target:
                 self.tick(None, on_target=got[0])

@@ -71,6 +71,10 @@ SCHEMA = P.Schema('target_detector', [
           "testbed's quadrotor: 3200 px at 2.4 m above it with fx 268.5)", 'm²'),
     P.num('size_tolerance', 2.0, "expected: a candidate's area within this factor of the "
           'expected one', '-', lo=1.0),
+    P.num('track_tolerance', 0.0, "expected, while tracking: a candidate's area within this "
+          'factor of the expected one (tighter than size_tolerance: two look-alikes touching '
+          'make one area of about twice the size, not to be taken for the target; 0: '
+          'size_tolerance)', '-', lo=0.0),
     P.num('max_aspect', 3.0, "expected: a candidate's bounding box at most this long for its "
           'width', '-', lo=1.0),
     P.num('max_fill', 0.7, "expected: a candidate fills at most this share of its bounding box "
@@ -78,6 +82,10 @@ SCHEMA = P.Schema('target_detector', [
           0.0, 1.0),
     P.pos('target_width', 0.79, "expected: the target's width seen from above (the testbed's "
           'quadrotor: 0.79 m tip to tip, 0.63 m turned by 45 deg)', 'm'),
+    P.integer('frozen_images', 0, lo=0, unit='-', doc='this many images in a row the same as '
+              'the one before, pixel for pixel, and the camera is frozen: no target until an '
+              "image differs (a real camera's noise never repeats; 0: off, as the testbed's "
+              'noiseless camera repeats a still scene)'),
     P.flag('border_completion', True, 'expected: a candidate cut by one image border is '
            "completed: the target's bounding box is square whatever its yaw (a '+' turned by "
            '90 deg is itself), so the side along the border gives its size and the far edge '
@@ -188,6 +196,9 @@ class TargetDetector(object):
         self.previous = None
         self.misses = 0
         self.t = None
+        self.last_gray = None     # the image before (frozen_images)
+        self.repeats = 0          # images in a row the same as the one before
+        self.frozen = False
 
     #: what may change while it runs (dynamic_reconfigure): the threshold and the windows
     TUNABLE = ('level', 'min_area', 'area_min', 'area_max', 'max_jump', 'target_area',
@@ -205,11 +216,21 @@ class TargetDetector(object):
 
     def step(self, t, gray, expected=None):
         """``detect`` of an image stamped ``t`` (s); time going back (a bag looped) resets
-        the detector first. Returns (Detection, True if it was reset)."""
+        the detector first; with ``frozen_images``, a frozen camera gives no target
+        (:attr:`frozen`). Returns (Detection, True if it was reset)."""
         back = self.t is not None and t < self.t
         if back:
             self.reset()
         self.t = t
+        if self.p.frozen_images > 0:
+            same = self.last_gray is not None and self.last_gray.shape == gray.shape and \
+                np.array_equal(self.last_gray, gray)
+            self.repeats = self.repeats + 1 if same else 0
+            self.last_gray = gray.copy()
+            self.frozen = self.repeats >= self.p.frozen_images
+            if self.frozen:
+                self.misses += 1
+                return Detection(False, 0.0, 0.0, 0, 0), back
         return self.detect(gray, expected), back
 
     def detect(self, gray, expected=None):
@@ -288,6 +309,8 @@ class TargetDetector(object):
             # to acquire, the area must be whole or completed: a wall's corner cut by the
             # image border can look like anything
             ok &= whole | completed
+        elif p.track_tolerance > 0:
+            ok &= ratio <= math.log(max(p.track_tolerance, 1.0))
         cand, score = np.nonzero(ok)[0], ratio[ok]
         if not len(cand):
             return Detection(False, 0.0, 0.0, 0, len(keep))

@@ -58,6 +58,7 @@
   <arg name="respawn_delay" default="0.2" doc="s (wall) before such a restart"/>
   <arg name="ground_truth_listeners" default="0"
        doc="more subscribers of both ground truths (a test) that the clock waits for"/>
+  <arg name="overrides" default="" doc="a parameter file over config, relative to config/ (e.g. ablation/no_compensation.yaml: a capability off, for the realism sweep's ablation)"/>
   <arg name="config" default="$(eval find('vision_tracking') + ('/config/paper.yaml' if arg('mode') == 'paper' else '/config/live.yaml'))"/>
 
   <include file="$(find vision_tracking)/launch/sim.launch">
@@ -122,6 +123,7 @@
   <include file="$(find vision_tracking)/launch/perception.launch">
     <arg name="transform" value="$(arg transform)"/>
     <arg name="config" value="$(arg config)"/>
+    <arg name="overrides" value="$(arg overrides)"/>
     <arg name="initial_position" value="[$(arg tracker_x), $(arg tracker_y), $(arg tracker_z)]"/>
     <arg name="selection" value="$(arg selection)"/>
     <arg name="respawn" value="$(arg respawn)"/>

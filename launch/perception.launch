@@ -4,6 +4,8 @@
   <arg name="transform" default="scale" doc="scale (the paper's Eq. 1) | pinhole"/>
   <arg name="config" default="$(find vision_tracking)/config/paper.yaml"
        doc="parameters, one section per node"/>
+  <arg name="overrides" default=""
+       doc="a second parameter file over config, relative to config/ (e.g. ablation/no_compensation.yaml; '': none)"/>
   <arg name="initial_position" default="[-2.3744, -0.6065, 2.68734]"
        doc="the tracker's initial position (m, map) for Eq. (1)"/>
   <arg name="selection" default="" doc="the detector's ~selection ('': the config's)"/>
@@ -14,6 +16,8 @@
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
   <group ns="$(arg ns)">
     <rosparam command="load" file="$(arg config)"/>
+    <rosparam if="$(eval arg('overrides') != '')" command="load"
+              file="$(find vision_tracking)/config/$(arg overrides)"/>
     <!-- both hold no state a restart would need: respawned, they pick up the next image -->
     <node pkg="vision_tracking" type="target_detector" name="target_detector" output="screen"
           respawn="$(arg respawn)" respawn_delay="$(arg respawn_delay)">

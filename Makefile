@@ -84,16 +84,21 @@ envelope-doc: build
 	sed '1,2d' $(or $(ENVELOPE),output/envelope)/summary.md > $(or $(ENVELOPE),output/envelope)/summary_doc.md
 	python3 tools/doc_block.py doc/sweeps.md envelope $(or $(ENVELOPE),output/envelope)/summary_doc.md
 
-# the unkind testbed's envelope (#36) into doc/realism.md (its summary.md) and its two
-# figures: a sweep of config/sweeps/realism.yaml (about an hour on 2 cores), or an
-# existing one: REALISM=DIR
+# the unkind testbed's envelope (#36) and the tracker's ablation (#37) into doc/realism.md
+# (the realism sweep's summary.md, the ablation table) and two figures: sweeps of
+# config/sweeps/realism.yaml and ablation.yaml (about 50 min and 20 min on 2 cores), or
+# existing ones: REALISM=DIR ABLATION=DIR
 REALISM ?=
+ABLATION ?=
 realism-doc: build
 	$(if $(REALISM),,$(MAKE) sweep SPEC=config/sweeps/realism.yaml OUT=$(CURDIR)/output/realism)
+	$(if $(ABLATION),,$(MAKE) sweep SPEC=config/sweeps/ablation.yaml OUT=$(CURDIR)/output/ablation)
 	cp $(or $(REALISM),output/realism)/cases.png doc/realism_cases.png
 	cp $(or $(REALISM),output/realism)/success_map.png doc/realism_success_map.png
 	sed '1,2d' $(or $(REALISM),output/realism)/summary.md > $(or $(REALISM),output/realism)/summary_doc.md
 	python3 tools/doc_block.py doc/realism.md realism $(or $(REALISM),output/realism)/summary_doc.md
+	./env.sh python tools/ablation_table.py $(or $(REALISM),output/realism) $(or $(ABLATION),output/ablation) --out $(or $(ABLATION),output/ablation)/ablation.md
+	python3 tools/doc_block.py doc/realism.md ablation $(or $(ABLATION),output/ablation)/ablation.md
 
 # the same runs (config/sweeps/loaded.yaml: the sensors' links on) idle and beside
 # CPU-bound processes (LOAD, default the cores): output/loaded/loaded.md; exit 1 if unequal

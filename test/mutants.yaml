@@ -596,3 +596,58 @@
   find: "args = dict(spec['base'], **cases.get(cell.get('case'), {}))"
   replace: "args = dict(spec['base'])"
   tests: [test/unit/test_sweep.py]
+
+# -- the tracker in the unkind testbed (#37) ------------------------------------------------
+- name: live_delay_not_compensated
+  component: control
+  what: a late estimate's age counted from its stamp though compensation is on (the tracker brakes on every late image)
+  file: src/vision_tracking/control/live.py
+  scope: LiveController.target
+  find: "self.heard = max(t, now) if self.p.compensate and now is not None else t"
+  replace: "self.heard = t"
+  tests: [test/unit/test_control.py]
+
+- name: live_occlusion_never_seen
+  component: control
+  what: "images without the target do not count: a hidden target is braked for and lost as a dead camera's"
+  file: src/vision_tracking/control/live.py
+  scope: LiveController.no_target
+  find: self.blind = now
+  replace: self.blind = None
+  tests: [test/unit/test_control.py]
+
+- name: live_occlusion_coast_for_a_dead_camera
+  component: control
+  what: the occlusion coast holds with no image at all (a dead camera carries the tracker on)
+  file: src/vision_tracking/control/live.py
+  scope: LiveController.occluded
+  find: "0.0 <= t - self.blind <= self.p.timeout"
+  replace: "True"
+  tests: [test/unit/test_control.py]
+
+- name: target_filter_acceleration_term
+  component: control
+  what: the constant-acceleration model's position gains a dt² (not dt²/2) from the acceleration
+  file: src/vision_tracking/estimation/target_filter.py
+  scope: TargetFilter._F
+  find: "F1 = np.array([[dt ** (j - i) / math.factorial(j - i) if j >= i else 0.0 for j in range(n)] for i in range(n)])"
+  replace: "F1 = np.array([[dt ** (j - i) if j >= i else 0.0 for j in range(n)] for i in range(n)])"
+  tests: [test/unit/test_control.py]
+
+- name: detector_frozen_never
+  component: perception
+  what: a frozen camera's repeated images are detected as new
+  file: src/vision_tracking/perception/detector.py
+  scope: TargetDetector.step
+  find: self.frozen = self.repeats >= self.p.frozen_images
+  replace: self.frozen = False
+  tests: [test/unit/test_detector.py]
+
+- name: detector_track_tolerance_ignored
+  component: perception
+  what: while tracking, an area of twice the target's (two look-alikes touching) is taken
+  file: src/vision_tracking/perception/detector.py
+  scope: TargetDetector._expected
+  find: "ok &= ratio <= math.log(max(p.track_tolerance, 1.0))"
+  replace: "ok &= ratio <= math.log(p.size_tolerance)"
+  tests: [test/unit/test_detector.py]

@@ -711,8 +711,10 @@ def test_the_constant_acceleration_filter_finds_a_steady_acceleration():
     noise, eight seeds: at 4 s the acceleration model's velocity (jerk_psd 0.1) is within
     0.06 m/s of the truth, 2 m/s (measured at most 0.045), and its median error smaller
     than the velocity model's, which lags the acceleration (measured median -0.037, at
-    most 0.084)."""
+    most 0.084); its prediction 1 s ahead is within 0.12 m of the truth over the seeds'
+    median (measured 0.058; a transition with a dt² for dt²/2 is 0.3 m off)."""
     errs = {'velocity': [], 'acceleration': []}
+    ahead = []
     for seed in range(8):
         for model in errs:
             rng = np.random.default_rng(seed)
@@ -721,7 +723,10 @@ def test_the_constant_acceleration_filter_finds_a_steady_acceleration():
                 t = k / 15.0
                 f.update(t, [0.25 * t * t + rng.normal(0, 0.008), rng.normal(0, 0.008)])
             errs[model].append(f.velocity[0] - 2.0)
+        ahead.append(f.predict(5.0)[0][0] - 0.25 * 5.0 ** 2)   # 1 s ahead: x + v + a/2
     assert max(abs(e) for e in errs['acceleration']) < 0.06, errs
+    # predicted 1 s ahead (the acceleration's half-square term): median 0.06 m off
+    assert abs(float(np.median(ahead))) < 0.12, ahead
     assert np.median(errs['velocity']) < -0.025, errs           # it lags
     assert abs(np.median(errs['acceleration'])) < abs(np.median(errs['velocity'])), errs
 

@@ -4,8 +4,6 @@ target_detector:
   area_min: 800       # px: the target is ~3400 px at 2.4 m
   area_max: 12000
   max_jump: 100.0     # px between images
-  track_tolerance: 1.5 # while tracking: two look-alikes touching (one area of ~1.8-2x) are not the target
-  frozen_images: 4    # the same image 4 times in a row: the camera is frozen, no target
 target_localizer:
   transform: pinhole
   desired_path: above
@@ -21,4 +19,3 @@ trajectory_follower:
   live_target_jerk_psd: 5.0   # m^2/s^5, how hard its acceleration may change
   live_vehicle_lag: 0.33   # s, the vehicle's velocity time constant (1/3 s: hector's kp 3), fed forward
   live_approach_accel: 0.6 # m/s^2: closing speed <= sqrt(2 a |e|), no overshoot
-  live_occlusion_coast: 2.5 # s: images without the target (hidden under something): follow its prediction

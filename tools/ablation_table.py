@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""The ablation table: each of the tracker's capabilities off (an ablation sweep's case
-``<case>_no_<capability>``) against the same ``<case>`` with it on (the realism sweep).
+"""The ablation table: each of the tracker's capabilities on and off in the case it is for:
+an ablation sweep's ``<case>_no_<capability>`` (off; the realism sweep's ``<case>`` has it
+on) or ``<case>_with_<capability>`` (on; the realism sweep's has it off).
 
   python3 tools/ablation_table.py REALISM_DIR ABLATION_DIR [--out FILE]
 
@@ -44,12 +45,17 @@ def table(realism, ablation):
         if r.get('case') not in names:
             names.append(r.get('case'))
     for name in names:
-        if '_no_' not in name:
-            problems.append('%s: not <case>_no_<capability>' % name)
+        how = '_no_' if '_no_' in name else '_with_' if '_with_' in name else None
+        if how is None:
+            problems.append('%s: not <case>_no_<capability> or <case>_with_<capability>'
+                            % name)
             continue
-        case, cap = name.rsplit('_no_', 1)
+        case, cap = name.rsplit(how, 1)
         on = figures([r for r in realism if r.get('case') == case])
         off = figures([r for r in ablation if r.get('case') == name])
+        if how == '_with_':
+            on, off = off, on
+            cap += ' (off in live.yaml)'
         if not on[0] or not off[0]:
             problems.append('%s: no runs of %s in the realism sweep' % (name, case))
             continue

@@ -1,6 +1,8 @@
-# The tracker's capabilities of #37, each off in the case it is for (config/ablation/*.yaml
-# over config/live.yaml): compare each with the same case of config/sweeps/realism.yaml
-# (on). make sweep SPEC=config/sweeps/ablation.yaml OUT=output/ablation; 36 runs.
+# The tracker's capabilities of #37 in the case each is for, against the same case of
+# config/sweeps/realism.yaml: <case>_no_<capability> turns off one that live.yaml has on,
+# <case>_with_<capability> turns on one it has off (config/ablation/*.yaml over
+# config/live.yaml). make sweep SPEC=config/sweeps/ablation.yaml OUT=output/ablation; 42
+# runs; make realism-doc puts the table (tools/ablation_table.py) in doc/realism.md.
 base: {mode: live, max_rtf: 1.0, target_speed: 0.6}
 grid:
   path: [rectangle, circle, figure8]
@@ -12,10 +14,13 @@ cases:
   delay_200ms_drop_10_no_compensation: {camera_delay: 0.2, camera_jitter: 0.02,
                                         camera_drop: 0.1,
                                         overrides: ablation/no_compensation.yaml}
-  frozen_camera_no_frozen_check: {camera_freeze_rate: 0.1,
-                                  overrides: ablation/no_frozen_check.yaml}
-  occluders_no_occlusion_coast: {world: occluders, overrides: ablation/no_occlusion_coast.yaml}
-  lookalike_0.5m_no_association: {lookalikes: 1, lookalike_distance: 0.5,
-                                  overrides: ablation/no_association.yaml}
+  lidar_delay_blackouts_no_acceleration_model: {lidar_delay: 0.03, lidar_blackout_rate: 0.1,
+                                                overrides: ablation/no_acceleration_model.yaml}
+  frozen_camera_with_frozen_check: {camera_freeze_rate: 0.1,
+                                    overrides: ablation/with_frozen_check.yaml}
+  occluders_with_occlusion_coast: {world: occluders,
+                                   overrides: ablation/with_occlusion_coast.yaml}
+  lookalike_0.5m_with_association: {lookalikes: 1, lookalike_distance: 0.5,
+                                    overrides: ablation/with_association.yaml}
 seeds: [0, 1]
 timeout: 900

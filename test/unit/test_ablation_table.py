@@ -24,7 +24,12 @@ def test_on_against_off_per_capability():
     _, problems = ablation_table.table(realism, [row('wind_no_x', True, 0.1),
                                                  row('oddly_named', True, 0.1)])
     assert problems == ['wind_no_x: no runs of wind in the realism sweep',
-                        'oddly_named: not <case>_no_<capability>']
+                        'oddly_named: not <case>_no_<capability> or <case>_with_<capability>']
+    # with_: the ablation has it on, the realism sweep off
+    lines, problems = ablation_table.table(realism, [row('delay_with_gate', False, 0.3)])
+    assert not problems
+    assert lines[2].startswith('| delay | gate (off in live.yaml) | 1 / 2 | 0.00 / 1.00 | '
+                               '0.300 / 0.060 |'), lines[2]
 
 
 def test_figures_leave_failed_runs_out_of_the_errors():

@@ -2,7 +2,7 @@
   <!-- A vehicle of the target's look that crosses the target's path again and again
        (target_driver ~path crossing, vision_tracking.control.lookalike); its vehicle is
        the simulator's (~vehicles: ns, the target's look). -->
-  <arg name="ns" doc="its namespace (a ~vehicles entry of sim_bridge)"/>
+  <arg name="ns" default="lookalike1" doc="its namespace (a ~vehicles entry of sim_bridge)"/>
   <arg name="target" default="/target/ground_truth/state" doc="the vehicle it crosses"/>
   <arg name="distance" default="0.5" doc="m: how far ahead of or behind the target each pass crosses its path"/>
   <arg name="seed" default="0" doc="its phase and each pass's side"/>

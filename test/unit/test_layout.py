@@ -72,6 +72,7 @@ NEUTRAL = {
     ('sim/sensors.py', 'brightness_std'): 'the ideal camera',
     ('sim/sensors.py', 'noise_std'): 'the ideal camera',
     ('recording.py', 'settle'): "a scripted flight's hover, not the evaluator's ~settle",
+    ('recording.py', 'speed'): "a scripted flight's speed, not a look-alike's ~crossing/speed",
 }
 
 

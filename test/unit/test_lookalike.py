@@ -44,7 +44,7 @@ def straight(speed):
 def test_each_pass_crosses_at_the_chosen_distance(distance):
     """A target driving straight at 0.8 m/s: every pass's closest approach is the chosen
     distance (within 3 cm: the look-alike's own lag), and there are passes on both sides."""
-    mine, theirs = fly(Crossing(distance, 1.2, 0.5, seed=3), straight(0.8))
+    mine, theirs = fly(Crossing(distance, 1.2, 0.5, seed=3, kp=3.0), straight(0.8))
     got = passes(mine, theirs)
     assert len(got) >= 8                        # 60 s, 2.4 m a pass at 0.5 m/s: <= 12
     for d, _ in got:
@@ -53,9 +53,9 @@ def test_each_pass_crosses_at_the_chosen_distance(distance):
 
 
 def test_the_seed_gives_the_phase_and_the_sides():
-    a = Crossing(0.5, 1.2, 0.5, seed=1)
-    b = Crossing(0.5, 1.2, 0.5, seed=1)
-    c = Crossing(0.5, 1.2, 0.5, seed=2)
+    a = Crossing(0.5, 1.2, 0.5, seed=1, kp=3.0)
+    b = Crossing(0.5, 1.2, 0.5, seed=1, kp=3.0)
+    c = Crossing(0.5, 1.2, 0.5, seed=2, kp=3.0)
     sides = [a.side(k) for k in range(40)]
     assert sides == [b.side(k) for k in range(40)] and a.u0 == b.u0
     assert sides != [c.side(k) for k in range(40)] and a.u0 != c.u0
@@ -71,7 +71,7 @@ def test_on_a_circle_the_passes_stay_near_the_distance():
     def circle(t):
         return (np.array([0.8 * math.cos(w * t), 0.8 * math.sin(w * t), 0.3]),
                 np.array([-0.6 * math.sin(w * t), 0.6 * math.cos(w * t), 0.0]))
-    crossing = Crossing(0.5, 1.2, 0.5, seed=0)
+    crossing = Crossing(0.5, 1.2, 0.5, seed=0, kp=3.0)
     mine, theirs = fly(crossing, circle)
     d = np.linalg.norm(mine - theirs, axis=1)
     # each pass's closest approach: local minima of the distance
@@ -94,4 +94,4 @@ def test_the_target_driver_crosses_only_with_a_target_to_cross():
 def test_a_span_shorter_than_the_distance_is_refused():
     from vision_tracking.config import ConfigError
     with pytest.raises(ConfigError, match='crossing/span'):
-        Crossing(1.0, 0.5, 0.5, seed=0)
+        Crossing(1.0, 0.5, 0.5, seed=0, kp=3.0)

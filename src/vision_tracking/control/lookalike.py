@@ -33,10 +33,11 @@ SCHEMA = P.Schema('crossing', [
 class Crossing(object):
     """``step(t, pos, target_pos, target_vel)`` -> world velocity (vx, vy, vz) m/s of the
     look-alike at ``pos`` (3,) for the target at ``target_pos`` (3,) moving at
-    ``target_vel`` (3,); it holds the target's height. ``reference(t, target_pos)`` ->
+    ``target_vel`` (3,); it holds the target's height. ``kp`` (1/s): the position gain
+    around its reference (the target driver's ``~kp``). ``reference(t, target_pos)`` ->
     (point (2,), velocity relative to the target (2,)), after a ``step``."""
 
-    def __init__(self, distance, span, speed, seed, kp=3.0, kp_z=1.5, max_speed=4.0,
+    def __init__(self, distance, span, speed, seed, kp, kp_z=1.5, max_speed=4.0,
                  turn_rate=1.5):
         self.distance, self.span, self.speed = float(distance), float(span), float(speed)
         if self.span < self.distance:

@@ -131,11 +131,18 @@ def _fly(follower, target_at, seconds, lag=1.0 / 3.0, dt=0.05, pos=(0.0, 0.0)):
         u = np.zeros(2) if u is None else u
         cmds.append(u)
         refs.append(follower.v_ref.copy() if follower.v_ref is not None else np.zeros(2))
-        for _ in range(10):                        # integrate the vehicle finer than dt
-            vel += (u - vel) * (dt / 10) / lag
-            pos = pos + vel * dt / 10
+        pos = _vehicle(pos, vel, u, lag, dt)
         out.append(pos.copy())
     return np.array(out), np.array(cmds), np.array(refs)
+
+
+def _vehicle(pos, vel, u, lag, dt):
+    """A first-order velocity loop (time constant ``lag`` s) under command ``u`` for ``dt``
+    s, integrated finer than dt: the new position; ``vel`` is updated in place."""
+    for _ in range(10):
+        vel += (u - vel) * (dt / 10) / lag
+        pos = pos + vel * dt / 10
+    return pos
 
 
 def test_approach_brakes_in_time_and_the_reference_obeys_max_accel():
@@ -661,9 +668,7 @@ def _fly_delayed(follower, truth, seconds, delay, drop=0.0, seed=0, lag=1.0 / 3.
         follower.pose(t, pos)
         u = follower.step(t, pos)
         u = np.zeros(2) if u is None else u
-        for _ in range(10):
-            vel += (u - vel) * (dt / 10) / lag
-            pos = pos + vel * dt / 10
+        pos = _vehicle(pos, vel, u, lag, dt)
         if t > 3.0:
             errs.append(np.linalg.norm(pos - truth(t)))
     return float(np.sqrt(np.mean(np.square(errs))))
@@ -746,9 +751,7 @@ def _fly_hidden(follower, truth, seconds, hidden, images=True, lag=1.0 / 3.0, dt
         follower.pose(t, pos)
         u = follower.step(t, pos)
         u = np.zeros(2) if u is None else u
-        for _ in range(10):
-            vel += (u - vel) * (dt / 10) / lag
-            pos = pos + vel * dt / 10
+        pos = _vehicle(pos, vel, u, lag, dt)
         out.append(pos.copy())
         tru.append(truth(t))
     return np.array(out), np.array(tru)

@@ -304,6 +304,19 @@ def raw_header_secs_nsecs(buff):
     return struct.unpack_from('<II', buff, 4)
 
 
+def raw_after_header(buff, fmt):
+    """The first fields after the std_msgs/Header of a serialized Header-first message,
+    unpacked with struct format ``fmt`` (little-endian, e.g. '<?' for a bool), or None when
+    ``buff`` is too short: a TargetDetection's ``found`` without deserializing it."""
+    import struct
+    if buff is None or len(buff) < 16:
+        return None
+    at = 16 + struct.unpack_from('<I', buff, 12)[0]          # seq, stamp, frame_id's length
+    if len(buff) < at + struct.calcsize(fmt):
+        return None
+    return struct.unpack_from(fmt, buff, at)
+
+
 def raw_header_stamp(buff):
     """The header stamp (s) of a serialized Header-first message, or None
     (:func:`raw_header_secs_nsecs`)."""

@@ -166,3 +166,86 @@ def test_commands_take_their_delay():
     assert c.due(1.1) == [('tracker', (1.0, 0.0, 0.0, 0.0))]
     assert c.due(1.2) == [('tracker', (2.0, 0.0, 0.0, 0.0)), ('target', (0.5, 0.0, 0.0, 0.0))]
     assert c.due(5.0) == []
+
+
+def test_each_delivery_is_owed_its_answers_before_the_clock_goes_on():
+    """After a delivered image the clock waits for its detection (found or not), and when it
+    found the target for the follower's reference stamped with that image (a tick stamped
+    with the follower's own time answers nothing); the lidar's pose answers every scan; a
+    delivery nobody answers is owed nothing after the timeout, a silent topic nothing."""
+    params = P.Params(dict(L.SCHEMA.defaults(), **{'camera/delay': 0.2, 'lidar/delay': 0.01}))
+    got = L.links(params, [('tracker', 'camera'), ('tracker', 'lidar')],
+                  {'camera': 20.0, 'lidar': 40.0}, 0)
+    cam, lidar = got['tracker', 'camera'], got['tracker', 'lidar']
+    answers = L.Answers(got, timeout=0.5, silence=2.0)
+    det, ref, pose = 'det', 'ref', 'pose'
+
+    def deliver(link, stamp_s, wall):
+        link.offer(int(stamp_s * NS), 'x')
+        for d in link.due(int((stamp_s + 1.0) * NS)):
+            answers.delivered(link, d.stamp_ns, wall)
+
+    # the first answers teach which topic follows which link
+    deliver(cam, 1.0, 0.0)
+    deliver(lidar, 1.0125, 0.0)
+    assert answers.owed(0.0) == []                 # nothing known to follow either link yet
+    answers.heard(det, 1 * NS, 0.01, found=True)
+    answers.heard(ref, 1 * NS, 0.01)
+    answers.heard(pose, int(1.0125 * NS), 0.01)
+    assert answers.owed(0.02) == []
+    # an image found: its detection, then its reference
+    deliver(cam, 1.05, 0.1)
+    assert answers.owed(0.1) == [det]
+    answers.heard(det, int(1.05 * NS), 0.11, found=True)
+    assert answers.owed(0.11) == [ref]
+    answers.heard(ref, int(1.25 * NS), 0.12)       # a tick at the follower's clock
+    assert answers.owed(0.12) == [ref]
+    answers.heard(ref, int(1.05 * NS) - 1, 0.13)   # stamped through a float: 1 ns off
+    assert answers.owed(0.13) == ['tracker/cmd_vel']  # its command, sent before it, to come
+    answers.command('tracker')
+    assert answers.owed(0.13) == []
+    # an image without the target: its detection is all it is owed
+    deliver(cam, 1.1, 0.2)
+    answers.heard(det, int(1.1 * NS), 0.21, found=False)
+    assert answers.owed(0.21) == []
+    # a scan: its pose
+    deliver(lidar, 1.0375, 0.3)
+    assert answers.owed(0.3) == [pose]
+    answers.heard(pose, int(1.0375 * NS), 0.31)
+    assert answers.owed(0.31) == []
+    # the reference never comes (the localizer dropped it): owed until the timeout only
+    deliver(cam, 1.15, 1.0)
+    answers.heard(det, int(1.15 * NS), 1.01, found=True)
+    assert answers.owed(1.4) == [ref]
+    assert answers.owed(1.51) == [] and answers.missed == {ref: 1}
+    # ... and is not waited for again until it answers an image again
+    deliver(cam, 1.16, 1.6)
+    answers.heard(det, int(1.16 * NS), 1.61, found=True)
+    assert answers.owed(1.62) == []
+    answers.heard(ref, int(1.16 * NS), 1.63)
+    deliver(cam, 1.17, 1.7)
+    answers.heard(det, int(1.17 * NS), 1.71, found=True)
+    answers.command('tracker')
+    assert answers.owed(1.72) == [ref]
+    answers.heard(ref, int(1.17 * NS), 1.73)
+    assert answers.owed(1.73) == []
+    # a topic silent for the silence (its node died) is owed nothing
+    deliver(cam, 1.2, 4.0)
+    assert answers.owed(4.0) == []
+
+
+def test_a_detection_s_found_flag_is_read_without_deserializing():
+    from io import BytesIO
+    from vision_tracking import conversions as conv
+    from vision_tracking.msg import TargetDetection
+    for found in (True, False):
+        m = TargetDetection()
+        m.header.frame_id = 'tracker/downward_cam_optical_frame'
+        m.header.stamp.secs, m.header.stamp.nsecs = 3, 250
+        m.found, m.u = found, 12.5
+        b = BytesIO()
+        m.serialize(b)
+        assert conv.raw_after_header(b.getvalue(), '<?d') == (found, 12.5)
+        assert conv.raw_header_secs_nsecs(b.getvalue()) == (3, 250)
+    assert conv.raw_after_header(b'\0' * 15, '<?') is None
+    assert conv.raw_after_header(b.getvalue()[:20], '<?d') is None

@@ -60,6 +60,11 @@ def test_pacer_clock_and_real_time_factor():
     assert p.sleep_for(1.0, 0.2) == pytest.approx(0.3)               # 2x: 0.5 s wall
     assert p.sleep_for(1.0, 0.499) == 0.0                             # under min_sleep
     assert pacing.Pacer(50.0, 0.0).sleep_for(10.0, 0.0) == 0.0        # uncapped
+    # a link's delivery forces one at its instant (once), and the 20 ms count from there
+    p = pacing.Pacer(clock_rate=50.0, max_rtf=0.0)
+    assert p.clock_due(0) and not p.clock_due(2500000)
+    assert p.clock_due(7500000, force=True) and not p.clock_due(7500000, force=True)
+    assert [k for k in range(4, 20) if p.clock_due(k * 2500000)] == [11, 19]
 
 
 def test_the_pacer_makes_up_at_most_max_catch_up():

@@ -36,7 +36,8 @@ SCHEMA = P.Schema('replay_player', [
              "each held back until the bag is this far past it (a bag is in the order its "
              "recorder received them, which a loaded machine delays unevenly; 0: the bag's "
              'order)', 's'),
-] + pacing.SCHEMA.prefixed('', exclude=('duration', 'wait_for', 'lag_topics', 'max_lag'))
+] + pacing.SCHEMA.prefixed('', exclude=(
+    'duration', 'wait_for', 'lag_topics', 'max_lag', 'answer_timeout'))
     + RECONNECT)
 
 

@@ -33,6 +33,10 @@ from vision_tracking.sim import links, pacing, simulator
 from vision_tracking.sim.messages import Publishers
 from vision_tracking.sim.simulator import SimConfig, Simulator
 
+#: a ~lag_topics message of this type is an image's detection: its ``found`` says whether
+#: the follower's answer to that image is to come (sim.links.Answers)
+DETECTION_TYPE = 'vision_tracking/TargetDetection'
+
 SCHEMA = P.Schema('sim_bridge', [
     P.flag('synchronous', True, "publish every topic but the images in the loop's own thread "
            "(rospy's queued publishing hands each message to a writer thread per subscriber, "
@@ -74,7 +78,7 @@ class SimBridge(object):
         self.links = links.links(
             params, [(r, s) for r, v in self.cfg.vehicles.items() for s in v['sensors']],
             {'camera': self.cfg.camera_rate, 'lidar': self.cfg.lidar_rate}, self.cfg.seed)
-        self.answers = links.Answers(self.links)
+        self.answers = links.Answers(self.links, params.answer_timeout, params.lag_silence)
         self.commands = links.Commands(params['command/delay']) \
             if params['command/delay'] > 0 else None
         self.rtf = 0.0
@@ -102,6 +106,7 @@ class SimBridge(object):
         self.health = Health('sim_bridge', params, self.warn, self.state)
         self.gate = pacing.LagGate(params.max_lag, params.lag_silence)
         self.max_hold = params.max_hold
+        self.answer_timeout = params.answer_timeout
         self.held = 0.0                  # wall s the clock was held for the pipeline
         self.lag_topics = [rospy.resolve_name(t) for t in params.lag_topics]
         self._lag_subs = [rospy.Subscriber(t, rospy.AnyMsg, lambda m, t=t: self._on_lag(m, t),
@@ -131,15 +136,20 @@ class SimBridge(object):
         after seq of a serialized Header-first message)."""
         st = conv.raw_header_secs_nsecs(msg._buff)
         if st is not None:
+            wall = time.perf_counter()
             if self.links:
-                self.answers.heard(topic, st[0] * 1000000000 + st[1])
-            self.gate.heard(topic, st[0] + 1e-9 * st[1], time.perf_counter())
+                found = None
+                if msg._connection_header.get('type') == DETECTION_TYPE:
+                    found = (conv.raw_after_header(msg._buff, '<?') or (None,))[0]
+                self.answers.heard(topic, st[0] * 1000000000 + st[1], wall, found)
+            self.gate.heard(topic, st[0] + 1e-9 * st[1], wall)
 
     def _on_cmd(self, msg, role):
         try:
             cmd = conv.twist_command(msg, self.cfg.quad_params['absurd_vel'])
         except ValueError as e:
             return self.warn('cmd_vel for %s dropped: %s' % (role, e))
+        self.answers.command(role)
         with self._lock:
             if self.commands is not None:        # applied ~command/delay s of sim time on
                 self.commands.put(self.sim.time, role, cmd)
@@ -190,12 +200,24 @@ class SimBridge(object):
                     link.offer(r.stamp_ns, r.data)
                 publishing += time.perf_counter() - t0
             for (role, sensor), link in self.links.items():
-                for d in link.due(now_ns):
+                due = link.due(now_ns)
+                if due and pacer.clock_due(now_ns, force=True):
+                    # the clock at the delivery's instant first: what the pipeline makes of
+                    # it is timed by its delivery, not by the last regular /clock
+                    clock.clock = genpy.Time(*conv.stamp_from_ns(now_ns))
+                    self.clock.publish(clock)
+                    self.clock_count += 1
+                for d in due:
                     t0 = time.perf_counter()
+                    self.answers.delivered(link, d.stamp_ns, time.perf_counter())
                     self.out.handle(simulator.Reading(role, sensor, d.stamp_ns, d.data))
                     publishing += time.perf_counter() - t0
             self.sim.profile.add('publishing', publishing)
             t = self.sim.time
+            if self.links:
+                # the pipeline's answers to what the links delivered, before the clock goes on
+                self.held += pacing.hold(lambda: self.answers.owed(time.perf_counter()),
+                                         self.answer_timeout, rospy.rostime.wallsleep)
             if self.gate.latest and self.gate.max_lag > 0:
                 # with links: a topic made from a delayed sensor lags behind what the
                 # pipeline was given, not behind the clock
@@ -228,6 +250,10 @@ class SimBridge(object):
         for (role, sensor), link in sorted(self.links.items()):
             rospy.loginfo('sim_bridge: the %s %s link: %s' % (role, sensor, ', '.join(
                 '%s %d' % kv for kv in sorted(link.counts.items()))))
+        if self.answers.missed:
+            rospy.logwarn('sim_bridge: deliveries not answered within ~answer_timeout (%.2f s '
+                          'wall): %s' % (self.answer_timeout, ', '.join(
+                              '%s %d' % kv for kv in sorted(self.answers.missed.items()))))
 
 
 def main():

@@ -193,16 +193,101 @@ class Answers(object):
     (a detection the image's, a pose the scan's), so one whose first stamp is the capture
     stamp of a reading a link delivered follows that link, and lags behind what that link
     delivered, not behind the clock (a delayed or lost image holds nothing); any other
-    follows the clock. ``links``: {(role, sensor): Link}."""
+    follows the clock. ``links``: {(role, sensor): Link}.
 
-    def __init__(self, links):
+    And what each delivery is still owed (:meth:`owed`): after a link delivers a reading,
+    the clock waits for every topic that follows the link to answer it, with a message
+    stamped with the reading's capture exactly (a follower's tick, stamped with its own
+    time, answers nothing). A detection (a topic heard with a ``found`` flag) answers every
+    image; another topic that follows a link some detection follows (the follower's
+    reference) answers only the images whose detection found the target; on a link with
+    no detection (the lidar's) every topic answers every reading. A delivery is owed
+    nothing ``timeout`` s (wall) after it was made (a node that dropped the reading, a
+    follower in a state that makes no command on an estimate: taking off, searching), and a
+    topic that let one go is not waited for again until it answers a reading again (one
+    timeout a stretch, not one an image); nor by a topic silent for ``silence`` s (its node
+    died); once the follower answered an image, the vehicle's cmd_vel (published before
+    that answer, on another connection) must have come too (:meth:`command`). With it the
+    pipeline's compute
+    time is free in sim time with the links on as without them: a delayed estimate reaches
+    the follower at its delivery's clock, whatever the machine's load.
+    """
+
+    def __init__(self, links, timeout=0.5, silence=0.5):
         self.links = links
+        self.timeout = float(timeout)
+        self.silence = float(silence)
         self.of = {}                    # topic -> Link, or None: the clock
+        self.stamps = {}                # topic -> the capture stamps (ns) it answered last
+        self.found = {}                 # detection topic -> {stamp_ns: found}
+        self.last_wall = {}             # topic -> when it was last heard (wall s)
+        self.owing = {}                 # Link -> (capture stamp ns, wall s) of its delivery
+        self.missed = collections.Counter()   # topic -> deliveries it never answered
+        self.quiet = set()              # topics that let their last one go: not waited for
+        self.role_of = {lk: role for (role, _), lk in links.items()}
+        self.commanded = {}             # Link -> whether its vehicle's cmd_vel came since
 
-    def heard(self, topic, stamp_ns):
+    #: ns a stamp may be off its reading's capture and still be its answer (a node that
+    #: stamps through a float of seconds rounds to within a ns or two)
+    SLACK_NS = 1000
+
+    @classmethod
+    def _match(cls, stamp_ns, stamps):
+        """The stamp of ``stamps`` that ``stamp_ns`` is, or None."""
+        return next((s for s in stamps if abs(s - stamp_ns) <= cls.SLACK_NS), None)
+
+    def heard(self, topic, stamp_ns, wall_s=0.0, found=None):
+        """A lag topic's message stamped ``stamp_ns`` came at ``wall_s``; ``found``: a
+        detection's flag (None: not a detection)."""
         if topic not in self.of:
-            self.of[topic] = next((lk for lk in self.links.values() if stamp_ns in lk.recent),
-                                  None)
+            self.of[topic] = next((lk for lk in self.links.values()
+                                   if self._match(stamp_ns, lk.recent) is not None), None)
+        link = self.of[topic]
+        capture = None if link is None else self._match(stamp_ns, link.recent)
+        stamp_ns = stamp_ns if capture is None else capture
+        self.stamps.setdefault(topic, collections.deque(maxlen=64)).append(stamp_ns)
+        if topic in self.quiet and capture is not None:
+            self.quiet.discard(topic)   # it answers again
+        if found is not None:
+            got = self.found.setdefault(topic, collections.OrderedDict())
+            got[stamp_ns] = bool(found)
+            while len(got) > 64:
+                got.popitem(last=False)
+        self.last_wall[topic] = wall_s
+
+    def delivered(self, link, stamp_ns, wall_s):
+        """``link`` delivered the reading captured at ``stamp_ns`` at ``wall_s``."""
+        self.owing[link] = (stamp_ns, wall_s)
+        self.commanded[link] = False
+
+    def command(self, role):
+        """A cmd_vel for vehicle ``role`` came (it is published before the reference that
+        answers an estimate: the answer holds until the command is in too)."""
+        for link, r in self.role_of.items():
+            if r == role:
+                self.commanded[link] = True
+
+    def owed(self, wall_s):
+        """The topics (sorted) that still owe an answer to their link's latest delivery."""
+        out = []
+        for link, (stamp, w) in list(self.owing.items()):
+            topics = [t for t, lk in self.of.items() if lk is link and t not in self.quiet and
+                      wall_s - self.last_wall.get(t, -1e9) < self.silence]
+            detections = [t for t in topics if t in self.found]
+            found = any(self.found[t].get(stamp) for t in detections)
+            here = [t for t in topics if stamp not in self.stamps.get(t, ()) and
+                    (t in detections or not detections or found)]
+            if found and not self.commanded.get(link) and any(
+                    t not in detections and t not in here for t in topics):
+                here.append('%s/cmd_vel' % self.role_of[link])     # its command still to come
+            if here and wall_s - w > self.timeout:
+                self.missed.update(here)
+                self.quiet.update(t for t in here if t in self.of)
+                here = []
+            if not here:
+                del self.owing[link]
+            out += here
+        return sorted(out)
 
     def refs(self):
         """{topic: the sim time (s) it lags behind}: for the topics that follow a link,

@@ -25,6 +25,12 @@ SCHEMA = P.Schema('pacing', [
     P.nonneg('max_lag', 0.05, 'sim time a ~lag_topics stream may fall behind the clock', 's'),
     P.pos('max_hold', 0.05, 'wall time the clock holds for the pipeline at most per step '
           '(per message played: replay_player)', 's'),
+    P.pos('answer_timeout', 0.5, "with the sensors' links on: wall time the clock waits at "
+          'most, after a link delivered a reading, for the answers to it of the ~lag_topics '
+          "that follow that link (an image's detection, and when it found the target the "
+          "follower's reference; a scan's pose): the pipeline's compute time is free in sim "
+          'time, and a delayed estimate reaches the follower at its delivery\'s clock on a '
+          'loaded machine as on an idle one (sim.links.Answers)', 's'),
     P.pos('lag_silence', 0.5, 'an output the clock waits for (~lag_topics; replay_player: '
           '~answers) silent this long (wall) holds nothing (its node died)', 's'),
     P.items('wait_for', [], "topics ('topic' or 'topic:n') whose nodes must be up before the "
@@ -100,9 +106,10 @@ class Pacer(object):
         self.forgiven = 0.0              # wall s the pace was behind and will not make up
         self.last_ns = -self.period_ns
 
-    def clock_due(self, now_ns):
-        """True (and noted) when a /clock message is due at ``now_ns``."""
-        if now_ns - self.last_ns >= self.period_ns:
+    def clock_due(self, now_ns, force=False):
+        """True (and noted) when a /clock message is due at ``now_ns``; ``force``: whenever
+        none went out at ``now_ns`` yet (a link's delivery)."""
+        if now_ns - self.last_ns >= self.period_ns or (force and now_ns != self.last_ns):
             self.last_ns = now_ns
             return True
         return False

@@ -525,6 +525,33 @@
   replace: at = at
   tests: [test/unit/test_links.py]
 
+- name: answers_ignore_found
+  component: testbed
+  what: the clock waits for the follower's reference after every image, found or not (a hold of ~answer_timeout on each image without the target)
+  file: src/vision_tracking/sim/links.py
+  scope: Answers.owed
+  find: found = any(self.found[t].get(stamp) for t in detections)
+  replace: found = True
+  tests: [test/unit/test_links.py]
+
+- name: answers_exact_stamps
+  component: testbed
+  what: an answer must carry its reading's capture stamp to the ns (a node stamping through a float of seconds never answers)
+  file: src/vision_tracking/sim/links.py
+  scope: Answers._match
+  find: abs(s - stamp_ns) <= cls.SLACK_NS
+  replace: s == stamp_ns
+  tests: [test/unit/test_links.py]
+
+- name: answers_no_timeout
+  component: testbed
+  what: a delivery nobody answers is owed forever (the clock stops on a dropped reading)
+  file: src/vision_tracking/sim/links.py
+  scope: Answers.owed
+  find: here and wall_s - w > self.timeout
+  replace: 'False'
+  tests: [test/unit/test_links.py]
+
 - name: wind_on_ground_velocity
   component: testbed
   what: the drag acts on the ground velocity, not on the velocity relative to the air (the wind pushes nothing)

@@ -202,13 +202,15 @@ class Reconnect(object):
     update for (health.Connections says why), every ``period`` s of wall time (the clock
     may be held waiting for this very node), in a thread of its own; ``warn`` names what
     it connected. It asks through the node's own XML-RPC publisherUpdate, as the master
-    would have; ``reconnected``: how many publishers it asked for."""
+    would have, once a publisher within 4 periods (it may still be connecting);
+    ``reconnected``: how many publishers it asked for."""
 
     def __init__(self, period, warn):
         import threading
         self.period, self.warn = period, warn
         self.connections = health.Connections()
         self.reconnected = 0
+        self.asked = {}                  # (topic, publisher) -> when it was asked for (wall s)
         threading.Thread(target=self._run, name='reconnect', daemon=True).start()
 
     def _run(self):
@@ -238,6 +240,11 @@ class Reconnect(object):
                     pass                 # gone meanwhile
             new = self.connections.missing(
                 topic, uris, {c.endpoint_id for c in impls[topic].connections})
+            # one asked for within the last few periods may still be connecting (a loaded
+            # machine): not asked again until then
+            now = time.time()
+            new = [u for u in new if now - self.asked.get((topic, u), -1e9) > 4 * self.period]
+            self.asked.update(((topic, u), now) for u in new)
             if new:
                 self.reconnected += len(new)
                 self.warn('%s: not connected to %d of its publishers the master lists (%s): '

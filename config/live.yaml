@@ -19,3 +19,4 @@ trajectory_follower:
   live_target_jerk_psd: 5.0   # m^2/s^5, how hard its acceleration may change
   live_vehicle_lag: 0.33   # s, the vehicle's velocity time constant (1/3 s: hector's kp 3), fed forward
   live_approach_accel: 0.6 # m/s^2: closing speed <= sqrt(2 a |e|), no overshoot
+  live_coast: 0.3     # s: a 20 Hz camera losing an image in ten, with jitter, went 0.1 s without an estimate (CHANGELOG: #37)

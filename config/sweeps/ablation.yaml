@@ -1,7 +1,7 @@
 # The tracker's capabilities of #37 in the case each is for, against the same case of
 # config/sweeps/realism.yaml: <case>_no_<capability> turns off one that live.yaml has on,
 # <case>_with_<capability> turns on one it has off (config/ablation/*.yaml over
-# config/live.yaml). make sweep SPEC=config/sweeps/ablation.yaml OUT=output/ablation; 42
+# config/live.yaml). make sweep SPEC=config/sweeps/ablation.yaml OUT=output/ablation; 48
 # runs; make realism-doc puts the table (tools/ablation_table.py) in doc/realism.md.
 base: {mode: live, max_rtf: 1.0, target_speed: 0.6}
 grid:
@@ -11,6 +11,9 @@ cases:
   delay_200ms_drop_10_no_acceleration_model: {camera_delay: 0.2, camera_jitter: 0.02,
                                               camera_drop: 0.1,
                                               overrides: ablation/no_acceleration_model.yaml}
+  delay_200ms_drop_10_no_long_coast: {camera_delay: 0.2, camera_jitter: 0.02,
+                                      camera_drop: 0.1,
+                                      overrides: ablation/no_long_coast.yaml}
   delay_200ms_drop_10_no_compensation: {camera_delay: 0.2, camera_jitter: 0.02,
                                         camera_drop: 0.1,
                                         overrides: ablation/no_compensation.yaml}

@@ -249,3 +249,20 @@ def test_a_detection_s_found_flag_is_read_without_deserializing():
         assert conv.raw_header_secs_nsecs(b.getvalue()) == (3, 250)
     assert conv.raw_after_header(b'\0' * 15, '<?') is None
     assert conv.raw_after_header(b.getvalue()[:20], '<?d') is None
+
+
+def test_with_any_link_on_every_camera_and_lidar_has_one():
+    """One active link (the camera's delay) brings a link that changes nothing to the
+    others (the lidar's: each scan delivered at its capture, to be answered too); none
+    active, none at all."""
+    sensors = [('tracker', 'camera'), ('tracker', 'lidar'), ('tracker', 'imu')]
+    rates = {'camera': 20.0, 'lidar': 40.0}
+    params = P.Params(dict(L.SCHEMA.defaults(), **{'camera/delay': 0.2}))
+    got = L.links(params, sensors, rates, 0)
+    assert sorted(got) == [('tracker', 'camera'), ('tracker', 'lidar')]
+    lidar = got['tracker', 'lidar']
+    assert got['tracker', 'camera'].active and not lidar.active
+    for k in range(10):
+        lidar.offer(k * 25000000, k)
+    assert [d.data for d in lidar.due(9 * 25000000)] == list(range(10))
+    assert L.links(P.Params(L.SCHEMA.defaults()), sensors, rates, 0) == {}

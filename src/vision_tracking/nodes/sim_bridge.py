@@ -10,6 +10,7 @@ In:  <ns>/cmd_vel (geometry_msgs/Twist, yaw-aligned frame): one that is not fini
      absurd is dropped (the command in force stays, its timeout runs on); ~set_wind
      (geometry_msgs/Vector3, m/s in world): the mean wind from now on (doc/testbed.md)
 """
+import collections
 import sys
 import threading
 import time
@@ -79,6 +80,12 @@ class SimBridge(object):
             params, [(r, s) for r, v in self.cfg.vehicles.items() for s in v['sensors']],
             {'camera': self.cfg.camera_rate, 'lidar': self.cfg.lidar_rate}, self.cfg.seed)
         self.answers = links.Answers(self.links, params.answer_timeout, params.lag_silence)
+        # a scan is answered (its pose) only once the IMU sample at or after its stamp is
+        # out (the scan matcher levels it with the attitude interpolated there): a
+        # delivered scan is owed from then on
+        self._imu_out = {}               # role -> stamp (ns) of its latest IMU reading out
+        self._scans = {r: collections.deque() for r, v in self.cfg.vehicles.items()
+                       if 'imu' in v['sensors']}
         self.commands = links.Commands(params['command/delay']) \
             if params['command/delay'] > 0 else None
         self.rtf = 0.0
@@ -193,6 +200,8 @@ class SimBridge(object):
             # image) is out while the image is drawn, and its pose comes sooner
             for r in self.sim.readings():
                 t0 = time.perf_counter()
+                if r.sensor == 'imu':
+                    self._imu_out[r.role] = r.stamp_ns
                 link = self.links.get((r.role, r.sensor))
                 if link is None:
                     self.out.handle(r)
@@ -209,9 +218,16 @@ class SimBridge(object):
                     self.clock_count += 1
                 for d in due:
                     t0 = time.perf_counter()
-                    self.answers.delivered(link, d.stamp_ns, time.perf_counter())
+                    if sensor == 'lidar' and role in self._scans:
+                        self._scans[role].append((link, d.stamp_ns))
+                    else:
+                        self.answers.delivered(link, d.stamp_ns, time.perf_counter())
                     self.out.handle(simulator.Reading(role, sensor, d.stamp_ns, d.data))
                     publishing += time.perf_counter() - t0
+            for role, scans in self._scans.items():
+                while scans and scans[0][1] <= self._imu_out.get(role, -1):
+                    link, stamp = scans.popleft()
+                    self.answers.delivered(link, stamp, time.perf_counter())
             self.sim.profile.add('publishing', publishing)
             t = self.sim.time
             if self.links:

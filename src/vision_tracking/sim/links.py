@@ -166,8 +166,11 @@ def links(params, roles_sensors, rates, seed):
     """{(role, sensor): Link} for each (role, sensor) of ``roles_sensors`` (an iterable,
     in a fixed order) whose link is active, from resolved ``params`` (SCHEMA's keys),
     ``rates`` {sensor: Hz} and the run's ``seed``: each its own stream, [seed, 2000 + i, j]
-    (i the place of the pair, j the sensor's in SENSORS)."""
-    out = {}
+    (i the place of the pair, j the sensor's in SENSORS). When any is active, the others
+    too, as links that change nothing (each reading delivered at its capture): then every
+    camera and lidar reading is answered before the clock goes on (:class:`Answers`), the
+    undelayed ones as the delayed; none active: {} (each reading published at once)."""
+    out, every = {}, {}
     for i, (role, sensor) in enumerate(roles_sensors):
         if sensor not in SENSORS:
             continue
@@ -182,9 +185,10 @@ def links(params, roles_sensors, rates, seed):
             link = Link(1.0 / rates[sensor], rng, params[k + 'delay'], params[k + 'delay_jitter'],
                         0.0, 0.0, 1, 0.0, 1.0, params[k + 'blackout_rate'],
                         params[k + 'blackout_duration'])
+        every[role, sensor] = link
         if link.active:
             out[role, sensor] = link
-    return out
+    return every if out else {}
 
 
 class Answers(object):

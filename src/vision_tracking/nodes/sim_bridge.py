@@ -151,6 +151,12 @@ class SimBridge(object):
                 self.answers.heard(topic, st[0] * 1000000000 + st[1], wall, found)
             self.gate.heard(topic, st[0] + 1e-9 * st[1], wall)
 
+    def _publish_clock(self, clock, now_ns):
+        """/clock at ``now_ns`` (sim ns), in the reused Clock message ``clock``."""
+        clock.clock = genpy.Time(*conv.stamp_from_ns(now_ns))
+        self.clock.publish(clock)
+        self.clock_count += 1
+
     def _on_cmd(self, msg, role):
         try:
             cmd = conv.twist_command(msg, self.cfg.quad_params['absurd_vel'])
@@ -192,9 +198,7 @@ class SimBridge(object):
             # /clock at ~clock_rate: every node subscribes to it, so each message costs a
             # write per node (at 120 Hz to a dozen nodes it was the bridge's largest cost)
             if pacer.clock_due(now_ns):
-                clock.clock = genpy.Time(*conv.stamp_from_ns(now_ns))
-                self.clock.publish(clock)
-                self.clock_count += 1
+                self._publish_clock(clock, now_ns)
             publishing = time.perf_counter() - t0
             # each reading published as soon as it is read: the scan (read before the
             # image) is out while the image is drawn, and its pose comes sooner
@@ -213,9 +217,7 @@ class SimBridge(object):
                 if due and pacer.clock_due(now_ns, force=True):
                     # the clock at the delivery's instant first: what the pipeline makes of
                     # it is timed by its delivery, not by the last regular /clock
-                    clock.clock = genpy.Time(*conv.stamp_from_ns(now_ns))
-                    self.clock.publish(clock)
-                    self.clock_count += 1
+                    self._publish_clock(clock, now_ns)
                 for d in due:
                     t0 = time.perf_counter()
                     if sensor == 'lidar' and role in self._scans:

@@ -201,20 +201,19 @@ class Answers(object):
 
     And what each delivery is still owed (:meth:`owed`): after a link delivers a reading,
     the clock waits for every topic that follows the link to answer it, with a message
-    stamped with the reading's capture exactly (a follower's tick, stamped with its own
-    time, answers nothing). A detection (a topic heard with a ``found`` flag) answers every
-    image; another topic that follows a link some detection follows (the follower's
-    reference) answers only the images whose detection found the target; on a link with
-    no detection (the lidar's) every topic answers every reading. A delivery is owed
-    nothing ``timeout`` s (wall) after it was made (a node that dropped the reading, a
+    stamped with the reading's capture (within ``SLACK_NS``; a follower's tick, stamped with
+    its own time, answers nothing). A detection (a topic heard with a ``found`` flag)
+    answers every image; another topic that follows a link some detection follows (the
+    follower's reference) answers only the images whose detection found the target; on a
+    link with no detection (the lidar's) every topic answers every reading. A delivery is
+    owed nothing ``timeout`` s (wall) after it was made (a node that dropped the reading, a
     follower in a state that makes no command on an estimate: taking off, searching), and a
     topic that let one go is not waited for again until it answers a reading again (one
     timeout a stretch, not one an image); nor by a topic silent for ``silence`` s (its node
-    died); once the follower answered an image, the vehicle's cmd_vel (published before
-    that answer, on another connection) must have come too (:meth:`command`). With it the
-    pipeline's compute
-    time is free in sim time with the links on as without them: a delayed estimate reaches
-    the follower at its delivery's clock, whatever the machine's load.
+    died); once the follower answered an image, the vehicle's cmd_vel (published before that
+    answer, on another connection) must have come too (:meth:`command`). With it the
+    pipeline's compute time is free in sim time with the links on as without them: a delayed
+    estimate reaches the follower at its delivery's clock, whatever the load.
     """
 
     def __init__(self, links, timeout=0.5, silence=0.5):

@@ -8,18 +8,22 @@
   <arg name="selection" default="$(eval 'rank' if arg('mode') == 'paper' and arg('transform') == 'scale' else 'expected')"
        doc="the detector's: rank (the paper's R, with its Eq. (1)) | nearest | expected (by the target's expected size: any altitude)"/>
   <arg name="target_speed" default="0.3" doc="m/s"/>
-  <arg name="target_accel" default="0.5" doc="m/s^2: how hard the target brakes into corners and curves, and its lateral acceleration (a fast ground robot: 2-3)"/>
+  <arg name="target_accel" default="0.5"
+       doc="m/s^2: how hard the target brakes into corners and curves, and its lateral acceleration (a fast ground robot: 2-3)"/>
   <arg name="tracker_x" default="-2.3744"/>
   <arg name="tracker_y" default="-0.6065"/>
   <arg name="tracker_z" default="2.68734" doc="m, the tracker's altitude"/>
   <arg name="tracker_yaw" default="1.5708"/>
   <arg name="target_x" default="-3.4" doc="m, the target's start (its path starts at the rectangle's corner)"/>
   <arg name="target_y" default="-1.0"/>
-  <arg name="world" default="indoor" doc="a world of config/worlds: indoor | hall | occluders (indoor with a shelf and a canopy over the target's paths)"/>
+  <arg name="world" default="indoor"
+       doc="a world of config/worlds: indoor | hall | occluders (indoor with a shelf and a canopy over the target's paths)"/>
   <arg name="world_file" default="$(find vision_tracking)/config/worlds/$(arg world).yaml"
        doc="a world file of your own (the format of config/worlds/*.yaml); overrides world"/>
   <arg name="localization" default="scan_matcher"
-       doc="scan_matcher (this package's) | external_2d (another SLAM's 2D pose + pose_fusion) | tf (the pose from tf: here the testbed's ground truth)"/>
+      
+           doc="scan_matcher (this package's) | external_2d (another SLAM's 2D pose + pose_fusion) | tf (the pose from tf: here the testbed's ground
+                truth)"/>
   <arg name="external_pose" default="stand_in"
        doc="external_2d: stand_in (the testbed's 2D pose, ground truth with noise) | none (a 2D SLAM of yours publishes tracker/slam_out_pose)"/>
   <arg name="wind_speed" default="0.0" doc="m/s: mean wind on the tracker (0 and no gusts: still air)"/>
@@ -33,7 +37,9 @@
   <arg name="lidar_delay" default="0.0" doc="s: capture to delivery of a scan"/>
   <arg name="lidar_blackout_rate" default="0.0" doc="1/s: lidar blackouts of 0.5 s"/>
   <arg name="command_delay" default="0.0" doc="s: a cmd_vel's arrival to the vehicle acting on it (compute time, the flight controller's link)"/>
-  <arg name="lookalikes" default="0" doc="0-3 more vehicles of the target's look (ns lookalike1..3), each crossing the target's path again and again, lookalike_distance ahead of or behind it (seeded by seed); the evaluator reports whom the tracker followed"/>
+  <arg name="lookalikes" default="0"
+       doc="0-3 more vehicles of the target's look (ns lookalike1..3), each crossing the target's path again and again, lookalike_distance ahead of
+            or behind it (seeded by seed); the evaluator reports whom the tracker followed"/>
   <arg name="lookalike_distance" default="0.5" doc="m: how near each of their passes comes to the target"/>
   <arg name="camera_noise" default="0.0" doc="grey levels"/>
   <arg name="camera_exposure" default="0.0" doc="s, motion blur"/>
@@ -45,8 +51,12 @@
        doc="the ground-truth paths for rviz (two ground_truth_path nodes, 100 Hz odometry each)"/>
   <arg name="record" default="false" doc="record a bag of the run in output_dir"/>
   <arg name="target_tf" default="$(eval arg('rviz') or arg('record'))"
-       doc="world -> target/base_link from ground truth on /tf, for rviz (on with rviz or record; off, the pipeline's four tf listeners do not take it at 20 Hz)"/>
-  <arg name="wait_for_follower" default="true" doc="live: the clock also waits for the follower's ~reference (stamped with the estimate it was made on): a loaded machine tracks as an idle one, later"/>
+      
+           doc="world -> target/base_link from ground truth on /tf, for rviz (on with rviz or record; off, the pipeline's four tf listeners do not
+                take it at 20 Hz)"/>
+  <arg name="wait_for_follower" default="true"
+       doc="live: the clock also waits for the follower's ~reference (stamped with the estimate it was made on): a loaded machine tracks as an idle
+            one, later"/>
   <arg name="output_dir" default="$(optenv VT_OUTPUT_DIR /tmp/vision_tracking)"/>
   <arg name="seed" default="0"/>
   <arg name="max_rtf" default="0" doc="cap on the real-time factor (0 = none)"/>
@@ -56,10 +66,19 @@
   <arg name="respawn" default="true"
        doc="restart every node of the pipeline if it dies (the simulator and the evaluator end the run)"/>
   <arg name="respawn_delay" default="0.2" doc="s (wall) before such a restart"/>
-  <arg name="ground_truth_listeners" default="0"
-       doc="more subscribers of both ground truths (a test) that the clock waits for"/>
-  <arg name="overrides" default="" doc="a parameter file over config, relative to config/ (e.g. ablation/no_compensation.yaml: a capability off, for the realism sweep's ablation)"/>
+  <arg name="wait_for_nodes" default="[]"
+       doc="YAML list of more nodes the clock waits for until they say they are ready
+            (~ready): nodes this launch does not start, such as a rostest's test node"/>
+  <arg name="overrides" default=""
+       doc="a parameter file over config, relative to config/ (e.g. ablation/no_compensation.yaml: a capability off, for the realism sweep's
+            ablation)"/>
   <arg name="config" default="$(eval find('vision_tracking') + ('/config/paper.yaml' if arg('mode') == 'paper' else '/config/live.yaml'))"/>
+  <!-- the outputs the clock waits for: the pose of the localization that runs, and in
+       live mode (wait_for_follower) the follower's reference -->
+  <arg name="_pose_lag" value="$(eval {'scan_matcher': 'tracker/slam_out_pose, ',
+                                       'external_2d': 'tracker/pose, '}.get(arg('localization'), ''))"/>
+  <arg name="_follower_lag" value="$(eval ', tracker/trajectory_follower/reference'
+                                     if arg('mode') == 'live' and arg('wait_for_follower') else '')"/>
 
   <include file="$(find vision_tracking)/launch/sim.launch">
     <arg name="gui" value="$(arg gui)"/>
@@ -88,24 +107,21 @@
     <arg name="lidar_delay" value="$(arg lidar_delay)"/>
     <arg name="lidar_blackout_rate" value="$(arg lidar_blackout_rate)"/>
     <arg name="command_delay" value="$(arg command_delay)"/>
-    <arg name="vehicles" value="$(eval str([{'ns': 'lookalike%d' % i, 'spawn': s, 'sensors': []} for i, s in zip((1, 2, 3), ([-2.4, -1.25, 0.3, 0.0], [-1.2, 0.8, 0.3, 0.0], [-3.6, 0.8, 0.3, 0.0]))][:int(arg('lookalikes'))]))"/>
+    <arg name="vehicles" value="$(eval str([{'ns': 'lookalike%d' % i, 'spawn': s, 'sensors': []}
+                                            for i, s in zip((1, 2, 3), ([-2.4, -1.25, 0.3, 0.0],
+                                                                        [-1.2, 0.8, 0.3, 0.0],
+                                                                        [-3.6, 0.8, 0.3, 0.0]))
+                                            ][:int(arg('lookalikes'))]))"/>
     <arg name="camera_noise" value="$(arg camera_noise)"/>
     <arg name="camera_exposure" value="$(arg camera_exposure)"/>
     <arg name="camera_brightness" value="$(arg camera_brightness)"/>
     <arg name="camera_k1" value="$(arg camera_k1)"/>
-    <!-- every node up before the clock starts: none misses the target's start, and the
-         scan matcher has its IMU (levelling) and barometer from the first scan, and the
-         tf listeners (scan matcher, target localizer) have the sensor frames. The counts
-         are the subscribers each topic has in every mode (raw_imu: the scan matcher; the
-         target localizer too with the pinhole transform; /clock: the seven rospy nodes,
-         the bridge's own subscription one of them; with localization:=external_2d
-         pose_fusion (and the stand-in) in the scan matcher's place, with tf neither); beyond them the bridge waits for every
-         node registered at the topic's other end to be connected (one that has registered
-         but not yet connected would miss the start) -->
-    <!-- as fast as it goes, but never faster than the scan matcher and the detector keep
-         up (beyond about 3x on 2 cores they fell behind and tracking failed) -->
-    <arg name="lag_topics" value="$(eval '[%stracker/target_detection%s]' % ({'scan_matcher': 'tracker/slam_out_pose, ', 'external_2d': 'tracker/pose, '}.get(arg('localization'), ''), ', tracker/trajectory_follower/reference' if arg('mode') == 'live' and arg('wait_for_follower') else ''))"/>
-    <arg name="wait_for" value="$(eval '[tracker/cmd_vel, target/cmd_vel, tracker/scan:%d, tracker/downward_cam/camera/image:%d, tracker/downward_cam/camera/camera_info:%d, target/ground_truth/state:%d, tracker/ground_truth/state:%d, tracker/raw_imu:%d, tracker/pressure_height:%d, tracker/sonar_height:%d, /tf_static:%d, /clock:%d]' % (int(arg('localization') == 'scan_matcher') + int(arg('record')), 1 + int(arg('record')), 1 + int(arg('record')), 2 + int(arg('ground_truth_paths')) + int(arg('record')) + int(arg('ground_truth_listeners')), 1 + int(arg('ground_truth_paths')) + int(arg('record')) + int(arg('ground_truth_listeners')) + int(arg('localization') == 'external_2d' and arg('external_pose') == 'stand_in'), int(arg('localization') != 'tf') + int(arg('record')), int(arg('localization') != 'tf') + int(arg('record')), int(arg('localization') != 'tf') + int(arg('record')), 2 + int(arg('record')), 6 + int(arg('localization') != 'tf') + int(arg('localization') == 'external_2d' and arg('external_pose') == 'stand_in') + 2 * int(arg('ground_truth_paths'))))"/>
+    <!-- every node of this launch up before the clock starts (the bridge's start-up
+         handshake, doc/launch.md): none misses the target's start, the scan matcher has
+         its IMU and barometer from the first scan, the tf listeners have the sensor frames;
+         and as fast as it goes, never faster than the pipeline's stamped outputs keep up -->
+    <arg name="wait_for_nodes" value="$(arg wait_for_nodes)"/>
+    <arg name="lag_topics" value="[$(arg _pose_lag)tracker/target_detection$(arg _follower_lag)]"/>
   </include>
   <include file="$(find vision_tracking)/launch/localization.launch">
     <arg name="localization" value="$(arg localization)"/>

@@ -23,10 +23,12 @@
   <arg name="yaw" default="1.5708"/>
   <arg name="config" default="$(find vision_tracking)/config/localization.yaml"/>
   <arg name="map_frame" default="map" doc="the pose's parent frame (per tracker: ns/map)"/>
-  <arg name="odom_frame" default="" doc="scan_matcher: REP-105 odom frame: publish map -> odom (an odometry publishes odom -> base_link); '': map -> base_link"/>
+  <arg name="odom_frame" default=""
+       doc="scan_matcher: REP-105 odom frame: publish map -> odom (an odometry publishes odom -> base_link); '': map -> base_link"/>
   <arg name="world_to_map" default="true" doc="publish world -> map_frame (identity)"/>
   <arg name="use_sim_time" default="true"/>
-  <arg name="respawn" default="false" doc="restart scan_matcher / pose_fusion if they die (the scan matcher then starts at its last pose, in its map)"/>
+  <arg name="respawn" default="false"
+       doc="restart scan_matcher / pose_fusion if they die (the scan matcher then starts at its last pose, in its map)"/>
   <arg name="respawn_delay" default="0.2" doc="s (wall) before such a restart"/>
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
   <group ns="$(arg ns)">

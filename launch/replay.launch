@@ -21,30 +21,50 @@
   <arg name="selection" default="$(eval 'rank' if arg('mode') == 'paper' and arg('transform') == 'scale' else 'expected')"
        doc="the detector's selection"/>
   <arg name="localization" default="scan_matcher"
-       doc="scan_matcher (matched again on the bag's scans) | external_2d (pose_fusion on the bag's 2D pose, slam_out_pose and poseupdate) | tf (the bag's /tf played: the recorded pose)"/>
+      
+           doc="scan_matcher (matched again on the bag's scans) | external_2d (pose_fusion on the bag's 2D pose, slam_out_pose and poseupdate) | tf
+                (the bag's /tf played: the recorded pose)"/>
   <arg name="tracker_x" default="-2.3744" doc="the recorded run's start pose (the scan matcher's initial pose)"/>
   <arg name="tracker_y" default="-0.6065"/>
   <arg name="tracker_z" default="2.68734"/>
   <arg name="tracker_yaw" default="1.5708"/>
   <arg name="follower" default="false"
-       doc="also run the follower, dry: it publishes its cmd_vel on cmd_vel_replay and moves nothing (its state, waypoints and reached then replace the recorded ones)"/>
+      
+           doc="also run the follower, dry: it publishes its cmd_vel on cmd_vel_replay and moves nothing (its state, waypoints and reached then
+                replace the recorded ones)"/>
   <arg name="max_duration" default="400" doc="s of sim time after which the evaluation is cut"/>
   <arg name="rviz" default="false" doc="open rviz with rviz/tracking.rviz (the same config as a live run's)"/>
   <arg name="config" default="$(eval find('vision_tracking') + ('/config/paper.yaml' if arg('mode') == 'paper' else '/config/live.yaml'))"/>
   <param name="/use_sim_time" value="true"/>
 
-  <arg name="_sensors" value="/tf_static /tracker/downward_cam/camera/image /tracker/downward_cam/camera/camera_info /tracker/scan /tracker/raw_imu /tracker/pressure_height /tracker/sonar_height /tracker/ground_truth/state /target/ground_truth/state /target/target_driver/state"/>
-  <arg name="_follower" value="/tracker/trajectory_follower/state /tracker/trajectory_follower/waypoints /tracker/trajectory_follower/reached"/>
+  <!-- what is played beside the sensors: the recorded follower's topics unless the follower
+       runs again, and the localization's inputs that are not re-made -->
+  <arg name="_follower" value="$(eval '' if arg('follower') else
+      ', /tracker/trajectory_follower/state, /tracker/trajectory_follower/waypoints, '
+      '/tracker/trajectory_follower/reached')"/>
+  <arg name="_localization" value="$(eval {'external_2d': ', /tracker/slam_out_pose, /tracker/poseupdate',
+                                          'tf': ', /tf'}.get(arg('localization'), ''))"/>
+  <!-- and the pose that answers each scan (or the recorded 2D pose) -->
+  <arg name="_pose_answer" value="$(eval {'scan_matcher': '/tracker/slam_out_pose:/tracker/scan, ',
+                                         'external_2d': '/tracker/pose:/tracker/slam_out_pose, '
+                                         }.get(arg('localization'), ''))"/>
   <!-- the bag with its clock, paced by the pipeline: it holds while the re-made pose or
        detections lag (replay_player; rosbag play does not wait, and on a loaded machine
        the scan matcher fell behind) -->
   <node pkg="vision_tracking" type="replay_player" name="play">
     <param name="bag" value="$(arg bag)"/>
     <param name="max_rtf" value="$(arg rate)"/>
-    <rosparam param="topics" subst_value="true">$(eval '[%s]' % ', '.join((arg('_sensors') + ' ' + ('' if arg('follower') else arg('_follower')) + ' ' + {'external_2d': '/tracker/slam_out_pose /tracker/poseupdate', 'tf': '/tf'}.get(arg('localization'), '')).split()))</rosparam>
+    <rosparam param="topics" subst_value="true">
+      [/tf_static, /tracker/downward_cam/camera/image, /tracker/downward_cam/camera/camera_info,
+       /tracker/scan, /tracker/raw_imu, /tracker/pressure_height, /tracker/sonar_height,
+       /tracker/ground_truth/state, /target/ground_truth/state, /target/target_driver/state
+       $(arg _follower) $(arg _localization)]
+    </rosparam>
     <!-- each played scan answered by its pose, each image by its detection, before more
          is played: an image then finds its camera pose in tf, as live -->
-    <rosparam param="answers" subst_value="true">$(eval '[%s/tracker/target_detection:/tracker/downward_cam/camera/image]' % {'scan_matcher': '/tracker/slam_out_pose:/tracker/scan, ', 'external_2d': '/tracker/pose:/tracker/slam_out_pose, '}.get(arg('localization'), ''))</rosparam>
+    <rosparam param="answers" subst_value="true">
+      [$(arg _pose_answer)/tracker/target_detection:/tracker/downward_cam/camera/image]
+    </rosparam>
   </node>
 
   <include file="$(find vision_tracking)/launch/localization.launch">

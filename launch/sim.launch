@@ -29,8 +29,10 @@
   <arg name="baro_rate" default="10.0"/>
   <arg name="sonar_rate" default="10.0"/>
   <arg name="ground_truth_rate" default="100.0"/>
-  <arg name="target_tf" default="true" doc="publish world -> target/base_link from ground truth on /tf (rviz shows the target by it; every tf listener pays for it)"/>
-  <arg name="ground_truth_tf_rate" default="20.0" doc="Hz of the ground-truth tf (world -> ns/base_link; as a pose source with tracker_tf:=ground_truth, mocap's rate)"/>
+  <arg name="target_tf" default="true"
+       doc="publish world -> target/base_link from ground truth on /tf (rviz shows the target by it; every tf listener pays for it)"/>
+  <arg name="ground_truth_tf_rate" default="20.0"
+       doc="Hz of the ground-truth tf (world -> ns/base_link; as a pose source with tracker_tf:=ground_truth, mocap's rate)"/>
   <arg name="camera_noise" default="0.0" doc="sensor noise, grey levels (normal)"/>
   <arg name="camera_exposure" default="0.0" doc="s: motion blur of a moving camera (0: none)"/>
   <arg name="camera_brightness" default="0.0" doc="std of the brightness gain per image"/>
@@ -56,6 +58,8 @@
        doc="YAML list of the pipeline's stamped outputs the clock waits for (~lag_topics)"/>
   <arg name="wait_for" default="[]"
        doc="YAML list of topics ('topic' or 'topic:n') whose nodes must be up before the clock starts"/>
+  <arg name="wait_for_nodes" default="[]"
+       doc="YAML list of nodes this launch does not start that the clock waits for until they say they are ready"/>
 
   <param name="/use_sim_time" value="true"/>
 
@@ -106,6 +110,7 @@
     <param name="ground_truth/rate" value="$(arg ground_truth_rate)"/>
     <param name="ground_truth/tf_rate" value="$(arg ground_truth_tf_rate)"/>
     <rosparam param="wait_for" subst_value="true">$(arg wait_for)</rosparam>
+    <rosparam param="wait_for_nodes" subst_value="true">$(arg wait_for_nodes)</rosparam>
     <rosparam param="lag_topics" subst_value="true">$(arg lag_topics)</rosparam>
   </node>
   <!-- no localization runs then: map = world -->

@@ -18,6 +18,8 @@
   <arg name="max_duration" default="400" doc="s of sim time after which the run is cut"/>
   <arg name="output_dir" default="$(optenv VT_OUTPUT_DIR /tmp/vision_tracking)/two_trackers"/>
   <arg name="evaluator_required" default="true" doc="end the launch when both are evaluated"/>
+  <arg name="wait_for_nodes" default="[]"
+       doc="YAML list of more nodes the clock waits for until they say they are ready (a rostest's test node)"/>
   <arg name="gui" default="false"/>
   <arg name="rviz" default="false" doc="one rviz showing both trackers (rviz_namespaces)"/>
   <arg name="_x1" value="$(eval float(arg('target_x')) - float(arg('offset')))"/>
@@ -39,9 +41,13 @@
     <arg name="vehicles" value="[{ns: tracker2, spawn: [$(arg _x2), $(arg target_y), $(arg z2), 1.5708], sensors: $(arg _t)}]"/>
     <!-- as fast as it goes, never faster than either tracker's pipeline follows (see
          demo.launch) -->
-    <arg name="lag_topics" value="[tracker1/slam_out_pose, tracker1/target_detection, tracker1/trajectory_follower/reference, tracker2/slam_out_pose, tracker2/target_detection, tracker2/trajectory_follower/reference]"/>
-    <!-- every node of both trackers up before the clock starts (see demo.launch) -->
-    <arg name="wait_for" value="[tracker1/cmd_vel, tracker2/cmd_vel, target/cmd_vel, tracker1/scan, tracker2/scan, tracker1/downward_cam/camera/image, tracker2/downward_cam/camera/image, tracker1/downward_cam/camera/camera_info, tracker2/downward_cam/camera/camera_info, tracker1/raw_imu, tracker2/raw_imu, tracker1/pressure_height, tracker2/pressure_height, tracker1/sonar_height, tracker2/sonar_height, tracker1/ground_truth/state:2, tracker2/ground_truth/state:2, target/ground_truth/state:4, /tf_static:4, /clock:14]"/>
+    <arg name="lag_topics" value="[tracker1/slam_out_pose, tracker1/target_detection,
+                                   tracker1/trajectory_follower/reference,
+                                   tracker2/slam_out_pose, tracker2/target_detection,
+                                   tracker2/trajectory_follower/reference]"/>
+    <!-- every node of both trackers up before the clock starts: the start-up handshake
+         (see demo.launch) -->
+    <arg name="wait_for_nodes" value="$(arg wait_for_nodes)"/>
   </include>
   <include file="$(find vision_tracking)/launch/target.launch">
     <arg name="path" value="$(arg path)"/>

@@ -13,6 +13,7 @@ import rostest
 from nav_msgs.msg import Odometry
 
 from vision_tracking.msg import TrackTargetAction, TrackTargetGoal
+from vision_tracking.nodes.startup import say_ready
 
 
 class Actions(unittest.TestCase):
@@ -21,6 +22,7 @@ class Actions(unittest.TestCase):
         self.lock = threading.Lock()
         self.speed = []                  # (sim t, xy speed m/s) of the tracker
         rospy.Subscriber('/tracker/ground_truth/state', Odometry, self.on_gt, queue_size=200)
+        say_ready()          # the clock starts once this node listens (wait_for_nodes)
 
     def on_gt(self, m):
         v = m.twist.twist.linear

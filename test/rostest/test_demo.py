@@ -39,6 +39,7 @@ import rostest
 from geometry_msgs.msg import PointStamped, PoseStamped
 from nav_msgs.msg import Odometry
 from std_msgs.msg import String
+from vision_tracking.nodes.startup import say_ready
 
 from demo_metrics import wait_for_metrics
 
@@ -80,6 +81,7 @@ class Demo(unittest.TestCase):
             cls = STAMPED[topic.split('/')[-1]]
             self.subs.append(rospy.Subscriber('/' + topic.lstrip('/'), cls, self.on_stamped,
                                               callback_args=topic, queue_size=100))
+        say_ready()          # the clock starts once this node listens (wait_for_nodes)
 
     def on_stamped(self, m, topic):
         self.ages[topic].append(rospy.get_time() - m.header.stamp.to_sec())

@@ -41,6 +41,7 @@ import rostest
 import roslib.message
 from nav_msgs.msg import Odometry
 from std_msgs.msg import String
+from vision_tracking.nodes.startup import say_ready
 
 ME = None
 SKIP = ('/clock', '/rosout', '/rosout_agg')
@@ -226,11 +227,9 @@ class Fuzz(unittest.TestCase):
         self.subs = [
             rospy.Subscriber('/tracker/ground_truth/state', Odometry, self.on_gt,
                              queue_size=1000),
-            # the clock waits for a listener of each ground truth (ground_truth_listeners)
-            rospy.Subscriber('/target/ground_truth/state', Odometry, lambda m: None,
-                             queue_size=10),
             rospy.Subscriber('/target/target_driver/state', String,
                              lambda m: self.states.append(m.data), queue_size=10)]
+        say_ready()          # the clock starts once this node listens (wait_for_nodes)
 
     def on_gt(self, m):
         if m._connection_header.get('callerid') != '/sim_bridge':

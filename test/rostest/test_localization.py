@@ -12,6 +12,7 @@ import rostest
 from geometry_msgs.msg import PoseStamped, Twist
 from nav_msgs.msg import OccupancyGrid, Odometry
 from std_msgs.msg import Bool
+from vision_tracking.nodes.startup import say_ready
 
 from vision_tracking.geometry import wrap_angle, yaw_of_quat
 from vision_tracking.control.driver import PathDriver
@@ -37,6 +38,7 @@ class Localization(unittest.TestCase):
         rospy.Subscriber('/tracker/localization_ok', Bool, self.on_ok, queue_size=500)
         self.grid = None
         rospy.Subscriber('/tracker/map', OccupancyGrid, self.on_grid, queue_size=1)
+        say_ready()          # the clock starts once this node listens (wait_for_nodes)
 
     def on_grid(self, m):
         self.grid = m

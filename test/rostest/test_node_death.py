@@ -30,6 +30,7 @@ import rospy
 import rostest
 from nav_msgs.msg import Odometry
 from std_msgs.msg import Int32, String
+from vision_tracking.nodes.startup import say_ready
 
 from demo_metrics import wait_for_metrics
 
@@ -52,6 +53,7 @@ class NodeDeath(unittest.TestCase):
                              callback_args='target', queue_size=20),
             rospy.Subscriber('/tracker/trajectory_follower/reached', Int32, self.on_reached,
                              queue_size=20)]
+        say_ready()          # the clock starts once this node listens (wait_for_nodes)
 
     def on_reached(self, m):
         with self.lock:

@@ -10,6 +10,7 @@ import rostest
 from geometry_msgs.msg import PointStamped
 from nav_msgs.msg import Odometry
 from std_msgs.msg import String
+from vision_tracking.nodes.startup import say_ready
 
 from vision_tracking.msg import TargetDetection
 
@@ -28,6 +29,7 @@ class Perception(unittest.TestCase):
         rospy.Subscriber('/tracker/target_detection', TargetDetection, self.on_det,
                          queue_size=100)
         rospy.Subscriber('/target/target_driver/state', String, self.on_state, queue_size=5)
+        say_ready()          # the clock starts once this node listens (wait_for_nodes)
 
     def on_gt(self, m):
         p = m.pose.pose.position

@@ -12,6 +12,7 @@ from geometry_msgs.msg import PointStamped
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import CameraInfo, Image, Imu, LaserScan, Range
+from vision_tracking.nodes.startup import say_ready
 
 EXPECTED = {  # topic: (type, rate Hz)
     '/tracker/downward_cam/camera/image': (Image, 20.0),
@@ -39,6 +40,7 @@ class SimTopics(unittest.TestCase):
                                       buff_size=2 ** 24)
                      for t, (cls, _) in EXPECTED.items()]
         self.subs.append(rospy.Subscriber('/clock', Clock, self.on_clock, queue_size=1000))
+        say_ready()          # the clock starts once this node listens (wait_for_nodes)
 
     def on_msg(self, msg, topic):
         with self.lock:

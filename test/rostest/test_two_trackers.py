@@ -18,6 +18,7 @@ import rosgraph
 import rospy
 import rostest
 from tf2_msgs.msg import TFMessage
+from vision_tracking.nodes.startup import say_ready
 
 from demo_metrics import wait_for_all_metrics
 
@@ -31,6 +32,7 @@ class TwoTrackers(unittest.TestCase):
         self.frames = {}                 # child frame -> {(parent, publishing node)}
         self.subs = [rospy.Subscriber(t, TFMessage, self.on_tf, queue_size=1000)
                      for t in ('/tf', '/tf_static')]
+        say_ready()          # the clock starts once this node listens (wait_for_nodes)
 
     def on_tf(self, m):
         who = m._connection_header.get('callerid', '?')

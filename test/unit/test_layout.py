@@ -128,3 +128,38 @@ def test_a_restated_default_is_found(tmp_path):
     assert [r[1:] for r in restated([str(p)], [schema])] == [('f', 'level', 0.5)]
 
 
+
+
+#: the longest line a launch file may have (#38: launch files without arithmetic)
+MAX_LAUNCH_LINE = 150
+
+
+def long_lines(paths, limit=MAX_LAUNCH_LINE):
+    """[(path, line number, length)] of the lines of ``paths`` longer than ``limit``."""
+    out = []
+    for p in paths:
+        with open(p) as f:
+            for i, line in enumerate(f, 1):
+                if len(line.rstrip('\n')) > limit:
+                    out.append((os.path.relpath(p, ROOT), i, len(line.rstrip('\n'))))
+    return out
+
+
+def launch_files():
+    return sorted(glob.glob(os.path.join(ROOT, 'launch', '*.launch')) +
+                  glob.glob(os.path.join(ROOT, 'test', 'rostest', '*.test')))
+
+
+def test_no_launch_line_is_longer_than_150_and_none_counts_subscribers():
+    assert launch_files()
+    assert long_lines(launch_files()) == []
+    # the simulator's start-up is a handshake: no launch file lists whom it waits for
+    counted = [os.path.relpath(p, ROOT) for p in launch_files()
+               if '<arg name="wait_for" value=' in open(p).read()]
+    assert counted == []
+
+
+def test_a_long_launch_line_is_found(tmp_path):
+    p = tmp_path / 'x.launch'
+    p.write_text('<launch>\n  <arg name="a" value="%s"/>\n</launch>\n' % ('x' * 140))
+    assert long_lines([str(p)]) == [(os.path.relpath(str(p), ROOT), 2, 166)]

@@ -24,6 +24,32 @@ def test_parse_wait_for():
         assert '~wait_for' in str(e.value)
 
 
+def test_expected_nodes_are_the_launch_s_but_this_one_and_the_master_and_the_named():
+    procs = ['master', 'rosout-1', 'sim_bridge-2', 'tracker/target_detector-5',
+             'tracker/my-node-12', 'record-9']
+    got = pacing.expected_nodes(procs, '/sim_bridge', ['/demo_test'])
+    assert got == {'/rosout': False, '/tracker/target_detector': False,
+                   '/tracker/my-node': False, '/record': False, '/demo_test': True}
+    assert pacing.expected_nodes([], '/sim_bridge') == {}
+
+
+def test_not_ready_until_each_node_said_its_own_uri_or_registered_a_topic():
+    expected = {'/det': False, '/rec': False, '/test': True, '/gone': False}
+    uris = {'/det': 'http://h:1/', '/rec': 'http://h:2/', '/test': 'http://h:3/'}
+    # this package's node at init: STARTING; a foreign node with only /rosout and /clock;
+    # a named node that said nothing
+    got = pacing.not_ready(expected, uris, {'/det': pacing.STARTING}, {})
+    assert got == [('/det', 'not ready'), ('/gone', 'not registered'),
+                   ('/rec', 'no topic'), ('/test', 'not ready')]
+    # a ~ready an earlier run of the node left (another URI) does not count
+    got = pacing.not_ready(expected, uris, {'/det': 'http://h:9/', '/test': 'http://h:3/'},
+                           {'/rec': {'/scan'}})
+    assert got == [('/det', 'not ready'), ('/gone', 'not registered')]
+    del expected['/gone']
+    assert pacing.not_ready(expected, uris, {'/det': 'http://h:1/', '/test': 'http://h:3/'},
+                            {'/rec': {'/scan'}}) == []
+
+
 def test_missing_counts_connections_for_own_topics_and_nodes_for_others():
     wait = [('/scan', 2), ('/pose', 2), ('/cmd', 1)]
     assert pacing.missing(wait, {'/scan': 2, '/cmd': 0}, {'/pose': {'a', 'b'}}) == \

@@ -12,6 +12,7 @@ from vision_tracking import environment
 from vision_tracking import health
 from vision_tracking import params as P
 from vision_tracking.config import ConfigError
+from vision_tracking.nodes import startup
 
 #: ~param of the check that a node hears every publisher of its inputs (Reconnect)
 RECONNECT = [
@@ -41,9 +42,17 @@ def node_params(schema, name=None):
     An unknown key or a bad value stops the node with a message naming the ~param."""
     name = name or schema.name
     try:
-        return schema.resolve(rospy.get_param('~', {}))
+        return schema.resolve(private_params())
     except ConfigError as e:
         fail(name, e)
+
+
+def private_params():
+    """The node's ~params as a dict, but its start-up handshake's ~ready (startup.say_ready:
+    the node's own, not a user's)."""
+    params = rospy.get_param('~', {})
+    params.pop('ready', None)
+    return params
 
 
 def fail(name, error, kind='bad parameter'):
@@ -54,10 +63,12 @@ def fail(name, error, kind='bad parameter'):
 
 
 def init(name, **kwargs):
-    """rospy.init_node, then the environment's check (one copy of each library on the
+    """rospy.init_node, ~ready set to say the node will say when it is ready
+    (startup.say_starting), then the environment's check (one copy of each library on the
     path, vision_tracking.environment): a mixed environment stops the node (exit status
     2) with a message naming the copies."""
     rospy.init_node(name, **kwargs)
+    startup.say_starting()
     try:
         environment.check()
     except environment.EnvironmentProblem as e:
@@ -65,7 +76,8 @@ def init(name, **kwargs):
 
 
 def start(name, factory):
-    """init, build the node object with ``factory()``, stop on ConfigError, spin.
+    """init, build the node object with ``factory()``, stop on ConfigError, say it is
+    ready (startup.say_ready: the simulator's clock waits for it), spin.
 
     A node whose ``failed`` attribute is set (a reason, logged where it happened, e.g. the
     evaluator's figures) exits with status 1 once it has shut down: never a clean finish."""
@@ -76,6 +88,7 @@ def start(name, factory):
         fail(name, e)
     except environment.EnvironmentProblem as e:
         fail(name, e, 'environment')
+    startup.say_ready()
     rospy.spin()
     if getattr(node, 'failed', None):
         rospy.logfatal('%s: exits with status 1: %s' % (name, node.failed))

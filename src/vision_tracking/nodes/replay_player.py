@@ -21,7 +21,8 @@ from rosgraph_msgs.msg import Clock
 from vision_tracking import conversions as conv
 from vision_tracking import params as P
 from vision_tracking.config import ConfigError
-from vision_tracking.nodes.common import RECONNECT, Reconnect, Warnings, init
+from vision_tracking.nodes import startup
+from vision_tracking.nodes.common import RECONNECT, Reconnect, Warnings, init, private_params
 from vision_tracking.sim import pacing
 
 SCHEMA = P.Schema('replay_player', [
@@ -37,7 +38,8 @@ SCHEMA = P.Schema('replay_player', [
              "recorder received them, which a loaded machine delays unevenly; 0: the bag's "
              'order)', 's'),
 ] + pacing.SCHEMA.prefixed('', exclude=(
-    'duration', 'wait_for', 'lag_topics', 'max_lag', 'answer_timeout'))
+    'duration', 'wait_for', 'wait_for_launch', 'wait_for_nodes', 'lag_topics', 'max_lag',
+    'answer_timeout'))
     + RECONNECT)
 
 
@@ -138,6 +140,7 @@ class ReplayPlayer(object):
 
     def run(self):
         self.wait_for_subscribers()
+        startup.say_ready()
         rospy.rostime.wallsleep(self.p.start_delay)
         pacer = pacing.Pacer(self.p.clock_rate, self.p.max_rtf, max_catch_up=self.p.max_catch_up)
         clock, t_first, wall0, n = Clock(), None, time.perf_counter(), 0
@@ -172,7 +175,7 @@ class ReplayPlayer(object):
 def main():
     init('replay_player')
     try:
-        node = ReplayPlayer(rospy.get_param('~', {}))
+        node = ReplayPlayer(private_params())
     except ConfigError as e:
         rospy.logfatal('replay_player: bad parameter: %s' % e)
         raise SystemExit(2)

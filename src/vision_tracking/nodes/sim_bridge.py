@@ -29,7 +29,8 @@ from vision_tracking.config import ConfigError
 from vision_tracking.environment import EnvironmentProblem
 from vision_tracking.health import OK
 from vision_tracking.nodes import startup
-from vision_tracking.nodes.common import HEALTH, Health, Warnings, fail, init, sync_publisher
+from vision_tracking.nodes.common import (HEALTH, Health, Warnings, fail, init, private_params,
+                                          sync_publisher)
 from vision_tracking.sim import links, pacing, simulator
 from vision_tracking.sim.messages import Publishers
 from vision_tracking.sim.simulator import SimConfig, Simulator
@@ -72,6 +73,8 @@ class SimBridge(object):
         self.clock_rate = params.clock_rate
         self.wait_for = pacing.parse_wait_for(params.wait_for, rospy.resolve_name)
         self.wait_timeout = params.wait_timeout
+        self.wait_for_launch = params.wait_for_launch
+        self.wait_for_names = [rospy.resolve_name(n) for n in params.wait_for_nodes]
         self.cfg = SimConfig(params)
         self.warn = Warnings('sim_bridge')
         self.sim = Simulator(self.cfg, warn=self.warn)
@@ -129,11 +132,11 @@ class SimBridge(object):
                                ('real-time factor', '%.2f' % self.rtf)]
 
     def wait_for_nodes(self):
-        """Hold the clock at 0 until the ~wait_for topics have their nodes (at most
-        ~wait_timeout s of wall time): startup.wait_for_nodes."""
+        """Hold the clock at 0 until the nodes it serves are up (at most ~wait_timeout s
+        of wall time): startup.wait_for_nodes."""
         startup.wait_for_nodes(self.wait_for, list(self._pubs.values()) +
                                [self.static_tf.pub_tf, self.clock], self._subs, self.clock,
-                               self.wait_timeout)
+                               self.wait_timeout, self.wait_for_launch, self.wait_for_names)
 
     def _publish(self, topic, msg):
         self._pubs[topic].publish(msg)
@@ -180,6 +183,7 @@ class SimBridge(object):
     def run(self):
         """Step until shutdown (or ~duration of sim time); log a summary at the end."""
         self.wait_for_nodes()
+        startup.say_ready()
         wall0 = time.perf_counter()
         clock = Clock()
         next_log = 10.0
@@ -277,7 +281,7 @@ class SimBridge(object):
 def main():
     init('sim_bridge')
     try:
-        node = SimBridge(rospy.get_param('~', {}))
+        node = SimBridge(private_params())
     except ConfigError as e:
         fail('sim_bridge', e)
     except EnvironmentProblem as e:        # pybullet cannot work beside this numpy

@@ -33,9 +33,17 @@ SCHEMA = P.Schema('pacing', [
           'loaded machine as on an idle one (sim.links.Answers)', 's'),
     P.pos('lag_silence', 0.5, 'an output the clock waits for (~lag_topics; replay_player: '
           '~answers) silent this long (wall) holds nothing (its node died)', 's'),
+    P.flag('wait_for_launch', True, 'hold the clock at 0 until every node of the roslaunch '
+           'that started this one is up (the start-up handshake): a node of this package '
+           'once it says it is ready (its ~ready), another once it has registered a topic; '
+           "and every node at the other end of the simulator's own topics connected"),
+    P.items('wait_for_nodes', [], 'more nodes (names, relative to this node\'s namespace) that '
+            'the clock waits for until they say they are ready (~ready): nodes that another '
+            "launch starts, such as a rostest's test node"),
     P.items('wait_for', [], "topics ('topic' or 'topic:n') whose nodes must be up before the "
             "clock starts (n live connections for the sim's own topics, /tf_static included, and "
-            'every node registered at their other end connected; for the others n nodes)'),
+            'every node registered at their other end connected; for the others n nodes): '
+            'for nodes outside the handshake'),
     P.nonneg('wait_timeout', 60.0, 'wall time to wait for them at most', 's'),
 ])
 
@@ -56,6 +64,58 @@ def parse_wait_for(items, resolve=lambda name: name):
         if not name or n < 0:
             raise ConfigError('~wait_for: bad entry %r (want "topic" or "topic:n")' % it)
         out.append((resolve(name), n))
+    return out
+
+
+#: a node's ~ready while it sets itself up (nodes.common.init), before its URI (ready)
+STARTING = 'starting'
+#: topics every rospy node registers at init, before its own
+INIT_TOPICS = ('/rosout', '/clock')
+
+
+def node_of_process(process):
+    """The node name of a roslaunch process name ('tracker/target_detector-3' ->
+    '/tracker/target_detector')."""
+    return '/' + process.rsplit('-', 1)[0].lstrip('/')
+
+
+def expected_nodes(processes, me, named=()):
+    """The nodes the clock waits for: {node name: must say it is ready} from ``processes``
+    (the process names of the roslaunch that started ``me``, this node, which is left out,
+    as are processes that are not nodes: 'master') and the ``named`` nodes (resolved
+    names, which must say it)."""
+    out = {}
+    for name in processes:
+        head, _, counter = name.rpartition('-')
+        node = node_of_process(name)
+        if head and counter.isdigit() and node != me:   # not roslaunch's 'master'
+            out[node] = False
+    for node in named:
+        out[node] = True
+    return out
+
+
+def not_ready(expected, uris, ready, topics):
+    """The sorted (node, why) of ``expected`` ({node: must say it is ready},
+    expected_nodes') that are not ready:
+
+    - 'not registered': ``uris`` ({node: URI} of the nodes the master knows) has none;
+    - 'not ready': a node that says when it is ready (``ready``, {node: its ~ready}: this
+      package's nodes set it to STARTING at init and to their URI once set up) has not
+      said its URI (a value an earlier run left is another URI), or a node that must say
+      it has said nothing;
+    - 'no topic': another node (no ~ready) has registered none of its own topics yet
+      (``topics``, {node: its topics but INIT_TOPICS})."""
+    out = []
+    for node, must in sorted(expected.items()):
+        uri = uris.get(node)
+        if not uri:
+            out.append((node, 'not registered'))
+        elif node in ready or must:
+            if ready.get(node) != uri:
+                out.append((node, 'not ready'))
+        elif not topics.get(node):
+            out.append((node, 'no topic'))
     return out
 
 

@@ -127,7 +127,7 @@
 - name: scan_matcher_dies_silently
   component: estimation
   what: a scan matcher going down does not say localization_ok false (the follower flies on its last command until the pose is stale)
-  file: src/vision_tracking/nodes/scan_outputs.py
+  file: src/vision_tracking/ros/scan_outputs.py
   scope: PoseOutputs.at_shutdown
   find: self.ok_pub.publish(Bool(False))
   replace: None
@@ -481,7 +481,7 @@
 - name: reconnect_lost_update_ignored
   component: nodes
   what: the node finds the publisher rospy lost the update for but does not ask for it again (the subscriber hears nothing, as before)
-  file: src/vision_tracking/nodes/common.py
+  file: src/vision_tracking/ros/reconnect.py
   scope: Reconnect.step
   find: node.publisherUpdate('/master', topic, uris)
   replace: pass

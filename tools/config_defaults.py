@@ -4,7 +4,7 @@
   ./env.sh python tools/config_defaults.py           # list the values equal to a default
   ./env.sh python tools/config_defaults.py --drop    # remove those lines from the files
 
-Every default is written once, in its schema (``nodes/schemas.py``, the tables in doc/); a
+Every default is written once, in its schema (``ros/schemas.py``, the tables in doc/); a
 config file that repeats one says nothing and goes stale when the default changes.
 ``--drop`` removes each such line (and the comment lines that continue it), then a section
 left empty, and checks that every node's resolved params are the same as before.
@@ -22,7 +22,7 @@ try:                     # the built package (devel space: with its generated me
 except ImportError:
     sys.path.insert(0, os.path.join(ROOT, 'src'))
 
-from vision_tracking.nodes.schemas import CONFIGS, NODES  # noqa: E402
+from vision_tracking.ros.schemas import CONFIGS, NODES  # noqa: E402
 from vision_tracking.params import flatten  # noqa: E402
 
 

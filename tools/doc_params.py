@@ -5,7 +5,7 @@
   ./env.sh python tools/doc_params.py --check   # exit 1 when a doc disagrees
 
 A table stands between the lines ``<!-- params: NODE -->`` and ``<!-- /params -->``; every
-node of ``nodes/schemas.py`` has one (doc/nodes.md, the simulator's in doc/testbed.md).
+node of ``ros/schemas.py`` has one (doc/nodes.md, the simulator's in doc/testbed.md).
 """
 import glob
 import argparse
@@ -19,7 +19,7 @@ try:                     # the built package (devel space: with its generated me
 except ImportError:
     sys.path.insert(0, os.path.join(ROOT, 'src'))
 
-from vision_tracking.nodes.schemas import NODES  # noqa: E402
+from vision_tracking.ros.schemas import NODES  # noqa: E402
 
 BLOCK = re.compile(r'(<!-- params: (\w+) -->\n)(.*?)(<!-- /params -->)', re.S)
 

@@ -93,8 +93,10 @@ import importlib, os, pkgutil, sys
 import vision_tracking
 bad, n = [], 0
 for m in pkgutil.walk_packages(vision_tracking.__path__, 'vision_tracking.'):
-    if m.name.startswith('vision_tracking.nodes') or m.name.startswith('vision_tracking.msg'):
-        continue                       # the nodes: tf2_ros (compiled for the distribution)
+    if m.name.startswith(('vision_tracking.nodes', 'vision_tracking.ros',
+                          'vision_tracking.msg')):
+        continue                       # the nodes and their ROS side: tf2_ros (compiled
+                                       # for the distribution)
     n += 1
     try:
         importlib.import_module(m.name)

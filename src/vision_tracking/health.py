@@ -1,7 +1,7 @@
 """What a node knows of its inputs: their age and rate, and stamps that cannot be true.
 
 ROS-free (times are passed in, sim seconds); the nodes publish it on /diagnostics through
-vision_tracking.nodes.common.Health.
+vision_tracking.ros.diagnostics.Health.
 """
 import math
 

@@ -2,7 +2,7 @@
 """A node of a test's own added to demo.launch (test_startup.py): it listens to the
 target's ground truth and the tracker's camera and writes the stamps of the first message
 of each to ~out (JSON). With ~handshake it says when it is ready as this package's nodes
-do (nodes.startup) and makes its subscriptions only ~delay s (wall) after its start, so that
+do (ros.startup) and makes its subscriptions only ~delay s (wall) after its start, so that
 only the handshake can make it hear the first messages."""
 import json
 
@@ -10,7 +10,7 @@ import rospy
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import Image
 
-from vision_tracking.nodes import startup
+from vision_tracking.ros import startup
 
 
 def main():

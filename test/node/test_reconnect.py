@@ -1,5 +1,5 @@
 """A subscriber whose master's update for a publisher was lost (rospy's start-up race:
-health.Connections) is connected again by nodes.common.Reconnect within two of its
+health.Connections) is connected again by ros.reconnect.Reconnect within two of its
 periods, and says so; without it, it would hear nothing. This test process is the
 subscriber: the lost update is made by dropping it on the way into rospy's queue."""
 import pytest
@@ -27,7 +27,7 @@ def lost_update(ros_node):
 def test_a_lost_publisher_update_is_connected_again(ros_node, lost_update):
     import rospy
     from std_msgs.msg import Float64
-    from vision_tracking.nodes.common import Reconnect
+    from vision_tracking.ros.reconnect import Reconnect
 
     heard, warned = [], []
     rospy.Subscriber('/reconnect_test', Float64, lambda m: heard.append(m.data), queue_size=10)

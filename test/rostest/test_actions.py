@@ -13,7 +13,7 @@ import rostest
 from nav_msgs.msg import Odometry
 
 from vision_tracking.msg import TrackTargetAction, TrackTargetGoal
-from vision_tracking.nodes.startup import say_ready
+from vision_tracking.ros.startup import say_ready
 
 
 class Actions(unittest.TestCase):

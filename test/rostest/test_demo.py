@@ -39,7 +39,7 @@ import rostest
 from geometry_msgs.msg import PointStamped, PoseStamped
 from nav_msgs.msg import Odometry
 from std_msgs.msg import String
-from vision_tracking.nodes.startup import say_ready
+from vision_tracking.ros.startup import say_ready
 
 from demo_metrics import wait_for_metrics
 

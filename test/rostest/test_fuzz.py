@@ -41,7 +41,7 @@ import rostest
 import roslib.message
 from nav_msgs.msg import Odometry
 from std_msgs.msg import String
-from vision_tracking.nodes.startup import say_ready
+from vision_tracking.ros.startup import say_ready
 
 ME = None
 SKIP = ('/clock', '/rosout', '/rosout_agg')

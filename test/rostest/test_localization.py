@@ -12,7 +12,7 @@ import rostest
 from geometry_msgs.msg import PoseStamped, Twist
 from nav_msgs.msg import OccupancyGrid, Odometry
 from std_msgs.msg import Bool
-from vision_tracking.nodes.startup import say_ready
+from vision_tracking.ros.startup import say_ready
 
 from vision_tracking.geometry import wrap_angle, yaw_of_quat
 from vision_tracking.control.driver import PathDriver

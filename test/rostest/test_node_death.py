@@ -30,7 +30,7 @@ import rospy
 import rostest
 from nav_msgs.msg import Odometry
 from std_msgs.msg import Int32, String
-from vision_tracking.nodes.startup import say_ready
+from vision_tracking.ros.startup import say_ready
 
 from demo_metrics import wait_for_metrics
 

@@ -10,7 +10,7 @@ import rostest
 from geometry_msgs.msg import PointStamped
 from nav_msgs.msg import Odometry
 from std_msgs.msg import String
-from vision_tracking.nodes.startup import say_ready
+from vision_tracking.ros.startup import say_ready
 
 from vision_tracking.msg import TargetDetection
 

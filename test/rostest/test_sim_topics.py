@@ -12,7 +12,7 @@ from geometry_msgs.msg import PointStamped
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import CameraInfo, Image, Imu, LaserScan, Range
-from vision_tracking.nodes.startup import say_ready
+from vision_tracking.ros.startup import say_ready
 
 EXPECTED = {  # topic: (type, rate Hz)
     '/tracker/downward_cam/camera/image': (Image, 20.0),

@@ -18,7 +18,7 @@ import rosgraph
 import rospy
 import rostest
 from tf2_msgs.msg import TFMessage
-from vision_tracking.nodes.startup import say_ready
+from vision_tracking.ros.startup import say_ready
 
 from demo_metrics import wait_for_all_metrics
 

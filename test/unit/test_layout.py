@@ -1,6 +1,7 @@
 """The package's layering, read from its imports (AST, every import in a module, also
-inside functions): the core is ROS-free (rospy and tf2_ros only in nodes/), the simulator
-stands alone (sim/ imports none of control/, evaluation/, nodes/)."""
+inside functions): the core is ROS-free (rospy and tf2_ros only in nodes/, ros/ and cli/),
+the simulator stands alone (sim/ imports none of control/, evaluation/, nodes/, ros/),
+nodes/ holds nodes only, and one module reaches into rospy's private API."""
 import ast
 import glob
 import os
@@ -9,8 +10,8 @@ import pytest
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), '..', '..'))
 PKG = os.path.join(ROOT, 'src', 'vision_tracking')
-#: the nodes' shared plumbing, not a node
-HELPERS = ('__init__.py', 'common.py', 'schemas.py', 'startup.py')
+#: the ROS side: the nodes, what they share (ros/), the command-line programs (cli/)
+ROS_SIDE = ('nodes', 'ros', 'cli')
 
 
 def imported(path):
@@ -42,18 +43,61 @@ def offenders(paths, banned):
     return out
 
 
+def core_modules():
+    return [p for p in modules()
+            if not any(os.sep + d + os.sep in p for d in ROS_SIDE)]
+
+
 def test_the_core_imports_no_rospy():
-    core = [p for p in modules() if os.sep + 'nodes' + os.sep not in p]
+    core = core_modules()
     assert len(core) > 20
     # (rosbag is allowed: reading a bag needs no master, offline.py does it)
-    assert offenders(core, ('rospy', 'tf2_ros', 'vision_tracking.nodes')) == {}
+    assert offenders(core, ('rospy', 'tf2_ros', 'vision_tracking.nodes',
+                            'vision_tracking.ros', 'vision_tracking.cli')) == {}
 
 
 def test_the_simulator_imports_no_control_evaluation_or_node():
     sim = modules('sim')
     assert len(sim) > 5
     assert offenders(sim, ('vision_tracking.control', 'vision_tracking.evaluation',
-                           'vision_tracking.nodes', 'rospy')) == {}
+                           'vision_tracking.nodes', 'vision_tracking.ros', 'rospy')) == {}
+
+
+def test_nodes_holds_nodes_only():
+    """Every module of nodes/ is a node: a main() that a scripts/ entry runs."""
+    nodes = [p for p in modules('nodes') if not p.endswith('__init__.py')]
+    assert len(nodes) >= 10
+    entries = {}
+    for s in glob.glob(os.path.join(ROOT, 'scripts', '*')):
+        with open(s) as f:
+            text = f.read()
+        entries.update((m, os.path.basename(s)) for m in imported_from(text))
+    not_nodes = []
+    for p in nodes:
+        name = os.path.splitext(os.path.basename(p))[0]
+        with open(p) as f:
+            tree = ast.parse(f.read(), p)
+        has_main = any(isinstance(n, ast.FunctionDef) and n.name == 'main' for n in tree.body)
+        if not has_main or 'vision_tracking.nodes.%s' % name not in entries:
+            not_nodes.append(name)
+    assert not_nodes == []
+
+
+def imported_from(text):
+    """The modules a script's text imports from ('from M import main')."""
+    return [n.module for n in ast.walk(ast.parse(text))
+            if isinstance(n, ast.ImportFrom) and n.module]
+
+
+def test_one_module_reaches_into_rospy_s_private_api():
+    """rospy.impl only in ros/reconnect.py, whose behaviour test/node/test_reconnect.py pins
+    (it fails when rospy's registration changes)."""
+    users = []
+    for p in modules():
+        with open(p) as f:
+            if 'rospy.impl' in f.read():
+                users.append(os.path.relpath(p, PKG))
+    assert users == [os.path.join('ros', 'reconnect.py')]
 
 
 def test_a_banned_import_is_found(tmp_path):
@@ -115,8 +159,8 @@ def restated(paths, schemas):
 def test_no_core_signature_restates_a_node_param_default():
     """A tunable's default lives in its schema only: a core constructor or function takes
     it as an argument, or None for the schema's (STYLE: declared once)."""
-    from vision_tracking.nodes.schemas import NODES
-    core = [p for p in modules() if os.sep + 'nodes' + os.sep not in p]
+    from vision_tracking.ros.schemas import NODES
+    core = core_modules()
     assert restated(core, NODES.values()) == []
 
 

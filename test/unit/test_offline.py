@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from sim_helpers import fly_target, make_sim
-from vision_tracking.nodes.offline_algorithm1 import main
+from vision_tracking.cli.offline_algorithm1 import main
 from vision_tracking.control.driver import PathDriver
 from vision_tracking.control.paths import rectangle
 

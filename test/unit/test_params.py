@@ -72,7 +72,7 @@ def test_markdown_table():
 @pytest.mark.needs_tf2
 def test_the_doc_tables_are_the_schemas():
     import doc_params
-    from vision_tracking.nodes.schemas import NODES
+    from vision_tracking.ros.schemas import NODES
     texts = doc_params.docs()
     found = [n for t in texts.values() for n in doc_params.blocks(t)]
     assert sorted(found) == sorted(NODES), 'a node has no table in doc/, or two'
@@ -83,7 +83,7 @@ def test_the_doc_tables_are_the_schemas():
 
 @pytest.mark.needs_tf2
 def test_every_config_file_fits_its_schema():
-    from vision_tracking.nodes.schemas import CONFIGS, NODES
+    from vision_tracking.ros.schemas import CONFIGS, NODES
     files = sorted(f for f in os.listdir(os.path.join(ROOT, 'config')) if f.endswith('.yaml'))
     assert sorted(CONFIGS) == files, 'a config file is not tied to a node'
     for name, target in CONFIGS.items():
@@ -101,7 +101,7 @@ def test_no_config_file_repeats_a_default():
     """Every default is written once, in its schema: a config value equal to it says
     nothing and goes stale when the default changes (tools/config_defaults.py --drop)."""
     import config_defaults
-    from vision_tracking.nodes.schemas import CONFIGS
+    from vision_tracking.ros.schemas import CONFIGS
     for name in CONFIGS:
         data = yaml.safe_load(open(os.path.join(ROOT, 'config', name))) or {}
         assert config_defaults.redundant(name, data) == [], name
@@ -149,12 +149,12 @@ def test_the_readme_layout_is_the_tree():
 
 @pytest.mark.needs_tf2
 def test_the_dynamic_reconfigure_description_is_the_schema():
-    """nodes/reconfigure builds dynamic_reconfigure's config type from a schema: types,
+    """ros/reconfigure builds dynamic_reconfigure's config type from a schema: types,
     defaults (the node's values), bounds and docs are the schema's; dynamic_reconfigure
     encodes it."""
     from dynamic_reconfigure.encoding import encode_description
     from vision_tracking.control.live import LiveController
-    from vision_tracking.nodes.reconfigure import config_type
+    from vision_tracking.ros.reconfigure import config_type
     from vision_tracking.nodes.trajectory_follower import SCHEMA
     names = ['live_' + n for n in LiveController.TUNABLE]
     values = {n: v for n, v in SCHEMA.defaults().items() if n in names}

@@ -25,8 +25,10 @@ from vision_tracking import evaluation as ev
 from vision_tracking import params as P
 from vision_tracking.evaluation import recorder
 from vision_tracking.health import OK
-from vision_tracking.nodes.common import (HEALTH, STAMPS, Health, TfPoses, Warnings, node_params,
-                                          quiet_at_shutdown, start, wait_for_all)
+from vision_tracking.ros.diagnostics import Health, Warnings
+from vision_tracking.ros.lifecycle import quiet_at_shutdown, start, wait_for_all
+from vision_tracking.ros.params import HEALTH, STAMPS, node_params
+from vision_tracking.ros.transforms import TfPoses
 
 SCHEMA = P.Schema('evaluator', [
     P.text('output_dir', '/tmp/vision_tracking', 'where the results go'),

@@ -14,8 +14,9 @@ from nav_msgs.msg import Odometry, Path
 from vision_tracking import conversions as conv
 from vision_tracking import params as P
 from vision_tracking.evaluation.trail import Trail
-from vision_tracking.nodes.common import (HEALTH, STAMPS, Health, Warnings, node_params,
-                                          quiet_at_shutdown, start)
+from vision_tracking.ros.diagnostics import Health, Warnings
+from vision_tracking.ros.lifecycle import quiet_at_shutdown, start
+from vision_tracking.ros.params import HEALTH, STAMPS, node_params
 
 SCHEMA = P.Schema('ground_truth_path', [
     P.pos('rate', 2.0, 'publishing rate', 'Hz'),

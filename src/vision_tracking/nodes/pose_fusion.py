@@ -36,8 +36,11 @@ from vision_tracking.estimation import pose_fusion
 from vision_tracking.estimation.pose_fusion import PoseFusion
 from vision_tracking.geometry import rpy_to_quat
 from vision_tracking.health import ERROR, OK, WARN
-from vision_tracking.nodes.common import (HEALTH, STAMPS, Health, Warnings, base_frame, node_params,
-                                          quiet_at_shutdown, start, sync_publisher)
+from vision_tracking.ros.diagnostics import Health, Warnings
+from vision_tracking.ros.lifecycle import quiet_at_shutdown, start
+from vision_tracking.ros.params import HEALTH, STAMPS, node_params
+from vision_tracking.ros.publishers import sync_publisher
+from vision_tracking.ros.transforms import base_frame
 
 SCHEMA = P.Schema('pose_fusion', [
     P.text('map_frame', 'map', 'the frame of the 2D pose and of the full pose (REP-105)'),

@@ -21,8 +21,11 @@ from rosgraph_msgs.msg import Clock
 from vision_tracking import conversions as conv
 from vision_tracking import params as P
 from vision_tracking.config import ConfigError
-from vision_tracking.nodes import startup
-from vision_tracking.nodes.common import RECONNECT, Reconnect, Warnings, init, private_params
+from vision_tracking.ros import startup
+from vision_tracking.ros.diagnostics import Warnings
+from vision_tracking.ros.lifecycle import init
+from vision_tracking.ros.params import RECONNECT, private_params
+from vision_tracking.ros.reconnect import Reconnect
 from vision_tracking.sim import pacing
 
 SCHEMA = P.Schema('replay_player', [

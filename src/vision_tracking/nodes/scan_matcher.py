@@ -28,9 +28,11 @@ from vision_tracking.estimation import localizer
 from vision_tracking.estimation.localizer import Localizer
 from vision_tracking.geometry import yaw_of_quat
 from vision_tracking.health import ERROR, OK, WARN
-from vision_tracking.nodes import scan_outputs
-from vision_tracking.nodes.common import (HEALTH, STAMPS, Health, StaticTfListener, Warnings,
-                                          base_frame, lookup, node_params, start)
+from vision_tracking.ros import scan_outputs
+from vision_tracking.ros.diagnostics import Health, Warnings
+from vision_tracking.ros.lifecycle import start
+from vision_tracking.ros.params import HEALTH, STAMPS, node_params
+from vision_tracking.ros.transforms import StaticTfListener, base_frame, lookup
 
 SCHEMA = P.Schema('scan_matcher', [
     P.text('map_frame', 'map', 'the frame of the poses (REP-105)'),

@@ -28,9 +28,11 @@ from vision_tracking import params as P
 from vision_tracking.config import ConfigError
 from vision_tracking.environment import EnvironmentProblem
 from vision_tracking.health import OK
-from vision_tracking.nodes import startup
-from vision_tracking.nodes.common import (HEALTH, Health, Warnings, fail, init, private_params,
-                                          sync_publisher)
+from vision_tracking.ros import startup
+from vision_tracking.ros.diagnostics import Health, Warnings
+from vision_tracking.ros.lifecycle import init
+from vision_tracking.ros.params import HEALTH, fail, private_params
+from vision_tracking.ros.publishers import sync_publisher
 from vision_tracking.sim import links, pacing, simulator
 from vision_tracking.sim.messages import Publishers
 from vision_tracking.sim.simulator import SimConfig, Simulator

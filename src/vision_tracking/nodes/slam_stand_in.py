@@ -14,8 +14,10 @@ from nav_msgs.msg import Odometry
 from vision_tracking import conversions as conv
 from vision_tracking import params as P
 from vision_tracking.geometry import rpy_to_quat, yaw_of_quat
-from vision_tracking.nodes.common import (HEALTH, Health, Warnings, node_params, start,
-                                          sync_publisher)
+from vision_tracking.ros.diagnostics import Health, Warnings
+from vision_tracking.ros.lifecycle import start
+from vision_tracking.ros.params import HEALTH, node_params
+from vision_tracking.ros.publishers import sync_publisher
 from vision_tracking.sim import slam_stand_in
 from vision_tracking.sim.slam_stand_in import SlamStandIn
 

@@ -30,8 +30,11 @@ from vision_tracking import conversions as conv
 from vision_tracking import params as P
 from vision_tracking.msg import TargetDetection
 from vision_tracking.health import OK, WARN, Steady
-from vision_tracking.nodes.common import (HEALTH, STAMPS, Health, TfPoses, Warnings, base_frame,
-                                          node_params, start, sync_publisher)
+from vision_tracking.ros.diagnostics import Health, Warnings
+from vision_tracking.ros.lifecycle import start
+from vision_tracking.ros.params import HEALTH, STAMPS, node_params
+from vision_tracking.ros.publishers import sync_publisher
+from vision_tracking.ros.transforms import TfPoses, base_frame
 from vision_tracking.perception import detector
 from vision_tracking.perception import localizer
 from vision_tracking.perception.detector import (TargetDetector, draw_cross, expected_area,
@@ -84,7 +87,7 @@ class DetectorNode(object):
             'downward_cam/camera/image' + ('' if raw else '/compressed'),
             Image if raw else CompressedImage, self.on_image, queue_size=p.image_queue_size,
             timeout=p.image_timeout, buff_size=2 ** 24)
-        from vision_tracking.nodes.reconfigure import Reconfigure
+        from vision_tracking.ros.reconfigure import Reconfigure
         self.reconfigure = Reconfigure(SCHEMA, TargetDetector.TUNABLE,
                                        {n: p[n] for n in TargetDetector.TUNABLE},
                                        self.on_reconfigure)

@@ -30,8 +30,10 @@ from vision_tracking.control import driver
 from vision_tracking.control.driver import TargetDriver
 from vision_tracking.geometry import quat_to_matrix, yaw_of_quat
 from vision_tracking.health import OK, WARN
-from vision_tracking.nodes.common import (HEALTH, STAMPS, Health, Warnings, node_params,
-                                          quiet_at_shutdown, start, sync_publisher)
+from vision_tracking.ros.diagnostics import Health, Warnings
+from vision_tracking.ros.lifecycle import quiet_at_shutdown, start
+from vision_tracking.ros.params import HEALTH, STAMPS, node_params
+from vision_tracking.ros.publishers import sync_publisher
 
 SCHEMA = P.Schema('target_driver', driver.SCHEMA.prefixed('') + [
     P.pos('pose_timeout', 0.5, 'no pose for this long: no cmd_vel (the vehicle holds)', 's'),

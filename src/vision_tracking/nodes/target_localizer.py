@@ -23,8 +23,11 @@ from vision_tracking.evaluation.trail import Trail
 from vision_tracking.geometry import Transform
 from vision_tracking.msg import TargetDetection
 from vision_tracking.health import OK, WARN, Steady
-from vision_tracking.nodes.common import (HEALTH, STAMPS, Health, Warnings, base_frame, lookup,
-                                          node_params, start, sync_publisher)
+from vision_tracking.ros.diagnostics import Health, Warnings
+from vision_tracking.ros.lifecycle import start
+from vision_tracking.ros.params import HEALTH, STAMPS, node_params
+from vision_tracking.ros.publishers import sync_publisher
+from vision_tracking.ros.transforms import base_frame, lookup
 from vision_tracking.perception import localizer
 from vision_tracking.perception.localizer import LocateError, TargetLocalizer
 

@@ -23,8 +23,11 @@ from vision_tracking.control.tracker import TrackerController, tick_commands
 from vision_tracking.geometry import yaw_of_quat
 from vision_tracking.health import OK, WARN
 from vision_tracking.msg import TargetDetection
-from vision_tracking.nodes.common import (HEALTH, STAMPS, Health, TfPoses, Warnings, base_frame,
-                                          node_params, quiet_at_shutdown, start, sync_publisher)
+from vision_tracking.ros.diagnostics import Health, Warnings
+from vision_tracking.ros.lifecycle import quiet_at_shutdown, start
+from vision_tracking.ros.params import HEALTH, STAMPS, node_params
+from vision_tracking.ros.publishers import sync_publisher
+from vision_tracking.ros.transforms import TfPoses, base_frame
 
 SCHEMA = P.Schema('trajectory_follower', [
     P.num('rate', 20.0, 'command rate', 'Hz', lo=20.0),
@@ -71,7 +74,7 @@ class FollowerNode(object):
                                      on_waypoints=self.on_waypoints,
                                      on_reached=self.on_reached, warn=self.warn)
         self.lock = threading.Lock()
-        from vision_tracking.nodes import follower_actions as fa
+        from vision_tracking.ros import follower_actions as fa
         self.actions = fa.FollowerActions(self, p.action_feedback_period)
         self.progress = fa.Progress(self.ctl, p.progress)
         self.health = h = Health('trajectory_follower', p, self.warn, self.state)
@@ -92,7 +95,7 @@ class FollowerNode(object):
         self.reconfigure = None
         if p.mode == 'live':
             from vision_tracking.control.live import LiveController
-            from vision_tracking.nodes.reconfigure import Reconfigure
+            from vision_tracking.ros.reconfigure import Reconfigure
             names = ['live_' + n for n in LiveController.TUNABLE]
             self.reconfigure = Reconfigure(SCHEMA, names, {n: p[n] for n in names},
                                            self.on_reconfigure)

@@ -67,7 +67,7 @@ def parse_wait_for(items, resolve=lambda name: name):
     return out
 
 
-#: a node's ~ready while it sets itself up (nodes.common.init), before its URI (ready)
+#: a node's ~ready while it sets itself up (ros.lifecycle.init), before its URI (ready)
 STARTING = 'starting'
 #: topics every rospy node registers at init, before its own
 INIT_TOPICS = ('/rosout', '/clock')

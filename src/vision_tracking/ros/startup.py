@@ -11,7 +11,7 @@ from vision_tracking.sim import pacing
 
 
 def say_starting():
-    """Tell the simulator this node says when it is ready (nodes.common.init: before it
+    """Tell the simulator this node says when it is ready (ros.lifecycle.init: before it
     makes any topic): its ~ready param is pacing.STARTING until say_ready."""
     rospy.set_param('~ready', pacing.STARTING)
 

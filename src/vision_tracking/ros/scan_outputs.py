@@ -19,7 +19,9 @@ from vision_tracking.estimation.localizer import PoseMemory, pose_covariance
 from vision_tracking.estimation.scan_matcher import PointMap
 from vision_tracking.evaluation.trail import Trail
 from vision_tracking.geometry import Transform, rpy_to_quat
-from vision_tracking.nodes.common import map_to_odom, quiet_at_shutdown, sync_publisher
+from vision_tracking.ros.lifecycle import quiet_at_shutdown
+from vision_tracking.ros.publishers import sync_publisher
+from vision_tracking.ros.transforms import map_to_odom
 
 
 class KeptState(object):

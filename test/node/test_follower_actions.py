@@ -9,6 +9,7 @@ import time
 import pytest
 
 from conftest import node_process, tf_pose, wait_for
+from vision_tracking.control.states import FollowerState as S
 
 
 class Vehicle(object):
@@ -77,7 +78,7 @@ def test_track_target_succeeds_and_a_preempted_goal_hovers(live_follower):
     client.send_goal(TrackTargetGoal(duration=float('nan')))
     assert client.wait_for_result(__import__('rospy').Duration(10))
     assert client.get_state() == actionlib.GoalStatus.ABORTED
-    assert client.get_result().state == 'live', client.get_result()
+    assert client.get_result().state == S.LIVE, client.get_result()
     v.target = (v.xy[0] + 0.5, v.xy[1])
     time.sleep(0.2)
     feedback = []
@@ -85,7 +86,7 @@ def test_track_target_succeeds_and_a_preempted_goal_hovers(live_follower):
     assert client.wait_for_result(__import__('rospy').Duration(20))
     r = client.get_result()
     assert client.get_state() == actionlib.GoalStatus.SUCCEEDED
-    assert r.success and r.state == 'stopped' and 2.9 <= r.duration < 4.0
+    assert r.success and r.state == S.STOPPED and 2.9 <= r.duration < 4.0
     assert r.in_view_fraction > 0.9 and r.estimates > 50
     # the tracker flew to the target 0.5 m ahead: the error shrank from 0.5 m
     assert feedback[0].tracking_error_m > 0.3 and feedback[-1].tracking_error_m < 0.1
@@ -99,7 +100,7 @@ def test_track_target_succeeds_and_a_preempted_goal_hovers(live_follower):
     client.cancel_goal()
     assert client.wait_for_result(__import__('rospy').Duration(10))
     assert client.get_state() == actionlib.GoalStatus.PREEMPTED
-    assert client.get_result().state == 'stopped'
+    assert client.get_result().state == S.STOPPED
     assert wait_for(lambda: v.speeds[-1][1] < 0.1 and v.speeds[-1][0] > t_cancel, 2.0), \
         v.speeds[-3:]
     xy = list(v.xy)

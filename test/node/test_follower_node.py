@@ -5,6 +5,7 @@ would publish it). Wall clock here (no /clock)."""
 import pytest
 
 from conftest import feed_follower, node_process, stop, tf_pose, wait_for
+from vision_tracking.control.states import FollowerState as S
 
 
 @pytest.fixture
@@ -39,11 +40,11 @@ def test_watchdog_and_services(follower):
     assert wait_for(lambda: pose.get_num_connections() and target.get_num_connections() and
                     all(s.get_num_connections() for s in subs), 30)
     # a target 1 m ahead: the follower flies toward it
-    assert wait_for(lambda: feed() or (cmds and cmds[-1] > 0.2 and states[-1] == 'live'), 15,
+    assert wait_for(lambda: feed() or (cmds and cmds[-1] > 0.2 and states[-1] == S.LIVE), 15,
                     0.05), (states, cmds[-5:])
     assert wait_for(lambda: feed() or (diags and diags[-1][0] == 0), 5, 0.05), diags[-3:]
     # the poses stop (the scan matcher died): holding, zero command; /diagnostics names it
-    assert wait_for(lambda: feed(poses=False) or (states[-1] == 'holding' and cmds[-1] == 0.0),
+    assert wait_for(lambda: feed(poses=False) or (states[-1] == S.HOLDING and cmds[-1] == 0.0),
                     5, 0.05), (states, cmds[-5:])
     stale = 'stale: tf map -> fw_test/base_link'
     assert wait_for(lambda: feed(poses=False) or (diags and diags[-1][0] == 1 and
@@ -52,7 +53,7 @@ def test_watchdog_and_services(follower):
     # a pose that cannot be true is dropped and counted
     pose.publish(tf_pose(rospy.Time.now(), 'fw_test/base_link', z=float('nan')))
     # back: live again; then the services
-    assert wait_for(lambda: feed() or states[-1] == 'live', 5, 0.05)
+    assert wait_for(lambda: feed() or states[-1] == S.LIVE, 5, 0.05)
     assert wait_for(lambda: feed() or (diags and diags[-1][0] == 0 and
                                        int(diags[-1][2]['rejected messages']) >= 1), 5,
                     0.05), diags[-3:]
@@ -62,9 +63,9 @@ def test_watchdog_and_services(follower):
         n.wait_for_service(10)
     r = call['stop']()
     assert r.success and 'stopped' in r.message
-    assert wait_for(lambda: feed() or states[-1] == 'stopped', 5, 0.05)
+    assert wait_for(lambda: feed() or states[-1] == S.STOPPED, 5, 0.05)
     assert call['start']().success
-    assert wait_for(lambda: feed() or states[-1] == 'live', 5, 0.05)
+    assert wait_for(lambda: feed() or states[-1] == S.LIVE, 5, 0.05)
     assert call['reset']().success and follower.poll() is None
     out = stop(follower)
     assert 'holding (pose' in out, out

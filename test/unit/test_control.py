@@ -12,6 +12,7 @@ from vision_tracking.control.pid import PID
 from vision_tracking.control.tracker import TrackerController, world_to_body
 from vision_tracking.control.waypoints import PointToPoint, pick_frames
 from vision_tracking.estimation.target_filter import TargetFilter
+from vision_tracking.control.states import FollowerState as S
 
 
 def test_pid_gains():
@@ -255,7 +256,7 @@ def _paper_run(points, start=(1.0, 2.0), yaw=0.3):
     c = TrackerController(mode='paper', n_frames=5, **log.kw())
     pos = np.array(start, dtype=float)
     c.pose(0.0, (pos[0], pos[1], 2.5), yaw)
-    assert c.step(0.0) is not None and c.state == 'capturing'
+    assert c.step(0.0) is not None and c.state == S.CAPTURING
     c.desired_point(0.5, (9.0, 9.0), 0.5)           # before the window: left out
     c.target_state('running', 1.0)
     for k, p in enumerate(points):
@@ -268,7 +269,7 @@ def _paper_run(points, start=(1.0, 2.0), yaw=0.3):
         pos = pos + _body_to_world(cmd, yaw) * 0.05
         c.pose(t, (pos[0], pos[1], 2.5), yaw)
         flown.append(pos.copy())
-        if c.state == 'done':
+        if c.state == S.DONE:
             break
     return c, log, np.array(flown)
 
@@ -276,7 +277,7 @@ def _paper_run(points, start=(1.0, 2.0), yaw=0.3):
 def test_paper_mode_captures_rebases_and_follows_every_waypoint():
     pts = [(0.0, 0.0), (0.5, 0.0), (1.0, 0.0), (1.0, 0.5), (1.0, 1.0)]
     c, log, flown = _paper_run(pts)
-    assert log.states == ['capturing', 'following', 'done']
+    assert log.states == [S.CAPTURING, S.FOLLOWING, S.DONE]
     # the frames are the capture (the point before the window left out), re-based on the
     # tracker's start (1, 2): displacements from the first frame
     assert log.frames == pytest.approx(np.array(pts) + [1.0, 2.0])
@@ -294,7 +295,7 @@ def test_paper_mode_waits_while_the_capture_window_is_open():
         c.desired_point(1.0 + 0.1 * k, (0.1 * k, 0.0), 1.0 + 0.1 * k)
         cmd = c.step(1.0 + 0.1 * k)
         assert abs(cmd.vx) < 1e-9 and abs(cmd.vy) < 1e-9        # holds its position
-    assert c.state == 'capturing' and log.frames is None
+    assert c.state == S.CAPTURING and log.frames is None
 
 
 def test_brakes_when_localization_is_lost_and_resumes():
@@ -309,18 +310,18 @@ def test_brakes_when_localization_is_lost_and_resumes():
     for k in range(20):                             # following: moving toward (2, 0)
         c.pose(0.3 + 0.05 * k, (0.0, 0.0, 2.5), 0.0)
         cmd = c.step(0.3 + 0.05 * k)
-    assert c.state == 'following' and cmd.vx > 0.1
+    assert c.state == S.FOLLOWING and cmd.vx > 0.1
     c.localization(False)
     c.pose(1.35, (0.0, 0.0, 2.5), 0.0)
     cmd = c.step(1.35)
-    assert c.state == 'holding' and cmd == (0.0, 0.0, 0.0, 0.0)
+    assert c.state == S.HOLDING and cmd == (0.0, 0.0, 0.0, 0.0)
     c.localization(True)
     c.pose(1.4, (0.0, 0.0, 2.5), 0.0)
     cmd = c.step(1.4)
-    assert c.state == 'following' and cmd.vx > 0.0
+    assert c.state == S.FOLLOWING and cmd.vx > 0.0
     # the command after a brake ramps up again at max_accel
     assert cmd.vx <= c.p.max_accel * 0.05 + 1e-9
-    assert log.states == ['capturing', 'following', 'holding', 'following']
+    assert log.states == [S.CAPTURING, S.FOLLOWING, S.HOLDING, S.FOLLOWING]
 
 
 def test_live_mode_holds_without_a_target_follows_and_holds_when_it_is_lost():
@@ -329,23 +330,23 @@ def test_live_mode_holds_without_a_target_follows_and_holds_when_it_is_lost():
     pos = np.zeros(2)
     c.pose(0.0, (0.0, 0.0, 2.5), 0.0)
     cmd = c.step(0.0)
-    assert c.state == 'holding' and abs(cmd.vx) < 1e-9        # no target yet
+    assert c.state == S.HOLDING and abs(cmd.vx) < 1e-9        # no target yet
     for k in range(1, 40):                          # a target 1 m ahead, still
         t = 0.05 * k
         c.target(t, (1.0, 0.0))
         cmd = c.step(t)
         pos = pos + _body_to_world(cmd, 0.0) * 0.05
         c.pose(t, (pos[0], pos[1], 2.5), 0.0)
-    assert c.state == 'live' and pos[0] > 0.5
+    assert c.state == S.LIVE and pos[0] > 0.5
     held = pos.copy()
     for k in range(40, 100):                        # no estimate for 3 s: lost, hold
         t = 0.05 * k
         cmd = c.step(t)
         pos = pos + _body_to_world(cmd, 0.0) * 0.05
         c.pose(t, (pos[0], pos[1], 2.5), 0.0)
-    assert c.state == 'holding'
+    assert c.state == S.HOLDING
     assert np.linalg.norm(pos - held) < 0.3         # it brakes and stays near
-    assert log.states == ['live', 'holding', 'live', 'holding']
+    assert log.states == [S.LIVE, S.HOLDING, S.LIVE, S.HOLDING]
 
 
 def test_live_mode_searches_higher_without_a_target_and_comes_back_down_with_it():
@@ -361,16 +362,16 @@ def test_live_mode_searches_higher_without_a_target_and_comes_back_down_with_it(
         cmd = c.step(t)
         z += cmd.vz * 0.05
         if t < 0.95:
-            assert c.state == 'holding' and abs(cmd.vz) < 1e-9
-    assert c.state == 'searching' and abs(z - 2.7) < 0.05, z
+            assert c.state == S.HOLDING and abs(cmd.vz) < 1e-9
+    assert c.state == S.SEARCHING and abs(z - 2.7) < 0.05, z
     for k in range(200, 400):                       # the target, right below
         t = 0.05 * k
         c.pose(t, (0.0, 0.0, z), 0.0)
         c.target(t, (0.0, 0.0))
         cmd = c.step(t)
         z += cmd.vz * 0.05
-    assert c.state == 'live' and abs(z - 1.6) < 0.05, z
-    assert log.states == ['live', 'holding', 'searching', 'live']
+    assert c.state == S.LIVE and abs(z - 1.6) < 0.05, z
+    assert log.states == [S.LIVE, S.HOLDING, S.SEARCHING, S.LIVE]
     # lost while moving at 0.5 m/s: it brakes, and the search keeps the hold it began
     c = TrackerController(mode='live', live_timeout=0.5, search_altitude=2.7, search_after=1.0)
     pos, v = np.zeros(2), np.array([0.5, 0.0])
@@ -384,12 +385,12 @@ def test_live_mode_searches_higher_without_a_target_and_comes_back_down_with_it(
         pos = pos + v * 0.05
         if t > 5.5:
             assert np.linalg.norm(v) < 0.1, (t, v)
-    assert c.state == 'searching'
+    assert c.state == S.SEARCHING
     # without search_altitude it holds where it is
     c = TrackerController(mode='live', live_timeout=0.5)
     for k in range(0, 100):
         c.pose(0.05 * k, (0.0, 0.0, 1.6), 0.0)
-        assert abs(c.step(0.05 * k).vz) < 1e-9 and c.state == 'holding'
+        assert abs(c.step(0.05 * k).vz) < 1e-9 and c.state == S.HOLDING
 
 
 def test_altitude_and_yaw_hold():
@@ -418,20 +419,20 @@ def test_a_stale_pose_brakes_and_tracking_resumes_when_it_is_fresh():
     for k in range(20):
         c.target(0.05 * k, (1.0, 0.0))
         cmd = _live_at(c, 0.05 * k, (0.0, 0.0))
-    assert c.state == 'live' and cmd.vx > 0.2
+    assert c.state == S.LIVE and cmd.vx > 0.2
     for k in range(20, 40):                         # poses stop at t = 0.95 s
         c.target(0.05 * k, (1.0, 0.0))
         cmd = c.step(0.05 * k)
-    assert c.state == 'holding' and cmd == (0.0, 0.0, 0.0, 0.0)
+    assert c.state == S.HOLDING and cmd == (0.0, 0.0, 0.0, 0.0)
     c.target(2.0, (1.0, 0.0))
-    assert _live_at(c, 2.0, (0.0, 0.0)).vx > 0.0 and c.state == 'live'
+    assert _live_at(c, 2.0, (0.0, 0.0)).vx > 0.0 and c.state == S.LIVE
 
 
 def test_a_latched_localization_ok_that_is_not_refreshed_brakes():
     c = TrackerController(mode='paper', localization_timeout=0.5)
     c.pose(0.0, (0.0, 0.0, 2.5), 0.0)
     c.localization(True, 0.0)
-    assert c.step(0.3) is not None and c.state == 'capturing'
+    assert c.step(0.3) is not None and c.state == S.CAPTURING
     c.pose(0.9, (0.0, 0.0, 2.5), 0.0)
     assert c.step(0.9) == (0.0, 0.0, 0.0, 0.0)     # ok heard 0.9 s ago: not trusted
 
@@ -479,19 +480,19 @@ def test_stop_holds_start_resumes_and_restart_captures_again():
         t = 0.3 + 0.05 * k
         cmd = _live_at(c, t, pos)
         pos = pos + _body_to_world(cmd, 0.0) * 0.05
-    assert c.state == 'following'
+    assert c.state == S.FOLLOWING
     c.stop()
     held = pos.copy()
     for k in range(20, 80):                         # it brakes and comes back to a hold
         t = 0.3 + 0.05 * k
         cmd = _live_at(c, t, pos)
         pos = pos + _body_to_world(cmd, 0.0) * 0.05
-    assert c.state == 'stopped' and abs(cmd.vx) < 0.02 and np.linalg.norm(pos - held) < 0.1
+    assert c.state == S.STOPPED and abs(cmd.vx) < 0.02 and np.linalg.norm(pos - held) < 0.1
     c.start()
-    assert c.state == 'following' and _live_at(c, 4.4, pos).vx > 0.0
+    assert c.state == S.FOLLOWING and _live_at(c, 4.4, pos).vx > 0.0
     c.restart()
-    assert c.state == 'capturing' and c.ptp is None and c.pose_ is not None
-    assert log.states[-4:] == ['following', 'stopped', 'following', 'capturing']
+    assert c.state == S.CAPTURING and c.ptp is None and c.pose_ is not None
+    assert log.states[-4:] == [S.FOLLOWING, S.STOPPED, S.FOLLOWING, S.CAPTURING]
 
 
 def test_live_tuning_changes_the_gains_and_keeps_the_state():
@@ -572,7 +573,7 @@ def test_a_restarted_paper_follower_resumes_at_its_first_unreached_waypoint():
     # a new instance (a respawn): it takes the progress up where it was
     log2 = Log()
     d = TrackerController(mode='paper', n_frames=5, **log2.kw())
-    assert d.resume(kept) and d.state == 'following'
+    assert d.resume(kept) and d.state == S.FOLLOWING
     assert log2.frames == pytest.approx(np.array(pts) + [1.0, 2.0], abs=1e-4)
     assert log2.reached == [2] and d.ptp.index == 2
     d.pose(t, (pos[0], pos[1], 2.5), 0.3)
@@ -580,14 +581,14 @@ def test_a_restarted_paper_follower_resumes_at_its_first_unreached_waypoint():
         t += 0.05
         pos = pos + _body_to_world(d.step(t), 0.3) * 0.05
         d.pose(t, (pos[0], pos[1], 2.5), 0.3)
-        if d.state == 'done':
+        if d.state == S.DONE:
             break
-    assert log2.reached == [2, 3, 4] and d.state == 'done'
+    assert log2.reached == [2, 3, 4] and d.state == S.DONE
     # not a progress, or live mode: nothing changes
     for bad in ([], [2.5, 0.3], [2.5, 0.3, 9] + kept[3:], [2.5, float('nan'), 1] + kept[3:],
                 [2.5, 0.3, 1, 1.0, 2.0], ['a', 0.3, 1] + kept[3:]):
         e = TrackerController(mode='paper')
-        assert not e.resume(bad) and e.state == 'capturing'
+        assert not e.resume(bad) and e.state == S.CAPTURING
     assert not TrackerController(mode='live').resume(kept)
 
 
@@ -614,7 +615,7 @@ def test_a_dead_pose_source_brakes_the_moving_tracker_within_a_short_distance():
                 pos = pos + vel * dt / 10
             if t > 6.0:
                 far[lag] = max(far.get(lag, 0.0), float(np.linalg.norm(pos - p0)))
-        assert c.state == 'holding' and np.linalg.norm(vel) < 0.01
+        assert c.state == S.HOLDING and np.linalg.norm(vel) < 0.01
     assert far[1.0 / 3.0] < 0.15 and far[0.0] > far[1.0 / 3.0] + 0.03, far
 
 
@@ -778,3 +779,15 @@ def test_a_hidden_target_is_followed_on_its_prediction_a_dead_camera_is_not():
     g = LiveController(occlusion_coast=2.5, **LIVE)
     _fly_hidden(g, line, 9.0, (5.0, 9.0))
     assert g.lost(8.0) and not g.occluded(9.0 + LIVE['timeout'] + 0.1)
+
+
+def test_the_follower_states_are_one_type_read_back_from_their_text():
+    from vision_tracking.control.tracker import TrackerController
+    assert [S(s.value) for s in S] == list(S)
+    assert S.LIVE == 'live' and '%s' % S.HOLDING == 'holding' and 'live' in {S.LIVE}
+    with pytest.raises(ValueError):
+        S('hovering')
+    c = TrackerController({'mode': 'live'})
+    assert type(c.state) is S and c.state in (S.HOLDING, S.LIVE)
+    with pytest.raises(ValueError):
+        c._set_state('hovering')

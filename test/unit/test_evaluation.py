@@ -6,6 +6,7 @@ import pytest
 
 from vision_tracking import evaluation as ev
 from vision_tracking.evaluation import metrics
+from vision_tracking.control.states import FollowerState as S
 
 
 def _traj(xy, t0=0.0, dt=0.1, z=0.0):
@@ -215,13 +216,13 @@ def test_run_windows():
     w = ev.RunWindows('paper', settle=1.0, max_duration=100.0)
     w.driver_state('waiting', 0.0)
     w.driver_state('running', 2.0)
-    w.follower_state('capturing', 0.0)
+    w.follower_state(S.CAPTURING, 0.0)
     w.driver_state('done', 16.0)
     assert w.run == [2.0, 16.0] and w.end_at is None and not w.over(50.0)
-    w.follower_state('following', 17.0)
-    w.follower_state('holding', 18.0)
-    w.follower_state('following', 19.0)                    # a second start: the first kept
-    w.follower_state('done', 60.0)
+    w.follower_state(S.FOLLOWING, 17.0)
+    w.follower_state(S.HOLDING, 18.0)
+    w.follower_state(S.FOLLOWING, 19.0)                    # a second start: the first kept
+    w.follower_state(S.DONE, 60.0)
     assert w.follow == [17.0, 60.0] and w.end_at == 61.0
     assert not w.over(60.5) and w.over(61.0) and not w.timed_out(61.0)
     live = ev.RunWindows('live', settle=1.0, max_duration=30.0)

@@ -207,3 +207,19 @@ def test_a_long_launch_line_is_found(tmp_path):
     p = tmp_path / 'x.launch'
     p.write_text('<launch>\n  <arg name="a" value="%s"/>\n</launch>\n' % ('x' * 140))
     assert long_lines([str(p)]) == [(os.path.relpath(str(p), ROOT), 2, 166)]
+
+
+def test_no_follower_state_is_retyped_as_text():
+    """The follower's states are control.states.FollowerState everywhere in the package:
+    no comparison with a state's bare text."""
+    import re
+    pat = re.compile(r"state\s*(?:==|!=|in|not in)\s*\(?\s*'(capturing|following|holding|"
+                     r"searching|stopped|live)'")
+    found = []
+    for p in modules():
+        with open(p) as f:
+            for i, line in enumerate(f, 1):
+                if pat.search(line):
+                    found.append('%s:%d' % (os.path.relpath(p, PKG), i))
+    assert found == []
+    assert pat.search("if c.state in ('holding', 'stopped'):")

@@ -29,6 +29,7 @@ from vision_tracking.control.live import LiveController
 from vision_tracking.control import safety
 from vision_tracking.control.pid import brake_step, limit_rate
 from vision_tracking.control.safety import Envelope
+from vision_tracking.control.states import FollowerState as S
 from vision_tracking.control.waypoints import PointToPoint, pick_frames, rebase
 from vision_tracking.geometry import wrap_angle
 from vision_tracking.params import configure
@@ -126,13 +127,13 @@ class TrackerController(object):
         self.lost_t = None               # since when live mode has had no target (s)
         self.live = LiveController(self.p.section('live_'))
         self.state = None
-        self.resume_state = 'capturing' if self.mode == 'paper' else 'live'
+        self.resume_state = S.CAPTURING if self.mode == 'paper' else S.LIVE
         self._set_state(self.resume_state)
 
     def stop(self):
         """Hover and hold where the tracker is until ``start()`` (a user's stop)."""
         self.stopped = True
-        self._set_state('stopped', 'stop requested')
+        self._set_state(S.STOPPED, 'stop requested')
 
     def start(self):
         """Go on after ``stop()``: live tracking again, or paper mode where it was."""
@@ -150,12 +151,13 @@ class TrackerController(object):
             pose, loc, alt, yaw
 
     def _set_state(self, s, why=''):
+        s = S(s)                         # a FollowerState, or ValueError
         if s != self.state:
-            if self.state not in (None, 'stopped', 'holding', 'searching'):
+            if self.state not in (None, S.STOPPED, S.HOLDING, S.SEARCHING):
                 self.resume_state = self.state   # where start() goes back to
             # a hold starts where the vehicle is now (a search goes on with the hold it
             # climbs from: a new one while it still brakes would pull it back)
-            if {self.state, s} != {'holding', 'searching'}:
+            if {self.state, s} != {S.HOLDING, S.SEARCHING}:
                 self.hold_xy = None
             self.state = s
             self.on_state(s, why)
@@ -236,7 +238,7 @@ class TrackerController(object):
         waypoints = self.frames[1:]      # frame 1 is the initial position: N-1 targets
         self.ptp = PointToPoint(waypoints, self.ptp_params, on_reached=self.on_reached)
         self.on_waypoints(self.frames, self.altitude)
-        self._set_state('following', '%d frames, %d waypoints'
+        self._set_state(S.FOLLOWING, '%d frames, %d waypoints'
                         % (len(self.frames), len(waypoints)))
 
     def follow(self, points):
@@ -251,8 +253,8 @@ class TrackerController(object):
         self.frames = [self.pose_[1:3]] + pts
         self.ptp = PointToPoint(pts, self.ptp_params, on_reached=self.on_reached)
         self.on_waypoints(self.frames, self.altitude)
-        self.resume_state = 'following'
-        self._set_state('following', '%d waypoints given' % len(pts))
+        self.resume_state = S.FOLLOWING
+        self._set_state(S.FOLLOWING, '%d waypoints given' % len(pts))
         return True
 
     def progress(self):
@@ -283,8 +285,8 @@ class TrackerController(object):
         self.on_waypoints(frames, alt)
         if reached:
             self.on_reached(reached, len(frames) - 1)
-        self.resume_state = 'following'
-        self._set_state('done' if self.ptp.done else 'following', 'resumed: %d of %d '
+        self.resume_state = S.FOLLOWING
+        self._set_state(S.DONE if self.ptp.done else S.FOLLOWING, 'resumed: %d of %d '
                         'waypoints reached' % (reached, len(frames) - 1))
         return True
 
@@ -309,27 +311,27 @@ class TrackerController(object):
             return self._command(self.hold((x, y)), x, y, z, yaw)
         if why:
             # no trustworthy pose: brake to zero velocity and say so
-            if self.mode == 'live' or self.state == 'following':
-                self._set_state('holding', why)
+            if self.mode == 'live' or self.state == S.FOLLOWING:
+                self._set_state(S.HOLDING, why)
             return self._brake(dt, x, y, yaw)
         self.brake_v = self.brake_u = None
         if self.mode == 'paper':
             vxy = np.zeros(2)
-            if self.state == 'capturing' and self.capture_done(t):
+            if self.state == S.CAPTURING and self.capture_done(t):
                 self.start_following()
-            if self.state == 'holding':
-                self._set_state('following', 'localization back')
-            if self.state == 'following':
+            if self.state == S.HOLDING:
+                self._set_state(S.FOLLOWING, 'localization back')
+            if self.state == S.FOLLOWING:
                 vxy = self.ptp.step(t, (x, y))
                 if self.ptp.done:
-                    self._set_state('done', 'all %d waypoints reached'
+                    self._set_state(S.DONE, 'all %d waypoints reached'
                                     % len(self.ptp.waypoints))
-            if self.state in ('capturing', 'done'):
+            if self.state in (S.CAPTURING, S.DONE):
                 vxy = self.hold((x, y))
         else:
             v = self.live.step(t, (x, y))
             if v is None:
-                if self.state not in ('holding', 'searching'):
+                if self.state not in (S.HOLDING, S.SEARCHING):
                     # the hold's rate limit starts from the velocity the loop asked for,
                     # not from its command (which has the lag fed forward)
                     if self.live.v_ref is not None:
@@ -339,19 +341,19 @@ class TrackerController(object):
                 if self.lost_t is None:
                     self.lost_t = t
                 if self.p.search_altitude > 0 and t - self.lost_t >= self.p.search_after:
-                    self._set_state('searching', 'climbing to %.2f m' % self.p.search_altitude)
+                    self._set_state(S.SEARCHING, 'climbing to %.2f m' % self.p.search_altitude)
                     self.alt_target = self.p.search_altitude
                 else:
-                    self._set_state('holding', 'target lost' if self.live.last else
+                    self._set_state(S.HOLDING, 'target lost' if self.live.last else
                                     'no target yet')
                 vxy = self.hold((x, y))
             else:
-                self._set_state('live', 'following the target')
+                self._set_state(S.LIVE, 'following the target')
                 self.alt_target, self.lost_t = None, None
                 vxy = v
         # acceleration limit: a gentle tilt keeps the lidar on the walls (live tracking
         # limits its reference velocity itself)
-        if self.state != 'live':
+        if self.state != S.LIVE:
             vxy = limit_rate(vxy, self.v_prev, self.p.max_accel, dt)
         return self._command(vxy, x, y, z, yaw)
 
@@ -386,7 +388,7 @@ class TrackerController(object):
         """What the live loop shows at ``t`` (s), copies: (aim (2,) m or None, the
         reference velocity (2,) m/s or None, the altitude held (m, 0 when none), the target
         filter's (position (2,), xy covariance (2, 2)) or None)."""
-        live = self.live if self.state == 'live' else None
+        live = self.live if self.state == S.LIVE else None
         aim = None if live is None or live.setpoint is None else live.setpoint.copy()
         ref = None if live is None or live.v_ref is None else live.v_ref.copy()
         alt = self.altitude if self.altitude is not None else 0.0

@@ -14,6 +14,7 @@ import math
 import numpy as np
 
 from vision_tracking import params as P
+from vision_tracking.control.states import FollowerState as S
 from vision_tracking.params import configure
 
 SCHEMA = P.Schema('evaluation', [
@@ -108,7 +109,7 @@ class RunWindows(object):
         return False
 
     def follower_state(self, state, t):
-        if self._mark(self.follow, state, t, 'following') and self.mode == 'paper':
+        if self._mark(self.follow, state, t, S.FOLLOWING, S.DONE) and self.mode == 'paper':
             self.end_at = t + self.settle
 
     def driver_state(self, state, t):

@@ -19,6 +19,7 @@ from visualization_msgs.msg import Marker
 from vision_tracking import conversions as conv
 from vision_tracking import params as P
 from vision_tracking.control import safety, tracker
+from vision_tracking.control.states import FollowerState as S
 from vision_tracking.control.tracker import TrackerController, tick_commands
 from vision_tracking.geometry import yaw_of_quat
 from vision_tracking.health import OK, WARN
@@ -116,7 +117,7 @@ class FollowerNode(object):
 
     def state(self):
         c, pose = self.ctl, self.ctl.pose_
-        return WARN if c.state in ('holding', 'stopped') else OK, c.state, [
+        return WARN if c.state in (S.HOLDING, S.STOPPED) else OK, c.state, [
             ('pose [m]', '-' if pose is None else '(%.3f, %.3f, %.3f)' % pose[1:4]),
             ('localization ok', c.loc_ok)]
 

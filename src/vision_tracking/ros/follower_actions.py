@@ -22,6 +22,7 @@ import actionlib
 import rospy
 from std_srvs.srv import Trigger, TriggerResponse
 
+from vision_tracking.control.states import FollowerState as S
 from vision_tracking.msg import (FollowPathAction, FollowPathFeedback, FollowPathResult,
                                  TrackTargetAction, TrackTargetFeedback, TrackTargetResult)
 
@@ -174,7 +175,7 @@ class FollowerActions(object):
                 i = ctl.ptp.reached if ctl.ptp is not None else 0
             self.server.publish_feedback(FollowPathFeedback(waypoint=i, waypoints=n,
                                                             state=state))
-            if state == 'done':
+            if state == S.DONE:
                 return self.server.set_succeeded(self._path_result(), 'all %d waypoints '
                                                  'reached' % n)
 

@@ -274,7 +274,8 @@ class Answers(object):
         """The topics (sorted) that still owe an answer to their link's latest delivery."""
         out = []
         for link, (stamp, w) in list(self.owing.items()):
-            topics = [t for t, lk in self.of.items() if lk is link and t not in self.quiet and
+            # heard() adds topics in the subscribers' threads: a copy (under the GIL)
+            topics = [t for t, lk in list(self.of.items()) if lk is link and t not in self.quiet and
                       wall_s - self.last_wall.get(t, -1e9) < self.silence]
             detections = [t for t in topics if t in self.found]
             found = any(self.found[t].get(stamp) for t in detections)
@@ -296,4 +297,4 @@ class Answers(object):
         """{topic: the sim time (s) it lags behind}: for the topics that follow a link,
         the capture stamp of its latest delivery (0 before the first)."""
         return {t: 0.0 if lk.delivered_stamp is None else lk.delivered_stamp * 1e-9
-                for t, lk in self.of.items() if lk is not None}
+                for t, lk in list(self.of.items()) if lk is not None}

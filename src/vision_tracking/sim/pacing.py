@@ -204,7 +204,9 @@ class LagGate(object):
         """``refs``: {topic: sim s} that a topic lags behind instead of ``sim_s`` (a topic
         made from a delayed sensor's readings: sim.links.Answers)."""
         refs = refs or {}
-        return [t for t, (s, w) in self.latest.items()
+        # heard() runs in the subscribers' threads: a topic's first message adds a key
+        # while the simulator's thread reads them (a copy, made under the GIL)
+        return [t for t, (s, w) in list(self.latest.items())
                 if wall_s - w < self.silence and refs.get(t, sim_s) - s > self.max_lag]
 
     def unheard(self, topics):
@@ -286,5 +288,5 @@ class InputGate(object):
         self.latest[topic] = (stamp_s, wall_s)
 
     def lagging(self, wall_s):
-        return [o for o, (s, w) in self.latest.items()
+        return [o for o, (s, w) in list(self.latest.items())   # see LagGate.lagging
                 if wall_s - w < self.silence and s < self.sent_.get(self.pairs[o], s) - 1e-6]

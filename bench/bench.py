@@ -152,7 +152,7 @@ def section_sim(args, results):
 def sim_frames(n_seconds=10.0):
     """Camera frames of the target flying its rectangle under the tracker (RGB)."""
     from vision_tracking.control.driver import PathDriver, target_path
-    from vision_tracking.recording import fly_target
+    from vision_tracking.scripted_flights import fly_target
     from vision_tracking.sim.simulator import SimConfig, Simulator
     sim = Simulator(SimConfig({'tracker': {'sensors': ['camera']},
                                'camera': {'encoding': 'rgb8'}}))
@@ -271,7 +271,7 @@ def section_perception(args, results):
 def record_flight():
     """The tracker's scans on a 2 m square at 0.5 m/s and a 90 deg yaw turn (sim core)."""
     import math
-    from vision_tracking.recording import fly_tracker, tracker_square
+    from vision_tracking.scripted_flights import fly_tracker, tracker_square
     from vision_tracking.sim.simulator import SimConfig, Simulator
     sim = Simulator(SimConfig({'tracker': {'sensors': ['lidar', 'imu']},
                                'target': {'spawn': [-7, 5, 0.3, 0]}}))

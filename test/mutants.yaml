@@ -72,7 +72,7 @@
 - name: undistortion_skipped
   component: perception
   what: the localizer uses the distorted pixel (camera_info's D ignored)
-  file: src/vision_tracking/perception/localizer.py
+  file: src/vision_tracking/perception/target_localizer.py
   scope: TargetLocalizer.locate
   find: u, v = self.undistort(u, v, K, known)
   replace: pass
@@ -91,11 +91,11 @@
 - name: pose_memory_keeps_lost_poses
   component: estimation
   what: a pose predicted while localization is lost is kept for a respawned scan matcher
-  file: src/vision_tracking/estimation/localizer.py
+  file: src/vision_tracking/estimation/tracker_pose.py
   scope: PoseMemory.offer
   find: self.period is None or not e.result.ok
   replace: self.period is None
-  tests: [test/unit/test_localizer.py]
+  tests: [test/unit/test_tracker_pose.py]
 
 - name: follower_resume_from_the_first_waypoint
   component: control
@@ -136,20 +136,20 @@
 - name: late_baro_resets_localization
   component: estimation
   what: a barometer reading that comes late (a starved callback) resets the scan matcher to its initial pose
-  file: src/vision_tracking/estimation/localizer.py
+  file: src/vision_tracking/estimation/tracker_pose.py
   scope: Localizer.baro
   find: self.last_t is not None and t < self.last_t - self.p.time_jump_back
   replace: self._check_time(t) and False
-  tests: [test/unit/test_localizer.py]
+  tests: [test/unit/test_tracker_pose.py]
 
 - name: tilted_scan_loses_far_walls
   component: estimation
   what: levelled returns only 1 m below the base (hector's default band) at any altitude; at 2.7 m a tilted scan drops the far walls and goes degenerate
-  file: src/vision_tracking/estimation/localizer.py
+  file: src/vision_tracking/estimation/tracker_pose.py
   scope: Localizer._drain
   find: max(p.laser_z_band, self.alt.z - p.min_return_height)
   replace: p.laser_z_band
-  tests: [test/unit/test_localizer.py]
+  tests: [test/unit/test_tracker_pose.py]
 
 - name: pacer_makes_up_everything
   component: testbed

@@ -13,7 +13,7 @@ import cv2
 import numpy as np
 
 from vision_tracking.perception.detector import TargetDetector, draw_cross, to_gray, to_rgb
-from vision_tracking.perception.localizer import scale_transform
+from vision_tracking.perception.target_localizer import scale_transform
 
 IMAGE_EXTS = ('.png', '.jpg', '.jpeg', '.bmp', '.pgm', '.ppm', '.tif', '.tiff')
 PAPER_MONTAGE = (1, 5, 7, 9, 13, 17, 21, 23)      # the frames of the paper's Fig. 4

@@ -18,7 +18,7 @@ from vision_tracking.geometry import wrap_angle, yaw_of_quat
 from vision_tracking.control.driver import PathDriver
 from vision_tracking.control.paths import Path2D
 from vision_tracking.resources import data_path
-from vision_tracking.recording import tracker_square
+from vision_tracking.scripted_flights import tracker_square
 from vision_tracking.sim.world import load_world
 
 WALL_TOP = 3.0

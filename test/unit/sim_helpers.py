@@ -30,4 +30,4 @@ def run_for(sim, seconds, on_step=None):
             on_step(sim, readings)
 
 
-from vision_tracking.recording import fly_target  # noqa: E402,F401
+from vision_tracking.scripted_flights import fly_target  # noqa: E402,F401

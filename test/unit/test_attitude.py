@@ -31,7 +31,7 @@ def test_forgets_beyond_the_horizon_and_restarts_when_time_goes_back():
 
 def test_an_orientation_that_is_no_unit_quaternion_gives_no_attitude():
     from vision_tracking.estimation.attitude import roll_pitch_of_quat
-    from vision_tracking.estimation.localizer import Localizer
+    from vision_tracking.estimation.tracker_pose import Localizer
     from vision_tracking.geometry import rpy_to_quat
     q = rpy_to_quat(0.1, -0.05, 0.3)
     r, p = roll_pitch_of_quat(q)

@@ -11,7 +11,8 @@ from vision_tracking import health
 from vision_tracking.control.safety import Envelope
 from vision_tracking.control.tracker import TrackerController
 from vision_tracking.health import OK, WARN, StampGate, Steady, Streams
-from vision_tracking.perception.localizer import LocateError, TargetLocalizer, check_intrinsics
+from vision_tracking.perception.target_localizer import (LocateError, TargetLocalizer,
+                                                      check_intrinsics)
 
 K = [554.0, 0.0, 320.0, 0.0, 554.0, 240.0, 0.0, 0.0, 1.0]
 

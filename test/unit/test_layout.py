@@ -115,8 +115,9 @@ NEUTRAL = {
     ('sim/sensors.py', 'exposure'): 'the ideal camera, as the simulator schema starts',
     ('sim/sensors.py', 'brightness_std'): 'the ideal camera',
     ('sim/sensors.py', 'noise_std'): 'the ideal camera',
-    ('recording.py', 'settle'): "a scripted flight's hover, not the evaluator's ~settle",
-    ('recording.py', 'speed'): "a scripted flight's speed, not a look-alike's ~crossing/speed",
+    ('scripted_flights.py', 'settle'): "a scripted flight's hover, not the evaluator's ~settle",
+    ('scripted_flights.py', 'speed'):
+        "a scripted flight's speed, not a look-alike's ~crossing/speed",
 }
 
 

@@ -9,7 +9,7 @@ from vision_tracking.config import ConfigError
 from vision_tracking.evaluation.trail import Trail
 from vision_tracking.geometry import Transform, rpy_to_matrix
 from vision_tracking.perception.detector import TargetDetector
-from vision_tracking.perception.localizer import LocateError, TargetLocalizer
+from vision_tracking.perception.target_localizer import LocateError, TargetLocalizer
 from vision_tracking.sim import pacing
 
 K = [268.5, 0, 319.5, 0, 268.5, 239.5, 0, 0, 1]
@@ -189,7 +189,7 @@ def test_detector_resets_when_time_goes_back():
 
 
 def test_pose_covariance_layout():
-    from vision_tracking.estimation.localizer import pose_covariance
+    from vision_tracking.estimation.tracker_pose import pose_covariance
     c = np.array(pose_covariance(np.diag([1.0, 2.0, 3.0]), 4.0, 5.0)).reshape(6, 6)
     assert np.diag(c) == pytest.approx([1.0, 2.0, 4.0, 5.0, 5.0, 3.0])
 

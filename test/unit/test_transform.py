@@ -5,15 +5,15 @@ import numpy as np
 import pytest
 
 from vision_tracking.geometry import Transform, rpy_to_matrix
-from vision_tracking.perception import localizer
-from vision_tracking.perception.localizer import scale_transform
+from vision_tracking.perception import target_localizer
+from vision_tracking.perception.target_localizer import scale_transform
 from vision_tracking.perception.transform import PinholeTransform, intersect_plane
 from vision_tracking.sim.sensors import R_BASE_OPTICAL, CameraModel
 
 
 def pinhole(**given):
     """A PinholeTransform from the target localizer's params (its defaults but ``given``)."""
-    p = localizer.SCHEMA.resolve(given)
+    p = target_localizer.SCHEMA.resolve(given)
     return PinholeTransform(p.target_height, p.initial_position, p.desired_path)
 
 
@@ -105,7 +105,7 @@ def test_undistortion_recovers_a_ground_point_within_1cm(marker_xy):
     import cv2
     sys.path.insert(0, os.path.dirname(__file__))
     from sim_helpers import make_sim, world_file
-    from vision_tracking.perception.localizer import TargetLocalizer
+    from vision_tracking.perception.target_localizer import TargetLocalizer
     x, y = marker_xy
     wf = world_file([{'name': 'marker', 'center': [x, y, 0.001], 'size': [0.1, 0.1, 0.002],
                       'color': [0.1, 0.1, 0.1]}])
@@ -168,7 +168,7 @@ def test_the_centroid_on_the_plane_does_not_move_with_the_tilt(z, k1):
     import sys
     sys.path.insert(0, os.path.dirname(__file__))
     from sim_helpers import make_sim
-    from vision_tracking.perception.localizer import TargetLocalizer
+    from vision_tracking.perception.target_localizer import TargetLocalizer
     D = [k1, 0.0, 0.0, 0.0, 0.0]
     sim = make_sim(camera={'distortion': D} if k1 else {})
     try:
@@ -195,7 +195,7 @@ def test_the_centroid_on_the_plane_does_not_move_with_the_tilt(z, k1):
 
 
 def test_a_spread_that_is_no_covariance_is_refused():
-    from vision_tracking.perception.localizer import LocateError, TargetLocalizer
+    from vision_tracking.perception.target_localizer import LocateError, TargetLocalizer
     loc = TargetLocalizer(transform='pinhole')
     loc.intrinsics([268.5, 0, 319.5, 0, 268.5, 239.5, 0, 0, 1], 640, 480)
     R = rpy_to_matrix(math.pi, 0.0, 0.0)
@@ -210,7 +210,7 @@ def test_a_detection_outside_the_lens_models_image_circle_is_refused():
     """k1 = -0.25 on this 100 deg camera folds back beyond about 207 px from the centre: no
     ray lands on a distorted pixel there, and undistortPoints returns no answer (a target
     seen there was put 0.9 m off). The localizer refuses it; inside, it undistorts."""
-    from vision_tracking.perception.localizer import LocateError, TargetLocalizer
+    from vision_tracking.perception.target_localizer import LocateError, TargetLocalizer
     from vision_tracking.perception.transform import distort
     K = [268.5, 0, 319.5, 0, 268.5, 239.5, 0, 0, 1]
     D = [-0.25, 0.0, 0.0, 0.0, 0.0]

@@ -15,7 +15,7 @@ import yaml
 
 from vision_tracking import offline
 from vision_tracking.config import ConfigError
-from vision_tracking.perception import localizer
+from vision_tracking.perception import target_localizer
 from vision_tracking.perception.detector import detector_params
 from vision_tracking.resources import data_path
 
@@ -37,10 +37,10 @@ def main(argv=None):
         with open(args.config or data_path('config', 'paper.yaml')) as f:
             cfg = yaml.safe_load(f) or {}
         det = detector_params(cfg.get('target_detector', {}))
-        loc = localizer.SCHEMA.resolve({k: v for k, v in cfg.get('target_localizer',
+        loc = target_localizer.SCHEMA.resolve({k: v for k, v in cfg.get('target_localizer',
                                                                   {}).items()
-                                        if k in localizer.SCHEMA})
-        tf = localizer.scale_transform(loc)
+                                        if k in target_localizer.SCHEMA})
+        tf = target_localizer.scale_transform(loc)
         if args.bag:
             frames = offline.frames_from_bag(args.bag, args.topic, args.n, args.start,
                                              args.end)

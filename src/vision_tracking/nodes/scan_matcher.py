@@ -1,5 +1,5 @@
 """scan_matcher: the tracker's pose from its 2D lidar, barometer, sonar and IMU
-(estimation.localizer.Localizer), in the tracker's namespace. The reference, with every
+(estimation.tracker_pose.Localizer), in the tracker's namespace. The reference, with every
 topic, frame and param, is doc/nodes.md ("Localization: scan_matcher").
 
 In:   scan, raw_imu, pressure_height, sonar_height; tf ~base_frame -> the scan's frame
@@ -24,8 +24,8 @@ from std_srvs.srv import Trigger, TriggerResponse
 from vision_tracking import conversions as conv
 from vision_tracking import params as P
 from vision_tracking.config import ConfigError
-from vision_tracking.estimation import localizer
-from vision_tracking.estimation.localizer import Localizer
+from vision_tracking.estimation import tracker_pose
+from vision_tracking.estimation.tracker_pose import Localizer
 from vision_tracking.geometry import yaw_of_quat
 from vision_tracking.health import ERROR, OK, WARN
 from vision_tracking.ros import scan_outputs
@@ -48,7 +48,7 @@ SCHEMA = P.Schema('scan_matcher', [
              'its first scans against it (with save_pose_rate > 0)', 's'),
     P.items('saved_map', [], 'the map a respawned node starts in ([x, y, nx, ny] per point, '
             'written by the node; a launch sets it empty: a new run starts a new map)'),
-] + scan_outputs.SCHEMA.prefixed('') + localizer.SCHEMA.prefixed('') + HEALTH + STAMPS)
+] + scan_outputs.SCHEMA.prefixed('') + tracker_pose.SCHEMA.prefixed('') + HEALTH + STAMPS)
 
 
 class ScanMatcherNode(object):

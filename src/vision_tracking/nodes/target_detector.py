@@ -36,7 +36,7 @@ from vision_tracking.ros.params import HEALTH, STAMPS, node_params
 from vision_tracking.ros.publishers import sync_publisher
 from vision_tracking.ros.transforms import TfPoses, base_frame
 from vision_tracking.perception import detector
-from vision_tracking.perception import localizer
+from vision_tracking.perception import target_localizer
 from vision_tracking.perception.detector import (TargetDetector, draw_cross, expected_area,
                                                  to_gray, to_rgb)
 
@@ -47,7 +47,7 @@ SCHEMA = P.Schema('target_detector', detector.SCHEMA.prefixed('') + [
     P.pos('image_timeout', 0.5, 'no image for this long is reported stale', 's'),
     P.choice('image_transport', 'raw', ('raw', 'compressed'), "raw: sensor_msgs/Image on "
              "downward_cam/camera/image | compressed: CompressedImage on its /compressed"),
-    localizer.TARGET_HEIGHT,
+    target_localizer.TARGET_HEIGHT,
     P.text('map_frame', 'map', "selection expected: the frame whose z = 0 is the floor, the "
            "tracker's pose's parent in tf"),
     P.text('base_frame', '', "selection expected: the tracker's base frame ('': "

@@ -1,5 +1,5 @@
 """target_localizer: detections to target positions in map and the desired trajectory
-(perception.localizer), in the tracker's namespace; the reference is doc/nodes.md.
+(perception.target_localizer), in the tracker's namespace; the reference is doc/nodes.md.
 In:  target_detection, downward_cam/camera/camera_info, tf map -> the camera frame (scale
      mode: once), raw_imu (~predict_pose: when tf has not reached a detection's stamp)
 Out: target_position, desired_point (per detection), desired_path (latched, every
@@ -28,10 +28,10 @@ from vision_tracking.ros.lifecycle import start
 from vision_tracking.ros.params import HEALTH, STAMPS, node_params
 from vision_tracking.ros.publishers import sync_publisher
 from vision_tracking.ros.transforms import base_frame, lookup
-from vision_tracking.perception import localizer
-from vision_tracking.perception.localizer import LocateError, TargetLocalizer
+from vision_tracking.perception import target_localizer
+from vision_tracking.perception.target_localizer import LocateError, TargetLocalizer
 
-SCHEMA = P.Schema('target_localizer', localizer.SCHEMA.prefixed('') + [
+SCHEMA = P.Schema('target_localizer', target_localizer.SCHEMA.prefixed('') + [
     P.text('map_frame', 'map', 'the frame of the positions'),
     P.pos('tf_timeout', 0.2, "how long to wait for tf at a detection's stamp before dropping "
           'it', 's'),
@@ -102,7 +102,7 @@ class LocalizerNode(object):
 
     def on_info(self, msg):
         try:
-            localizer.check_camera_info(msg.K, msg.width, msg.height, msg.D,
+            target_localizer.check_camera_info(msg.K, msg.width, msg.height, msg.D,
                                         msg.distortion_model)
         except LocateError as e:
             return self.warn('camera_info dropped: %s' % e)

@@ -15,7 +15,7 @@ from tf2_msgs.msg import TFMessage
 from vision_tracking import conversions as conv
 from vision_tracking import params as P
 from vision_tracking.estimation import grid
-from vision_tracking.estimation.localizer import PoseMemory, pose_covariance
+from vision_tracking.estimation.tracker_pose import PoseMemory, pose_covariance
 from vision_tracking.estimation.scan_matcher import PointMap
 from vision_tracking.evaluation.trail import Trail
 from vision_tracking.geometry import Transform, rpy_to_quat
@@ -25,7 +25,7 @@ from vision_tracking.ros.transforms import map_to_odom
 
 
 class KeptState(object):
-    """What a respawned scan matcher starts from (estimation.localizer.PoseMemory), on the
+    """What a respawned scan matcher starts from (estimation.tracker_pose.PoseMemory), on the
     parameter server: the last matched pose in ``~initial_pose`` (every 1/save_pose_rate s)
     and the map in ``~saved_map`` (when it changed, every save_map_period s at most), both
     again at shutdown (``rosnode kill``, the launch's end). ``restore(record)`` at start
@@ -94,7 +94,7 @@ class PoseOutputs(object):
             pass
 
     def publish(self, e, max_jump):
-        """Estimate ``e`` (localizer.Estimate); a jump beyond ``max_jump`` m is logged as a
+        """Estimate ``e`` (tracker_pose.Estimate); a jump beyond ``max_jump`` m is logged as a
         relocalization. Returns its PoseStamped."""
         res, stamp, q = e.result, e.stamp, rpy_to_quat(*e.rpy)
         if not self.odom_frame:
@@ -163,7 +163,7 @@ class MapOutputs(object):
         self.grid.reset()
 
     def estimate(self, e, pose_msg, mount):
-        """A new estimate ``e`` (localizer.Estimate), its ``pose_msg`` (PoseStamped), the
+        """A new estimate ``e`` (tracker_pose.Estimate), its ``pose_msg`` (PoseStamped), the
         lidar ``mount`` (Transform in the base frame, or None)."""
         if e.result.keyframe and self.grid_on and self.matcher.last_insert is not None:
             self.grid.keyframe(*self.matcher.last_insert,

@@ -51,11 +51,6 @@ class World(object):
         self.boxes = list(boxes)
         self.name = name
 
-    @property
-    def max_height(self):
-        """Top of the highest box, m."""
-        return max([b.center[2] + b.size[2] / 2 for b in self.boxes] or [0.0])
-
     def footprints(self):
         """(N, 4) x_min, y_min, x_max, y_max (m) of each box seen from above (yaw included)."""
         out = []

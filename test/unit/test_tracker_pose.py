@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from scan_helpers import ANGLES, cast, room
-from vision_tracking.estimation.localizer import Localizer
+from vision_tracking.estimation.tracker_pose import Localizer
 from vision_tracking.geometry import Transform, rpy_to_quat
 
 LEVEL = Transform()                       # laser frame = base frame
@@ -135,7 +135,7 @@ def test_set_pose_starts_again_there():
 
 
 def test_the_pose_memory_keeps_matched_poses_at_its_rate():
-    from vision_tracking.estimation.localizer import PoseMemory
+    from vision_tracking.estimation.tracker_pose import PoseMemory
     loc, _, _ = _loc(imu_required=False)
     memory = PoseMemory(2.0)                                # every 0.5 s at most
     kept = []
@@ -159,7 +159,7 @@ def test_the_pose_memory_keeps_matched_poses_at_its_rate():
 
 
 def test_the_map_is_kept_when_it_changed_at_most_every_period():
-    from vision_tracking.estimation.localizer import PoseMemory
+    from vision_tracking.estimation.tracker_pose import PoseMemory
     memory = PoseMemory(1.0, map_period=5.0)
     assert memory.map_due(0.0, 100)                        # the first map
     assert not memory.map_due(1.0, 120)                    # changed, but too soon

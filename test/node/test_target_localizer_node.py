@@ -126,7 +126,7 @@ def _dropped(ns):
 def _expected(t, u, v):
     """Where the true camera pose at ``t`` puts the detection (u, v)."""
     from vision_tracking.geometry import Transform, rpy_to_matrix
-    from vision_tracking.perception.localizer import TargetLocalizer
+    from vision_tracking.perception.target_localizer import TargetLocalizer
     loc = TargetLocalizer({'transform': 'pinhole', 'initial_position': [1.0, -0.5, 2.0]})
     loc.intrinsics(K, 640, 480, (0.0,) * 5)
     xyz, rpy = truth(t)
@@ -158,7 +158,7 @@ def test_predicts_the_pose_before_the_scans_and_not_too_far(predicting):
 
 def _expected_held(t, u, v):
     from vision_tracking.geometry import Transform, rpy_to_matrix
-    from vision_tracking.perception.localizer import TargetLocalizer
+    from vision_tracking.perception.target_localizer import TargetLocalizer
     loc = TargetLocalizer({'transform': 'pinhole', 'initial_position': [1.0, -0.5, 2.0]})
     loc.intrinsics(K, 640, 480, (0.0,) * 5)
     xyz, rpy = truth(20.025)

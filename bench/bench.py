@@ -39,6 +39,8 @@ import time
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), '..'))
 sys.path.insert(0, os.path.join(ROOT, 'src'))
+sys.path.insert(0, ROOT)                   # bench/ as a package: from bench import system
+from vision_tracking import launching  # noqa: E402
 
 TARGETS = {'sim_rtf': 2.0, 'scan_median_ms': 1.5, 'demo_rtf': 1.5, 'paper_path_rmse': 0.05,
            'live_tracking_rmse': 0.10, 'detector_median_ms': 1.0, 'detector_speedup': 3.0,
@@ -92,24 +94,18 @@ def bench_sim(seconds, renderer, params=None):
             'ms_per_sim_s': {k: 1000.0 * v / sim.time for k, v in costs.items()}}
 
 
-def free_port():
-    import socket
-    with socket.socket() as s:
-        s.bind(('127.0.0.1', 0))
-        return s.getsockname()[1]
-
-
 def bench_node(seconds, renderer):
     """Real-time factor of the real sim_bridge node under roslaunch (no subscribers but
     its own /clock), read from the summary it logs at the end."""
+    out = launching.run('sim.launch', ['duration:=%g' % seconds, 'renderer:=%s' % renderer],
+                        timeout=600).stdout
+    return summary_rtf(out)
+
+
+def summary_rtf(out):
+    """The real-time factor in the last summary sim_bridge logged in ``out`` (its text):
+    'simulated in W s wall (real-time factor R'. RuntimeError when there is none."""
     import re
-    import subprocess
-    port = free_port()
-    env = dict(os.environ, ROS_MASTER_URI='http://127.0.0.1:%d' % port)
-    out = subprocess.run(['roslaunch', '-p', str(port), 'vision_tracking', 'sim.launch',
-                          'duration:=%g' % seconds, 'renderer:=%s' % renderer],
-                         env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                         text=True, timeout=600).stdout
     m = re.findall(r'simulated in ([0-9.]+) s wall \(real-time factor ([0-9.]+)', out)
     if not m:
         raise RuntimeError('no summary from sim_bridge:\n' + out[-2000:])
@@ -196,17 +192,14 @@ def bench_latency(seconds=20.0):
     import subprocess
     import threading
     import numpy as np
-    port = free_port()
-    env = dict(os.environ, ROS_MASTER_URI='http://127.0.0.1:%d' % port)
-    os.environ['ROS_MASTER_URI'] = env['ROS_MASTER_URI']
-    launch = subprocess.Popen(['roslaunch', '-p', str(port), 'vision_tracking',
-                               'perception_bench.launch'], env=env,
-                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    launch = launching.popen('perception_bench.launch', stdout=subprocess.DEVNULL,
+                             stderr=subprocess.DEVNULL)
+    os.environ['ROS_MASTER_URI'] = launch.env['ROS_MASTER_URI']
     try:
         import rospy
         from geometry_msgs.msg import PointStamped
         from sensor_msgs.msg import Image
-        from system import wait_for_sim_time_param
+        from bench.system import wait_for_sim_time_param
         wait_for_sim_time_param()
         rospy.init_node('bench_latency', disable_signals=True)
         lock = threading.Lock()
@@ -364,15 +357,10 @@ def section_localization(args, results):
 
 
 def run_demo(args, name, *launch_args):
-    import subprocess
     out = os.path.join(args.out, name)
     os.makedirs(out, exist_ok=True)
-    port = free_port()
-    env = dict(os.environ, ROS_MASTER_URI='http://127.0.0.1:%d' % port)
     t0 = time.time()
-    subprocess.run(['roslaunch', '-p', str(port), 'vision_tracking', 'demo.launch',
-                    'output_dir:=%s' % out] + list(launch_args), env=env,
-                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, timeout=900)
+    launching.run('demo.launch', ['output_dir:=%s' % out] + list(launch_args), timeout=900)
     with open(os.path.join(out, 'metrics.json')) as f:
         m = json.load(f)
     m['launch_wall_s'] = time.time() - t0
@@ -436,7 +424,7 @@ def section_demo(args, results):
 
 
 def section_system(args, results):
-    import system
+    from bench import system
     runs = {'paper': system.cpu_run(os.path.join(args.out, 'system_paper'), 'mode:=paper'),
             'live': system.cpu_run(os.path.join(args.out, 'system_live'), 'mode:=live',
                                    'target_speed:=0.5', 'repeats:=3')}
@@ -566,7 +554,7 @@ def core_work(args):
 def section_ratios(args, results):
     """The whole demo against the simulator alone, the simulator alone against plain
     PyBullet, each node's CPU against its work: ratios of runs made side by side here."""
-    import system
+    from bench import system
     calib = system.calibration()
     cal = 'calibration: 5M "s += i * i" in %.2f s' % calib
     runs, drift = {}, {}

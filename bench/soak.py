@@ -36,6 +36,8 @@ import psutil
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, '..', 'src'))
+sys.path.insert(0, os.path.join(HERE, '..'))          # bench/ as a package
+from vision_tracking import launching  # noqa: E402
 
 TARGETS = {'growth_mb': 10.0, 'evaluator_peak_mb': 500.0, 'evaluation_s': 30.0,
            'lap_ratio': 0.20, 'hold_m': 0.3, 'recover_s': 10.0}
@@ -43,13 +45,6 @@ DRIFT_LAPS = 5       # laps at each end whose medians are compared (no degradati
 SETTLE_S = 2.0       # s after a recovery (within 0.3 m) a lap still counts as the fault's
 PIPELINE = ['/tracker/scan_matcher', '/tracker/target_detector', '/tracker/target_localizer',
             '/tracker/trajectory_follower']
-
-
-def free_port():
-    import socket
-    with socket.socket() as s:
-        s.bind(('127.0.0.1', 0))
-        return s.getsockname()[1]
 
 
 def node_name(proc):
@@ -208,17 +203,15 @@ def main():
     for f in os.listdir(out):
         if f.endswith(('.json', '.tum', '.png', '.txt', '.log')):
             os.remove(os.path.join(out, f))
-    port = free_port()
-    env = dict(os.environ, ROS_MASTER_URI='http://127.0.0.1:%d' % port)
-    cmd = ['roslaunch', '-p', str(port), 'vision_tracking', 'demo.launch', 'mode:=live',
-           'path:=%s' % args.path, 'target_speed:=%g' % args.speed, 'repeats:=%d' % laps,
-           'max_duration:=%g' % (1.3 * laps * lap_s + 120.0), 'output_dir:=%s' % out,
-           'max_rtf:=%g' % args.max_rtf]
+    launch_args = ['mode:=live', 'path:=%s' % args.path, 'target_speed:=%g' % args.speed,
+                   'repeats:=%d' % laps, 'max_duration:=%g' % (1.3 * laps * lap_s + 120.0),
+                   'output_dir:=%s' % out, 'max_rtf:=%g' % args.max_rtf]
     print('soak: %d laps of the %s at %.2f m/s (%.1f s each, %.1f simulated minutes)'
           % (laps, args.path, args.speed, lap_s, laps * lap_s / 60.0), flush=True)
     log = open(os.path.join(out, 'launch.log'), 'w')
     wall0 = time.time()
-    launch = subprocess.Popen(cmd, env=env, stdout=log, stderr=subprocess.STDOUT)
+    launch = launching.popen('demo.launch', launch_args, stdout=log, stderr=subprocess.STDOUT)
+    env = launch.env
     chaos = None
     if args.chaos:
         os.environ['ROS_MASTER_URI'] = env['ROS_MASTER_URI']

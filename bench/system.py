@@ -22,7 +22,8 @@ import time
 import numpy as np
 import psutil
 
-from soak import free_port, node_name
+from bench.soak import node_name
+from vision_tracking import launching
 
 
 class CpuMonitor(object):
@@ -95,13 +96,10 @@ def launch_cpu(out, launch, launch_args, marks, timeout=900):
     """``roslaunch vision_tracking <launch> <launch_args>`` watched by a CpuMonitor; a
     snapshot of every node's CPU s when a line holding ``marks[name]`` first shows.
     Returns (output lines, {mark: {node: cpu s}}, {node: cpu s} at the end, launch wall s)."""
-    port = free_port()
-    env = dict(os.environ, ROS_MASTER_URI='http://127.0.0.1:%d' % port)
     os.makedirs(out, exist_ok=True)
     t0 = time.time()
-    proc = subprocess.Popen(['roslaunch', '-p', str(port), 'vision_tracking', launch]
-                            + list(launch_args), env=env, stdout=subprocess.PIPE,
-                            stderr=subprocess.STDOUT, text=True)
+    proc = launching.popen(launch, launch_args, stdout=subprocess.PIPE,
+                           stderr=subprocess.STDOUT, text=True)
     mon = CpuMonitor(proc.pid)
     lines = []
     for line in proc.stdout:
@@ -202,13 +200,10 @@ def _latency_probe(out, *launch_args, timeout=900):
     import rospy
     from geometry_msgs.msg import PointStamped, PoseStamped, Twist
     from sensor_msgs.msg import Image, LaserScan
-    port = free_port()
-    env = dict(os.environ, ROS_MASTER_URI='http://127.0.0.1:%d' % port)
-    os.environ['ROS_MASTER_URI'] = env['ROS_MASTER_URI']
     os.makedirs(out, exist_ok=True)
-    proc = subprocess.Popen(['roslaunch', '-p', str(port), 'vision_tracking', 'demo.launch',
-                             'output_dir:=%s' % out] + list(launch_args), env=env,
-                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    proc = launching.popen('demo.launch', ['output_dir:=%s' % out] + list(launch_args),
+                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    os.environ['ROS_MASTER_URI'] = proc.env['ROS_MASTER_URI']
     try:
         wait_for_sim_time_param()
         rospy.init_node('bench_system_latency', disable_signals=True)

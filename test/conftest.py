@@ -1,6 +1,11 @@
 import os
 import sys
 
+#: the checkout's root: its tools/ and bench/ are packages the tests import (from tools
+#: import mutants)
+ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), '..'))
+if ROOT not in sys.path:
+    sys.path.insert(0, ROOT)
 # Under ./env.sh the catkin devel space already puts vision_tracking (with its generated
 # messages) on the path; without it, use the sources directly.
 try:

@@ -34,13 +34,13 @@ import json
 import math
 import os
 import signal
-import socket
 import subprocess
 import sys
 import time
 
 import yaml
 
+from vision_tracking import launching
 from vision_tracking.config import ConfigError
 
 DEFAULT_TIMEOUT = 900.0
@@ -144,16 +144,9 @@ def expand(spec):
 
 
 # -- one run --------------------------------------------------------------------------
-def free_port():
-    with socket.socket() as s:
-        s.bind(('127.0.0.1', 0))
-        return s.getsockname()[1]
-
-
 def launch_command(args, run_dir, port):
-    return (['roslaunch', '-p', str(port), 'vision_tracking', 'demo.launch',
-             'output_dir:=%s' % run_dir] + ['%s:=%s' % (k, _text(v)) for k, v in
-                                            sorted(args.items())])
+    return launching.command('demo.launch', port, ['output_dir:=%s' % run_dir] +
+                             ['%s:=%s' % (k, _text(v)) for k, v in sorted(args.items())])
 
 
 def run_one(run, out, timeout, command=launch_command, env=None):
@@ -171,10 +164,8 @@ def run_one(run, out, timeout, command=launch_command, env=None):
     t0 = time.time()
     reason = ''
     for attempt in range(3):                 # a port taken meanwhile: another one
-        port = free_port()
-        e = dict(env if env is not None else os.environ,
-                 ROS_MASTER_URI='http://127.0.0.1:%d' % port,
-                 ROS_HOME=os.path.join(run_dir, 'ros_home'))
+        port = launching.free_port()
+        e = launching.master_env(port, env, ROS_HOME=os.path.join(run_dir, 'ros_home'))
         with open(os.path.join(run_dir, 'launch.log'), 'w') as log:
             proc = subprocess.Popen(command(run['args'], run_dir, port), env=e, stdout=log,
                                     stderr=subprocess.STDOUT, start_new_session=True)
@@ -185,7 +176,7 @@ def run_one(run, out, timeout, command=launch_command, env=None):
                 _stop(proc)
                 reason = 'timed out after %.0f s' % timeout
         with open(os.path.join(run_dir, 'launch.log')) as f:
-            if 'Address already in use' not in f.read():
+            if not launching.port_taken(f.read()):
                 break
     result['wall_s'] = time.time() - t0
     if os.path.exists(metrics_path):

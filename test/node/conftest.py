@@ -1,6 +1,5 @@
 """A private rosmaster per test module, and helpers to run nodes against it."""
 import os
-import socket
 import subprocess
 import sys
 import tempfile
@@ -22,11 +21,7 @@ built_by_make = pytest.mark.skipif(
 OPEN_GATE = ('_max_stamp_age:=1e12', '_max_stamp_lead:=1e12')
 
 
-def free_port():
-    """A port that was free a moment ago: whoever binds it must retry if it is taken."""
-    with socket.socket() as s:
-        s.bind(('127.0.0.1', 0))
-        return s.getsockname()[1]
+from vision_tracking.launching import free_port  # noqa: E402,F401 (the tests' one)
 
 
 def wait_for(condition, timeout, step=0.05):

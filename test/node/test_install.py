@@ -2,10 +2,10 @@
 DIR/setup.bash sourced (a clean environment), demo.launch runs and writes its metrics."""
 import json
 import os
-import socket
 import subprocess
 
 from conftest import built_by_make
+from vision_tracking import launching
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), '..', '..'))
 CLEAN = {'HOME': os.environ.get('HOME', '/root'), 'PATH': '/usr/bin:/bin'}
@@ -21,9 +21,7 @@ def test_install_space_runs_the_demo(tmp_path):
     assert r.returncode == 0, r.stdout[-3000:]
     assert (prefix / 'share' / 'vision_tracking' / 'config' / 'worlds' / 'indoor.yaml').exists()
     out = tmp_path / 'run'
-    with socket.socket() as s:        # a port for this master (roslaunch binds it itself)
-        s.bind(('127.0.0.1', 0))
-        port = s.getsockname()[1]
+    port = launching.free_port()      # for this master (roslaunch binds it itself)
     script = ('source %s/setup.bash && cd / && roslaunch -p %d vision_tracking demo.launch '
               'mode:=live max_duration:=40 output_dir:=%s' % (prefix, port, out))
     r = subprocess.run(['bash', '-c', script], env=dict(CLEAN, ROS_HOME=str(tmp_path / 'ros')),

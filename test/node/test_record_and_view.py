@@ -7,26 +7,12 @@ import os
 import re
 import shutil
 import subprocess
-import sys
 import time
 
 import numpy as np
 import pytest
 
-from conftest import ROOT, free_port
-
-
-def _roslaunch(args, env, timeout):
-    """roslaunch on a free port (its master binds it: retried when it was taken)."""
-    for _ in range(3):
-        port = free_port()
-        e = dict(env, ROS_MASTER_URI='http://127.0.0.1:%d' % port)
-        proc = subprocess.run(['roslaunch', '-p', str(port), 'vision_tracking'] + args, env=e,
-                              stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                              timeout=timeout)
-        if 'Address already in use' not in proc.stdout:
-            return proc
-    return proc
+from vision_tracking import launching
 
 
 def _xvfb():
@@ -45,8 +31,8 @@ def _xvfb():
 @pytest.fixture(scope='module')
 def bag(tmp_path_factory):
     out = tmp_path_factory.mktemp('record')
-    proc = _roslaunch(['demo.launch', 'mode:=live', 'path:=circle', 'record:=true',
-                       'output_dir:=%s' % out], dict(os.environ), 600)
+    proc = launching.run('demo.launch', ['mode:=live', 'path:=circle', 'record:=true',
+                                         'output_dir:=%s' % out], timeout=600)
     path = os.path.join(str(out), 'run.bag')
     assert os.path.exists(path), proc.stdout[-3000:]
     return path
@@ -109,17 +95,15 @@ def _watch_once(launch_args, count, enough, timeout, log, crashed=()):
     nodes once full)."""
     # Xvfb comes with `make build` (tools/setup.sh): a missing one fails, not skips
     assert shutil.which('Xvfb'), 'Xvfb is missing: run make build'
-    sys.path.insert(0, os.path.join(ROOT, 'tools'))
-    from screenshot import grab
+    from tools.screenshot import grab
     xvfb, disp = _xvfb()
-    port = free_port()
-    env = dict(os.environ, DISPLAY=disp, ROS_MASTER_URI='http://127.0.0.1:%d' % port)
     watch = Watch(log, crashed)
     view = None
     try:
         with open(watch.log, 'w') as log:
-            view = subprocess.Popen(['roslaunch', '-p', str(port), 'vision_tracking'] +
-                                    launch_args, env=env, stdout=log, stderr=subprocess.STDOUT)
+            view = launching.popen(launch_args[0], launch_args[1:],
+                                   env=dict(os.environ, DISPLAY=disp), stdout=log,
+                                   stderr=subprocess.STDOUT)
         start = time.time()
         while time.time() < start + timeout:
             time.sleep(3)

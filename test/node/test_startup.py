@@ -3,11 +3,9 @@ own, and no other edit, starts, and neither misses the start: one says when it i
 (as this package's nodes do) and subscribes only 3 s after it started, the other does not
 say it (another package's node) and is waited for until it has registered its topics."""
 import json
-import os
-import subprocess
 import textwrap
+from vision_tracking import launching
 
-from conftest import free_port
 
 LAUNCH = textwrap.dedent('''\
     <launch>
@@ -31,15 +29,7 @@ LAUNCH = textwrap.dedent('''\
 def test_demo_with_two_more_nodes_starts_and_neither_misses_the_start(tmp_path):
     launch = tmp_path / 'extra.launch'
     launch.write_text(LAUNCH.format(out=tmp_path))
-    for _ in range(3):
-        port = free_port()
-        env = dict(os.environ, ROS_MASTER_URI='http://127.0.0.1:%d' % port)
-        proc = subprocess.run(['roslaunch', '-p', str(port), str(launch)], env=env,
-                              stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                              timeout=300)
-        if 'Address already in use' not in proc.stdout:
-            break
-    log = proc.stdout
+    log = launching.run(str(launch), timeout=300).stdout
     for name in ('handshake', 'plain'):
         path = tmp_path / ('%s.json' % name)
         assert path.exists(), (name, log[-3000:])

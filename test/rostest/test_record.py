@@ -13,8 +13,6 @@ Params: ~bag (the bag's path), ~recorder (node name, /record), ~timeout (wall s)
 import json
 import os
 import signal
-import socket
-import subprocess
 import tempfile
 import time
 import unittest
@@ -25,6 +23,7 @@ import rosgraph
 import rospy
 import rostest
 from demo_metrics import wait_for_metrics
+from vision_tracking import launching
 
 TOPICS = ['/tracker/downward_cam/camera/image', '/tracker/downward_cam/camera/camera_info',
           '/tracker/scan', '/tracker/cmd_vel', '/target/cmd_vel', '/tracker/slam_out_pose',
@@ -85,20 +84,11 @@ class Record(unittest.TestCase):
     def replay(self, bag):
         live = json.load(open(os.path.join(os.path.dirname(bag), 'metrics.json')))
         out = tempfile.mkdtemp(prefix='replay_', dir=os.path.dirname(bag))
-        for _ in range(3):                  # a port taken meanwhile: another one
-            with socket.socket() as sock:
-                sock.bind(('127.0.0.1', 0))
-                port = sock.getsockname()[1]
-            env = dict(os.environ, ROS_MASTER_URI='http://127.0.0.1:%d' % port)
-            proc = subprocess.run(
-                ['roslaunch', '-p', str(port), 'vision_tracking', 'replay.launch',
-                 'bag:=%s' % bag, 'output_dir:=%s' % out,
-                 'path:=%s' % rospy.get_param('~path', 'rectangle'),
-                 'rate:=%s' % rospy.get_param('~replay_rate', 2.0)],
-                env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                timeout=600)
-            if 'Address already in use' not in proc.stdout:
-                break
+        # its own master: a port taken meanwhile is tried again with another one
+        proc = launching.run('replay.launch', [
+            'bag:=%s' % bag, 'output_dir:=%s' % out,
+            'path:=%s' % rospy.get_param('~path', 'rectangle'),
+            'rate:=%s' % rospy.get_param('~replay_rate', 2.0)], timeout=600)
         path = os.path.join(out, 'metrics.json')
         self.assertTrue(os.path.exists(path), 'the replay wrote no metrics: %s'
                         % proc.stdout[-3000:])

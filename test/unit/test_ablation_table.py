@@ -1,12 +1,8 @@
 """tools/ablation_table.py: each capability off against its case on."""
-import os
-import sys
 
 import pytest
 
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), '..', '..', 'tools'))
-
-import ablation_table  # noqa: E402
+from tools import ablation_table
 
 
 def row(case, success, rmse, frac=0.9, status='ok'):

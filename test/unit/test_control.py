@@ -633,11 +633,9 @@ def _live_lap(phase, fill_after, seed=0):
     estimates at 20 Hz with 8 mm of noise 30 ms late, poses at 40 Hz), commanded as
     trajectory_follower does: on each estimate, and by its 20 Hz tick (``phase`` of 400 Hz
     steps into the estimates' period) where tick_commands says so."""
-    import sys
     import yaml
     root = os.path.join(os.path.dirname(__file__), '..', '..')
-    sys.path.insert(0, os.path.join(root, 'tools'))
-    import live_model
+    from tools import live_model
     with open(os.path.join(root, 'config', 'live.yaml')) as f:
         fp = dict(yaml.safe_load(f)['trajectory_follower'], fill_after=fill_after)
     return live_model.run(fp, seed=seed, phase=phase)[0]

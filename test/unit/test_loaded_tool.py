@@ -1,11 +1,5 @@
 """tools/loaded.py's verdict: idle and loaded runs equal within the tolerances, or not."""
-import os
-import sys
-
-ROOT = os.path.join(os.path.dirname(__file__), '..', '..')
-sys.path.insert(0, os.path.join(ROOT, 'tools'))
-
-import loaded  # noqa: E402
+from tools import loaded
 
 
 def result(status='ok', **metrics):

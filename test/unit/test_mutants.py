@@ -2,13 +2,12 @@
 applies to this checkout, a match survives reformatting, and a mutant that no longer
 applies is an error with its name."""
 import os
-import sys
 
 import pytest
 
+from tools import mutants as mt
+
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-sys.path.insert(0, os.path.join(ROOT, 'tools'))
-import mutants as mt  # noqa: E402
 
 
 def test_every_mutant_applies_and_changes_its_file():

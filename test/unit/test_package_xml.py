@@ -66,10 +66,11 @@ def key_of(module):
 
 def undeclared(folders, declared):
     """The imports of ``folders`` that are not the package itself, the standard library, a
-    local test helper or a key in ``declared``: {module: key}."""
+    local test helper (or the checkout's tools and bench packages) or a key in ``declared``:
+    {module: key}."""
     local = {os.path.splitext(f)[0] for d in ('test/unit', 'test/node', 'test/rostest', 'test',
                                                 'tools')
-             for f in os.listdir(os.path.join(ROOT, d))}
+             for f in os.listdir(os.path.join(ROOT, d))} | {'tools', 'bench'}   # packages
     out = {}
     for folder in folders:
         for m in imports(folder):

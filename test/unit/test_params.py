@@ -2,7 +2,6 @@
 launch files (no master)."""
 import os
 import re
-import sys
 import xml.etree.ElementTree as ET
 
 import pytest
@@ -13,7 +12,6 @@ from vision_tracking import params as P
 from vision_tracking.config import ConfigError
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), '..', '..'))
-sys.path.insert(0, os.path.join(ROOT, 'tools'))
 
 SCHEMA = P.Schema('demo', [
     P.pos('rate', 20.0, 'a rate', 'Hz'),
@@ -71,7 +69,7 @@ def test_markdown_table():
 # -- agreement with the rest of the package -----------------------------------------------
 @pytest.mark.needs_tf2
 def test_the_doc_tables_are_the_schemas():
-    import doc_params
+    from tools import doc_params
     from vision_tracking.ros.schemas import NODES
     texts = doc_params.docs()
     found = [n for t in texts.values() for n in doc_params.blocks(t)]
@@ -100,7 +98,7 @@ def test_every_config_file_fits_its_schema():
 def test_no_config_file_repeats_a_default():
     """Every default is written once, in its schema: a config value equal to it says
     nothing and goes stale when the default changes (tools/config_defaults.py --drop)."""
-    import config_defaults
+    from tools import config_defaults
     from vision_tracking.ros.schemas import CONFIGS
     for name in CONFIGS:
         data = yaml.safe_load(open(os.path.join(ROOT, 'config', name))) or {}

@@ -678,3 +678,85 @@
   find: "ok &= ratio <= math.log(max(p.track_tolerance, 1.0))"
   replace: "ok &= ratio <= math.log(p.size_tolerance)"
   tests: [test/unit/test_detector.py]
+
+# -- blind spots (#38): other sensors' conventions, the edges of a run, the clock going back
+- name: scan_span_whole_increments_only
+  component: nodes
+  what: a LaserScan is taken only when its span is a whole number of increments with angle_max on the last beam (a 360 deg scanner's scans, angle_max one increment past it, all dropped)
+  file: src/vision_tracking/conversions.py
+  scope: scan_to_arrays
+  find: n - 1 - SCAN_SPAN_SLACK <= span <= n + SCAN_SPAN_SLACK
+  replace: int(round(span)) + 1 == n
+  tests: [test/unit/test_conversions.py]
+
+- name: scan_beams_from_angle_max
+  component: nodes
+  what: a LaserScan's beams are counted from angle_max (clockwise), not counter-clockwise from angle_min
+  file: src/vision_tracking/conversions.py
+  scope: scan_to_arrays
+  find: angles = msg.angle_min + msg.angle_increment * np.arange(n)
+  replace: angles = msg.angle_max - msg.angle_increment * np.arange(n)
+  tests: [test/unit/test_conversions.py]
+
+- name: sim_lidar_beams_clockwise
+  component: testbed
+  what: the simulated lidar casts beam i at angle_max - i * increment (clockwise) while its LaserScan says counter-clockwise from angle_min
+  file: src/vision_tracking/sim/sensors.py
+  scope: LidarModel.__init__
+  find: a = self.angle_min + self.increment * np.arange(self.beams)
+  replace: a = self.angle_max - self.increment * np.arange(self.beams)
+  tests: [test/unit/test_conversions.py]
+
+- name: sonar_takes_its_max_range
+  component: estimation
+  what: a sonar reading at its max_range (what an out-of-range echo reports) is fused as an altitude
+  file: src/vision_tracking/estimation/altitude.py
+  scope: AltitudeFilter.sonar
+  find: not r_min < r < r_max
+  replace: not r_min <= r <= r_max
+  tests: [test/unit/test_pose_fusion.py]
+
+- name: pose_fusion_sonar_testbed_limits
+  component: estimation
+  what: pose fusion judges every sonar by the testbed's range limits (0.03-3 m), not by its Range message's own
+  file: src/vision_tracking/estimation/pose_fusion.py
+  scope: PoseFusion.sonar
+  find: take_sonar(self.alt, t, r, self.rp, r_min, r_max)
+  replace: take_sonar(self.alt, t, r, self.rp, 0.03, 3.0)
+  tests: [test/unit/test_pose_fusion.py]
+
+- name: lost_s_ignores_the_end_of_the_run
+  component: evaluation
+  what: a target lost at the end of a live run (no estimate until the run ends) is not counted in lost_s
+  file: src/vision_tracking/evaluation/metrics.py
+  scope: _live
+  find: "gaps = np.diff(np.concatenate([[t_acq], ts, [run1]])) if len(ts) else np.array([run1 - t_acq])"
+  replace: "gaps = np.diff(np.concatenate([[t_acq], ts])) if len(ts) else np.array([0.0])"
+  tests: [test/unit/test_evaluation.py]
+
+- name: lost_s_counts_from_the_targets_start
+  component: evaluation
+  what: the time before a late first detection counts as lost, not as acquisition delay
+  file: src/vision_tracking/evaluation/metrics.py
+  scope: _live
+  find: "ts = tpos[(tpos[:, 0] >= t_acq) & (tpos[:, 0] <= run1), 0]"
+  replace: "ts = tpos[(tpos[:, 0] >= run0) & (tpos[:, 0] <= run1), 0]; t_acq = min(t_acq, run0)"
+  tests: [test/unit/test_evaluation.py]
+
+- name: stream_age_ignores_the_clock_going_back
+  component: nodes
+  what: after the clock went back (a bag looping) an input's age is max(0, now - its old stamp) = 0, so a dead input stays fresh until the clock is back at its old stamp
+  file: src/vision_tracking/health.py
+  scope: Stream.age
+  find: self.last = now
+  replace: pass
+  tests: [test/unit/test_health.py]
+
+- name: follower_flies_on_a_pose_from_before_the_jump
+  component: control
+  what: after the clock went back the follower flies on the last pose of the old timeline (it looks young) although the localization is dead
+  file: src/vision_tracking/control/safety.py
+  scope: Envelope.stale
+  find: stamp - t > JUMP_BACK
+  replace: "False"
+  tests: [test/unit/test_control.py]

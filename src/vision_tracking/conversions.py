@@ -131,9 +131,18 @@ def scan_msg(model, ranges, rate, hdr):
     return m
 
 
+#: how far (in increments) a LaserScan's angle_max may lie beyond its beams' span
+SCAN_SPAN_SLACK = 1e-3
+
+
 def scan_to_arrays(msg):
-    """(angles (N,), ranges (N,)) float64 of a LaserScan; raises ValueError if they
-    do not agree."""
+    """(angles (N,), ranges (N,)) float64 of a LaserScan: beam i at angle_min + i *
+    angle_increment (the message's convention: counter-clockwise for a positive increment,
+    about the laser frame's z), as many beams as ranges. Drivers differ in angle_max: the
+    last beam's angle (hokuyo, this testbed), one increment past it (a 360 deg scanner:
+    angle_max - angle_min = N increments), or in between (a span that is not a whole
+    number of increments); all are taken. ValueError when the ranges do not fill the span
+    (more than one increment short or over) or the angles are not finite."""
     n = len(msg.ranges)
     if n < 2:
         raise ValueError('scan has %d ranges' % n)
@@ -144,9 +153,8 @@ def scan_to_arrays(msg):
     if not math.isfinite(span) or abs(span) > 1e7:      # (angle_max inf, a denormal step)
         raise ValueError('scan angles give no beam count (angle_max %r, increment %r)'
                          % (msg.angle_max, msg.angle_increment))
-    expected = int(round(span)) + 1
-    if expected != n:
-        raise ValueError('scan has %d ranges but its angles give %d' % (n, expected))
+    if not n - 1 - SCAN_SPAN_SLACK <= span <= n + SCAN_SPAN_SLACK:
+        raise ValueError('scan has %d ranges but its angles give %d' % (n, int(round(span)) + 1))
     angles = msg.angle_min + msg.angle_increment * np.arange(n)
     return angles, np.asarray(msg.ranges, dtype=float)
 

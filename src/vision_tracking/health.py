@@ -6,6 +6,9 @@ vision_tracking.ros.diagnostics.Health.
 import math
 
 OK, WARN, ERROR = 0, 1, 2        # diagnostic_msgs/DiagnosticStatus levels
+#: s the clock may be behind an input's last stamp (a stamp a little ahead of the node's
+#: clock) before it counts as the clock gone back (a bag looping, a simulator reset)
+JUMP_BACK = 1.0
 
 
 class StampGate(object):
@@ -54,7 +57,14 @@ class StampGate(object):
 class Stream(object):
     """One input: messages heard, when the last came (sim s), its rate over the last
     report period; ``timeout`` s (0: no limit) makes an old one a warning; with
-    ``once_heard`` only after it has been heard (an input that some systems lack)."""
+    ``once_heard`` only after it has been heard (an input that some systems lack).
+
+    A clock that went back (a bag looping, a simulator reset: ``now`` more than
+    ``JUMP_BACK`` s before the last message) starts the stream's age over from there: its
+    last message is of the old timeline, and it goes stale ``timeout`` s after the jump
+    unless it is heard again (not fresh until the clock reaches its old stamp again)."""
+
+    JUMP_BACK = JUMP_BACK
 
     def __init__(self, name, timeout=0.0, required=True, once_heard=False):
         self.name, self.timeout, self.required = name, float(timeout), required
@@ -68,7 +78,9 @@ class Stream(object):
         self.last = t
 
     def age(self, now):
-        """s since the last message (None: never heard)."""
+        """s since the last message (None: never heard), or since the clock went back."""
+        if self.last is not None and now < self.last - self.JUMP_BACK:
+            self.last = now                  # the clock went back: the age starts over
         return None if self.last is None else max(0.0, now - self.last)
 
     def stale(self, now):

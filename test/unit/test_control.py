@@ -428,6 +428,24 @@ def test_a_stale_pose_brakes_and_tracking_resumes_when_it_is_fresh():
     assert _live_at(c, 2.0, (0.0, 0.0)).vx > 0.0 and c.state == S.LIVE
 
 
+def test_a_pose_from_before_the_clock_went_back_is_not_flown_on():
+    """A bag looping (60 s -> 5 s) with the localization dead since: the last pose, of the
+    old timeline, looked 55 s young (5 - 59.95 < pose_timeout) and the follower flew on it;
+    it holds, and is live again on a pose of the new timeline."""
+    c = TrackerController(mode='live', pose_timeout=0.5)
+    for k in range(20):
+        t = 59.0 + 0.05 * k
+        c.target(t, (1.0, 0.0))
+        cmd = _live_at(c, t, (0.0, 0.0))
+    assert c.state == S.LIVE and cmd.vx > 0.2
+    for k in range(4):
+        c.target(5.0 + 0.05 * k, (1.0, 0.0))
+        cmd = c.step(5.0 + 0.05 * k)
+    assert c.state == S.HOLDING and abs(cmd.vx) < 0.2
+    c.target(5.3, (1.0, 0.0))
+    assert _live_at(c, 5.3, (0.0, 0.0)).vx > 0.0 and c.state == S.LIVE
+
+
 def test_a_latched_localization_ok_that_is_not_refreshed_brakes():
     c = TrackerController(mode='paper', localization_timeout=0.5)
     c.pose(0.0, (0.0, 0.0, 2.5), 0.0)

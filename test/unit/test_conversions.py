@@ -103,3 +103,64 @@ def test_a_raw_header_stamp_is_read_without_deserializing():
     m.serialize(buff)
     assert conv.raw_header_stamp(buff.getvalue()) == pytest.approx(12.5)
     assert conv.raw_header_stamp(b'\x00' * 11) is None and conv.raw_header_stamp(None) is None
+
+
+def _one_return(n, angle_min, increment, angle_max, k, r=1.0):
+    """A LaserScan of ``n`` beams with a return of ``r`` m on beam ``k`` only."""
+    ranges = [float('inf')] * n
+    ranges[k] = r
+    return LaserScan(angle_min=angle_min, angle_max=angle_max, angle_increment=increment,
+                     range_min=0.1, range_max=30.0, ranges=ranges)
+
+
+def _point(angles, ranges):
+    k = int(np.argmax(np.isfinite(ranges)))
+    return ranges[k] * math.cos(angles[k]), ranges[k] * math.sin(angles[k])
+
+
+def test_other_lidars_conventions_are_taken():
+    """A 360 deg scanner (angle_max = angle_min + N increments: rplidar, sick), a span that
+    is not a whole number of increments, another field of view and a clockwise driver
+    (negative increment) all give N beams at angle_min + i * increment."""
+    n = 360
+    inc = 2 * math.pi / n
+    full = _one_return(n, -math.pi, inc, math.pi, 270)       # beam 270: +90 deg
+    a, r = conv.scan_to_arrays(full)
+    assert len(a) == n and a[0] == pytest.approx(-math.pi) and a[-1] == pytest.approx(math.pi - inc)
+    assert _point(a, r) == pytest.approx((0.0, 1.0), abs=1e-9)      # left of the laser: +y
+    # 1081 beams over 270 deg with angle_max 0.4 of an increment past the last beam
+    inc = math.radians(270) / 1080
+    odd = _one_return(1081, math.radians(-135), inc, math.radians(135) + 0.4 * inc, 540)
+    a, r = conv.scan_to_arrays(odd)
+    assert len(a) == 1081 and _point(a, r) == pytest.approx((1.0, 0.0), abs=1e-9)   # ahead
+    # 180 deg, 0.5 deg steps: beam 0 on the right (-y), the last on the left (+y)
+    inc = math.radians(0.5)
+    for k, xy in ((0, (0.0, -1.0)), (360, (0.0, 1.0)), (180, (1.0, 0.0))):
+        a, r = conv.scan_to_arrays(_one_return(361, -math.pi / 2, inc, math.pi / 2, k))
+        assert _point(a, r) == pytest.approx(xy, abs=1e-9), k
+    # counter-clockwise from angle_min: a clockwise driver's beams are where it says
+    cw = _one_return(361, math.pi / 2, -inc, -math.pi / 2, 0)
+    a, r = conv.scan_to_arrays(cw)
+    assert _point(a, r) == pytest.approx((0.0, 1.0), abs=1e-9)
+    # still refused: more than one increment short or over
+    for m in (360 - 2, 360 + 2):
+        with pytest.raises(ValueError):
+            conv.scan_to_arrays(_one_return(m, -math.pi, 2 * math.pi / 360, math.pi, 0))
+
+
+def test_the_simulated_lidar_s_beams_turn_counter_clockwise():
+    """The testbed's lidar, another field of view: a box on the laser's left (+y) is seen
+    by the beam at +90 deg, beam i at angle_min + i * increment, and its LaserScan says so."""
+    from vision_tracking.geometry import Transform
+    from vision_tracking.sim.raycast import BoxScene
+    lid = LidarModel(181, math.radians(-90), math.radians(90), 0.1, 30.0, 0.0, 1)
+    scene = BoxScene([[0.0, 3.0, 1.0]], [[0.2, 0.5, 1.0]], [0.0], ground=False)
+    ranges = lid.scan(None, None, Transform(np.eye(3), [0.0, 0.0, 1.0]), 0,
+                      np.random.default_rng(0), scene)
+    hit = np.flatnonzero(np.isfinite(ranges))
+    assert hit.min() >= 170 and hit.max() == 180, hit          # the last beams: up to +90
+    assert ranges[180] == pytest.approx(2.5, abs=1e-3)
+    a, r = conv.scan_to_arrays(conv.scan_msg(lid, ranges, 40.0, conv.header('l', None)))
+    k = int(np.argmin(np.where(np.isfinite(r), r, np.inf)))
+    assert r[k] * math.sin(a[k]) == pytest.approx(2.5, abs=0.01)
+    assert abs(r[k] * math.cos(a[k])) < 0.02

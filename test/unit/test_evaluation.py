@@ -535,3 +535,26 @@ def test_metrics_json_is_strict_json_with_nan_in_lists(tmp_path):
     with open(path) as f:
         got = json.loads(f.read(), parse_constant=lambda c: pytest.fail('not strict: ' + c))
     assert got == {'a': None, 'b': [[1.0, None], [None]]}
+
+
+def test_live_metrics_at_the_edges_of_a_run():
+    """The target lost at the end of the run (no estimate in its last 2 s) is lost time and
+    an episode still open; found only 3 s after the target started (a late detection) is
+    acquisition delay, not lost time, and no episode."""
+    on = _live_series(lambda t, p: p)
+    run1 = on.run[1]
+    end = ev.evaluate(on, mode='live')
+    assert end['lost_s'] == 0.0 and end['lost_episodes'] == 0
+    keep = on.target_estimates[:, 0] <= run1 - 2.0
+    on.target_estimates = on.target_estimates[keep]
+    end = ev.evaluate(on, mode='live')
+    last = on.target_estimates[-1, 0]
+    assert end['lost_s'] == pytest.approx(run1 - last, abs=1e-6)       # 2 s (measured 2.0)
+    assert end['lost_episodes'] == 1 and not end['reacquired_all']
+    assert end['lost_episodes_s'][-1][:2] == pytest.approx([last, run1 - last], abs=1e-6)
+    assert math.isnan(end['lost_episodes_s'][-1][2])
+    # found late: the target moves from 2 s, its first estimate at 5 s
+    late = ev.evaluate(_live_series(lambda t, p: p, t_det=5.0), mode='live')
+    assert late['first_detection_s'] == pytest.approx(5.0, abs=0.051)
+    assert late['acquisition_delay_s'] == pytest.approx(3.0, abs=0.06)   # measured 3.0
+    assert late['lost_s'] == 0.0 and late['lost_episodes'] == 0

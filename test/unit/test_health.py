@@ -193,3 +193,21 @@ def test_connections_missing_asks_each_publisher_once():
     assert c.missing('/a', uris, set()) == []
     # the same publisher on another topic is another connection
     assert c.missing('/b', uris[:1], set()) == ['http://h:1/']
+
+
+def test_a_stream_silent_after_the_clock_went_back_goes_stale():
+    """A bag looping (60 s -> 5 s) and the scan's node dead since: its last scan is of the
+    old timeline; it is stale a timeout after the jump, not only once the clock is back at
+    60 s (age max(0, 5 - 59.9) = 0 kept it fresh for 55 s); heard again, it is fresh."""
+    s = Streams()
+    s.add('scan', timeout=0.5)
+    s.heard('scan', 59.9)
+    assert s.report(60.0)[0] == OK
+    assert s.report(5.0)[0] == OK                    # the jump: the age starts over
+    level, msg, values = s.report(5.6)
+    assert level == WARN and msg == 'stale: scan', dict(values)['scan age [s]']
+    s.heard('scan', 5.65)
+    assert s.report(5.7)[0] == OK
+    # a stamp a little ahead of the node's clock is not the clock gone back
+    s.heard('scan', 6.3)
+    assert s.report(6.0)[0] == OK and s.streams['scan'].last == 6.3

@@ -42,6 +42,24 @@ def test_a_2d_pose_gets_the_altitude_and_the_attitude_at_its_stamp():
     assert C[0, 0] == C[1, 1] == pytest.approx(1e-4) and C[2, 2] < 0.01 and C[3, 3] == 1e-4
 
 
+def test_a_sonar_is_fused_within_its_own_range_limits_only():
+    """Another sonar than the testbed's (a MaxBotix: 0.2-7.6 m): fused at 5 m, where the
+    testbed's 3 m one would not reach; a reading at its min_range or max_range (what an
+    out-of-range echo reports) or outside them is not."""
+    f = fed(z=5.0)
+    level = math.cos(0.05) * math.cos(-0.03)
+    r = (5.0 - 0.07) / level                        # the sonar sits 7 cm above the base
+    assert f.sonar(1.0, r, 0.2, 7.6)
+    assert f.alt.x[0] == pytest.approx(5.0, abs=0.01)
+    # a short sonar (0.02-2.0 m) at 2.05 m: its max_range echo, 2.0 m, would be consistent
+    # with the estimate (within the gate) and pull it 2 cm down; it is not taken
+    g = fed(z=2.05)
+    for r, lo, hi in ((2.0, 0.02, 2.0), (2.5, 0.02, 2.0), (0.02, 0.02, 2.0),
+                      (float('inf'), 0.02, 2.0), (float('nan'), 0.02, 2.0)):
+        assert not g.sonar(1.0, r, lo, hi), r
+    assert g.sonar(1.0, (2.05 - 0.07) / level, 0.02, 2.1)
+
+
 def test_the_barometer_climb_moves_z_and_poseupdate_sets_the_covariance():
     f = fed(z=2.0, baro_bias=5.0)
     for i in range(12, 40):

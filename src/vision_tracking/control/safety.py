@@ -12,6 +12,7 @@ import numpy as np
 
 from vision_tracking import params as P
 from vision_tracking.config import ConfigError
+from vision_tracking.health import JUMP_BACK
 from vision_tracking.params import configure
 
 SCHEMA = P.Schema('safety', [
@@ -118,4 +119,10 @@ class Envelope(object):
             return 'pose %.2f s old' % (t - pose_t)
         if loc_t is not None and t - loc_t > self.p.localization_timeout:
             return 'localization_ok not refreshed for %.2f s' % (t - loc_t)
+        # the clock went back (a bag looping, a simulator reset): what came before it is of
+        # another timeline, however young it looks (t - pose_t < 0), until heard again
+        for what, stamp in (('pose', pose_t), ('localization_ok', loc_t)):
+            if stamp is not None and stamp - t > JUMP_BACK:
+                return '%s from %.2f s ahead of the clock: the clock went back' \
+                    % (what, stamp - t)
         return ''

@@ -760,3 +760,66 @@
   find: stamp - t > JUMP_BACK
   replace: "False"
   tests: [test/unit/test_control.py]
+
+- name: live_offset_ignored
+  component: control
+  what: a formation tracker's live_offset is not added to its setpoint (both trackers of a formation fly above the target, into each other)
+  file: src/vision_tracking/control/live.py
+  scope: LiveController.step
+  find: self.setpoint = xy + vt * p.lead + np.asarray(p.offset, dtype=float)
+  replace: self.setpoint = xy + vt * p.lead
+  tests: [test/unit/test_control.py]
+
+- name: live_offset_mirrored
+  component: control
+  what: a formation tracker holds its offset on the wrong side of the target
+  file: src/vision_tracking/control/live.py
+  scope: LiveController.step
+  find: self.setpoint = xy + vt * p.lead + np.asarray(p.offset, dtype=float)
+  replace: self.setpoint = xy + vt * p.lead - np.asarray(p.offset, dtype=float)
+  tests: [test/unit/test_control.py]
+
+- name: evaluator_ignores_the_follow_offset
+  component: evaluation
+  what: a formation tracker is judged against the target itself, not its follow_offset
+  file: src/vision_tracking/evaluation/metrics.py
+  scope: _live
+  find: goal, tgt_run = shifted(s.target, p.follow_offset), shifted(tgt_run, p.follow_offset)
+  replace: goal, tgt_run = shifted(s.target, (0.0, 0.0)), shifted(tgt_run, (0.0, 0.0))
+  tests: [test/unit/test_evaluation.py]
+
+- name: grid_late_subscriber_waits_for_a_keyframe
+  component: estimation
+  what: a subscriber that connects to the map late gets it only with the next keyframe (a hovering tracker makes none)
+  file: src/vision_tracking/estimation/grid.py
+  scope: GridMaker.update
+  find: (pending or subscribers != self.subscribers)
+  replace: bool(pending)
+  tests: [test/unit/test_pose_fusion.py]
+
+- name: grid_drops_keyframes_nobody_saw
+  component: estimation
+  what: keyframes made while nobody subscribed to the map are left out of it
+  file: src/vision_tracking/estimation/grid.py
+  scope: GridMaker.update
+  find: self.grid.insert(origin, pts)
+  replace: self.grid.insert(origin, pts) if subscribers else None
+  tests: [test/unit/test_pose_fusion.py]
+
+- name: action_feedback_error_y_sign
+  component: nodes
+  what: track_target's feedback adds the tracker's y to the target's instead of taking it away
+  file: src/vision_tracking/ros/follower_actions.py
+  scope: FollowerActions.error
+  find: math.hypot(float(xy[0]) - pose[1], float(xy[1]) - pose[2])
+  replace: math.hypot(float(xy[0]) - pose[1], float(xy[1]) + pose[2])
+  tests: [test/node/test_follower_actions.py]
+
+- name: action_feedback_elapsed_is_the_clock
+  component: nodes
+  what: track_target's feedback reports the clock's time as the goal's elapsed time
+  file: src/vision_tracking/ros/follower_actions.py
+  scope: FollowerActions.track
+  find: "TrackTargetFeedback(state=ctl.state, tracking_error_m=err if err is not None else -1.0, target_in_view=view, elapsed=now - t0)"
+  replace: "TrackTargetFeedback(state=ctl.state, tracking_error_m=err if err is not None else -1.0, target_in_view=view, elapsed=now)"
+  tests: [test/node/test_follower_actions.py]

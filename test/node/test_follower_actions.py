@@ -9,6 +9,7 @@ import time
 import pytest
 
 from conftest import node_process, tf_pose, wait_for
+from vision_tracking.control import waypoints
 from vision_tracking.control.states import FollowerState as S
 
 
@@ -79,19 +80,31 @@ def test_track_target_succeeds_and_a_preempted_goal_hovers(live_follower):
     assert client.wait_for_result(__import__('rospy').Duration(10))
     assert client.get_state() == actionlib.GoalStatus.ABORTED
     assert client.get_result().state == S.LIVE, client.get_result()
-    v.target = (v.xy[0] + 0.5, v.xy[1])
+    v.target = (v.xy[0] + 0.4, v.xy[1] + 0.3)     # 0.5 m ahead, off both axes
     time.sleep(0.2)
-    feedback = []
-    client.send_goal(TrackTargetGoal(duration=3.0), feedback_cb=feedback.append)
+    feedback, truth = [], []         # each feedback; the stand-in's own distance then
+
+    def on_feedback(f):
+        feedback.append(f)
+        truth.append(math.hypot(v.target[0] - v.xy[0], v.target[1] - v.xy[1]))
+    client.send_goal(TrackTargetGoal(duration=3.0), feedback_cb=on_feedback)
     assert client.wait_for_result(__import__('rospy').Duration(20))
     r = client.get_result()
     assert client.get_state() == actionlib.GoalStatus.SUCCEEDED
     assert r.success and r.state == S.STOPPED and 2.9 <= r.duration < 4.0
     assert r.in_view_fraction > 0.9 and r.estimates > 50
-    # the tracker flew to the target 0.5 m ahead: the error shrank from 0.5 m
+    # the tracker flew to the target 0.5 m away: the error shrank from 0.5 m
     assert feedback[0].tracking_error_m > 0.3 and feedback[-1].tracking_error_m < 0.1
     assert r.tracking_error_max_m >= r.tracking_error_rms_m > 0.0
     assert len(feedback) >= 10 and all(f.target_in_view for f in feedback[3:])
+    # each feedback's tracking error is the ground truth's distance (the vehicle moves at
+    # most ~0.5 m/s: 20 ms of tf age and the feedback's delivery; measured 1.1 mm)
+    off = [abs(f.tracking_error_m - d) for f, d in zip(feedback, truth)]
+    print('feedback against ground truth: worst %.4f m over %d' % (max(off), len(off)))
+    assert max(off) < 0.01, off
+    # the elapsed time each feedback reports is the goal's (0.1 s period, in order)
+    el = [f.elapsed for f in feedback]
+    assert el == sorted(el) and el[0] < 0.3 and 2.7 <= el[-1] <= 3.3, el
     # a goal preempted while the tracker flies: stopped, zero command within 2 s
     v.target = (v.xy[0] + 1.5, v.xy[1])
     client.send_goal(TrackTargetGoal(duration=0.0))
@@ -124,14 +137,26 @@ def test_follow_path_reaches_its_waypoints(paper_follower):
         p.header.frame_id = 'map'
         p.pose.position.x, p.pose.position.y, p.pose.orientation.w = x, y, 1.0
         goal.path.poses.append(p)
-    feedback = []
+    feedback, at = [], []            # each feedback; the stand-in's position then
+
+    def on_feedback(f):
+        feedback.append(f)
+        at.append(tuple(v.xy))
     time.sleep(1.0)                      # the follower has a pose
-    client.send_goal(goal, feedback_cb=feedback.append)
+    client.send_goal(goal, feedback_cb=on_feedback)
     assert client.wait_for_result(rospy.Duration(40))
     assert client.get_state() == actionlib.GoalStatus.SUCCEEDED, client.get_goal_status_text()
     r = client.get_result()
     assert r.success and (r.waypoints_reached, r.waypoints) == (2, 2)
     assert [f.waypoint for f in feedback] == sorted(f.waypoint for f in feedback)
     assert feedback[0].waypoint == 0 and feedback[0].waypoints == 2
+    # a waypoint the feedback counts as reached is one the vehicle has been at: the first
+    # feedback that counts (0.6, 0) finds the vehicle within the tolerant radius of it
+    radius = waypoints.SCHEMA.defaults()['tolerant_radius']      # the follower's default
+    first = next(i for i, f in enumerate(feedback) if f.waypoint >= 1)
+    near = math.hypot(at[first][0] - 0.6, at[first][1])
+    print('feedback against ground truth: %.3f m from the waypoint it counted' % near)
+    assert near < radius + 0.05, (near, at[first])       # measured 0.095 m
+    assert all(f.waypoint == 0 for f in feedback[:first])
     assert math.hypot(v.xy[0] - 0.6, v.xy[1] - 0.6) < 0.3
     v.stop = True

@@ -807,3 +807,30 @@ def test_the_follower_states_are_one_type_read_back_from_their_text():
     assert type(c.state) is S and c.state in (S.HOLDING, S.LIVE)
     with pytest.raises(ValueError):
         c._set_state('hovering')
+
+
+def test_two_offset_trackers_end_where_their_offsets_put_them():
+    """A formation (tracker.launch's offset_x, offset_y): two live followers of one target
+    on a 2 m circle at 0.5 m/s, offsets (1, 0) and (-0.6, 0.8) m in map; over the last 5 s
+    each is within 6 cm of the target plus its offset (measured 4.1 cm), 1.7 m apart."""
+    def circle(t):
+        a = 0.25 * t
+        return np.array([2.0 * math.cos(a), 2.0 * math.sin(a)])
+    ends = []
+    for offset in ((1.0, 0.0), (-0.6, 0.8)):
+        c = TrackerController(mode='live', live_offset=list(offset))
+        pos, vel = np.array(circle(0.0)) + offset, np.zeros(2)
+        errs = []
+        for k in range(int(25.0 / 0.05)):
+            t = 0.05 * k
+            c.target(t, circle(t))
+            c.pose(t, (pos[0], pos[1], 2.5), 0.0)
+            cmd = c.step(t)
+            u = np.array(_body_to_world(cmd, 0.0))
+            pos = _vehicle(pos, vel, u, 1.0 / 3.0, 0.05)
+            if t >= 20.0:
+                errs.append(np.linalg.norm(pos - (circle(t + 0.05) + offset)))
+        assert c.state == S.LIVE
+        assert max(errs) < 0.06, (offset, max(errs))
+        ends.append(pos)
+    assert np.linalg.norm(ends[0] - ends[1]) == pytest.approx(math.hypot(1.6, 0.8), abs=0.1)

@@ -558,3 +558,17 @@ def test_live_metrics_at_the_edges_of_a_run():
     assert late['first_detection_s'] == pytest.approx(5.0, abs=0.051)
     assert late['acquisition_delay_s'] == pytest.approx(3.0, abs=0.06)   # measured 3.0
     assert late['lost_s'] == 0.0 and late['lost_episodes'] == 0
+
+
+def test_live_metrics_judge_a_formation_tracker_at_its_offset():
+    """A tracker 1 m to the target's +x on purpose (tracker.launch's offset): judged at its
+    follow_offset it tracks (rmse 0.03: its 3 cm lag), judged above the target it is 1 m
+    off; the other way round for a tracker right above the target."""
+    beside = _live_series(lambda t, p: p + [1.03, 0.0])
+    m = ev.evaluate(beside, mode='live', follow_offset=[1.0, 0.0])
+    assert m['success'] and m['tracking_rmse_m'] == pytest.approx(0.03, abs=1e-6)
+    assert m['tracked_fraction'] == 1.0
+    above = ev.evaluate(beside, mode='live')
+    assert not above['success'] and above['tracking_rmse_m'] == pytest.approx(1.03, abs=1e-6)
+    on = ev.evaluate(_live_series(lambda t, p: p), mode='live', follow_offset=[1.0, 0.0])
+    assert not on['success'] and on['tracking_rmse_m'] == pytest.approx(1.0, abs=1e-6)

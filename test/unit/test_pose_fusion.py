@@ -186,6 +186,30 @@ def test_the_grid_sees_walls_occupied_and_the_beams_free():
     assert (g.values() == -1).all()
 
 
+def test_a_subscriber_that_connects_late_gets_the_whole_grid_at_once():
+    """The scan matcher's map (GridMaker, its node publishes every grid_period): keyframes
+    made while nobody listened are in the grid a late subscriber gets in its first period
+    (a hovering tracker makes no new keyframe that would send it), nothing is sent while
+    nobody listens, and nothing again until the grid changes or somebody new comes."""
+    from vision_tracking.estimation.grid import GridMaker
+    g = GridMaker(0.05, 12.0, (0.0, 0.0))
+    walls = {'east': [[3.0, y] for y in np.linspace(-1.0, 1.0, 41)],
+             'north': [[x, 2.0] for x in np.linspace(-1.0, 1.0, 41)]}
+    g.keyframe((0.0, 0.0, 0.0), np.array(walls['east']))
+    assert not g.update(0, g.take())                         # nobody listens: not sent
+    g.keyframe((0.0, 0.0, 0.3), np.array(walls['north']))
+    assert not g.update(0, g.take())
+    assert g.update(1, g.take())                             # late, no new keyframe: sent
+    v = g.grid.values().reshape(g.grid.n, g.grid.n)
+    for name, pts in walls.items():
+        c = g.grid.cells(pts)
+        assert (v[c[:, 1], c[:, 0]] == 100).mean() > 0.95, name
+    assert not g.update(1, g.take())                         # unchanged: not again
+    assert g.update(2, g.take())                             # a second subscriber: sent
+    g.keyframe((0.0, 0.0, 0.0), np.array(walls['east']))
+    assert g.update(2, g.take())                             # changed: sent
+
+
 def test_a_worlds_interior_is_inside_its_outer_walls():
     for name in ('indoor', 'hall'):
         w = load_world('config/worlds/%s.yaml' % name)

@@ -67,11 +67,9 @@ Command = collections.namedtuple('Command', 'vx vy vz wz')
 def tick_commands(now, target_cmd_t, period, fill_after):
     """Whether a ~rate tick at ``now`` (s) commands while commands are made on each target
     estimate (the last at ``target_cmd_t``, s, or None): only when no estimate came for
-    ``fill_after`` periods (``period`` s). A tick that also commanded when an estimate was
-    0.75 periods old came between two estimates at some phases of the timer (a respawn
-    picks one): the second command's short dt fed noise through the derivative and the lag
-    feed-forward (0.044-0.060 m against 0.032 in a model of the loop, 0.04-0.054 m a lap
-    for the rest of a chaos soak after a follower respawned)."""
+    ``fill_after`` periods (``period`` s). With ``fill_after`` below 1 a tick can fall
+    between two estimates at some phases of the timer (a respawn picks one): the second
+    command's short dt feeds noise through the derivative and the lag feed-forward."""
     if target_cmd_t is None:
         return True
     return not -period <= now - target_cmd_t < fill_after * period

@@ -6,14 +6,12 @@ was most of an image's latency to its target position. ``PosePredictor`` gives t
 at the image's stamp at once: x, y and z moved on from the latest matched pose at the
 velocity between it and the pose just before; yaw turned on by the gyro's yaw rate
 integrated from the latest pose's stamp to the image's (the tracker's yaw wobbles with
-its attitude: carried on at the last two poses' rate it was 2.6 mrad RMS off 25 ms
-ahead on a recorded live lap, by the gyro 0.23 mrad; the same lap's x, y 1.3 mm RMS, the
-matched poses' own jitter); roll and pitch from the IMU at the stamp itself
-(interpolated as the scan matcher levels its scans: the same numbers the scan matcher
-will publish for that stamp). Without gyro samples around both stamps the yaw is carried
-on at the poses' rate. Only forwards and only a little: beyond ``max_ahead`` of the
-latest pose, or while the IMU has not reached the stamp, there is no prediction (the
-caller waits for the pose as before).
+its attitude, which the gyro follows and the last two poses' rate does not); roll and
+pitch from the IMU at the stamp itself (interpolated as the scan matcher levels its
+scans: the same numbers the scan matcher will publish for that stamp). Without gyro
+samples around both stamps the yaw is carried on at the poses' rate. Only forwards and
+only a little: beyond ``max_ahead`` of the latest pose, or while the IMU has not reached
+the stamp, there is no prediction (the caller waits for the pose).
 
 Times in s; poses map -> base_link as :class:`~vision_tracking.geometry.Transform`;
 angles rad (REP-103 roll, pitch, yaw: R = Rz(yaw) Ry(pitch) Rx(roll)); body rates rad/s

@@ -2,8 +2,7 @@
 import os
 
 # Each node is a single-threaded consumer on small arrays; OpenBLAS's worker threads
-# spin after every call and burn a second core for nothing (measured: twice the CPU time
-# of the scan matcher for the same wall time). One BLAS thread per node, unless the user
-# says otherwise. This must run before numpy is imported, which nodes do after this.
+# spin after every call and burn a second core for nothing. One BLAS thread per node,
+# unless the user says otherwise. This must run before numpy is imported, which nodes do after this.
 for _var in ('OPENBLAS_NUM_THREADS', 'OMP_NUM_THREADS', 'MKL_NUM_THREADS'):
     os.environ.setdefault(_var, '1')

@@ -41,8 +41,8 @@ SCHEMA = P.Schema('trajectory_follower', [
     P.flag('act_on_target', True, 'live: a command on each new target estimate, at once '
            '(the ~rate tick then fills in only when none came for ~fill_after periods)'),
     P.num('fill_after', 1.5, 'live, ~act_on_target: periods without an estimate before the '
-          'tick commands (0.75: some timer phases made a second command between two '
-          'estimates, tracking 40-90 % worse)', '-', lo=1.0),
+          'tick commands (at least 1: below it, some timer phases make a second command '
+          'between two estimates, which tracks worse)', '-', lo=1.0),
 ] + safety.WORLD.prefixed('') + tracker.SCHEMA.prefixed('') + HEALTH + STAMPS)
 
 

@@ -101,7 +101,7 @@
   component: control
   what: a respawned paper-mode follower starts its waypoints again instead of going on
   file: src/vision_tracking/control/tracker.py
-  scope: TrackerController.resume
+  scope: PaperTracker.resume
   find: self.ptp.index = reached
   replace: self.ptp.index = 0
   tests: [test/unit/test_control.py]
@@ -280,7 +280,7 @@
   component: control
   what: the desired trajectory made of every desired point, not those of the capture window
   file: src/vision_tracking/control/tracker.py
-  scope: TrackerController.start_following
+  scope: PaperTracker.start_following
   find: "pts = [(x, y) for t, x, y in self.path if (t0 is None or t >= t0 - 1e-06) and (t1 is None or t <= t1 + 1e-06)]"
   replace: "pts = [(x, y) for t, x, y in self.path]"
   tests: [test/unit/test_control.py]
@@ -325,7 +325,7 @@
   component: control
   what: the search says 'searching' but stays at its altitude
   file: src/vision_tracking/control/tracker.py
-  scope: TrackerController.step
+  scope: LiveTracker._follow
   find: self.alt_target = self.p.search_altitude
   replace: pass
   tests: [test/unit/test_control.py]

@@ -5,7 +5,7 @@ The simulator's physics (both vehicles, hector's velocity loop; no rendering, no
 the target driven along its path by the PathFollower, and synthetic inputs in place of
 the pipeline: target estimates at 20 Hz with ``--noise`` m of noise and ``--latency`` s
 of delay, tracker poses at 40 Hz with 2 mm of noise. The tracker's controller, the same
-TrackerController object trajectory_follower runs, commands the tracker as the node does:
+controller object trajectory_follower runs (make_controller), commands the tracker as the node does:
 on each estimate, and at its 20 Hz tick (``--phase``: 400 Hz steps into the estimates'
 period) where tick_commands says so (``fill_after``). Prints tracking_rmse_m (from
 acquisition) and the tracker's largest tilt, per seed.
@@ -30,7 +30,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, 'src'))
 
 from vision_tracking.control.driver import PathDriver, target_path  # noqa: E402
-from vision_tracking.control.tracker import TrackerController, tick_commands  # noqa: E402
+from vision_tracking.control.tracker import make_controller, tick_commands  # noqa: E402
 from vision_tracking.sim.simulator import SimConfig, Simulator  # noqa: E402
 
 
@@ -43,7 +43,7 @@ def run(follower_params, path='rectangle', speed=0.5, seed=0, noise=0.008, laten
     rng = np.random.default_rng(seed)
     driver = PathDriver(target_path(path=path), speed, 0.3)
     fill_after = follower_params.get('fill_after', 1.5)
-    ctl = TrackerController({k: v for k, v in follower_params.items()
+    ctl = make_controller({k: v for k, v in follower_params.items()
                              if k not in ('rate', 'fill_after')}, mode='live')
     last_cmd = None
     tracker, target = sim.drones['tracker'], sim.drones['target']

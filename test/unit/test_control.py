@@ -9,7 +9,7 @@ import pytest
 from vision_tracking.config import ConfigError
 from vision_tracking.control.live import LiveController
 from vision_tracking.control.pid import PID
-from vision_tracking.control.tracker import TrackerController, world_to_body
+from vision_tracking.control.tracker import make_controller, world_to_body
 from vision_tracking.control.waypoints import PointToPoint, pick_frames
 from vision_tracking.estimation.target_filter import TargetFilter
 from vision_tracking.control.states import FollowerState as S
@@ -93,7 +93,7 @@ def test_bad_gains_named():
         PointToPoint([[0, 0]], tolerant_radius=0)
     # composed into the tracker's schema, a bad live gain is named as the node knows it
     with pytest.raises(ConfigError) as e:
-        TrackerController(live_kp=-1)
+        make_controller(live_kp=-1)
     assert '~live_kp' in str(e.value) and "'~kp'" not in str(e.value)
 
 
@@ -253,7 +253,7 @@ def _paper_run(points, start=(1.0, 2.0), yaw=0.3):
     inside the driver's running..done window, then flown by a perfect vehicle: the
     controller, its log and the flown path."""
     log = Log()
-    c = TrackerController(mode='paper', n_frames=5, **log.kw())
+    c = make_controller(mode='paper', n_frames=5, **log.kw())
     pos = np.array(start, dtype=float)
     c.pose(0.0, (pos[0], pos[1], 2.5), yaw)
     assert c.step(0.0) is not None and c.state == S.CAPTURING
@@ -288,7 +288,7 @@ def test_paper_mode_captures_rebases_and_follows_every_waypoint():
 
 def test_paper_mode_waits_while_the_capture_window_is_open():
     log = Log()
-    c = TrackerController(mode='paper', **log.kw())
+    c = make_controller(mode='paper', **log.kw())
     c.pose(0.0, (0.0, 0.0, 2.5), 0.0)
     c.target_state('running', 1.0)
     for k in range(50):
@@ -301,7 +301,7 @@ def test_paper_mode_waits_while_the_capture_window_is_open():
 def test_brakes_when_localization_is_lost_and_resumes():
     pts = [(0.0, 0.0), (2.0, 0.0), (4.0, 0.0)]
     log = Log()
-    c = TrackerController(mode='paper', n_frames=3, **log.kw())
+    c = make_controller(mode='paper', n_frames=3, **log.kw())
     c.pose(0.0, (0.0, 0.0, 2.5), 0.0)
     c.target_state('running', 0.0)
     for k, p in enumerate(pts):
@@ -326,7 +326,7 @@ def test_brakes_when_localization_is_lost_and_resumes():
 
 def test_live_mode_holds_without_a_target_follows_and_holds_when_it_is_lost():
     log = Log()
-    c = TrackerController(mode='live', live_timeout=0.5, **log.kw())
+    c = make_controller(mode='live', live_timeout=0.5, **log.kw())
     pos = np.zeros(2)
     c.pose(0.0, (0.0, 0.0, 2.5), 0.0)
     cmd = c.step(0.0)
@@ -353,7 +353,7 @@ def test_live_mode_searches_higher_without_a_target_and_comes_back_down_with_it(
     """search_altitude: after search_after s without the target the tracker climbs (its
     camera sees more), and once the target is back it returns to its own altitude."""
     log = Log()
-    c = TrackerController(mode='live', live_timeout=0.5, search_altitude=2.7, search_after=1.0,
+    c = make_controller(mode='live', live_timeout=0.5, search_altitude=2.7, search_after=1.0,
                           kz=1.0, **log.kw())
     z = 1.6
     for k in range(0, 200):                         # 10 s, no target
@@ -373,7 +373,7 @@ def test_live_mode_searches_higher_without_a_target_and_comes_back_down_with_it(
     assert c.state == S.LIVE and abs(z - 1.6) < 0.05, z
     assert log.states == [S.LIVE, S.HOLDING, S.SEARCHING, S.LIVE]
     # lost while moving at 0.5 m/s: it brakes, and the search keeps the hold it began
-    c = TrackerController(mode='live', live_timeout=0.5, search_altitude=2.7, search_after=1.0)
+    c = make_controller(mode='live', live_timeout=0.5, search_altitude=2.7, search_after=1.0)
     pos, v = np.zeros(2), np.array([0.5, 0.0])
     for k in range(0, 200):
         t = 0.05 * k
@@ -387,19 +387,19 @@ def test_live_mode_searches_higher_without_a_target_and_comes_back_down_with_it(
             assert np.linalg.norm(v) < 0.1, (t, v)
     assert c.state == S.SEARCHING
     # without search_altitude it holds where it is
-    c = TrackerController(mode='live', live_timeout=0.5)
+    c = make_controller(mode='live', live_timeout=0.5)
     for k in range(0, 100):
         c.pose(0.05 * k, (0.0, 0.0, 1.6), 0.0)
         assert abs(c.step(0.05 * k).vz) < 1e-9 and c.state == S.HOLDING
 
 
 def test_altitude_and_yaw_hold():
-    c = TrackerController(mode='live', kz=1.0, kyaw=2.0)
+    c = make_controller(mode='live', kz=1.0, kyaw=2.0)
     c.pose(0.0, (0.0, 0.0, 2.5), 0.2)               # holds z 2.5 and yaw 0.2 from here
     c.pose(0.05, (0.0, 0.0, 2.3), 0.1)
     cmd = c.step(0.05)
     assert cmd.vz == pytest.approx(0.2) and cmd.wz == pytest.approx(2.0 * 0.1)
-    c2 = TrackerController(mode='live', altitude=2.8)
+    c2 = make_controller(mode='live', altitude=2.8)
     c2.pose(0.0, (0.0, 0.0, 2.5), 3.1)
     c2.pose(0.05, (0.0, 0.0, 2.5), -3.1)            # yaw wraps: the short way round
     cmd = c2.step(0.05)
@@ -415,7 +415,7 @@ def _live_at(c, t, xy, z=2.5):
 def test_a_stale_pose_brakes_and_tracking_resumes_when_it_is_fresh():
     """The scan matcher dies: no pose for longer than pose_timeout -> holding, zero
     command; poses back -> live again."""
-    c = TrackerController(mode='live', pose_timeout=0.5)
+    c = make_controller(mode='live', pose_timeout=0.5)
     for k in range(20):
         c.target(0.05 * k, (1.0, 0.0))
         cmd = _live_at(c, 0.05 * k, (0.0, 0.0))
@@ -432,7 +432,7 @@ def test_a_pose_from_before_the_clock_went_back_is_not_flown_on():
     """A bag looping (60 s -> 5 s) with the localization dead since: the last pose, of the
     old timeline, looked 55 s young (5 - 59.95 < pose_timeout) and the follower flew on it;
     it holds, and is live again on a pose of the new timeline."""
-    c = TrackerController(mode='live', pose_timeout=0.5)
+    c = make_controller(mode='live', pose_timeout=0.5)
     for k in range(20):
         t = 59.0 + 0.05 * k
         c.target(t, (1.0, 0.0))
@@ -447,7 +447,7 @@ def test_a_pose_from_before_the_clock_went_back_is_not_flown_on():
 
 
 def test_a_latched_localization_ok_that_is_not_refreshed_brakes():
-    c = TrackerController(mode='paper', localization_timeout=0.5)
+    c = make_controller(mode='paper', localization_timeout=0.5)
     c.pose(0.0, (0.0, 0.0, 2.5), 0.0)
     c.localization(True, 0.0)
     assert c.step(0.3) is not None and c.state == S.CAPTURING
@@ -457,7 +457,7 @@ def test_a_latched_localization_ok_that_is_not_refreshed_brakes():
 
 def test_the_geofence_stops_the_tracker_at_the_fence():
     """A target that leaves the fence is followed to the fence and no further."""
-    c = TrackerController(mode='live', geofence=(-1.0, -1.0, 1.0, 1.0), fence_accel=1.0)
+    c = make_controller(mode='live', geofence=(-1.0, -1.0, 1.0, 1.0), fence_accel=1.0)
     pos = np.array([0.0, 0.0])
     for k in range(200):                            # the target walks out at 0.5 m/s
         t = 0.05 * k
@@ -471,7 +471,7 @@ def test_the_geofence_stops_the_tracker_at_the_fence():
 
 
 def test_the_altitude_band_and_vertical_limit():
-    c = TrackerController(mode='live', altitude=5.0, max_altitude=2.9, max_vz=0.3)
+    c = make_controller(mode='live', altitude=5.0, max_altitude=2.9, max_vz=0.3)
     c.pose(0.0, (0.0, 0.0, 2.0), 0.0)
     assert c.step(0.0).vz == pytest.approx(0.3)     # climbs at max_vz toward 2.9 only
     c.pose(0.1, (0.0, 0.0, 2.88), 0.0)
@@ -479,15 +479,15 @@ def test_the_altitude_band_and_vertical_limit():
     c.pose(0.2, (0.0, 0.0, 3.2), 0.0)
     assert c.step(0.2).vz < 0                       # above the band: back down
     with pytest.raises(ConfigError) as e:
-        TrackerController(min_altitude=3.0, max_altitude=2.0)
+        make_controller(min_altitude=3.0, max_altitude=2.0)
     assert '~max_altitude' in str(e.value)
     with pytest.raises(ConfigError):
-        TrackerController(geofence=(1.0, 0.0, -1.0, 2.0))
+        make_controller(geofence=(1.0, 0.0, -1.0, 2.0))
 
 
 def test_stop_holds_start_resumes_and_restart_captures_again():
     log = Log()
-    c = TrackerController(mode='paper', n_frames=3, **log.kw())
+    c = make_controller(mode='paper', n_frames=3, **log.kw())
     pos = np.zeros(2)
     c.pose(0.0, (0.0, 0.0, 2.5), 0.0)
     c.target_state('running', 0.0)
@@ -574,7 +574,7 @@ def test_the_pose_alpha_beta_filter_smooths_jitter_without_lagging_a_steady_moti
 def test_a_restarted_paper_follower_resumes_at_its_first_unreached_waypoint():
     pts = [(0.0, 0.0), (0.5, 0.0), (1.0, 0.0), (1.0, 0.5), (1.0, 1.0)]
     log = Log()
-    c = TrackerController(mode='paper', n_frames=5, **log.kw())
+    c = make_controller(mode='paper', n_frames=5, **log.kw())
     assert c.progress() is None                     # no path yet
     c.pose(0.0, (1.0, 2.0, 2.5), 0.3)
     c.target_state('running', 0.0)
@@ -590,7 +590,7 @@ def test_a_restarted_paper_follower_resumes_at_its_first_unreached_waypoint():
     assert kept[:3] == [2.5, 0.3, 2] and len(kept) == 3 + 2 * 5
     # a new instance (a respawn): it takes the progress up where it was
     log2 = Log()
-    d = TrackerController(mode='paper', n_frames=5, **log2.kw())
+    d = make_controller(mode='paper', n_frames=5, **log2.kw())
     assert d.resume(kept) and d.state == S.FOLLOWING
     assert log2.frames == pytest.approx(np.array(pts) + [1.0, 2.0], abs=1e-4)
     assert log2.reached == [2] and d.ptp.index == 2
@@ -605,9 +605,9 @@ def test_a_restarted_paper_follower_resumes_at_its_first_unreached_waypoint():
     # not a progress, or live mode: nothing changes
     for bad in ([], [2.5, 0.3], [2.5, 0.3, 9] + kept[3:], [2.5, float('nan'), 1] + kept[3:],
                 [2.5, 0.3, 1, 1.0, 2.0], ['a', 0.3, 1] + kept[3:]):
-        e = TrackerController(mode='paper')
+        e = make_controller(mode='paper')
         assert not e.resume(bad) and e.state == S.CAPTURING
-    assert not TrackerController(mode='live').resume(kept)
+    assert not make_controller(mode='live').resume(kept)
 
 
 def test_a_dead_pose_source_brakes_the_moving_tracker_within_a_short_distance():
@@ -617,7 +617,7 @@ def test_a_dead_pose_source_brakes_the_moving_tracker_within_a_short_distance():
     known) lets the velocity loop coast it farther."""
     far = {}
     for lag in (1.0 / 3.0, 0.0):
-        c = TrackerController(mode='live', pose_timeout=0.15, live_vehicle_lag=lag,
+        c = make_controller(mode='live', pose_timeout=0.15, live_vehicle_lag=lag,
                               live_max_accel=2.5, live_kp=3.0, live_kd=0.2)
         pos, vel, dt = np.zeros(2), np.zeros(2), 0.05
         for k in range(200):
@@ -798,12 +798,12 @@ def test_a_hidden_target_is_followed_on_its_prediction_a_dead_camera_is_not():
 
 
 def test_the_follower_states_are_one_type_read_back_from_their_text():
-    from vision_tracking.control.tracker import TrackerController
+    from vision_tracking.control.tracker import make_controller
     assert [S(s.value) for s in S] == list(S)
     assert S.LIVE == 'live' and '%s' % S.HOLDING == 'holding' and 'live' in {S.LIVE}
     with pytest.raises(ValueError):
         S('hovering')
-    c = TrackerController({'mode': 'live'})
+    c = make_controller({'mode': 'live'})
     assert type(c.state) is S and c.state in (S.HOLDING, S.LIVE)
     with pytest.raises(ValueError):
         c._set_state('hovering')
@@ -818,7 +818,7 @@ def test_two_offset_trackers_end_where_their_offsets_put_them():
         return np.array([2.0 * math.cos(a), 2.0 * math.sin(a)])
     ends = []
     for offset in ((1.0, 0.0), (-0.6, 0.8)):
-        c = TrackerController(mode='live', live_offset=list(offset))
+        c = make_controller(mode='live', live_offset=list(offset))
         pos, vel = np.array(circle(0.0)) + offset, np.zeros(2)
         errs = []
         for k in range(int(25.0 / 0.05)):

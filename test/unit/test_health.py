@@ -9,7 +9,7 @@ from geometry_msgs.msg import Pose, TransformStamped
 from vision_tracking import conversions as conv
 from vision_tracking import health
 from vision_tracking.control.safety import Envelope
-from vision_tracking.control.tracker import TrackerController
+from vision_tracking.control.tracker import make_controller
 from vision_tracking.health import OK, WARN, StampGate, Steady, Streams
 from vision_tracking.perception.target_localizer import (LocateError, TargetLocalizer,
                                                       check_intrinsics)
@@ -133,7 +133,7 @@ def test_a_detection_uses_the_camera_info_of_its_own_image_size():
 def test_an_impossible_pose_is_dropped_before_the_controller_sees_it(xyz, ok):
     assert Envelope().plausible_pose(xyz) == ok
     warned = []
-    c = TrackerController(mode='live', warn=warned.append)
+    c = make_controller(mode='live', warn=warned.append)
     assert c.pose(1.0, xyz, 0.0) == ok
     assert (c.pose_ is not None) == ok
     assert bool(warned) != ok
@@ -142,7 +142,7 @@ def test_an_impossible_pose_is_dropped_before_the_controller_sees_it(xyz, ok):
 
 
 def test_an_impossible_target_is_dropped():
-    c = TrackerController(mode='live')
+    c = make_controller(mode='live')
     c.pose(1.0, (0.0, 0.0, 2.0), 0.0)
     for xy in ((1e9, 0.0), (float('inf'), 0.0), (-12.0, 3.0)):
         assert not c.target(1.0, xy)

@@ -1,4 +1,4 @@
-"""The follower's states: TrackerController.state, the text of trajectory_follower's
+"""The follower's states: the tracker controller's state, the text of trajectory_follower's
 ~state topic, what the evaluator and the actions read from it."""
 import enum
 

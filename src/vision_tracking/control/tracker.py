@@ -1,21 +1,22 @@
 """The tracker's controller: what ``trajectory_follower`` runs, in the paper's mode or live.
 
-Paper mode: ``capturing`` (hold the initial position while the target flies its path and
-the desired points come in) -> ``following`` (the N frames of the capture window,
-re-based on the tracker's position, point to point) -> ``done`` (hold). Live mode:
-``live`` (above the target) or ``holding`` (no target yet, or lost), then ``searching``
-(with ``search_altitude`` > 0: after ``search_after`` s without the target it climbs to
-the search altitude, where the camera sees more, and returns to its own altitude once the
-target is back). Both: ``holding``
-(brake to zero velocity) while localization is not ok, or the pose or localization_ok is
-stale (the watchdogs of :mod:`.safety`), and back when they are fresh and ok. The command
-never leaves the safety envelope (geofence, altitude band, speed limits) and is never
+:func:`make_controller` makes the one ``~mode`` names. :class:`PaperTracker`: ``capturing``
+(hold the initial position while the target flies its path and the desired points come
+in) -> ``following`` (the N frames of the capture window, re-based on the tracker's
+position, point to point) -> ``done`` (hold). :class:`LiveTracker`: ``live`` (above the
+target) or ``holding`` (no target yet, or lost), then ``searching`` (with
+``search_altitude`` > 0: after ``search_after`` s without the target it climbs to the
+search altitude, where the camera sees more, and returns to its own altitude once the
+target is back). Both (:class:`TrackerController`, what they share): ``holding`` (brake to
+zero velocity) while localization is not ok, or the pose or localization_ok is stale (the
+watchdogs of :mod:`.safety`), and back when they are fresh and ok. The command never
+leaves the safety envelope (geofence, altitude band, speed limits) and is never
 non-finite.
 
 Inputs by method (each with its stamp, s): ``pose``, ``localization``,
-``desired_point`` and ``target_state`` (paper), ``target`` (live); ``step(t)`` gives the
-command. Positions in map (m), yaw rad, velocities m/s; the command is in the
-yaw-aligned body frame of cmd_vel.
+``desired_point`` and ``target_state`` (paper), ``target`` and ``no_target`` (live);
+``step(t)`` gives the command. Positions in map (m), yaw rad, velocities m/s; the command
+is in the yaw-aligned body frame of cmd_vel.
 """
 import collections
 import math
@@ -82,25 +83,29 @@ def world_to_body(vx, vy, yaw):
 
 
 class TrackerController(object):
-    """The capture / follow / hold state machine (see the module). Params: :data:`SCHEMA`.
+    """What the paper's and the live controller share (see the module): the pose and
+    localization inputs and their watchdogs, stop / start / restart, the hold, the brake
+    while no pose is trusted, the altitude and yaw hold and the envelope of every command.
+    A mode's class gives its own following (:meth:`_follow`); :func:`make_controller` makes
+    the one ``~mode`` names. Params: :data:`SCHEMA`.
 
     Callbacks (all optional): ``on_state(state, why)``; ``on_waypoints(frames (N, 2),
     altitude)`` once the desired trajectory is made; ``on_reached(i, n)`` per waypoint;
     ``warn(text)`` for what a user should see.
     """
 
+    mode = None                          # 'paper' or 'live': the class's
+    first_state = None                   # the state it starts (and restarts) in
+
     def __init__(self, params=None, on_state=None, on_waypoints=None, on_reached=None,
                  warn=None, **overrides):
         self.p = p = configure(SCHEMA, params, overrides)
-        self.mode = p.mode
         self.on_state = on_state or (lambda s, why: None)
         self.on_waypoints = on_waypoints or (lambda frames, z: None)
         self.on_reached = on_reached or (lambda i, n: None)
         self.warn = warn or (lambda text: None)
         self.envelope = Envelope(p)
         self.rejected = {}               # kind -> estimates dropped as impossible
-        self.ptp_params = ptp_mod.SCHEMA.resolve({k: p[k] for k in ptp_mod.SCHEMA.defaults()},
-                                                 p.prefix)
         self.reset()
 
     def reset(self):
@@ -111,21 +116,14 @@ class TrackerController(object):
         self.loc_t = None                # when localization_ok was last heard (s)
         self.altitude = self.p.altitude
         self.yaw_hold = None
-        self.path = None                 # desired points (t, x, y) of the capture
-        self.window = [None, None]       # capture window (s): target running .. done
-        self.first_path_t = None
-        self.ptp = None
-        self.frames = None
         self.hold_xy = None
         self.v_prev = np.zeros(2)
         self.brake_v = None              # the braking velocity while no pose is trusted
         self.brake_u = None              # and its last command
         self.t = None
-        self.alt_target = None           # the search altitude while searching (m)
-        self.lost_t = None               # since when live mode has had no target (s)
-        self.live = LiveController(self.p.section('live_'))
+        self.alt_target = None           # the altitude held instead of ``altitude`` (m)
         self.state = None
-        self.resume_state = S.CAPTURING if self.mode == 'paper' else S.LIVE
+        self.resume_state = self.first_state
         self._set_state(self.resume_state)
 
     def stop(self):
@@ -172,17 +170,153 @@ class TrackerController(object):
             return False
         x, y, z = (float(v) for v in xyz)
         self.pose_ = (t, x, y, z, float(yaw))
-        self.live.pose(t, (x, y))
+        self._pose_taken(t, x, y)
         if self.yaw_hold is None:
             self.yaw_hold = float(yaw)
         if self.altitude < 0:
             self.altitude = z
         return True
 
+    def _pose_taken(self, t, x, y):
+        """A mode's use of a pose just taken (``t`` s, ``x``, ``y`` m)."""
+
     def localization(self, ok, t=None):
         """localization_ok heard at ``t`` (s; None: no watchdog on it)."""
         self.loc_ok = bool(ok)
         self.loc_t = t
+
+    def progress(self):
+        """What a restarted follower takes up (paper mode: :meth:`PaperTracker.progress`);
+        None."""
+        return None
+
+    def resume(self, progress):
+        """Take a :meth:`progress` up (paper mode only); False: nothing changed."""
+        return False
+
+    def hold(self, xy):
+        """Velocity (2,) back to where the hold started."""
+        if self.hold_xy is None:
+            self.hold_xy = np.array(xy)
+        e = self.hold_xy - np.asarray(xy)
+        return np.clip(self.p.hold_kp * e, -self.p.hold_max_speed, self.p.hold_max_speed)
+
+    # -- the loop ----------------------------------------------------------------
+    def step(self, t):
+        """The Command at ``t`` (s), or None while there is no pose yet."""
+        dt = 0.0 if self.t is None else t - self.t
+        self.t = t
+        if self.pose_ is None:
+            return None
+        pose_t, x, y, z, yaw = self.pose_
+        why = 'localization lost' if not self.loc_ok else \
+            self.envelope.stale(t, pose_t, self.loc_t)
+        if self.stopped:
+            return self._command(self.hold((x, y)), x, y, z, yaw)
+        if why:
+            # no trustworthy pose: brake to zero velocity and say so
+            self._untrusted(why)
+            return self._brake(dt, x, y, yaw)
+        self.brake_v = self.brake_u = None
+        vxy = self._follow(t, x, y)
+        # acceleration limit: a gentle tilt keeps the lidar on the walls (live tracking
+        # limits its reference velocity itself)
+        if self.state != S.LIVE:
+            vxy = limit_rate(vxy, self.v_prev, self.p.max_accel, dt)
+        return self._command(vxy, x, y, z, yaw)
+
+    def _untrusted(self, why):
+        """The pose cannot be trusted (``why``): the state the mode shows then."""
+
+    def _follow(self, t, x, y):
+        """The mode's world-frame velocity (2,) m/s at ``t`` (s), the tracker at ``x``,
+        ``y`` (m) with a trusted pose."""
+        raise NotImplementedError
+
+    # the brake's start velocity (m/s, world), its deceleration (m/s²) and the vehicle's
+    # velocity lag fed forward (s; 0: none)
+    def _brake_from(self):
+        return self.v_prev
+
+    def _brake_accel(self):
+        return self.p.max_accel
+
+    def _vehicle_lag(self):
+        return self.p.live_vehicle_lag
+
+    def _brake(self, dt, x, y, yaw):
+        """The Command while no pose can be trusted: the velocity (the last one the poses
+        showed, live mode; else the last command) brought to zero at the max_accel of the
+        mode, open loop, with the vehicle's velocity lag (live_vehicle_lag) fed forward as
+        the live loop does: a vehicle at 0.5 m/s stops in 0.05 m, not the 0.17 m of a zero
+        command into hector's 1/3 s velocity loop. Then zero; no climb, no turn. Without a
+        known lag (live_vehicle_lag 0) a zero command at once (a ramp would only be
+        slower)."""
+        lag = self._vehicle_lag()
+        if lag <= 0:
+            self.v_prev = np.zeros(2)
+            return Command(0.0, 0.0, 0.0, 0.0)
+        if self.brake_v is None:
+            self.brake_v = np.array(self._brake_from(), dtype=float)
+        if dt <= 0:                      # a command at the same (or an earlier) time: again
+            u = self.brake_u if self.brake_u is not None else self.brake_v
+        else:
+            self.brake_v, u = brake_step(self.brake_v, self._brake_accel(), lag, dt)
+        self.brake_u = u
+        self.v_prev = np.zeros(2)
+        if not np.all(np.isfinite(u)):
+            return Command(0.0, 0.0, 0.0, 0.0)
+        bx, by = world_to_body(*self.envelope.limit_xy(u, (x, y)), yaw)
+        return Command(bx, by, 0.0, 0.0)
+
+    def live_outputs(self, t):
+        """What the live loop shows at ``t`` (s), copies: (aim (2,) m or None, the
+        reference velocity (2,) m/s or None, the altitude held (m, 0 when none), the target
+        filter's (position (2,), xy covariance (2, 2)) or None); outside live mode only
+        the altitude."""
+        return None, None, self._altitude_shown(), None
+
+    def _altitude_shown(self):
+        return self.altitude if self.altitude is not None else 0.0
+
+    def _command(self, vxy, x, y, z, yaw):
+        """The Command for the world-frame ``vxy``, inside the envelope, altitude and yaw
+        held; zero if anything in it is not finite."""
+        vxy = self.envelope.limit_xy(vxy, (x, y))
+        self.v_prev = np.asarray(vxy, dtype=float)
+        alt = self.altitude if self.alt_target is None else self.alt_target
+        vz = self.envelope.limit_vz(self.p.kz * (self.envelope.altitude(alt) - z), z)
+        bx, by = world_to_body(vxy[0], vxy[1], yaw)
+        cmd = Command(bx, by, vz, self.p.kyaw * wrap_angle(self.yaw_hold - yaw))
+        if not all(math.isfinite(c) for c in cmd):
+            self.warn('a non-finite command was computed; zero sent instead')
+            self.v_prev = np.zeros(2)
+            return Command(0.0, 0.0, 0.0, 0.0)
+        return cmd
+
+
+class PaperTracker(TrackerController):
+    """The paper's mode: ``capturing`` (hold while the target flies its lap and the desired
+    points come in), ``following`` (the N frames of the capture window, re-based on the
+    tracker's position, point to point), ``done`` (hold). Inputs beside the pose:
+    ``desired_point`` and ``target_state``; or ``follow`` a given path."""
+
+    mode = 'paper'
+    first_state = S.CAPTURING
+
+    def __init__(self, params=None, **kw):
+        super(PaperTracker, self).__init__(params, **kw)
+        p = self.p
+        self.ptp_params = ptp_mod.SCHEMA.resolve({k: p[k] for k in ptp_mod.SCHEMA.defaults()},
+                                                 p.prefix)
+
+    def reset(self):
+        self.path = None                 # desired points (t, x, y) of the capture
+        self.window = [None, None]       # capture window (s): target running .. done
+        self.first_path_t = None
+        self.ptp = None
+        self.frames = None
+        super(PaperTracker, self).reset()
 
     def desired_point(self, t, xy, now):
         """A desired point ``xy`` (m) stamped ``t``, received at ``now`` (s)."""
@@ -199,24 +333,6 @@ class TrackerController(object):
         elif state == 'done' and self.window[1] is None:
             self.window[1] = now
 
-    def target(self, t, xy, now=None):
-        """A target estimate ``xy`` (m, map) stamped ``t`` (s), arrived at ``now`` (s;
-        None: at its stamp), live mode; one that cannot be true (not finite, far outside
-        the geofence) is dropped: False."""
-        if not self.envelope.plausible_target(xy):
-            self.rejected['target'] = self.rejected.get('target', 0) + 1
-            self.warn('target estimate (%s) dropped: outside the geofence or not finite'
-                      % ', '.join('%.2f' % v for v in xy[:2]))
-            return False
-        self.live.target(t, xy, now)
-        return True
-
-    def no_target(self, now):
-        """An image without the target came at ``now`` (s; live: the camera is alive, the
-        target hidden)."""
-        self.live.no_target(now)
-
-    # -- paper mode: capture, then point to point --------------------------------
     def capture_done(self, now):
         if self.path is None:
             return False
@@ -240,9 +356,9 @@ class TrackerController(object):
                         % (len(self.frames), len(waypoints)))
 
     def follow(self, points):
-        """Paper mode: follow ``points`` [(x, y), ...] m in map point to point (a given
-        desired path, e.g. an action's goal) instead of capturing the target's lap; from
-        the current pose. False (nothing changed) before the first pose, or with no point."""
+        """Follow ``points`` [(x, y), ...] m in map point to point (a given desired path,
+        e.g. an action's goal) instead of capturing the target's lap; from the current
+        pose. False (nothing changed) before the first pose, or with no point."""
         pts = [(float(x), float(y)) for x, y in points]
         if self.pose_ is None or not pts or \
                 not all(math.isfinite(v) for p in pts for v in p):
@@ -256,24 +372,24 @@ class TrackerController(object):
         return True
 
     def progress(self):
-        """Paper mode's progress, what a restarted follower takes up (:meth:`resume`):
-        [altitude (m), yaw held (rad), waypoints reached, x0, y0, x1, y1, ...] (the frames in
-        map, m: the first is where following started, the rest the waypoints), or None
-        before the path is made (live mode: always)."""
-        if self.mode != 'paper' or self.ptp is None or self.frames is None:
+        """The progress a restarted follower takes up (:meth:`resume`): [altitude (m), yaw
+        held (rad), waypoints reached, x0, y0, x1, y1, ...] (the frames in map, m: the first
+        is where following started, the rest the waypoints), or None before the path is
+        made."""
+        if self.ptp is None or self.frames is None:
             return None
         return [round(float(self.altitude), 4), round(float(self.yaw_hold), 4),
                 int(self.ptp.reached)] + [round(float(v), 4) for f in self.frames for v in f]
 
     def resume(self, progress):
-        """Paper mode: take a :meth:`progress` up, following on from its first unreached
-        waypoint (done when none is left). False (nothing changed) when it is not one."""
+        """Take a :meth:`progress` up, following on from its first unreached waypoint (done
+        when none is left). False (nothing changed) when it is not one."""
         try:
             alt, yaw, reached = float(progress[0]), float(progress[1]), int(progress[2])
             frames = np.asarray(progress[3:], dtype=float).reshape(-1, 2)
         except (TypeError, ValueError, IndexError):
             return False
-        if self.mode != 'paper' or len(frames) < 2 or not np.isfinite(frames).all() or \
+        if len(frames) < 2 or not np.isfinite(frames).all() or \
                 not (math.isfinite(alt) and math.isfinite(yaw)) or \
                 not 0 <= reached <= len(frames) - 1:
             return False
@@ -288,123 +404,109 @@ class TrackerController(object):
                         'waypoints reached' % (reached, len(frames) - 1))
         return True
 
-    def hold(self, xy):
-        """Velocity (2,) back to where the hold started."""
-        if self.hold_xy is None:
-            self.hold_xy = np.array(xy)
-        e = self.hold_xy - np.asarray(xy)
-        return np.clip(self.p.hold_kp * e, -self.p.hold_max_speed, self.p.hold_max_speed)
+    def _untrusted(self, why):
+        if self.state == S.FOLLOWING:    # a capture or a hold at the end goes on
+            self._set_state(S.HOLDING, why)
 
-    # -- the loop ----------------------------------------------------------------
-    def step(self, t):
-        """The Command at ``t`` (s), or None while there is no pose yet."""
-        dt = 0.0 if self.t is None else t - self.t
-        self.t = t
-        if self.pose_ is None:
-            return None
-        pose_t, x, y, z, yaw = self.pose_
-        why = 'localization lost' if not self.loc_ok else \
-            self.envelope.stale(t, pose_t, self.loc_t)
-        if self.stopped:
-            return self._command(self.hold((x, y)), x, y, z, yaw)
-        if why:
-            # no trustworthy pose: brake to zero velocity and say so
-            if self.mode == 'live' or self.state == S.FOLLOWING:
-                self._set_state(S.HOLDING, why)
-            return self._brake(dt, x, y, yaw)
-        self.brake_v = self.brake_u = None
-        if self.mode == 'paper':
-            vxy = np.zeros(2)
-            if self.state == S.CAPTURING and self.capture_done(t):
-                self.start_following()
-            if self.state == S.HOLDING:
-                self._set_state(S.FOLLOWING, 'localization back')
-            if self.state == S.FOLLOWING:
-                vxy = self.ptp.step(t, (x, y))
-                if self.ptp.done:
-                    self._set_state(S.DONE, 'all %d waypoints reached'
-                                    % len(self.ptp.waypoints))
-            if self.state in (S.CAPTURING, S.DONE):
-                vxy = self.hold((x, y))
-        else:
-            v = self.live.step(t, (x, y))
-            if v is None:
-                if self.state not in (S.HOLDING, S.SEARCHING):
-                    # the hold's rate limit starts from the velocity the loop asked for,
-                    # not from its command (which has the lag fed forward)
-                    if self.live.v_ref is not None:
-                        self.v_prev = self.live.v_ref.copy()
-                    self.live.reset()
-                    self.lost_t = t
-                if self.lost_t is None:
-                    self.lost_t = t
-                if self.p.search_altitude > 0 and t - self.lost_t >= self.p.search_after:
-                    self._set_state(S.SEARCHING, 'climbing to %.2f m' % self.p.search_altitude)
-                    self.alt_target = self.p.search_altitude
-                else:
-                    self._set_state(S.HOLDING, 'target lost' if self.live.last else
-                                    'no target yet')
-                vxy = self.hold((x, y))
-            else:
-                self._set_state(S.LIVE, 'following the target')
-                self.alt_target, self.lost_t = None, None
-                vxy = v
-        # acceleration limit: a gentle tilt keeps the lidar on the walls (live tracking
-        # limits its reference velocity itself)
-        if self.state != S.LIVE:
-            vxy = limit_rate(vxy, self.v_prev, self.p.max_accel, dt)
-        return self._command(vxy, x, y, z, yaw)
+    def _follow(self, t, x, y):
+        vxy = np.zeros(2)
+        if self.state == S.CAPTURING and self.capture_done(t):
+            self.start_following()
+        if self.state == S.HOLDING:
+            self._set_state(S.FOLLOWING, 'localization back')
+        if self.state == S.FOLLOWING:
+            vxy = self.ptp.step(t, (x, y))
+            if self.ptp.done:
+                self._set_state(S.DONE, 'all %d waypoints reached' % len(self.ptp.waypoints))
+        if self.state in (S.CAPTURING, S.DONE):
+            vxy = self.hold((x, y))
+        return vxy
 
-    def _brake(self, dt, x, y, yaw):
-        """The Command while no pose can be trusted: the velocity (the last one the poses
-        showed, live mode; else the last command) brought to zero at the max_accel of the
-        mode, open loop, with the vehicle's velocity lag (live_vehicle_lag) fed forward as
-        the live loop does: a vehicle at 0.5 m/s stops in 0.05 m, not the 0.17 m of a zero
-        command into hector's 1/3 s velocity loop. Then zero; no climb, no turn. Without a
-        known lag (live_vehicle_lag 0) a zero command at once (a ramp would only be
-        slower)."""
-        if self.live.p.vehicle_lag <= 0:
-            self.v_prev = np.zeros(2)
-            return Command(0.0, 0.0, 0.0, 0.0)
-        if self.brake_v is None:
-            own = self.live.own_velocity if self.mode == 'live' else None
-            self.brake_v = np.array(own if own is not None else self.v_prev, dtype=float)
-        accel = self.live.p.max_accel if self.mode == 'live' and self.live.p.max_accel > 0 \
-            else self.p.max_accel
-        if dt <= 0:                      # a command at the same (or an earlier) time: again
-            u = self.brake_u if self.brake_u is not None else self.brake_v
+
+class LiveTracker(TrackerController):
+    """Live mode: ``live`` (above the target, the loop of :class:`.live.LiveController`)
+    or ``holding`` (no target yet, or lost), then ``searching`` (with ``search_altitude`` >
+    0: after ``search_after`` s without the target it climbs to the search altitude and
+    returns to its own once the target is back). Inputs beside the pose: ``target`` and
+    ``no_target``."""
+
+    mode = 'live'
+    first_state = S.LIVE
+
+    def reset(self):
+        self.lost_t = None               # since when there has been no target (s)
+        self.live = LiveController(self.p.section('live_'))
+        super(LiveTracker, self).reset()
+
+    def _pose_taken(self, t, x, y):
+        self.live.pose(t, (x, y))
+
+    def target(self, t, xy, now=None):
+        """A target estimate ``xy`` (m, map) stamped ``t`` (s), arrived at ``now`` (s;
+        None: at its stamp); one that cannot be true (not finite, far outside the
+        geofence) is dropped: False."""
+        if not self.envelope.plausible_target(xy):
+            self.rejected['target'] = self.rejected.get('target', 0) + 1
+            self.warn('target estimate (%s) dropped: outside the geofence or not finite'
+                      % ', '.join('%.2f' % v for v in xy[:2]))
+            return False
+        self.live.target(t, xy, now)
+        return True
+
+    def no_target(self, now):
+        """An image without the target came at ``now`` (s): the camera is alive, the target
+        hidden."""
+        self.live.no_target(now)
+
+    def _untrusted(self, why):
+        self._set_state(S.HOLDING, why)
+
+    def _follow(self, t, x, y):
+        v = self.live.step(t, (x, y))
+        if v is not None:
+            self._set_state(S.LIVE, 'following the target')
+            self.alt_target, self.lost_t = None, None
+            return v
+        if self.state not in (S.HOLDING, S.SEARCHING):
+            # the hold's rate limit starts from the velocity the loop asked for, not from
+            # its command (which has the lag fed forward)
+            if self.live.v_ref is not None:
+                self.v_prev = self.live.v_ref.copy()
+            self.live.reset()
+            self.lost_t = t
+        if self.lost_t is None:
+            self.lost_t = t
+        if self.p.search_altitude > 0 and t - self.lost_t >= self.p.search_after:
+            self._set_state(S.SEARCHING, 'climbing to %.2f m' % self.p.search_altitude)
+            self.alt_target = self.p.search_altitude
         else:
-            self.brake_v, u = brake_step(self.brake_v, accel, self.live.p.vehicle_lag, dt)
-        self.brake_u = u
-        self.v_prev = np.zeros(2)
-        if not np.all(np.isfinite(u)):
-            return Command(0.0, 0.0, 0.0, 0.0)
-        bx, by = world_to_body(*self.envelope.limit_xy(u, (x, y)), yaw)
-        return Command(bx, by, 0.0, 0.0)
+            self._set_state(S.HOLDING, 'target lost' if self.live.last else 'no target yet')
+        return self.hold((x, y))
+
+    def _brake_from(self):
+        own = self.live.own_velocity
+        return own if own is not None else self.v_prev
+
+    def _brake_accel(self):
+        return self.live.p.max_accel if self.live.p.max_accel > 0 else self.p.max_accel
+
+    def _vehicle_lag(self):
+        return self.live.p.vehicle_lag
 
     def live_outputs(self, t):
-        """What the live loop shows at ``t`` (s), copies: (aim (2,) m or None, the
-        reference velocity (2,) m/s or None, the altitude held (m, 0 when none), the target
-        filter's (position (2,), xy covariance (2, 2)) or None)."""
         live = self.live if self.state == S.LIVE else None
         aim = None if live is None or live.setpoint is None else live.setpoint.copy()
         ref = None if live is None or live.v_ref is None else live.v_ref.copy()
-        alt = self.altitude if self.altitude is not None else 0.0
-        f = self.live.filter if self.mode == 'live' else None
-        filt = None if f is None or f.t is None else (f.predict(t)[0], f.P[:2, :2].copy())
-        return aim, ref, alt, filt
+        f = self.live.filter
+        filt = None if f.t is None else (f.predict(t)[0], f.P[:2, :2].copy())
+        return aim, ref, self._altitude_shown(), filt
 
-    def _command(self, vxy, x, y, z, yaw):
-        """The Command for the world-frame ``vxy``, inside the envelope, altitude and yaw
-        held; zero if anything in it is not finite."""
-        vxy = self.envelope.limit_xy(vxy, (x, y))
-        self.v_prev = np.asarray(vxy, dtype=float)
-        alt = self.altitude if self.alt_target is None else self.alt_target
-        vz = self.envelope.limit_vz(self.p.kz * (self.envelope.altitude(alt) - z), z)
-        bx, by = world_to_body(vxy[0], vxy[1], yaw)
-        cmd = Command(bx, by, vz, self.p.kyaw * wrap_angle(self.yaw_hold - yaw))
-        if not all(math.isfinite(c) for c in cmd):
-            self.warn('a non-finite command was computed; zero sent instead')
-            self.v_prev = np.zeros(2)
-            return Command(0.0, 0.0, 0.0, 0.0)
-        return cmd
+
+def make_controller(params=None, **kw):
+    """The controller of the ``mode`` in ``params`` (dict or Params) or the keywords: a
+    :class:`PaperTracker` or a :class:`LiveTracker`. Keywords as TrackerController's."""
+    callbacks = {k: kw.pop(k) for k in ('on_state', 'on_waypoints', 'on_reached', 'warn')
+                 if k in kw}
+    p = configure(SCHEMA, params, kw)
+    cls = LiveTracker if p.mode == 'live' else PaperTracker
+    return cls(p, **callbacks)

@@ -20,7 +20,7 @@ from vision_tracking import conversions as conv
 from vision_tracking import params as P
 from vision_tracking.control import safety, tracker
 from vision_tracking.control.states import FollowerState as S
-from vision_tracking.control.tracker import TrackerController, tick_commands
+from vision_tracking.control.tracker import make_controller, tick_commands
 from vision_tracking.geometry import yaw_of_quat
 from vision_tracking.health import OK, WARN
 from vision_tracking.msg import TargetDetection
@@ -71,7 +71,7 @@ class FollowerNode(object):
         self.fill_after = p.fill_after
         self.period = 1.0 / p.rate
         self.target_cmd_t = None         # sim time of the last command made on an estimate
-        self.ctl = TrackerController(p.section(''), on_state=self.on_state,
+        self.ctl = make_controller(p.section(''), on_state=self.on_state,
                                      on_waypoints=self.on_waypoints,
                                      on_reached=self.on_reached, warn=self.warn)
         self.lock = threading.Lock()

@@ -28,7 +28,7 @@ from vision_tracking.msg import (FollowPathAction, FollowPathFeedback, FollowPat
 
 
 class Progress(object):
-    """Paper mode's progress (TrackerController.progress) in ``~progress`` on the parameter
+    """Paper mode's progress (PaperTracker.progress) in ``~progress`` on the parameter
     server, written when it changed (the path made, a waypoint reached; ``update()`` per
     command), and taken up at start from ``saved`` (the param's value; the launch sets it
     empty): a respawned follower resumes at its first unreached waypoint."""

@@ -45,7 +45,7 @@
           output="screen" respawn="true" respawn_delay="0.2">
       <param name="mode" value="live"/>
       <param name="map_frame" value="$(arg map_frame)"/>
-      <rosparam param="live_offset" subst_value="true">[$(arg offset_x), $(arg offset_y)]</rosparam>
+      <rosparam param="live/offset" subst_value="true">[$(arg offset_x), $(arg offset_y)]</rosparam>
       <remap from="target_state" to="/$(arg target_ns)/target_driver/state"/>
     </node>
     <node pkg="vision_tracking" type="ground_truth_path" name="ground_truth_path"/>

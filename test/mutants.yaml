@@ -456,7 +456,7 @@
   what: tracker.launch does not give its follower the formation offset (both trackers above the target)
   file: launch/tracker.launch
   within: {tag: node, attrs: {name: trajectory_follower}}
-  element: {tag: rosparam, attrs: {param: live_offset}}
+  element: {tag: rosparam, attrs: {param: live/offset}}
   delete: true
   tests: ["rostest:two_trackers.test"]
 
@@ -763,7 +763,7 @@
 
 - name: live_offset_ignored
   component: control
-  what: a formation tracker's live_offset is not added to its setpoint (both trackers of a formation fly above the target, into each other)
+  what: a formation tracker's live/offset is not added to its setpoint (both trackers of a formation fly above the target, into each other)
   file: src/vision_tracking/control/live.py
   scope: LiveController.step
   find: self.setpoint = xy + vt * p.lead + np.asarray(p.offset, dtype=float)

@@ -11,11 +11,11 @@ period) where tick_commands says so (``fill_after``). Prints tracking_rmse_m (fr
 acquisition) and the tracker's largest tilt, per seed.
 
   ./env.sh python tools/live_model.py                       # config/live.yaml's follower
-  ./env.sh python tools/live_model.py --set live_kp=2.0 --set live_vehicle_lag=0
+  ./env.sh python tools/live_model.py --set live/kp=2.0 --set live/vehicle_lag=0
 
 It is a model (its PathDriver target does not slow into the corners as target_driver
 does): with config/live.yaml at 0.5 m/s it gives 0.038-0.039; without the lag
-feed-forward (--set live_vehicle_lag=0) 0.086-0.089; with the tick filling in after 0.75
+feed-forward (--set live/vehicle_lag=0) 0.086-0.089; with the tick filling in after 0.75
 periods (--set fill_after=0.75, the old rule) 0.057-0.060 at this phase.
 """
 import argparse
@@ -31,6 +31,7 @@ sys.path.insert(0, os.path.join(ROOT, 'src'))
 
 from vision_tracking.control.driver import PathDriver, target_path  # noqa: E402
 from vision_tracking.control.tracker import make_controller, tick_commands  # noqa: E402
+from vision_tracking.params import flatten  # noqa: E402
 from vision_tracking.sim.simulator import SimConfig, Simulator  # noqa: E402
 
 
@@ -104,7 +105,7 @@ def main():
                     "estimates' 20 Hz period (they are stamped at 0)")
     args = ap.parse_args()
     with open(args.config) as f:
-        section = dict(yaml.safe_load(f)['trajectory_follower'])
+        section = flatten(yaml.safe_load(f)['trajectory_follower'])    # live/kp, ...
     for item in args.set:
         k, _, v = item.partition('=')
         section[k] = yaml.safe_load(v)

@@ -1,4 +1,6 @@
 # The realism sweep's ablation (#37): the target filter's constant-velocity model (as
 # before it) instead of constant acceleration.
 trajectory_follower:
-  live_target_model: velocity
+  live:
+    target:
+      model: velocity

@@ -3,11 +3,13 @@
 A :class:`Schema` merges given values over its defaults, rejects unknown keys and checks
 each value; a bad one raises :class:`~vision_tracking.config.ConfigError` naming the
 ``~param`` as the node knows it (a schema composed into a node's schema under a prefix
-names ``~live_kp``, not ``~kp``). The docs' parameter tables are made from the schemas
+names ``~live/kp``, not ``~kp``). The docs' parameter tables are made from the schemas
 (``tools/doc_params.py``, in doc/) and a test checks that they and ``config/*.yaml`` agree.
 
 Nested names (``camera/rate``) stand for ROS's nested private params (``~camera/rate``);
-:meth:`Schema.resolve` accepts them nested or flat.
+:meth:`Schema.resolve` accepts them nested or flat. A schema's ``renamed`` (old name ->
+new) takes a parameter's old name for one release: the value goes to the new name, and
+the Params it resolves to lists the pair in ``deprecated`` (a node warns, naming both).
 """
 from vision_tracking.config import ConfigError
 from vision_tracking.config import finite as _number
@@ -125,6 +127,7 @@ class Params(dict):
     def __init__(self, values, prefix=''):
         dict.__init__(self, values)
         self.prefix = prefix
+        self.deprecated = []             # [(old, new)] names: see Schema.renamed
 
     def __getattr__(self, name):
         try:
@@ -144,12 +147,18 @@ class Params(dict):
 class Schema(object):
     """The parameters of one component (``name``), in order."""
 
-    def __init__(self, name, params):
+    def __init__(self, name, params, renamed=None):
         self.name = name
         self.params = list(params)
         self.by_name = {p.name: p for p in self.params}
         if len(self.by_name) != len(self.params):
             raise ValueError('schema %s declares a parameter twice' % name)
+        #: {old name: its new name}, taken with a deprecation for one release
+        self.renamed = dict(renamed or {})
+        wrong = [n for o, n in self.renamed.items() if n not in self.by_name or o in self.by_name]
+        if wrong:
+            raise ValueError('schema %s renames to what it does not declare, or from what it '
+                             'does: %s' % (name, ', '.join(wrong)))
 
     def __iter__(self):
         return iter(self.params)
@@ -164,6 +173,15 @@ class Schema(object):
         """This schema's params named ``prefix + name`` (for composing a node's schema)."""
         return [p.renamed(prefix + p.name) for p in self.params if p.name not in exclude]
 
+    def renames(self, prefix, old_prefix, exclude=()):
+        """{``old_prefix + name``: ``prefix + name``} of :meth:`prefixed`'s flat params (a
+        group's old flat names, for a composing schema's ``renamed``), with this schema's
+        own ``renamed`` carried over."""
+        out = {old_prefix + p.name: prefix + p.name for p in self.params
+               if p.name not in exclude and '/' not in p.name}
+        out.update({old_prefix + o: prefix + n for o, n in self.renamed.items()})
+        return {o: n for o, n in out.items() if o != n}
+
     def resolve(self, given=None, prefix=''):
         """Checked :class:`Params`: ``given`` (dict, nested or flat) over the defaults.
 
@@ -177,6 +195,14 @@ class Schema(object):
                 return given
             given = {k: v for k, v in given.items() if k in self.by_name}
         flat = flatten(given or {})
+        deprecated = []
+        for old in sorted(set(flat) & set(self.renamed)):
+            new = self.renamed[old]
+            if new in flat:
+                raise ConfigError('~%s%s and ~%s%s are both given: ~%s%s is the old name of '
+                                  '~%s%s' % (prefix, old, prefix, new, prefix, old, prefix, new))
+            flat[new] = flat.pop(old)
+            deprecated.append((prefix + old, prefix + new))
         for k, v in list(flat.items()):
             if v == {} and any(n.startswith(k + '/') for n in self.by_name):
                 del flat[k]                 # an empty section (quadrotor: {}): nothing given
@@ -188,7 +214,9 @@ class Schema(object):
             out[p.name] = p.check(flat[p.name], prefix) if p.name in flat else \
                 (tuple(p.default) if p.kind == 'vector' else
                  list(p.default) if p.kind == 'list' else p.default)
-        return Params(out, prefix)
+        out = Params(out, prefix)
+        out.deprecated = deprecated      # [(~old, ~new)] of the old names given
+        return out
 
     def markdown(self):
         """The docs' table of these params."""

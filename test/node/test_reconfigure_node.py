@@ -5,15 +5,15 @@ refuses it, leaves the old one; the detector's level and area window can be set 
 clock here)."""
 import pytest
 
-from conftest import feed_follower, node_process, wait_for
+from conftest import feed_follower, node_process, output, wait_for
 
 
 @pytest.fixture
 def follower(master, ros_node):
     # a plain proportional loop: no braking limit, no rate limit, no lag compensation
     yield from node_process(master, 'trajectory_follower', '__ns:=/rc_test', '_mode:=live',
-                            '_live_approach_accel:=0.0', '_live_max_accel:=0.0',
-                            '_live_vehicle_lag:=0.0', '_live_kd:=0.0', '_live_kp:=3.0')
+                            '_live/approach_accel:=0.0', '_live/max_accel:=0.0',
+                            '_live/vehicle_lag:=0.0', '_live/kd:=0.0', '_live/kp:=3.0')
 
 
 def test_a_live_gain_changed_by_dynamic_reconfigure_is_used(follower):
@@ -36,22 +36,38 @@ def test_a_live_gain_changed_by_dynamic_reconfigure_is_used(follower):
     assert wait_for(lambda: feed() or (len(cmds) > 5 and abs(cmds[-1] - 0.6) < 0.03), 15,
                     0.05), cmds[-5:]
     client = Client('/rc_test/trajectory_follower', timeout=20)
-    assert client.get_configuration()['live_kp'] == pytest.approx(3.0)
-    got = client.update_configuration({'live_kp': 1.0})
-    assert got['live_kp'] == pytest.approx(1.0)
+    assert client.get_configuration()['live/kp'] == pytest.approx(3.0)
+    got = client.update_configuration({'live/kp': 1.0})
+    assert got['live/kp'] == pytest.approx(1.0)
     assert wait_for(lambda: feed() or abs(cmds[-1] - 0.2) < 0.03, 10, 0.05), cmds[-5:]
     # out of range: dynamic_reconfigure clamps to the schema's bounds (kp >= 0) ...
-    assert client.update_configuration({'live_kp': -2.0})['live_kp'] == 0.0
+    assert client.update_configuration({'live/kp': -2.0})['live/kp'] == 0.0
     assert wait_for(lambda: feed() or abs(cmds[-1]) < 0.01, 10, 0.05), cmds[-5:]
-    client.update_configuration({'live_kp': 1.0})
+    client.update_configuration({'live/kp': 1.0})
     # ... and a value the schema still refuses (max_speed must be > 0: -1 clamps to 0)
     # leaves the old one, which is used
-    got = client.update_configuration({'live_max_speed': -1.0})
-    assert got['live_max_speed'] == pytest.approx(1.5)
+    got = client.update_configuration({'live/max_speed': -1.0})
+    assert got['live/max_speed'] == pytest.approx(1.5)
     assert wait_for(lambda: feed() or abs(cmds[-1] - 0.2) < 0.03, 10, 0.05), cmds[-5:]
-    assert rospy.get_param('/rc_test/trajectory_follower/live_kp') == pytest.approx(1.0)
+    assert rospy.get_param('/rc_test/trajectory_follower/live/kp') == pytest.approx(1.0)
     assert follower.poll() is None
     sub.unregister()
+
+
+@pytest.fixture
+def old_names(master, ros_node):
+    yield from node_process(master, 'trajectory_follower', '__ns:=/rc_old', '_mode:=live',
+                            '_live_kp:=2.5', '_live_target_noise:=0.02')
+
+
+def test_the_old_flat_names_are_taken_with_a_warning_naming_the_new(old_names):
+    from dynamic_reconfigure.client import Client
+    client = Client('/rc_old/trajectory_follower', timeout=20)
+    assert client.get_configuration()['live/kp'] == pytest.approx(2.5)
+    text = output(old_names)
+    for old, new in (('live_kp', 'live/kp'), ('live_target_noise', 'live/target/noise')):
+        assert '~%s is deprecated: it is now ~%s' % (old, new) in text, text
+    assert old_names.poll() is None
 
 
 @pytest.fixture

@@ -93,8 +93,8 @@ def test_bad_gains_named():
         PointToPoint([[0, 0]], tolerant_radius=0)
     # composed into the tracker's schema, a bad live gain is named as the node knows it
     with pytest.raises(ConfigError) as e:
-        make_controller(live_kp=-1)
-    assert '~live_kp' in str(e.value) and "'~kp'" not in str(e.value)
+        make_controller(live={'kp': -1})
+    assert '~live/kp' in str(e.value) and "'~kp'" not in str(e.value)
 
 
 def test_target_filter_finds_the_velocity_and_restarts_on_a_jump():
@@ -189,7 +189,7 @@ def test_the_vehicle_lag_feed_forward_cuts_the_tracking_error_at_a_turn():
     errs = []
     for lag in (0.0, 1.0 / 3.0):
         f = LiveController(kp=3.0, kd=0.0, max_speed=1.5, feedforward=1.0,
-                           target_noise=0.005, target_accel_psd=0.1, max_accel=1.5,
+                           target={'noise': 0.005, 'accel_psd': 0.1}, max_accel=1.5,
                            vehicle_lag=lag)
         path, _, _ = _fly(f, target, 8.0)
         ts = np.arange(len(path)) * 0.05 + 0.05
@@ -209,7 +209,8 @@ def test_the_inner_velocity_loop_uses_the_measured_velocity():
 
 
 @pytest.mark.parametrize('kw, name', [
-    ({'target_noise': 0}, '~target_noise'), ({'target_accel_psd': -1}, '~target_accel_psd'),
+    ({'target': {'noise': 0}}, '~target/noise'),
+    ({'target': {'accel_psd': -1}}, '~target/accel_psd'),
     ({'pose_filter': 1.5}, '~pose_filter'), ({'vehicle_lag': -0.1}, '~vehicle_lag'),
     ({'approach_accel': -1}, '~approach_accel'), ({'velocity_gain': -1}, '~velocity_gain'),
     ({'pose_alpha': 0.0}, '~pose_alpha'), ({'pose_alpha': 1.5}, '~pose_alpha'),
@@ -326,7 +327,7 @@ def test_brakes_when_localization_is_lost_and_resumes():
 
 def test_live_mode_holds_without_a_target_follows_and_holds_when_it_is_lost():
     log = Log()
-    c = make_controller(mode='live', live_timeout=0.5, **log.kw())
+    c = make_controller(mode='live', live={'timeout': 0.5}, **log.kw())
     pos = np.zeros(2)
     c.pose(0.0, (0.0, 0.0, 2.5), 0.0)
     cmd = c.step(0.0)
@@ -353,7 +354,7 @@ def test_live_mode_searches_higher_without_a_target_and_comes_back_down_with_it(
     """search_altitude: after search_after s without the target the tracker climbs (its
     camera sees more), and once the target is back it returns to its own altitude."""
     log = Log()
-    c = make_controller(mode='live', live_timeout=0.5, search_altitude=2.7, search_after=1.0,
+    c = make_controller(mode='live', live={'timeout': 0.5}, search_altitude=2.7, search_after=1.0,
                           kz=1.0, **log.kw())
     z = 1.6
     for k in range(0, 200):                         # 10 s, no target
@@ -373,7 +374,8 @@ def test_live_mode_searches_higher_without_a_target_and_comes_back_down_with_it(
     assert c.state == S.LIVE and abs(z - 1.6) < 0.05, z
     assert log.states == [S.LIVE, S.HOLDING, S.SEARCHING, S.LIVE]
     # lost while moving at 0.5 m/s: it brakes, and the search keeps the hold it began
-    c = make_controller(mode='live', live_timeout=0.5, search_altitude=2.7, search_after=1.0)
+    c = make_controller(mode='live', live={'timeout': 0.5}, search_altitude=2.7,
+                        search_after=1.0)
     pos, v = np.zeros(2), np.array([0.5, 0.0])
     for k in range(0, 200):
         t = 0.05 * k
@@ -387,7 +389,7 @@ def test_live_mode_searches_higher_without_a_target_and_comes_back_down_with_it(
             assert np.linalg.norm(v) < 0.1, (t, v)
     assert c.state == S.SEARCHING
     # without search_altitude it holds where it is
-    c = make_controller(mode='live', live_timeout=0.5)
+    c = make_controller(mode='live', live={'timeout': 0.5})
     for k in range(0, 100):
         c.pose(0.05 * k, (0.0, 0.0, 1.6), 0.0)
         assert abs(c.step(0.05 * k).vz) < 1e-9 and c.state == S.HOLDING
@@ -612,13 +614,13 @@ def test_a_restarted_paper_follower_resumes_at_its_first_unreached_waypoint():
 
 def test_a_dead_pose_source_brakes_the_moving_tracker_within_a_short_distance():
     """The scan matcher dies while the tracker follows a target at 0.5 m/s (a vehicle with
-    hector's 1/3 s velocity loop): after pose_timeout it brakes at live_max_accel with the
+    hector's 1/3 s velocity loop): after pose_timeout it brakes at live/max_accel with the
     lag fed forward, and stops within 0.15 m of where it was; a zero command (no lag
     known) lets the velocity loop coast it farther."""
     far = {}
     for lag in (1.0 / 3.0, 0.0):
-        c = make_controller(mode='live', pose_timeout=0.15, live_vehicle_lag=lag,
-                              live_max_accel=2.5, live_kp=3.0, live_kd=0.2)
+        c = make_controller(mode='live', pose_timeout=0.15, live={
+            'vehicle_lag': lag, 'max_accel': 2.5, 'kp': 3.0, 'kd': 0.2})
         pos, vel, dt = np.zeros(2), np.zeros(2), 0.05
         for k in range(200):
             t = dt * k
@@ -669,7 +671,7 @@ def test_live_tracking_does_not_depend_on_the_ticks_phase():
 
 
 LIVE = dict(kp=3.0, kd=0.2, max_accel=2.5, vehicle_lag=1.0 / 3.0, approach_accel=0.6,
-            target_noise=0.008, target_accel_psd=0.1, timeout=0.5, coast=0.1)
+            target={'noise': 0.008, 'accel_psd': 0.1}, timeout=0.5, coast=0.1)
 
 
 def _fly_delayed(follower, truth, seconds, delay, drop=0.0, seed=0, lag=1.0 / 3.0, dt=0.05):
@@ -710,8 +712,9 @@ def test_delay_compensation_follows_a_target_seen_late():
                                    0.2, drop=0.1, seed=s) for s in (0, 1, 2)]
     assert max(errs[True]) <= 2.2 * none, (none, errs)
     assert min(errs[False]) > 0.3, errs
-    ca = [_fly_delayed(LiveController(target_model='acceleration', target_jerk_psd=20.0,
-                                      **LIVE), circle, 20.0, 0.2, drop=0.1, seed=s)
+    accel = dict(LIVE, target={'noise': 0.008, 'accel_psd': 0.1, 'model': 'acceleration',
+                               'jerk_psd': 20.0})
+    ca = [_fly_delayed(LiveController(accel), circle, 20.0, 0.2, drop=0.1, seed=s)
           for s in (0, 1, 2)]
     assert max(ca) < 0.8 * min(errs[True]), (ca, errs[True])
     # with no delay, the arrival is the stamp: the same as before
@@ -818,7 +821,7 @@ def test_two_offset_trackers_end_where_their_offsets_put_them():
         return np.array([2.0 * math.cos(a), 2.0 * math.sin(a)])
     ends = []
     for offset in ((1.0, 0.0), (-0.6, 0.8)):
-        c = make_controller(mode='live', live_offset=list(offset))
+        c = make_controller(mode='live', live={'offset': list(offset)})
         pos, vel = np.array(circle(0.0)) + offset, np.zeros(2)
         errs = []
         for k in range(int(25.0 / 0.05)):

@@ -5,6 +5,7 @@ nodes/ holds nodes only, and one module reaches into rospy's private API."""
 import ast
 import glob
 import os
+import re
 
 import pytest
 
@@ -116,6 +117,8 @@ NEUTRAL = {
     ('sim/sensors.py', 'brightness_std'): 'the ideal camera',
     ('sim/sensors.py', 'noise_std'): 'the ideal camera',
     ('scripted_flights.py', 'settle'): "a scripted flight's hover, not the evaluator's ~settle",
+    ('evaluation/metrics.py', 'offset'): "no shift (the target's own path), not a "
+        "tracker's ~live/offset",
     ('scripted_flights.py', 'speed'):
         "a scripted flight's speed, not a look-alike's ~crossing/speed",
 }
@@ -224,3 +227,55 @@ def test_no_follower_state_is_retyped_as_text():
                     found.append('%s:%d' % (os.path.relpath(p, PKG), i))
     assert found == []
     assert pat.search("if c.state in ('holding', 'stopped'):")
+
+
+def unwritten_keys(schemas, source):
+    """[(schema, key)]: keys of ``schemas`` that ``source`` (the package's text) does not
+    spell as a user types them: neither quoted whole (``'camera/rate'``) nor a group's
+    namespace composed by ``prefixed('live/')`` followed by the rest written so (``'kp'``).
+    """
+    prefixes = set(re.findall(r"prefixed\('([^']*/)'", source))
+
+    def written(key):
+        if "'%s'" % key in source or '"%s"' % key in source:
+            return True
+        return any(key.startswith(p) and written(key[len(p):]) for p in prefixes)
+    return [(s.name, p.name) for s in schemas for p in s.params if not written(p.name)]
+
+
+@pytest.mark.needs_tf2
+def test_every_param_key_is_written_as_a_user_types_it():
+    """A key such as ~live/kp is found by searching for it: written whole, or as its
+    namespace ('live/', where the group is composed) and its name ('kp', where the group
+    declares it); no group is spliced in under a flat prefix (``live_``), which spells no
+    key as it is typed."""
+    from vision_tracking.ros.schemas import NODES
+    source = ''
+    for path in glob.glob(os.path.join(PKG, '**', '*.py'), recursive=True):
+        with open(path) as f:
+            source += f.read()
+    assert unwritten_keys(NODES.values(), source) == []
+    assert re.findall(r"prefixed\('([^'/]+)'", source) == []      # live_, target_, ...
+
+
+def test_an_unwritten_key_is_found():
+    from vision_tracking import params as P
+    s = P.Schema('x', [P.num('live/kp', 1.0, 'k'), P.num('live_ki', 1.0, 'k'),
+                       P.num('rate', 1.0, 'r')])
+    source = "P.num('kp', ...) ... SCHEMA.prefixed('live/') ... P.num('rate', ...)"
+    assert unwritten_keys([s], source) == [('x', 'live_ki')]
+    assert unwritten_keys([s], source.replace("'live/'", "'live_'")) == \
+        [('x', 'live/kp'), ('x', 'live_ki')]
+
+
+@pytest.mark.needs_tf2
+def test_a_node_with_more_than_40_parameters_is_explained_in_the_docs():
+    """doc/nodes.md names each node with more than ~40 parameters, with its count."""
+    from vision_tracking.ros.schemas import NODES
+    with open(os.path.join(ROOT, 'doc', 'nodes.md')) as f:
+        doc = f.read()
+    section = doc.split('## Parameters: names, groups', 1)[1].split('\n## ', 1)[0]
+    explained = dict((n, int(c)) for n, c in
+                     re.findall(r'^- `(\w+)` \((\d+) parameters\)', section, re.M))
+    big = {n: len(s.params) for n, s in NODES.items() if len(s.params) > 40}
+    assert explained == big

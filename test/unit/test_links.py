@@ -137,7 +137,7 @@ def test_links_for_the_vehicles_and_what_each_lag_topic_answers():
                            ('tracker2', 'camera')], {'camera': 20.0, 'lidar': 40.0}, 0)
     assert sorted(got) == [('tracker', 'camera'), ('tracker', 'lidar'), ('tracker2', 'camera')]
     cam = got['tracker', 'camera']
-    answers = L.Answers(got)
+    answers = L.Answers(got, timeout=0.5, silence=0.5)
     cam.offer(1 * NS, 'a')
     cam.offer(int(1.05 * NS), 'b')
     assert cam.due(int(1.1 * NS)) == []

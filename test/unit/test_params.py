@@ -154,14 +154,30 @@ def test_the_dynamic_reconfigure_description_is_the_schema():
     from vision_tracking.control.live import LiveController
     from vision_tracking.ros.reconfigure import config_type
     from vision_tracking.nodes.trajectory_follower import SCHEMA
-    names = ['live_' + n for n in LiveController.TUNABLE]
+    names = ['live/' + n for n in LiveController.TUNABLE]
     values = {n: v for n, v in SCHEMA.defaults().items() if n in names}
-    values['live_kp'] = 2.5
+    values['live/kp'] = 2.5
     t = config_type(SCHEMA, names, values)
-    assert t.defaults['live_kp'] == 2.5 and t.type['live_kp'] == 'double'
-    assert t.min['live_kp'] == 0.0 and t.max['live_kp'] == float('inf')
+    assert t.defaults['live/kp'] == 2.5 and t.type['live/kp'] == 'double'
+    assert t.min['live/kp'] == 0.0 and t.max['live/kp'] == float('inf')
     msg = encode_description(t)
     assert sorted(p.name for p in msg.groups[0].parameters) == sorted(names)
-    kp = [p for p in msg.groups[0].parameters if p.name == 'live_kp'][0]
-    doc = [p for p in SCHEMA if p.name == 'live_kp'][0].doc
+    kp = [p for p in msg.groups[0].parameters if p.name == 'live/kp'][0]
+    doc = [p for p in SCHEMA if p.name == 'live/kp'][0].doc
     assert kp.type == 'double' and kp.description.startswith(doc)
+
+
+def test_an_old_name_is_taken_for_the_new_and_listed_as_deprecated():
+    from vision_tracking.nodes.trajectory_follower import SCHEMA
+    p = SCHEMA.resolve({'live_kp': 2.0, 'live': {'ki': 0.1}, 'live_target_model': 'velocity'})
+    assert p['live/kp'] == 2.0 and p['live/ki'] == 0.1 and p['live/target/model'] == 'velocity'
+    assert sorted(p.deprecated) == [('live_kp', 'live/kp'),
+                                    ('live_target_model', 'live/target/model')]
+    assert SCHEMA.resolve({'live': {'kp': 2.0}}).deprecated == []
+    with pytest.raises(ConfigError) as e:           # both: which one would win?
+        SCHEMA.resolve({'live_kp': 2.0, 'live/kp': 1.0})
+    assert '~live_kp' in str(e.value) and '~live/kp' in str(e.value)
+    with pytest.raises(ConfigError):                # an old name's value is checked too
+        SCHEMA.resolve({'live_kp': -1.0})
+    with pytest.raises(ValueError):                 # a rename to what is not declared
+        P.Schema('x', [P.num('a/b', 1.0, 'b')], renamed={'a_c': 'a/c'})

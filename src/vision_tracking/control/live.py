@@ -44,7 +44,8 @@ SCHEMA = P.Schema('live', pid.gains(1.2, 0.0, 0.05, 1.5, 'the reference velocity
              'velocity loop), fed forward: u += lag dv_ref/dt', 's'),
     P.vector('offset', [0.0, 0.0], 2, 'hold this far from the target (x, y in map): a '
              'formation of several trackers (0, 0: above it)', 'm'),
-] + target_filter.SCHEMA.prefixed('target_'))
+] + target_filter.SCHEMA.prefixed('target/'),
+    renamed=target_filter.SCHEMA.renames('target/', 'target_'))
 
 
 class LiveController(object):
@@ -52,7 +53,7 @@ class LiveController(object):
     command that makes up for the vehicle's velocity-loop lag.
 
     The target's position and velocity v_t come from a :class:`TargetFilter` of its
-    estimates (params ``target_*``).
+    estimates (params ``target/...``).
     Reference: v_ref = ff v_t + PID(e), e = the filter's prediction at t (plus ``lead`` s
     along v_t, plus ``offset``) - tracker (m, map); the PID part limited to
     sqrt(2 ``approach_accel`` |e|)
@@ -81,7 +82,7 @@ class LiveController(object):
     def __init__(self, params=None, **overrides):
         self.p = p = configure(SCHEMA, params, overrides)
         self.pid = [PID(p.kp, p.ki, p.kd, p.max_speed), PID(p.kp, p.ki, p.kd, p.max_speed)]
-        self.filter = TargetFilter(p.section('target_'))
+        self.filter = TargetFilter(p.section('target/'))
         self.last = None          # (t, xy) of the latest target estimate
         self.heard = None         # when it came (s): its arrival, or its stamp (compensate)
         self.blind = None         # when the latest image without the target came (s)

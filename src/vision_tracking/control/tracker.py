@@ -58,8 +58,11 @@ OWN = [
     P.pos('hold_max_speed', 0.5, 'per-axis speed limit of a hold', 'm/s'),
 ]
 
+#: the live loop's params are ``live/...`` (``~live/kp``); ``live_kp`` and the like are
+#: their old names, taken with a deprecation until the next release
 SCHEMA = P.Schema('tracker', OWN + safety.SCHEMA.prefixed('') + ptp_mod.SCHEMA.prefixed('') +
-                  live_mod.SCHEMA.prefixed('live_'))
+                  live_mod.SCHEMA.prefixed('live/'),
+                  renamed=live_mod.SCHEMA.renames('live/', 'live_'))
 
 Command = collections.namedtuple('Command', 'vx vy vz wz')
 """cmd_vel in the yaw-aligned body frame: vx, vy, vz (m/s), wz (rad/s)."""
@@ -242,15 +245,15 @@ class TrackerController(object):
         return self.p.max_accel
 
     def _vehicle_lag(self):
-        return self.p.live_vehicle_lag
+        return self.p['live/vehicle_lag']
 
     def _brake(self, dt, x, y, yaw):
         """The Command while no pose can be trusted: the velocity (the last one the poses
         showed, live mode; else the last command) brought to zero at the max_accel of the
-        mode, open loop, with the vehicle's velocity lag (live_vehicle_lag) fed forward as
+        mode, open loop, with the vehicle's velocity lag (live/vehicle_lag) fed forward as
         the live loop does: a vehicle at 0.5 m/s stops in 0.05 m, not the 0.17 m of a zero
         command into hector's 1/3 s velocity loop. Then zero; no climb, no turn. Without a
-        known lag (live_vehicle_lag 0) a zero command at once (a ramp would only be
+        known lag (live/vehicle_lag 0) a zero command at once (a ramp would only be
         slower)."""
         lag = self._vehicle_lag()
         if lag <= 0:
@@ -435,7 +438,7 @@ class LiveTracker(TrackerController):
 
     def reset(self):
         self.lost_t = None               # since when there has been no target (s)
-        self.live = LiveController(self.p.section('live_'))
+        self.live = LiveController(self.p.section('live/'))
         super(LiveTracker, self).reset()
 
     def _pose_taken(self, t, x, y):

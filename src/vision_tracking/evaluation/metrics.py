@@ -27,7 +27,7 @@ SCHEMA = P.Schema('evaluation', [
     P.pos('max_acquisition_delay', 5.0, "live: acquired means within this long of the "
           "target's start of motion (later, the approach counts in tracking_rmse_m)", 's'),
     P.pos('lost_gap', 0.5, 'live: a gap between target estimates longer than this counts in '
-          'lost_s (the follower\'s live_timeout)', 's'),
+          'lost_s (the follower\'s live/timeout)', 's'),
     P.pos('coverage_radius', 0.1, "paper: the target's path is covered where the tracker's "
           'path passes within this (the tolerant radius)', 'm'),
     P.pos('waypoint_radius', 0.15, 'paper: a waypoint is reached on ground truth when the '

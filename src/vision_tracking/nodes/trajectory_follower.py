@@ -2,7 +2,7 @@
 tracker's namespace; the reference is doc/nodes.md ("Following").
 In:  tf ~map_frame -> ~base_frame (the pose), localization_ok (once heard), desired_point
      (paper), target_position (live), target_state; target_detection (live with
-     ~live_occlusion_coast: images without the target, the camera alive)
+     ~live/occlusion_coast: images without the target, the camera alive)
 Out: cmd_vel at ~rate (live: on each estimate too; zero at shutdown), ~state, ~waypoints,
      ~reached, ~state_marker, live ~setpoint, ~reference, ~target; /diagnostics; ~progress
      (param: paper mode's, taken up by a restarted follower); services
@@ -43,7 +43,8 @@ SCHEMA = P.Schema('trajectory_follower', [
     P.num('fill_after', 1.5, 'live, ~act_on_target: periods without an estimate before the '
           'tick commands (at least 1: below it, some timer phases make a second command '
           'between two estimates, which tracks worse)', '-', lo=1.0),
-] + safety.WORLD.prefixed('') + tracker.SCHEMA.prefixed('') + HEALTH + STAMPS)
+] + safety.WORLD.prefixed('') + tracker.SCHEMA.prefixed('') + HEALTH + STAMPS,
+    renamed=tracker.SCHEMA.renames('', ''))
 
 
 class FollowerNode(object):
@@ -88,8 +89,8 @@ class FollowerNode(object):
             h.subscribe('desired_point', PointStamped, self.on_point, queue_size=50,
                         required=False) if p.mode == 'paper' else
             h.subscribe('target_position', PointStamped, self.on_target, queue_size=5,
-                        timeout=p.live_timeout, required=False)]
-        if p.mode == 'live' and p.live_occlusion_coast > 0:
+                        timeout=p['live/timeout'], required=False)]
+        if p.mode == 'live' and p['live/occlusion_coast'] > 0:
             self.subs.append(h.subscribe('target_detection', TargetDetection, self.on_detection,
                                          queue_size=5, required=False))
         self.services = fa.services(self)
@@ -97,7 +98,7 @@ class FollowerNode(object):
         if p.mode == 'live':
             from vision_tracking.control.live import LiveController
             from vision_tracking.ros.reconfigure import Reconfigure
-            names = ['live_' + n for n in LiveController.TUNABLE]
+            names = ['live/' + n for n in LiveController.TUNABLE]
             self.reconfigure = Reconfigure(SCHEMA, names, {n: p[n] for n in names},
                                            self.on_reconfigure)
         self.timer = rospy.Timer(rospy.Duration(1.0 / p.rate), quiet_at_shutdown(self.tick))
@@ -105,7 +106,7 @@ class FollowerNode(object):
 
     def on_reconfigure(self, changes):
         with self.lock:
-            self.ctl.live.tune({k[len('live_'):]: v for k, v in changes.items()})
+            self.ctl.live.tune({k[len('live/'):]: v for k, v in changes.items()})
 
     def on_shutdown(self):
         """A last zero cmd_vel: the vehicle brakes now instead of flying on the last command

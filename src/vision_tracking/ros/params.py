@@ -32,12 +32,17 @@ DEFAULTS = {p.name: p.default for p in HEALTH + STAMPS}
 def node_params(schema, name=None):
     """The node's ~params checked against ``schema`` (a params.Schema): a Params.
 
-    An unknown key or a bad value stops the node with a message naming the ~param."""
+    An unknown key or a bad value stops the node with a message naming the ~param; an old
+    name (``schema.renamed``) is taken with a warning naming the new one."""
     name = name or schema.name
     try:
-        return schema.resolve(private_params())
+        p = schema.resolve(private_params())
     except ConfigError as e:
         fail(name, e)
+    for old, new in p.deprecated:
+        rospy.logwarn('%s: ~%s is deprecated: it is now ~%s (the old name goes in the next '
+                      'release)' % (name, old, new))
+    return p
 
 
 def private_params():

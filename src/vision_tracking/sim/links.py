@@ -216,7 +216,7 @@ class Answers(object):
     estimate reaches the follower at its delivery's clock, whatever the load.
     """
 
-    def __init__(self, links, timeout=0.5, silence=0.5):
+    def __init__(self, links, timeout, silence):
         self.links = links
         self.timeout = float(timeout)
         self.silence = float(silence)

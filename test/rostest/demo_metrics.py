@@ -1,9 +1,19 @@
-"""For the demo rostests: wait for the evaluator's metrics (the end of a run)."""
+"""For the demo rostests: both vehicles' ground truth, and the evaluator's metrics (the
+end of a run)."""
 import json
 import time
 
 import rospy
 from std_msgs.msg import String
+
+
+def ground_truth_subscribers(callback):
+    """Subscribers to the tracker's and the target's ground truth (Odometry, hector's
+    100 Hz): ``callback(msg, 'tracker' | 'target')``."""
+    from nav_msgs.msg import Odometry
+    return [rospy.Subscriber('/%s/ground_truth/state' % who, Odometry, callback,
+                             callback_args=who, queue_size=1000)
+            for who in ('tracker', 'target')]
 
 
 def wait_for_metrics(timeout, topic='/evaluator/metrics'):

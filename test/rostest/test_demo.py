@@ -37,11 +37,10 @@ import numpy as np
 import rospy
 import rostest
 from geometry_msgs.msg import PointStamped, PoseStamped
-from nav_msgs.msg import Odometry
 from std_msgs.msg import String
 from vision_tracking.ros.startup import say_ready
 
-from demo_metrics import wait_for_metrics
+from demo_metrics import ground_truth_subscribers, wait_for_metrics
 
 
 #: the stamped topics ~max_latency may name, by their last name: their types
@@ -66,11 +65,7 @@ class Demo(unittest.TestCase):
         self.gt = {'tracker': [], 'target': []}
         self.windows = {'running': None, 'done': None, 'following': None, 'fdone': None}
         self.follower_states = []
-        self.subs = [
-            rospy.Subscriber('/tracker/ground_truth/state', Odometry, self.on_gt,
-                             callback_args='tracker', queue_size=1000),
-            rospy.Subscriber('/target/ground_truth/state', Odometry, self.on_gt,
-                             callback_args='target', queue_size=1000),
+        self.subs = ground_truth_subscribers(self.on_gt) + [
             rospy.Subscriber('/target/target_driver/state', String, self.on_driver,
                              queue_size=10),
             rospy.Subscriber('/tracker/trajectory_follower/state', String, self.on_follower,

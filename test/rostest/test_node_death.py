@@ -28,11 +28,10 @@ import numpy as np
 import rosnode
 import rospy
 import rostest
-from nav_msgs.msg import Odometry
 from std_msgs.msg import Int32, String
 from vision_tracking.ros.startup import say_ready
 
-from demo_metrics import wait_for_metrics
+from demo_metrics import ground_truth_subscribers, wait_for_metrics
 
 
 class NodeDeath(unittest.TestCase):
@@ -42,11 +41,7 @@ class NodeDeath(unittest.TestCase):
         self.gt = {'tracker': [], 'target': []}
         self.states = []
         self.reached_n, self.follower_state = 0, None
-        self.subs = [
-            rospy.Subscriber('/tracker/ground_truth/state', Odometry, self.on_gt,
-                             callback_args='tracker', queue_size=1000),
-            rospy.Subscriber('/target/ground_truth/state', Odometry, self.on_gt,
-                             callback_args='target', queue_size=1000),
+        self.subs = ground_truth_subscribers(self.on_gt) + [
             rospy.Subscriber('/tracker/trajectory_follower/state', String, self.on_state,
                              queue_size=20),
             rospy.Subscriber('/target/target_driver/state', String, self.on_state,

@@ -168,7 +168,7 @@ def test_the_dynamic_reconfigure_description_is_the_schema():
 
 
 def test_an_old_name_is_taken_for_the_new_and_listed_as_deprecated():
-    from vision_tracking.nodes.trajectory_follower import SCHEMA
+    from vision_tracking.control.tracker import SCHEMA       # trajectory_follower's renames
     p = SCHEMA.resolve({'live_kp': 2.0, 'live': {'ki': 0.1}, 'live_target_model': 'velocity'})
     assert p['live/kp'] == 2.0 and p['live/ki'] == 0.1 and p['live/target/model'] == 'velocity'
     assert sorted(p.deprecated) == [('live_kp', 'live/kp'),

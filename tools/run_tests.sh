@@ -109,7 +109,7 @@ for t in test/rostest/*.test; do
   ROS_HOME="$ROS_HOME/${name%.test}" ./env.sh rostest --text vision_tracking "$name" \
     > "$log/$name.txt" 2>&1
   rc=$?
-  grep -E 'SUMMARY|RESULT|TESTS:|ERRORS:|FAILURES:|\[ok\]|FAIL|passed|failed|Hz|metric' "$log/$name.txt" | tail -40
+  grep -E 'SUMMARY|RESULT|TESTS:|ERRORS:|FAILURES:|\[ok\]|FAIL|passed|failed|Hz|metric|margin' "$log/$name.txt" | tail -60
   n=$(sed -nE 's/.*TESTS: ([0-9]+).*/\1/p' "$log/$name.txt" | tail -1)
   er=$(sed -nE 's/.*ERRORS: ([0-9]+).*/\1/p' "$log/$name.txt" | tail -1)
   fa=$(sed -nE 's/.*FAILURES: ([0-9]+).*/\1/p' "$log/$name.txt" | tail -1)
@@ -126,6 +126,10 @@ if [ "$skipped" -gt 0 ] && [ "${VT_ALLOW_SKIPS:-0}" != 1 ]; then
   echo "tests: $skipped skipped (listed above): a skip is a failure here (VT_ALLOW_SKIPS=1 allows it)"
   status=1
 fi
+# the bounds the rostests passed by under 10 % (demo_metrics.say_margin): tests to look at
+# again (doc/testing.md); a list, not a failure
+thin=$(grep -h 'thin margin' "$log"/*.test.txt 2>/dev/null | sed -E 's/.*thin margin: //')
+echo "bounds passed by a thin margin (under 10 %): ${thin:-none}"
 echo "tests: $passed passed, $failed failed, $skipped skipped"
 # the run's counts, for doc/testing.md (make test-doc): generated, never typed
 mkdir -p "$ROOT/output"

@@ -16,6 +16,39 @@ def ground_truth_subscribers(callback):
             for who in ('tracker', 'target')]
 
 
+#: a bound passed by less than this share of itself is a test to look at again
+THIN = 0.10
+
+
+def margin(value, bound, kind):
+    """How far ``value`` passes ``bound`` (``kind`` 'max': value <= bound, 'min': value >=
+    bound), as a share of the bound; None when it cannot pass by more: a share (a
+    fraction, a coverage) at 1 with a bound below it, or an exact count."""
+    if kind == 'min' and (value == bound or (value == 1.0 and bound < 1.0)):
+        return None                      # at its ceiling: it cannot pass by more
+    if bound == 0:
+        return None
+    return (bound - value) / abs(bound) if kind == 'max' else (value - bound) / abs(bound)
+
+
+def say_margin(test, name, value, bound, kind):
+    """Log ``name``'s measured value beside its bound (and 'thin margin' under
+    :data:`THIN`), then assert it: ``test`` a unittest.TestCase."""
+    m = margin(value, bound, kind)
+    op = '<=' if kind == 'max' else '>='
+    text = '%s: %s, bound %s %s (%s)' % (test.id().split('.')[-1], name + ' = %.4g' % value,
+                                          op, bound, 'at its ceiling' if m is None else
+                                          'margin %.0f %%' % (100 * m))
+    if m is not None and 0 <= m < THIN:
+        rospy.logwarn('thin margin: %s', text)
+    else:
+        rospy.loginfo('bound margin: %s', text)
+    if kind == 'max':
+        test.assertLessEqual(value, bound, '%s = %s > %s' % (name, value, bound))
+    else:
+        test.assertGreaterEqual(value, bound, '%s = %s < %s' % (name, value, bound))
+
+
 def wait_for_metrics(timeout, topic='/evaluator/metrics'):
     """The evaluator's metrics (dict) once the run is evaluated, or None after ``timeout``
     s of wall time."""

@@ -40,7 +40,7 @@ from geometry_msgs.msg import PointStamped, PoseStamped
 from std_msgs.msg import String
 from vision_tracking.ros.startup import say_ready
 
-from demo_metrics import ground_truth_subscribers, wait_for_metrics
+from demo_metrics import ground_truth_subscribers, say_margin, wait_for_metrics
 
 
 #: the stamped topics ~max_latency may name, by their last name: their types
@@ -147,21 +147,18 @@ class Demo(unittest.TestCase):
             self.assertTrue(m.get('success'), 'the evaluator says the run failed')
         for state in rospy.get_param('~seen_states', []):
             self.assertIn(state, self.follower_states, 'the follower was never %s' % state)
-        for k, bound in rospy.get_param('~max', {}).items():
-            self.assertIsNotNone(m.get(k), k)
-            self.assertLessEqual(m[k], bound, '%s = %s > %s' % (k, m[k], bound))
-        for k, bound in rospy.get_param('~min', {}).items():
-            self.assertIsNotNone(m.get(k), k)
-            self.assertGreaterEqual(m[k], bound, '%s = %s < %s' % (k, m[k], bound))
+        for kind in ('max', 'min'):
+            for k, bound in rospy.get_param('~' + kind, {}).items():
+                self.assertIsNotNone(m.get(k), k)
+                say_margin(self, k, m[k], bound, kind)
         for a, b in rospy.get_param('~equal', []):
             self.assertEqual(m[a], m[b], '%s != %s' % (a, b))
         own = self.own_figures(m['mode'])
         rospy.loginfo('demo own figures (from ground truth, by the test): %s',
                       json.dumps(own, sort_keys=True))
-        for k, bound in rospy.get_param('~own_max', {}).items():
-            self.assertLessEqual(own[k], bound, 'own %s = %s > %s' % (k, own[k], bound))
-        for k, bound in rospy.get_param('~own_min', {}).items():
-            self.assertGreaterEqual(own[k], bound, 'own %s = %s < %s' % (k, own[k], bound))
+        for kind in ('max', 'min'):
+            for k, bound in rospy.get_param('~own_' + kind, {}).items():
+                say_margin(self, 'own ' + k, own[k], bound, kind)
         agree = rospy.get_param('~agree', None)
         if agree is not None:
             key, mine = (('tracking_rmse_m', own['tracking_rmse']) if m['mode'] == 'live'
@@ -176,7 +173,7 @@ class Demo(unittest.TestCase):
             p95 = float(np.percentile(ages, 95))
             rospy.loginfo('demo latency: %s p95 %.4f s, max %.4f s (sim time, %d messages)',
                           topic, p95, ages.max(), len(ages))
-            self.assertLessEqual(p95, bound, '%s p95 age %.4f s > %s' % (topic, p95, bound))
+            say_margin(self, '%s p95 age' % topic, p95, bound, 'max')
 
         evo_dir = rospy.get_param('~evo_dir', '')
         if evo_dir:

@@ -51,4 +51,3 @@ def test_the_demo_s_floor_adds_the_work_and_the_clock_into_each_node():
     assert out['paper'] == pytest.approx(0.5 + extra)
     assert out['live_ratio'] == pytest.approx((0.5 + extra) / 0.5)
     assert out['paper_work_only_ratio'] == pytest.approx(0.6 / 0.5)
-

@@ -823,3 +823,21 @@
   find: "TrackTargetFeedback(state=ctl.state, tracking_error_m=err if err is not None else -1.0, target_in_view=view, elapsed=now - t0)"
   replace: "TrackTargetFeedback(state=ctl.state, tracking_error_m=err if err is not None else -1.0, target_in_view=view, elapsed=now)"
   tests: [test/node/test_follower_actions.py]
+
+- name: margin_counts_a_ceiling_as_thin
+  component: tools
+  what: a rostest bound at its ceiling (a tracked fraction of 1 against 0.95) is told as a thin margin, so every run lists bounds that cannot pass by more
+  file: test/rostest/demo_metrics.py
+  scope: margin
+  find: value == bound or (value == 1.0 and bound < 1.0)
+  replace: value == bound
+  tests: [test/unit/test_margins.py]
+
+- name: margin_of_a_max_bound_inverted
+  component: tools
+  what: a max bound's margin counted the wrong way (a value near its bound looks far from it)
+  file: test/rostest/demo_metrics.py
+  scope: margin
+  find: (bound - value) / abs(bound) if kind == 'max' else (value - bound) / abs(bound)
+  replace: (value - bound) / abs(bound) if kind == 'max' else (value - bound) / abs(bound)
+  tests: [test/unit/test_margins.py]

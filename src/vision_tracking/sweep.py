@@ -274,9 +274,26 @@ def rows(spec, runs, results):
         m = res['metrics']
         for k in sorted(set(METRICS) | set(k for k in m if not isinstance(m[k], (list, dict)))):
             row[k] = m.get(k)
-        row.update(status=res['status'], reason=res['reason'], run_dir=res['run_dir'])
+        row.update(status=res['status'], reason=res['reason'], run_dir=res['run_dir'],
+                   run_wall_s=None if res.get('skipped') else res.get('wall_s'))
         out.append(row)
     return out
+
+
+def throughput(table, wall_s):
+    """(cells per hour over the sweep's ``wall_s`` s, the share of the runs' own wall time
+    spent outside their simulated run: start-up (master, launch, the nodes' handshake),
+    then evaluation and shutdown), each None where unknown. Only the runs this sweep made
+    count (one that had its metrics already took no time); the share from the runs with
+    both a ``run_wall_s`` and the evaluator's ``wall_duration_s`` (from the clock's
+    start)."""
+    made = [r for r in table if r.get('run_wall_s') is not None]
+    per_hour = 3600.0 * len(made) / wall_s if made and wall_s and wall_s > 0 else None
+    both = [(r['run_wall_s'], r['wall_duration_s']) for r in made
+            if isinstance(r.get('wall_duration_s'), (int, float)) and r['run_wall_s'] > 0]
+    total = sum(w for w, _ in both)
+    outside = sum(max(w - d, 0.0) for w, d in both) / total if total > 0 else None
+    return per_hour, outside
 
 
 def write_csv(path, table):
@@ -400,8 +417,13 @@ def summary_markdown(spec, table, wall_s=None, workers=None):
                 100.0 * succ / max(len(table), 1), f(_quantile(track, 0.5)),
                 f(_quantile(track, 0.9)), f(_quantile(path, 0.5)), f(_quantile(path, 0.9)))]
     if wall_s is not None:
+        per_hour, outside = throughput(table, wall_s)
         lines.append('')
-        lines.append('wall time %.0f s with %s workers' % (wall_s, workers or '?'))
+        lines.append('wall time %.0f s with %s workers: %s cells per hour; %s of the runs\' '
+                     'wall time outside their simulated run (start-up, evaluation, shutdown)'
+                     % (wall_s, workers or '?', 'n/a' if per_hour is None else
+                        '%.0f' % per_hour, 'n/a' if outside is None else
+                        '%.0f %%' % (100.0 * outside)))
     keys = sorted(spec['grid'])
     lines += ['', '| %s | runs | ok | success | tracking median | tracking p90 | path median '
               '| path p90 |' % ' | '.join(keys) if keys else
@@ -515,11 +537,16 @@ def sweep(spec, out, workers=None, scheduler=None, timeout=None, runner=run_one,
     t0 = time.time()
     results = run_all(runs, out, timeout or spec['timeout'], workers, scheduler, runner,
                       progress)
+    wall_s = time.time() - t0
     table = rows(spec, runs, results)
     write_csv(os.path.join(out, 'runs.csv'), table)
     with open(os.path.join(out, 'summary.md'), 'w') as f:
-        f.write(summary_markdown(spec, table, time.time() - t0,
-                                 scheduler or workers or os.cpu_count()))
+        f.write(summary_markdown(spec, table, wall_s, scheduler or workers or os.cpu_count()))
+    per_hour, outside = throughput(table, wall_s)
+    progress('sweep: %s cells per hour; %s of the runs\' wall time outside their simulated '
+             'run (start-up, evaluation, shutdown)'
+             % ('n/a' if per_hour is None else '%.0f' % per_hour,
+                'n/a' if outside is None else '%.0f %%' % (100.0 * outside)))
     plots(spec, table, out)
     return table
 

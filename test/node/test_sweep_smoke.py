@@ -2,6 +2,7 @@
 demo.launch) end to end on a Dask LocalCluster of two workers."""
 import csv
 import os
+import re
 import subprocess
 
 from conftest import ROOT
@@ -23,3 +24,11 @@ def test_a_two_run_sweep_end_to_end(tmp_path):
         assert float(row['tracking_rmse_m']) < 0.2     # the runs tracked (about 0.05)
     assert '2 runs, 2 ok, 0 failed' in (out / 'summary.md').read_text()
     assert 'sweep: 2/2 done' in r.stdout
+    # each run's own wall time: its simulated run (the evaluator's wall_duration_s) and
+    # the rest (start-up, evaluation, shutdown), a share the sweep prints
+    for row in rows:
+        assert float(row['run_wall_s']) > float(row['wall_duration_s']) > 0, row
+    m = re.search(r'sweep: (\d+) cells per hour; (\d+) % of the runs', r.stdout)
+    assert m, r.stdout[-2000:]
+    print('smoke sweep: %s cells per hour, %s %% outside the runs' % m.groups())
+    assert int(m.group(1)) > 0 and 0 < int(m.group(2)) < 100

@@ -99,6 +99,24 @@ def test_a_sweep_records_failures_and_hangs_and_a_rerun_skips_what_is_done(tmp_p
     table2 = sw.sweep(spec, out, workers=2, runner=runner, progress=said.append)
     assert len(table2) == 12 and len(calls.read_text().split()) == 12 + 5
     assert sum('skipped' in s for s in said) == 7
+    # cells per hour count the 5 runs made again (in at least the hung run's 3 s timeout),
+    # not the 7 skipped
+    line = [s for s in said if 'cells per hour' in s][0]
+    assert 'cells per hour' in open(os.path.join(out, 'summary.md')).read()
+    per_hour = float(line.split('sweep: ')[1].split(' cells')[0])
+    assert 0 < per_hour <= 3600.0 * 5 / 3.0, line
+
+
+def test_throughput_counts_the_runs_made_and_the_time_outside_the_run():
+    table = [{'run_wall_s': 30.0, 'wall_duration_s': 21.0},      # 9 s outside its run
+             {'run_wall_s': 10.0, 'wall_duration_s': 9.0},       # 1 s
+             {'run_wall_s': 12.0, 'wall_duration_s': None},      # failed: no metrics
+             {'run_wall_s': None, 'wall_duration_s': 20.0}]      # skipped: had its metrics
+    per_hour, outside = sw.throughput(table, 36.0)
+    assert per_hour == pytest.approx(3 * 100.0)                  # 3 runs in 36 s
+    assert outside == pytest.approx(10.0 / 40.0)
+    assert sw.throughput([{'run_wall_s': None}], 10.0) == (None, None)
+    assert sw.throughput(table, 0.0)[0] is None
 
 
 def test_quantiles_and_cells():

@@ -296,6 +296,15 @@ def throughput(table, wall_s):
     return per_hour, outside
 
 
+def throughput_text(table, wall_s):
+    """:func:`throughput` as the summary and the sweep's last line say it."""
+    per_hour, outside = throughput(table, wall_s)
+    return ('%s cells per hour; %s of the runs\' wall time outside their simulated run '
+            '(start-up, evaluation, shutdown)'
+            % ('n/a' if per_hour is None else '%.0f' % per_hour,
+               'n/a' if outside is None else '%.0f %%' % (100.0 * outside)))
+
+
 def write_csv(path, table):
     keys = []
     for r in table:
@@ -417,13 +426,9 @@ def summary_markdown(spec, table, wall_s=None, workers=None):
                 100.0 * succ / max(len(table), 1), f(_quantile(track, 0.5)),
                 f(_quantile(track, 0.9)), f(_quantile(path, 0.5)), f(_quantile(path, 0.9)))]
     if wall_s is not None:
-        per_hour, outside = throughput(table, wall_s)
         lines.append('')
-        lines.append('wall time %.0f s with %s workers: %s cells per hour; %s of the runs\' '
-                     'wall time outside their simulated run (start-up, evaluation, shutdown)'
-                     % (wall_s, workers or '?', 'n/a' if per_hour is None else
-                        '%.0f' % per_hour, 'n/a' if outside is None else
-                        '%.0f %%' % (100.0 * outside)))
+        lines.append('wall time %.0f s with %s workers: %s'
+                     % (wall_s, workers or '?', throughput_text(table, wall_s)))
     keys = sorted(spec['grid'])
     lines += ['', '| %s | runs | ok | success | tracking median | tracking p90 | path median '
               '| path p90 |' % ' | '.join(keys) if keys else
@@ -542,11 +547,7 @@ def sweep(spec, out, workers=None, scheduler=None, timeout=None, runner=run_one,
     write_csv(os.path.join(out, 'runs.csv'), table)
     with open(os.path.join(out, 'summary.md'), 'w') as f:
         f.write(summary_markdown(spec, table, wall_s, scheduler or workers or os.cpu_count()))
-    per_hour, outside = throughput(table, wall_s)
-    progress('sweep: %s cells per hour; %s of the runs\' wall time outside their simulated '
-             'run (start-up, evaluation, shutdown)'
-             % ('n/a' if per_hour is None else '%.0f' % per_hour,
-                'n/a' if outside is None else '%.0f %%' % (100.0 * outside)))
+    progress('sweep: ' + throughput_text(table, wall_s))
     plots(spec, table, out)
     return table
 

@@ -44,7 +44,7 @@ SCHEMA = P.Schema('trajectory_follower', [
           'tick commands (at least 1: below it, some timer phases make a second command '
           'between two estimates, which tracks worse)', '-', lo=1.0),
 ] + safety.WORLD.prefixed('') + tracker.SCHEMA.prefixed('') + HEALTH + STAMPS,
-    renamed=tracker.SCHEMA.renames('', ''))
+    renamed=tracker.SCHEMA.renamed)
 
 
 class FollowerNode(object):

@@ -21,4 +21,6 @@ trajectory_follower:
       jerk_psd: 5.0   # m^2/s^5, how hard its acceleration may change
     vehicle_lag: 0.33 # s, the vehicle's velocity time constant (1/3 s: hector's kp 3), fed forward
     approach_accel: 0.6 # m/s^2: closing speed <= sqrt(2 a |e|), no overshoot
+    wind_observer: 4.0 # rad/s: the push of a wind found and taken out (a 3 m/s wind with
+                       # 1.5 m/s gusts, 3 paths x 2 seeds: tracking median 0.083 -> 0.043 m)
     coast: 0.3        # s: a 20 Hz camera losing an image in ten, with jitter, goes 0.1 s without an estimate

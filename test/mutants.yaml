@@ -841,3 +841,12 @@
   find: (bound - value) / abs(bound) if kind == 'max' else (value - bound) / abs(bound)
   replace: (value - bound) / abs(bound) if kind == 'max' else (value - bound) / abs(bound)
   tests: [test/unit/test_margins.py]
+
+- name: live_wind_push_added_not_taken_out
+  component: control
+  what: the wind observer's push is added to the command instead of taken out (a steady wind's offset doubled)
+  file: src/vision_tracking/control/live.py
+  scope: LiveController._sent
+  find: "u = u - max(p.vehicle_lag, 0.05) * self.push"
+  replace: "u = u + max(p.vehicle_lag, 0.05) * self.push"
+  tests: [test/unit/test_control.py]

@@ -115,11 +115,12 @@ def test_target_filter_finds_the_velocity_and_restarts_on_a_jump():
     assert xy == pytest.approx([5.0, 5.0]) and v == pytest.approx([0.0, 0.0])
 
 
-def _fly(follower, target_at, seconds, lag=1.0 / 3.0, dt=0.05, pos=(0.0, 0.0)):
+def _fly(follower, target_at, seconds, lag=1.0 / 3.0, dt=0.05, pos=(0.0, 0.0), push=None):
     """A vehicle with a first-order velocity loop (time constant ``lag`` s) under
     ``follower``; returns the positions (N, 2), the commands (N, 2) and the reference
     velocities (N, 2), every ``dt``. ``target_at(t)`` None: no estimate then; a target
-    lost: a zero command (the tracker's hold brakes)."""
+    lost: a zero command (the tracker's hold brakes). ``push(t)``: an acceleration (2,)
+    m/s^2 on the vehicle that its velocity loop does not know (a wind's drag)."""
     pos, vel = np.array(pos, dtype=float), np.zeros(2)
     out, cmds, refs = [], [], []
     for k in range(int(seconds / dt)):
@@ -132,16 +133,17 @@ def _fly(follower, target_at, seconds, lag=1.0 / 3.0, dt=0.05, pos=(0.0, 0.0)):
         u = np.zeros(2) if u is None else u
         cmds.append(u)
         refs.append(follower.v_ref.copy() if follower.v_ref is not None else np.zeros(2))
-        pos = _vehicle(pos, vel, u, lag, dt)
+        pos = _vehicle(pos, vel, u, lag, dt, 0.0 if push is None else push(t))
         out.append(pos.copy())
     return np.array(out), np.array(cmds), np.array(refs)
 
 
-def _vehicle(pos, vel, u, lag, dt):
+def _vehicle(pos, vel, u, lag, dt, push=0.0):
     """A first-order velocity loop (time constant ``lag`` s) under command ``u`` for ``dt``
-    s, integrated finer than dt: the new position; ``vel`` is updated in place."""
+    s, pushed by an acceleration ``push`` (m/s^2), integrated finer than dt: the new
+    position; ``vel`` is updated in place."""
     for _ in range(10):
-        vel += (u - vel) * (dt / 10) / lag
+        vel += ((u - vel) / lag + push) * (dt / 10)
         pos = pos + vel * dt / 10
     return pos
 
@@ -208,11 +210,48 @@ def test_the_inner_velocity_loop_uses_the_measured_velocity():
     assert u == pytest.approx([1.0 + 1.0 * (1.0 - 0.2), 0.0])   # v_ref + kv (v_ref - v)
 
 
+def _windy_rms(push, seconds=12.0, **gains):
+    """RMS distance (m) over the last half of a run behind a target at 0.5 m/s along x,
+    the vehicle pushed by ``push(t)`` (m/s^2), the live loop of config/live.yaml with
+    ``gains``; and the mean error (2,) m there."""
+    f = LiveController(kp=3.0, kd=0.2, max_accel=2.5, vehicle_lag=1.0 / 3.0,
+                       approach_accel=0.6, **gains)
+    path, _, _ = _fly(f, lambda t: np.array([0.5 * t, 0.0]), seconds, push=push)
+    ts = np.arange(len(path)) * 0.05 + 0.05
+    e = (path - np.c_[0.5 * ts, np.zeros_like(ts)])[len(ts) // 2:]
+    return float(np.sqrt(np.mean(np.sum(e ** 2, axis=1)))), e.mean(axis=0)
+
+
+def test_wind_rejection_leaves_no_steady_offset_in_a_steady_wind():
+    """A steady push across the path (0.73 m/s^2: the drag of a 3 m/s wind on the
+    testbed's tracker) that the vehicle's velocity loop does not take out: without wind
+    rejection the tracker sits ~8 cm downwind (push x lag / kp); with the wind observer
+    the push is found and taken out of the command: no offset."""
+    def push(t):
+        return np.array([0.0, 0.73])
+    rms_off, mean_off = _windy_rms(push)
+    rms_on, mean_on = _windy_rms(push, wind_observer=3.0)
+    assert mean_off[1] > 0.06, mean_off
+    assert abs(mean_on[1]) < 0.005 and rms_on < 0.01, (rms_on, mean_on)
+
+
+def test_wind_rejection_halves_the_error_in_gusts():
+    """Gusts (a push of 0.5-1.0 m/s^2 varying over 1-3 s, both axes): the wind observer
+    at least halves the RMS error."""
+    def push(t):
+        return np.array([0.6 * math.sin(2.1 * t) + 0.4 * math.sin(0.7 * t + 1.0),
+                         0.73 + 0.5 * math.sin(1.3 * t + 0.4)])
+    rms_off, _ = _windy_rms(push)
+    rms_on, _ = _windy_rms(push, wind_observer=3.0)
+    assert rms_on < 0.5 * rms_off, (rms_on, rms_off)
+
+
 @pytest.mark.parametrize('kw, name', [
     ({'target': {'noise': 0}}, '~target/noise'),
     ({'target': {'accel_psd': -1}}, '~target/accel_psd'),
     ({'pose_filter': 1.5}, '~pose_filter'), ({'vehicle_lag': -0.1}, '~vehicle_lag'),
     ({'approach_accel': -1}, '~approach_accel'), ({'velocity_gain': -1}, '~velocity_gain'),
+    ({'wind_observer': -1}, '~wind_observer'),
     ({'pose_alpha': 0.0}, '~pose_alpha'), ({'pose_alpha': 1.5}, '~pose_alpha'),
 ])
 def test_bad_live_params_named(kw, name):

@@ -32,6 +32,12 @@ SCHEMA = P.Schema('live', pid.gains(1.2, 0.0, 0.05, 1.5, 'the reference velocity
     P.nonneg('lead', 0.0, "aim this far ahead along the target's velocity", 's'),
     P.nonneg('velocity_gain', 0.0, "inner loop on the tracker's own velocity from its poses, "
              'u = v_ref + gain (v_ref - v) (0: off)', '-'),
+    P.nonneg('wind_observer', 0.0, "wind rejection: the bandwidth of an observer of the push "
+             "on the tracker that its commands do not explain (the vehicle as a first-order "
+             'velocity loop of time constant vehicle_lag, pushed by an unknown acceleration '
+             'a: its velocity from its poses against its commands), taken out of the command, '
+             'u -= vehicle_lag a (|vehicle_lag a| <= max_speed): a steady wind leaves no '
+             'steady error, gusts slower than this are rejected (0: off)', 'rad/s'),
     P.num('pose_filter', 0.3, 'smoothing of that velocity, per pose', '-', 0.0, 1.0),
     P.num('pose_alpha', 0.5, "alpha-beta filter of the tracker's position the loop uses: the "
           "share of a pose's innovation taken, its velocity carrying it between poses (1: "
@@ -63,8 +69,10 @@ class LiveController(object):
     The tracker's position in e: its pose, or with ``pose_alpha`` < 1 an alpha-beta filter
     of its poses (beta = alpha^2 / (2 - alpha)) predicted to t.
     Command: u = v_ref + ``vehicle_lag`` dv_ref/dt, optionally + ``velocity_gain``
-    (v_ref - v) with v the tracker's velocity from its poses (``pose(t, xy)``, smoothed by
-    ``pose_filter``); |u| <= 2 ``max_speed``.
+    (v_ref - v), with v the tracker's velocity from its poses (``pose(t, xy)``, smoothed by
+    ``pose_filter``), optionally - ``vehicle_lag`` a, with a the push (m/s^2, map) that a
+    wind observer (``wind_observer`` rad/s; :meth:`_observe`) finds in v against the
+    commands sent; |u| <= 2 ``max_speed``.
     ``target(t, xy)`` feeds an estimate; ``step(t, pos)`` -> (vx, vy) or None when the
     target is lost (no estimate for ``timeout`` s); after ``coast`` s without one the target
     is no longer extrapolated and the reference brakes to zero at ``max_accel`` (with the
@@ -94,7 +102,7 @@ class LiveController(object):
 
     #: what may change while it runs (dynamic_reconfigure): the loop's gains and limits
     TUNABLE = ('kp', 'ki', 'kd', 'max_speed', 'feedforward', 'lead', 'approach_accel',
-               'max_accel', 'vehicle_lag', 'velocity_gain')
+               'max_accel', 'vehicle_lag', 'velocity_gain', 'wind_observer')
 
     def tune(self, changes):
         """Take new values of :data:`TUNABLE` params (dict name -> value, already checked);
@@ -171,7 +179,7 @@ class LiveController(object):
         p = self.p
         self.v_ref, u = brake_step(self.v_ref, p.max_accel if p.max_accel > 0 else 2.5,
                                    p.vehicle_lag, dt)
-        return limit_norm(u, 2.0 * p.max_speed)
+        return self._sent(u, dt)
 
     def lost(self, t):
         if self.last is None:
@@ -187,12 +195,16 @@ class LiveController(object):
             c.reset()
         self.v_ref = None         # the reference velocity (2,) m/s, map
         self.setpoint = None      # where it aims (2,) m, map: the target's prediction
+        self.push = np.zeros(2)   # the wind observer's push a (m/s^2, map)
+        self.v_hat = None         # its model of the tracker's velocity (m/s, map)
+        self.u_prev = None        # the command sent at the last step (m/s, map)
 
     def step(self, t, pos):
         """Command (2,) m/s at ``t`` (s) for the tracker at ``pos`` (xy, m), or None."""
         dt = 0.0 if self.t is None else max(0.0, t - self.t)
         self.t = t
         if self.lost(t):
+            self.u_prev = None           # the vehicle holds by itself: nothing to observe
             return None
         p = self.p
         # where the target is now (the filter's state moved on to t), and ``lead`` s ahead
@@ -216,4 +228,33 @@ class LiveController(object):
             v = v + p.vehicle_lag * a_ref
         if p.velocity_gain > 0 and self.own_velocity is not None:
             v = v + p.velocity_gain * (self.v_ref - self.own_velocity)
-        return limit_norm(v, 2.0 * p.max_speed)
+        return self._sent(v, dt)
+
+    def _observe(self, dt):
+        """The wind observer's step over ``dt`` s: the vehicle modelled as v' = (u - v) /
+        lag + a, with u the command sent at the last step and a the push (a Luenberger
+        observer of (v, a) from the measured velocity, both poles at -``wind_observer``)."""
+        w, v = self.p.wind_observer, self.own_velocity
+        if dt <= 0:
+            return                       # a second command at the same time: nothing new
+        if v is None or dt > 0.5 or self.u_prev is None:
+            self.v_hat = None if v is None else v.copy()     # a start, or after a gap
+            return
+        if self.v_hat is None:
+            self.v_hat = v.copy()
+        lag = max(self.p.vehicle_lag, 0.05)
+        r = v - self.v_hat
+        self.v_hat = self.v_hat + ((self.u_prev - self.v_hat) / lag + self.push +
+                                   (2.0 * w - 1.0 / lag) * r) * dt
+        self.push = limit_norm(self.push + w * w * r * dt, self.p.max_speed / lag)
+
+    def _sent(self, u, dt):
+        """The command ``u`` (2,) m/s with the wind observer's push taken out, limited to 2
+        ``max_speed``: what is sent (and remembered for the observer)."""
+        p = self.p
+        if p.wind_observer > 0:
+            self._observe(dt)
+            u = u - max(p.vehicle_lag, 0.05) * self.push
+        u = limit_norm(u, 2.0 * p.max_speed)
+        self.u_prev = u.copy()
+        return u

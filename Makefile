@@ -3,7 +3,7 @@
 SHELL := /bin/bash
 OUTPUT_DIR ?= $(CURDIR)/output/demo
 
-.PHONY: all setup build demo test unit lint install bench profile soak faults faults-doc sweep envelope-doc realism-doc loaded mutants test-doc clean
+.PHONY: all setup build demo test unit lint install bench profile soak faults faults-doc sweep envelope-doc realism-doc loaded uncapped topics topics-doc mutants test-doc clean
 
 all: build
 
@@ -99,6 +99,26 @@ realism-doc: build
 	python3 tools/doc_block.py doc/realism.md realism $(or $(REALISM),output/realism)/summary_doc.md
 	./env.sh python tools/ablation_table.py $(or $(REALISM),output/realism) $(or $(ABLATION),output/ablation) --out $(or $(ABLATION),output/ablation)/ablation.md
 	python3 tools/doc_block.py doc/realism.md ablation $(or $(ABLATION),output/ablation)/ablation.md
+
+# who receives what at which rate in a running demo (ARGS: its args, e.g. mode:=live):
+# output/topics.md (tools/topic_rates.py, #39)
+topics: build
+	mkdir -p output
+	./env.sh python tools/topic_rates.py --out $(CURDIR)/output/topics.md $(ARGS)
+
+# the live demo's table of it into doc/benchmarks.md
+topics-doc: build
+	mkdir -p output
+	./env.sh python tools/topic_rates.py --out $(CURDIR)/output/topics_live.md mode:=live
+	sed '1,2d' output/topics_live.md > output/topics_live_doc.md
+	python3 tools/doc_block.py doc/benchmarks.md topics output/topics_live_doc.md
+
+# a sweep (SPEC, default config/sweeps/envelope.yaml) capped at real time, then uncapped,
+# on the same workers: output/uncapped/uncapped.md; exit 1 if a cell's success differs,
+# the tracking median moves more than 5 % or uncapped is not 2x the cells per hour (#39)
+uncapped: build
+	tools/setup.sh sweep-deps
+	./env.sh python tools/uncapped.py $(SPEC) --out $(CURDIR)/output/uncapped $(if $(WORKERS),--workers $(WORKERS))
 
 # the same runs (config/sweeps/loaded.yaml: the sensors' links on) idle and beside
 # CPU-bound processes (LOAD, default the cores): output/loaded/loaded.md; exit 1 if unequal

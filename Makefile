@@ -120,10 +120,11 @@ uncapped: build
 	tools/setup.sh sweep-deps
 	./env.sh python tools/uncapped.py $(SPEC) --out $(CURDIR)/output/uncapped $(if $(WORKERS),--workers $(WORKERS))
 
-# the same runs (config/sweeps/loaded.yaml: the sensors' links on) idle and beside
+# the same runs (SPEC, default config/sweeps/loaded.yaml: the sensors' links on; or
+# config/sweeps/loaded_demo.yaml: the demo as it ships, #39) idle and beside
 # CPU-bound processes (LOAD, default the cores): output/loaded/loaded.md; exit 1 if unequal
 loaded: build
-	./env.sh python tools/loaded.py --out $(CURDIR)/output/loaded $(if $(LOAD),--load $(LOAD))
+	./env.sh python tools/loaded.py $(SPEC) --out $(CURDIR)/output/loaded $(if $(LOAD),--load $(LOAD))
 
 clean:
 	rm -rf .build

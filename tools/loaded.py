@@ -22,7 +22,8 @@ from vision_tracking import sweep as sw
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 #: metric -> (absolute, relative) tolerance: |idle - loaded| <= max(abs, rel * |idle|)
-TOLERANCE = {'tracking_rmse_m': (0.005, 0.10), 'tracked_fraction': (0.02, 0.0),
+TOLERANCE = {'tracking_rmse_m': (0.005, 0.10), 'path_rmse_m': (0.005, 0.10),
+             'tracked_fraction': (0.02, 0.0),
              'lost_s': (0.2, 0.10), 'target_detections': (3, 0.03),
              'capture_to_command_p50_s': (0.025, 0.0), 'identity_switches': (0, 0.0)}
 

@@ -11,6 +11,8 @@ def test_equal_within_noise_and_what_is_not():
     assert loaded.differs('tracking_rmse_m', 0.050, 0.054) == ''          # 8 %
     assert loaded.differs('tracking_rmse_m', 0.050, 0.060) != ''          # 20 %
     assert loaded.differs('tracking_rmse_m', 0.010, 0.014) == ''          # 4 mm
+    assert loaded.differs('path_rmse_m', 0.056, 0.058) == ''              # the paper's
+    assert loaded.differs('path_rmse_m', 0.056, 0.070) != ''
     assert loaded.differs('success', True, False) != ''
     assert loaded.differs('identity_switches', 0, 1) != ''
     assert loaded.differs('capture_to_command_p50_s', None, None) == ''

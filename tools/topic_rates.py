@@ -15,6 +15,7 @@ together (what rospy's receive path costs it: bench/msgcost.py has the cost of o
 """
 import argparse
 import os
+import signal
 import subprocess
 import sys
 import tempfile
@@ -141,7 +142,6 @@ def main(argv=None):
                     break
                 time.sleep(0.02)
     finally:
-        import signal
         try:
             os.killpg(proc.pid, signal.SIGINT)
             proc.wait(timeout=30)

@@ -87,8 +87,7 @@ def compare(spec, capped, uncapped, capped_wall, uncapped_wall):
     head = ['tracking_rmse_m median %.4f capped, %.4f uncapped (%+.1f %%); cells per hour '
             '%s capped, %s uncapped (%s)' % (
                 ma, mb, 100.0 * (mb - ma) / ma if ma > 0 else float('nan'),
-                sw.throughput_text(capped, capped_wall).split(' cells')[0],
-                sw.throughput_text(uncapped, uncapped_wall).split(' cells')[0],
+                'n/a' if ha is None else '%.0f' % ha, 'n/a' if hb is None else '%.0f' % hb,
                 'n/a' if speedup is None else '%.2fx' % speedup), '']
     return head + lines, problems
 

@@ -37,6 +37,8 @@
   <arg name="lidar_delay" default="0.0" doc="s: capture to delivery of a scan"/>
   <arg name="lidar_blackout_rate" default="0.0" doc="1/s: lidar blackouts of 0.5 s"/>
   <arg name="command_delay" default="0.0" doc="s: a cmd_vel's arrival to the vehicle acting on it (compute time, the flight controller's link)"/>
+  <arg name="lockstep" default="false"
+       doc="each camera and lidar reading answered before the clock goes on, links or none: the same seed gives the same run, loaded or idle"/>
   <arg name="lookalikes" default="0"
        doc="0-3 more vehicles of the target's look (ns lookalike1..3), each crossing the target's path again and again, lookalike_distance ahead of
             or behind it (seeded by seed); the evaluator reports whom the tracker followed"/>
@@ -107,6 +109,7 @@
     <arg name="lidar_delay" value="$(arg lidar_delay)"/>
     <arg name="lidar_blackout_rate" value="$(arg lidar_blackout_rate)"/>
     <arg name="command_delay" value="$(arg command_delay)"/>
+    <arg name="lockstep" value="$(arg lockstep)"/>
     <arg name="vehicles" value="$(eval str([{'ns': 'lookalike%d' % i, 'spawn': s, 'sensors': []}
                                             for i, s in zip((1, 2, 3), ([-2.4, -1.25, 0.3, 0.0],
                                                                         [-1.2, 0.8, 0.3, 0.0],

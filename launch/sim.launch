@@ -53,6 +53,8 @@
   <arg name="lidar_blackout_rate" default="0.0" doc="1/s: lidar blackouts"/>
   <arg name="lidar_blackout_duration" default="0.5" doc="s: how long a blackout lasts"/>
   <arg name="command_delay" default="0.0" doc="s: a cmd_vel's arrival to the vehicle acting on it (compute time, the flight controller's link)"/>
+  <arg name="lockstep" default="false"
+       doc="each camera and lidar reading answered before the clock goes on, links or none: the same seed gives the same run, loaded or idle"/>
   <arg name="required" default="true" doc="end the launch when the simulator exits"/>
   <arg name="lag_topics" default="[]"
        doc="YAML list of the pipeline's stamped outputs the clock waits for (~lag_topics)"/>
@@ -103,6 +105,7 @@
     <param name="lidar/blackout_rate" value="$(arg lidar_blackout_rate)"/>
     <param name="lidar/blackout_duration" value="$(arg lidar_blackout_duration)"/>
     <param name="command/delay" value="$(arg command_delay)"/>
+    <param name="lockstep" value="$(arg lockstep)"/>
     <param name="lidar/rate" value="$(arg lidar_rate)"/>
     <param name="imu/rate" value="$(arg imu_rate)"/>
     <param name="baro/rate" value="$(arg baro_rate)"/>

@@ -850,3 +850,12 @@
   find: "u = u - max(p.vehicle_lag, 0.05) * self.push"
   replace: "u = u + max(p.vehicle_lag, 0.05) * self.push"
   tests: [test/unit/test_control.py]
+
+- name: links_lockstep_ignored
+  component: testbed
+  what: "~lockstep makes no link when none is active (the demo's clock does not wait for each reading's answer, so its runs depend on the machine's load)"
+  file: src/vision_tracking/sim/links.py
+  scope: links
+  find: "return every if out or params['lockstep'] else {}"
+  replace: "return every if out else {}"
+  tests: [test/unit/test_links.py]

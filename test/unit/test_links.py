@@ -266,3 +266,19 @@ def test_with_any_link_on_every_camera_and_lidar_has_one():
         lidar.offer(k * 25000000, k)
     assert [d.data for d in lidar.due(9 * 25000000)] == list(range(10))
     assert L.links(P.Params(L.SCHEMA.defaults()), sensors, rates, 0) == {}
+
+
+def test_lockstep_gives_every_camera_and_lidar_a_link_with_none_on():
+    """~lockstep: with no link active, every camera and lidar still has one that changes
+    nothing (each reading delivered at its capture, and answered); without it, none."""
+    sensors = [('tracker', 'camera'), ('tracker', 'lidar'), ('tracker', 'imu'),
+               ('target', 'camera')]
+    rates = {'camera': 20.0, 'lidar': 40.0}
+    got = L.links(P.Params(dict(L.SCHEMA.defaults(), lockstep=True)), sensors, rates, 0)
+    assert sorted(got) == [('target', 'camera'), ('tracker', 'camera'), ('tracker', 'lidar')]
+    assert not any(link.active for link in got.values())
+    cam = got['tracker', 'camera']
+    for k in range(5):
+        cam.offer(k * 50000000, k)
+        assert [(d.stamp_ns, d.data) for d in cam.due(k * 50000000)] == [(k * 50000000, k)]
+    assert L.links(P.Params(dict(L.SCHEMA.defaults(), lockstep=False)), sensors, rates, 0) == {}

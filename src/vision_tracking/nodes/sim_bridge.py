@@ -41,6 +41,12 @@ from vision_tracking.sim.simulator import SimConfig, Simulator
 #: the follower's answer to that image is to come (sim.links.Answers)
 DETECTION_TYPE = 'vision_tracking/TargetDetection'
 
+
+def link_order(item):
+    """The order the links deliver in within a step (a key of sorted over
+    ((role, sensor), link) items): the lidars' before the cameras'."""
+    return item[0][1] == 'camera'
+
 SCHEMA = P.Schema('sim_bridge', [
     P.flag('synchronous', True, "publish every topic but the images in the loop's own thread "
            "(rospy's queued publishing hands each message to a writer thread per subscriber, "
@@ -218,12 +224,21 @@ class SimBridge(object):
                 else:                    # delivered when its link says (maybe never)
                     link.offer(r.stamp_ns, r.data)
                 publishing += time.perf_counter() - t0
-            for (role, sensor), link in self.links.items():
+            scans_owed = False
+            # the scans first (link_order): an image goes out once the scans before it have
+            # their poses, so that its detection finds the camera's pose at its stamp in tf
+            # (not a race between the scan matcher and the detector, won by either)
+            for (role, sensor), link in sorted(self.links.items(), key=link_order):
                 due = link.due(now_ns)
                 if due and pacer.clock_due(now_ns, force=True):
                     # the clock at the delivery's instant first: what the pipeline makes of
                     # it is timed by its delivery, not by the last regular /clock
                     self._publish_clock(clock, now_ns)
+                if due and sensor == 'camera' and not scans_owed:
+                    self._scans_owed()
+                    scans_owed = True
+                    self.held += pacing.hold(lambda: self.answers.owed(time.perf_counter()),
+                                             self.answer_timeout, rospy.rostime.wallsleep)
                 for d in due:
                     t0 = time.perf_counter()
                     if sensor == 'lidar' and role in self._scans:
@@ -232,10 +247,7 @@ class SimBridge(object):
                         self.answers.delivered(link, d.stamp_ns, time.perf_counter())
                     self.out.handle(simulator.Reading(role, sensor, d.stamp_ns, d.data))
                     publishing += time.perf_counter() - t0
-            for role, scans in self._scans.items():
-                while scans and scans[0][1] <= self._imu_out.get(role, -1):
-                    link, stamp = scans.popleft()
-                    self.answers.delivered(link, stamp, time.perf_counter())
+            self._scans_owed()
             self.sim.profile.add('publishing', publishing)
             t = self.sim.time
             if self.links:
@@ -267,6 +279,14 @@ class SimBridge(object):
         wall = time.perf_counter() - wall0
         self.summary(wall)
         self.sim.close()
+
+    def _scans_owed(self):
+        """The delivered scans whose IMU sample (at or after their stamps) is out: owed
+        their poses from now on."""
+        for role, scans in self._scans.items():
+            while scans and scans[0][1] <= self._imu_out.get(role, -1):
+                link, stamp = scans.popleft()
+                self.answers.delivered(link, stamp, time.perf_counter())
 
     def summary(self, wall):
         counts = dict(self.out.counts, **{'/clock': self.clock_count})

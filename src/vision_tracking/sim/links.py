@@ -33,6 +33,13 @@ SCHEMA = P.Schema('links', [
     P.nonneg('lidar/blackout_rate', 0.0, 'lidar blackouts per second: no scan for a while',
              '1/s'),
     P.pos('lidar/blackout_duration', 0.5, 'how long a blackout lasts', 's'),
+    P.flag('lockstep', False, 'with no link on too, every camera and lidar reading is '
+           'answered before the clock goes on (Answers: each behind a link that changes '
+           'nothing), so the same seed gives the same run on a loaded machine as on an idle '
+           'one. Off (and no link on), the clock waits only while a ~lag_topics stream is '
+           'more than ~max_lag behind, and the pipeline\'s lag in sim time grows with the '
+           "machine's load (the live demo, seeds 0-2, beside two CPU-bound processes: "
+           'tracking_rmse_m +5-11 %). On, the run is some 15 % slower in wall time'),
     P.nonneg('command/delay', 0.0, "a cmd_vel's arrival to the vehicle acting on it: the "
              "pipeline's compute time and the flight controller's link, in sim time", 's'),
 ])
@@ -169,7 +176,8 @@ def links(params, roles_sensors, rates, seed):
     (i the place of the pair, j the sensor's in SENSORS). When any is active, the others
     too, as links that change nothing (each reading delivered at its capture): then every
     camera and lidar reading is answered before the clock goes on (:class:`Answers`), the
-    undelayed ones as the delayed; none active: {} (each reading published at once)."""
+    undelayed ones as the delayed; so too with none active when ``params['lockstep']``;
+    else {} (each reading published at once)."""
     out, every = {}, {}
     for i, (role, sensor) in enumerate(roles_sensors):
         if sensor not in SENSORS:
@@ -188,7 +196,7 @@ def links(params, roles_sensors, rates, seed):
         every[role, sensor] = link
         if link.active:
             out[role, sensor] = link
-    return every if out else {}
+    return every if out or params['lockstep'] else {}
 
 
 class Answers(object):

@@ -3,7 +3,9 @@
 # <case>_with_<capability> turns on one it has off (config/ablation/*.yaml over
 # config/live.yaml). make sweep SPEC=config/sweeps/ablation.yaml OUT=output/ablation; 60
 # runs; make realism-doc puts the table (tools/ablation_table.py) in doc/realism.md.
-base: {mode: live, max_rtf: 1.0, target_speed: 0.6}
+# lockstep: every case paced alike (a case with a link on is in lockstep anyway: with
+# it off the ideal and the models without links ran free, the others not)
+base: {mode: live, max_rtf: 1.0, target_speed: 0.6, lockstep: true}
 grid:
   path: [rectangle, circle, figure8]
 cases:

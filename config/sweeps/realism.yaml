@@ -3,7 +3,9 @@
 # set of demo.launch args over the base; each case runs on the three paths and two seeds.
 # make realism-doc (or make sweep SPEC=config/sweeps/realism.yaml OUT=output/realism);
 # 84 runs, at real time (max_rtf 1): runs side by side must not starve each other's nodes.
-base: {mode: live, max_rtf: 1.0, target_speed: 0.6}
+# lockstep: every case paced alike (a case with a link on is in lockstep anyway: with
+# it off the ideal and the models without links ran free, the others not)
+base: {mode: live, max_rtf: 1.0, target_speed: 0.6, lockstep: true}
 grid:
   path: [rectangle, circle, figure8]
 cases:

@@ -47,6 +47,7 @@ def link_order(item):
     ((role, sensor), link) items): the lidars' before the cameras'."""
     return item[0][1] == 'camera'
 
+
 SCHEMA = P.Schema('sim_bridge', [
     P.flag('synchronous', True, "publish every topic but the images in the loop's own thread "
            "(rospy's queued publishing hands each message to a writer thread per subscriber, "

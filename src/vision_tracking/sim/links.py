@@ -39,7 +39,8 @@ SCHEMA = P.Schema('links', [
            'one. Off (and no link on), the clock waits only while a ~lag_topics stream is '
            'more than ~max_lag behind, and the pipeline\'s lag in sim time grows with the '
            "machine's load (the live demo, seeds 0-2, beside two CPU-bound processes: "
-           'tracking_rmse_m +5-11 %). On, the run is some 15 % slower in wall time'),
+           'tracking_rmse_m +5-12 %). On, the pipeline and the physics take turns: the live '
+           'demo takes some 20 % more wall time, the paper demo 45 %'),
     P.nonneg('command/delay', 0.0, "a cmd_vel's arrival to the vehicle acting on it: the "
              "pipeline's compute time and the flight controller's link, in sim time", 's'),
 ])

@@ -92,6 +92,7 @@ class SimBridge(object):
             params, [(r, s) for r, v in self.cfg.vehicles.items() for s in v['sensors']],
             {'camera': self.cfg.camera_rate, 'lidar': self.cfg.lidar_rate}, self.cfg.seed)
         self.answers = links.Answers(self.links, params.answer_timeout, params.lag_silence)
+        self._delivery_order = sorted(self.links.items(), key=link_order)
         # a scan is answered (its pose) only once the IMU sample at or after its stamp is
         # out (the scan matcher levels it with the attitude interpolated there): a
         # delivered scan is owed from then on
@@ -229,7 +230,7 @@ class SimBridge(object):
             # the scans first (link_order): an image goes out once the scans before it have
             # their poses, so that its detection finds the camera's pose at its stamp in tf
             # (not a race between the scan matcher and the detector, won by either)
-            for (role, sensor), link in sorted(self.links.items(), key=link_order):
+            for (role, sensor), link in self._delivery_order:
                 due = link.due(now_ns)
                 if due and pacer.clock_due(now_ns, force=True):
                     # the clock at the delivery's instant first: what the pipeline makes of

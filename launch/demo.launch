@@ -10,6 +10,8 @@
   <arg name="target_speed" default="0.3" doc="m/s"/>
   <arg name="target_accel" default="0.5"
        doc="m/s^2: how hard the target brakes into corners and curves, and its lateral acceleration (a fast ground robot: 2-3)"/>
+  <arg name="target_lag" default="0.0"
+       doc="s: the target driver's ~vehicle_lag (0.33: the target holds its speed; 0, the paper demo's: at 1 m/s it reaches 1.8 m/s catching up)"/>
   <arg name="tracker_x" default="-2.3744"/>
   <arg name="tracker_y" default="-0.6065"/>
   <arg name="tracker_z" default="2.68734" doc="m, the tracker's altitude"/>
@@ -153,6 +155,7 @@
     <arg name="seed" value="$(arg seed)"/>
     <arg name="speed" value="$(arg target_speed)"/>
     <arg name="accel" value="$(arg target_accel)"/>
+    <arg name="vehicle_lag" value="$(arg target_lag)"/>
     <arg name="repeats" value="$(arg repeats)"/>
   </include>
   <group ns="tracker">

@@ -6,6 +6,8 @@
   <arg name="speed" default="0.3" doc="m/s"/>
   <arg name="repeats" default="1"/>
   <arg name="accel" default="0.5" doc="m/s^2: how hard it brakes into corners and curves (its lateral acceleration too)"/>
+  <arg name="vehicle_lag" default="0.0"
+       doc="s: the target's velocity-loop lag, fed forward (0.33: the testbed's quadrotor holds its speed; 0: it lags and catches up)"/>
   <arg name="start_delay" default="2.0" doc="s of sim time before moving"/>
   <arg name="config" default="$(find vision_tracking)/config/target.yaml"/>
   <arg name="use_sim_time" default="true"/>
@@ -17,6 +19,7 @@
     <param name="speed" value="$(arg speed)"/>
     <param name="repeats" value="$(arg repeats)"/>
     <param name="accel" value="$(arg accel)"/>
+    <param name="vehicle_lag" value="$(arg vehicle_lag)"/>
     <param name="start_delay" value="$(arg start_delay)"/>
     <param name="random/seed" value="$(arg seed)"/>
   </node>

@@ -18,8 +18,12 @@ cases:
   lidar_delay_blackouts: {lidar_delay: 0.03, lidar_blackout_rate: 0.1}
   command_delay_50ms: {command_delay: 0.05}
   wind_3_gust_1.5: {wind_speed: 3.0, wind_gust: 1.5}
-  speed_1.0: {target_speed: 1.0, target_accel: 3.0}
-  speed_2.0: {target_speed: 2.0, target_accel: 3.0}
+  # fast targets: the target holds its speed (target_lag: without it a 1 m/s target reached
+  # 1.8 m/s catching up), the follower with config/fast_targets.yaml's limits
+  speed_1.0: {target_speed: 1.0, target_accel: 3.0, target_lag: 0.33,
+              overrides: fast_targets.yaml}
+  speed_2.0: {target_speed: 2.0, target_accel: 3.0, target_lag: 0.33,
+              overrides: fast_targets.yaml}
   occluders: {world: occluders}
   lookalike_0.5m: {lookalikes: 1, lookalike_distance: 0.5}
   realistic: {camera_delay: 0.1, camera_jitter: 0.05, camera_drop: 0.05,

@@ -32,4 +32,5 @@ CONFIGS = {
     'live.yaml': {'target_detector': 'target_detector',
                   'target_localizer': 'target_localizer',
                   'trajectory_follower': 'trajectory_follower'},
+    'fast_targets.yaml': {'trajectory_follower': 'trajectory_follower'},   # over live.yaml
 }

@@ -429,6 +429,10 @@ def summary_markdown(spec, table, wall_s=None, workers=None):
         lines.append('')
         lines.append('wall time %.0f s with %s workers: %s'
                      % (wall_s, workers or '?', throughput_text(table, wall_s)))
+        made = sum(1 for r in table if r.get('run_wall_s') is not None)
+        if made < len(table):
+            lines[-1] += ('; %d of the %d runs made by this sweep, the others\' metrics '
+                          'kept from an earlier sweep in its directory' % (made, len(table)))
     keys = sorted(spec['grid'])
     lines += ['', '| %s | runs | ok | success | tracking median | tracking p90 | path median '
               '| path p90 |' % ' | '.join(keys) if keys else

@@ -103,6 +103,8 @@ def test_a_sweep_records_failures_and_hangs_and_a_rerun_skips_what_is_done(tmp_p
     # not the 7 skipped
     line = [s for s in said if 'cells per hour' in s][0]
     assert 'cells per hour' in open(os.path.join(out, 'summary.md')).read()
+    # and the summary says that its table is not all of this sweep's making
+    assert '5 of the 12 runs made by this sweep' in open(os.path.join(out, 'summary.md')).read()
     per_hour = float(line.split('sweep: ')[1].split(' cells')[0])
     assert 0 < per_hour <= 3600.0 * 5 / 3.0, line
 

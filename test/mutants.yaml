@@ -859,3 +859,21 @@
   find: "return every if out or params['lockstep'] else {}"
   replace: "return every if out else {}"
   tests: [test/unit/test_links.py]
+
+- name: scan_matcher_gap_not_bridged
+  component: estimation
+  what: "the scan matcher predicts over two scan periods at most, not over a gap of up to ~max_gap (a 0.5 s lidar blackout loses the pose for good)"
+  file: src/vision_tracking/estimation/scan_matcher.py
+  scope: ScanMatcher.predict
+  find: "h = min(max(t - self.good_t, 0.0), max(2.0 * self.period, self.p.max_gap))"
+  replace: "h = min(max(t - self.good_t, 0.0), 2.0 * self.period)"
+  tests: [test/unit/test_scan_matcher.py]
+
+- name: scan_matcher_no_recovery_search
+  component: estimation
+  what: "a lost scan matcher never searches around its prediction and held pose (~recovery_radius ignored): lost for good once the pose is off by more than the wide gate"
+  file: src/vision_tracking/estimation/scan_matcher.py
+  scope: ScanMatcher.process
+  find: "start = self._search(pts, [x0, self.pose])"
+  replace: "start = None"
+  tests: [test/unit/test_scan_matcher.py]

@@ -236,3 +236,53 @@ def test_a_respawned_matcher_seeded_with_the_kept_map_finds_where_it_is():
     for bad in ([1.0, 2.0, 3.0], [0.0, 0.0, 2.0, 0.0], [0.0, float('nan'), 1.0, 0.0]):
         with pytest.raises(ValueError):
             PointMap.from_record(bad)
+
+
+def _through_a_blackout(max_gap, gap, speed=0.8, seed=0, recovery=0.0):
+    """6 s at 40 Hz on an arc of 1.6 m radius at ``speed`` m/s, no scan from 2 s for
+    ``gap`` s: (the worst position error (m) after the gap, the scans that failed, the
+    error at the end)."""
+    rng = np.random.default_rng(seed)
+    w = speed / 1.6
+
+    def truth(t):
+        return np.array([1.6 * math.sin(w * t), 1.6 * (1 - math.cos(w * t)) - 1.0, 0.0])
+    m = ScanMatcher({'max_gap': max_gap, 'recovery_radius': recovery},
+                    initial_pose=truth(0.0))
+    errs, fails = [], 0
+    for k in range(240):
+        t = k * 0.025
+        if 2.0 <= t < 2.0 + gap:
+            continue
+        r = m.process(t, points(cast(truth(t), room(), noise=0.005, rng=rng)))
+        fails += not r.ok
+        if t >= 2.0:
+            errs.append(np.hypot(*(np.array(r.pose[:2]) - truth(t)[:2])))
+    return max(errs), fails, errs[-1]
+
+
+@pytest.mark.parametrize('gap', [0.5, 1.0])
+def test_a_lidar_blackout_is_bridged_by_the_prediction(gap):
+    """A blackout of 0.5 or 1 s (the testbed's are 0.5 s) at 0.8 m/s: the constant-velocity
+    prediction over the gap (``max_gap`` 1 s) puts the first scan after it within the wide
+    gate, and the match goes on (measured: every scan matched, 1 mm). Predicted over two
+    scan periods only (``max_gap`` 0), the first scan is 0.4-0.8 m from where it is
+    matched, the match slides to a wrong pose and stays lost (measured 2.7 m, 120-140
+    failed; the recovery search off in both)."""
+    for seed in (0, 1):
+        err, fails, _ = _through_a_blackout(1.0, gap, seed=seed)
+        assert err < 0.01 and fails == 0, (gap, seed, err, fails)
+    err, fails, last = _through_a_blackout(0.0, gap)
+    assert err > 0.2 and fails > 20 and last > 0.2, (err, fails, last)
+
+
+@pytest.mark.parametrize('gap', [0.5, 1.0])
+def test_a_lost_matcher_finds_its_pose_again_by_the_recovery_search(gap):
+    """The same blackouts predicted over two scan periods only (``max_gap`` 0): the first
+    scans after the gap are 0.4-0.8 m off and fail; the search around the prediction and
+    the held pose (``recovery_radius`` 1 m) finds the pose again within a few scans
+    (measured: 12-13 failed scans for 0.5 s, 1 for 1 s, then within 1 mm to the end);
+    without it, lost to the end (the test above)."""
+    for seed in (0, 1):
+        err, fails, last = _through_a_blackout(0.0, gap, seed=seed, recovery=1.0)
+        assert fails <= 20 and last < 0.01, (gap, seed, err, fails, last)

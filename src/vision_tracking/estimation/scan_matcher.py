@@ -47,6 +47,14 @@ SCHEMA = P.Schema('scan_matcher', [
     P.pos('normal_max_thickness', 0.015, 'rms distance from the fitted line, at most', 'm'),
     P.pos('max_jump', 0.3, 'a recovery moving the pose more than this is reported', 'm'),
     P.integer('beam_step', 1, lo=1, unit='-', doc='use every n-th beam'),
+    P.nonneg('recovery_radius', 1.0, 'lost (or after a gap) and a scan does not match from '
+             'the prediction: the match starts again from the best of a search around the '
+             'prediction and the held pose out to this far (rings of 8 every 0.25 m; 0: '
+             'off)', 'm'),
+    P.nonneg('max_gap', 1.0, 'a gap without a matched scan (a lidar blackout, failed scans) '
+             'up to this long is bridged by the constant-velocity prediction from the last '
+             'match, and the first scan after a gap is matched with the wide gate first '
+             '(0: two scan periods at most, and a failed scan holds the pose)', 's'),
 ])
 
 Result = collections.namedtuple(
@@ -198,6 +206,9 @@ class ScanMatcher(object):
         self.last_insert = None
         self.ok = True
         self.seeded = 0             # scans a seeded map may still fail before it is dropped
+        self.velocity = None        # (3,) m/s, m/s, rad/s between the last two matches
+        self.good_t = None          # time (s) of the last match
+        self.period = None          # s between the last two matches
 
     def seed(self, points, normals, give_up=40):
         """Start from a map kept by an earlier instance (points, normals (N, 2) in map) at
@@ -211,14 +222,19 @@ class ScanMatcher(object):
         self.seeded = give_up if len(self.map.points) else 0
 
     def predict(self, t):
-        """Constant-velocity prediction of the pose at time ``t``."""
-        if self.prev is None or self.last_t is None or self.last_t <= self.prev[0]:
+        """Constant-velocity prediction of the pose at time ``t`` (s) from the last match:
+        over two scan periods at most, or over a gap of up to ``max_gap`` s (a blackout,
+        scans that failed) since it."""
+        if self.velocity is None or self.good_t is None:
             return self.pose.copy()
-        dt_prev = self.last_t - self.prev[0]
-        k = min(max((t - self.last_t) / dt_prev, 0.0), 2.0)
-        d = self.pose - self.prev[1]
-        d[2] = wrap_angle(d[2])
-        return self.pose + k * d
+        h = min(max(t - self.good_t, 0.0), max(2.0 * self.period, self.p.max_gap))
+        return self.pose + h * self.velocity
+
+    def _after_gap(self, t):
+        """The scan at ``t`` comes after a gap: more than 2.5 scan periods since the last
+        match (``max_gap`` > 0)."""
+        return self.p.max_gap > 0 and self.good_t is not None and self.period is not None \
+            and t - self.good_t > 2.5 * self.period
 
     def _insert(self, pts_body, pose, normals_body, good):
         R = rot2(pose[2])
@@ -239,18 +255,66 @@ class ScanMatcher(object):
             if n_valid < p.min_points or good.sum() < p.min_points // 2:
                 return self._fail(t, 'too few valid returns (%d)' % n_valid, n_valid)
             self._insert(pts, self.pose, nb, good)
-            self.prev, self.last_t = None, t
+            self.prev, self.last_t, self.good_t = None, t, t
             return Result(True, tuple(self.pose), np.diag([1e-6, 1e-6, 1e-8]), '', n_valid,
                           n_valid, 0.0, 1.0, True, 0.0)
         if n_valid < p.min_points:
             return self._fail(t, 'too few valid returns (%d < %d)' % (n_valid, p.min_points),
                               n_valid)
-        x = self.predict(t)
-        H = np.zeros((3, 3))
+        x0 = self.predict(t)
         # tracking (the scan before matched, the prediction has its velocity): the narrow
         # gate from the first look-up, which may then be the last; else (a start, a
         # recovery) the wide one first
-        tracking = self.ok and self.prev is not None
+        tracking = self.ok and self.prev is not None and not self._after_gap(t)
+        x, H, rms, n_in = self._match(pts, x0, tracking)
+        if not tracking and p.recovery_radius > 0 and \
+                not self._passes(n_in, n_valid, rms):
+            # lost (or after a gap) and this start does not match: search around it and
+            # around the held pose, match again from the start most points agree with
+            start = self._search(pts, [x0, self.pose])
+            if start is not None:
+                x2, H2, rms2, n2 = self._match(pts, start, False)
+                if self._passes(n2, n_valid, rms2):
+                    x, H, rms, n_in = x2, H2, rms2, n2
+        x[2] = wrap_angle(x[2])
+        degeneracy = self._degeneracy(H, n_in)
+        if n_in < p.min_inlier_ratio * n_valid or n_in < 6:
+            return self._fail(t, 'poor match (%d of %d points matched)' % (n_in, n_valid),
+                              n_valid, n_in, rms, degeneracy)
+        if rms > p.max_rms:
+            return self._fail(t, 'poor match (residual %.3f m)' % rms, n_valid, n_in, rms,
+                              degeneracy)
+        sigma2 = max(rms, 0.003) ** 2
+        try:
+            cov = sigma2 * np.linalg.inv(H)
+        except np.linalg.LinAlgError:
+            cov = np.diag([1e3, 1e3, 1e3])
+        if degeneracy < p.degeneracy_threshold:
+            # keep the observable part of the update, the rest follows the prediction
+            self._advance(t, x)
+            self.ok = False
+            return Result(False, tuple(self.pose), cov, 'degenerate geometry (%.3f)'
+                          % degeneracy, n_valid, n_in, rms, degeneracy, False, 0.0)
+        # on recovery, how far the match moved the pose from where it was held
+        jump = float(np.hypot(*(x[:2] - self.predict(t)[:2]))) if not self.ok else 0.0
+        self._advance(t, x)
+        self.ok = True
+        self.seeded = 0
+        key = self.key_pose is None or \
+            np.hypot(*(x[:2] - self.key_pose[:2])) > p.keyframe_distance or \
+            abs(wrap_angle(x[2] - self.key_pose[2])) > p.keyframe_angle
+        if key:
+            self._insert(pts, self.pose, nb, good)
+        return Result(True, tuple(self.pose), cov, '', n_valid, n_in, rms, degeneracy, key,
+                      jump)
+
+    def _match(self, pts, x0, tracking):
+        """Gauss-Newton point-to-line matching of ``pts`` (N, 2, body) from the start
+        ``x0`` (x, y, yaw): the narrow gate from the first look-up when ``tracking``, else
+        the wide one first. -> (pose (3,), H (3, 3), rms (m), inliers)."""
+        p = self.p
+        x = np.array(x0, dtype=float)
+        H = np.zeros((3, 3))
         rms, n_in = float('inf'), 0
         gate = p.min_correspondence if tracking else p.max_correspondence
         # Correspondences are looked up (the costly part) p.max_iterations times at most;
@@ -299,37 +363,33 @@ class ScanMatcher(object):
             gate = p.min_correspondence
             if (it >= 1 or tracking) and step[0] < 1e-4 and step[1] < 1e-4 and step[2] < 1e-5:
                 break
-        x[2] = wrap_angle(x[2])
-        degeneracy = self._degeneracy(H, n_in)
-        if n_in < p.min_inlier_ratio * n_valid or n_in < 6:
-            return self._fail(t, 'poor match (%d of %d points matched)' % (n_in, n_valid),
-                              n_valid, n_in, rms, degeneracy)
-        if rms > p.max_rms:
-            return self._fail(t, 'poor match (residual %.3f m)' % rms, n_valid, n_in, rms,
-                              degeneracy)
-        sigma2 = max(rms, 0.003) ** 2
-        try:
-            cov = sigma2 * np.linalg.inv(H)
-        except np.linalg.LinAlgError:
-            cov = np.diag([1e3, 1e3, 1e3])
-        if degeneracy < p.degeneracy_threshold:
-            # keep the observable part of the update, the rest follows the prediction
-            self._advance(t, x)
-            self.ok = False
-            return Result(False, tuple(self.pose), cov, 'degenerate geometry (%.3f)'
-                          % degeneracy, n_valid, n_in, rms, degeneracy, False, 0.0)
-        # on recovery, how far the match moved the pose from where it was held
-        jump = float(np.hypot(*(x[:2] - self.predict(t)[:2]))) if not self.ok else 0.0
-        self._advance(t, x)
-        self.ok = True
-        self.seeded = 0
-        key = self.key_pose is None or \
-            np.hypot(*(x[:2] - self.key_pose[:2])) > p.keyframe_distance or \
-            abs(wrap_angle(x[2] - self.key_pose[2])) > p.keyframe_angle
-        if key:
-            self._insert(pts, self.pose, nb, good)
-        return Result(True, tuple(self.pose), cov, '', n_valid, n_in, rms, degeneracy, key,
-                      jump)
+        return x, H, rms, n_in
+
+    def _passes(self, n_in, n_valid, rms):
+        """A match good enough to be taken: enough inliers, residual within max_rms."""
+        return n_in >= 6 and n_in >= self.p.min_inlier_ratio * n_valid and rms <= self.p.max_rms
+
+    def _search(self, pts, centres):
+        """The start most points agree with (a correspondence within the wide gate), of
+        ``centres`` (poses) and of each ring of 8 around them every 0.25 m out to
+        ``recovery_radius``, the yaw theirs; on every 4th point. None if none has 6."""
+        p = self.p
+        sub = pts[::4]
+        best, best_n = None, 5
+        rings = np.arange(0.25, p.recovery_radius + 1e-9, 0.25)
+        dirs = [(math.cos(a), math.sin(a)) for a in np.arange(8) * math.pi / 4]
+        for c in centres:
+            c = np.asarray(c, dtype=float)
+            R = rot2(c[2])
+            q0 = sub @ R.T
+            starts = [c[:2]] + [c[:2] + r * np.array(d) for r in rings for d in dirs]
+            for xy in starts:
+                d, _ = self.map.tree.query(q0 + xy, k=1,
+                                           distance_upper_bound=p.max_correspondence)
+                n = int(np.isfinite(d).sum())
+                if n > best_n:
+                    best, best_n = np.array([xy[0], xy[1], c[2]]), n
+        return best
 
     def _observable(self, H, n, dx):
         """The update restricted to the well-determined directions of translation."""
@@ -351,9 +411,14 @@ class ScanMatcher(object):
         return float(np.linalg.eigvalsh(H[:2, :2] / n)[0])
 
     def _advance(self, t, x):
+        x = np.asarray(x, dtype=float)
+        if self.good_t is not None and t > self.good_t:
+            d = x - self.pose
+            d[2] = wrap_angle(d[2])
+            self.velocity, self.period = d / (t - self.good_t), t - self.good_t
         self.prev = (self.last_t, self.pose.copy()) if self.last_t is not None else None
-        self.pose = np.asarray(x, dtype=float)
-        self.last_t = t
+        self.pose = x
+        self.last_t = self.good_t = t
 
     def hold(self, t, reason):
         """A scan at ``t`` (s) that cannot be matched (``reason``): failed, the pose held,
@@ -371,5 +436,7 @@ class ScanMatcher(object):
         self.ok = False
         self.prev = None
         self.last_t = t
+        if self.p.max_gap <= 0:
+            self.velocity = None           # held, not predicted, until a match
         return Result(False, tuple(self.pose), np.diag([1e3, 1e3, 1e2]), reason, n_valid,
                       n_in, rms, degeneracy, False, 0.0)

@@ -85,11 +85,12 @@ envelope-doc: build
 	python3 tools/doc_block.py doc/sweeps.md envelope $(or $(ENVELOPE),output/envelope)/summary_doc.md
 
 # the unkind testbed's envelope (#36) and the tracker's ablation (#37) into doc/realism.md
-# (the realism sweep's summary.md, the ablation table) and two figures: sweeps of
-# config/sweeps/realism.yaml and ablation.yaml (about 50 min and 20 min on 2 cores), or
-# existing ones: REALISM=DIR ABLATION=DIR
+# (the realism sweep's summary.md, the ablation table, the harder targets' summary.md) and
+# two figures: sweeps of config/sweeps/realism.yaml, ablation.yaml and harder_targets.yaml
+# (about 50, 20 and 8 min on 2 cores), or existing ones: REALISM=DIR ABLATION=DIR HARDER=DIR
 REALISM ?=
 ABLATION ?=
+HARDER ?=
 realism-doc: build
 	$(if $(REALISM),,$(MAKE) sweep SPEC=config/sweeps/realism.yaml OUT=$(CURDIR)/output/realism)
 	$(if $(ABLATION),,$(MAKE) sweep SPEC=config/sweeps/ablation.yaml OUT=$(CURDIR)/output/ablation)
@@ -99,6 +100,9 @@ realism-doc: build
 	python3 tools/doc_block.py doc/realism.md realism $(or $(REALISM),output/realism)/summary_doc.md
 	./env.sh python tools/ablation_table.py $(or $(REALISM),output/realism) $(or $(ABLATION),output/ablation) --out $(or $(ABLATION),output/ablation)/ablation.md
 	python3 tools/doc_block.py doc/realism.md ablation $(or $(ABLATION),output/ablation)/ablation.md
+	$(if $(HARDER),,$(MAKE) sweep SPEC=config/sweeps/harder_targets.yaml OUT=$(CURDIR)/output/harder_targets)
+	sed '1,2d' $(or $(HARDER),output/harder_targets)/summary.md > $(or $(HARDER),output/harder_targets)/summary_doc.md
+	python3 tools/doc_block.py doc/realism.md harder $(or $(HARDER),output/harder_targets)/summary_doc.md
 
 # who receives what at which rate in a running demo (ARGS: its args, e.g. mode:=live):
 # output/topics.md (tools/topic_rates.py, #39)

@@ -274,12 +274,11 @@ class ScanMatcher(object):
             start = self._search(pts, [x0, self.pose])
             if start is not None:
                 x2, H2, rms2, n2 = self._match(pts, start, False)
-                # taken only if it stays within the search (the match from a start may
-                # slide on to a wrong pose far away) and most points agree with it
+                # taken only if it stays within the search's reach (the match from a start
+                # may slide on to a wrong pose far away)
                 reach = p.recovery_radius + p.max_correspondence
                 near = min(np.hypot(*(x2[:2] - x0[:2])), np.hypot(*(x2[:2] - self.pose[:2])))
-                if self._passes(n2, n_valid, rms2) and near <= reach and \
-                        n2 >= max(p.min_inlier_ratio, 0.5) * n_valid:
+                if self._passes(n2, n_valid, rms2) and near <= reach:
                     x, H, rms, n_in = x2, H2, rms2, n2
         x[2] = wrap_angle(x[2])
         degeneracy = self._degeneracy(H, n_in)

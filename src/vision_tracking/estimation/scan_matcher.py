@@ -268,9 +268,11 @@ class ScanMatcher(object):
         tracking = self.ok and self.prev is not None and not self._after_gap(t)
         x, H, rms, n_in = self._match(pts, x0, tracking)
         if not tracking and p.recovery_radius > 0 and \
-                not self._passes(n_in, n_valid, rms):
-            # lost (or after a gap) and this start does not match: search around it and
-            # around the held pose, match again from the start most points agree with
+                not self._passes(n_in, n_valid, rms, H):
+            # lost (or after a gap) and this start does not match (or only along a
+            # direction: a start off by more than the gate finds walls of one side):
+            # search around it and around the held pose, match again from the start most
+            # points agree with
             start = self._search(pts, [x0, self.pose])
             if start is not None:
                 x2, H2, rms2, n2 = self._match(pts, start, False)
@@ -278,7 +280,7 @@ class ScanMatcher(object):
                 # may slide on to a wrong pose far away)
                 reach = p.recovery_radius + p.max_correspondence
                 near = min(np.hypot(*(x2[:2] - x0[:2])), np.hypot(*(x2[:2] - self.pose[:2])))
-                if self._passes(n2, n_valid, rms2) and near <= reach:
+                if self._passes(n2, n_valid, rms2, H2) and near <= reach:
                     x, H, rms, n_in = x2, H2, rms2, n2
         x[2] = wrap_angle(x[2])
         degeneracy = self._degeneracy(H, n_in)
@@ -369,9 +371,11 @@ class ScanMatcher(object):
                 break
         return x, H, rms, n_in
 
-    def _passes(self, n_in, n_valid, rms):
-        """A match good enough to be taken: enough inliers, residual within max_rms."""
-        return n_in >= 6 and n_in >= self.p.min_inlier_ratio * n_valid and rms <= self.p.max_rms
+    def _passes(self, n_in, n_valid, rms, H):
+        """A match good enough to be taken: enough inliers, residual within max_rms, not
+        degenerate."""
+        return n_in >= 6 and n_in >= self.p.min_inlier_ratio * n_valid and \
+            rms <= self.p.max_rms and self._degeneracy(H, n_in) >= self.p.degeneracy_threshold
 
     def _search(self, pts, centres):
         """The start most points agree with (a correspondence within the wide gate), of

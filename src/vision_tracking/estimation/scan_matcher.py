@@ -200,8 +200,6 @@ class ScanMatcher(object):
         """Forget the map; start again at ``pose`` (default: the initial pose)."""
         self.map = PointMap()
         self.pose = np.array(pose if pose is not None else self.initial_pose, dtype=float)
-        self.prev = None            # (t, pose) of the scan before
-        self.last_t = None
         self.key_pose = None
         self.last_insert = None
         self.ok = True
@@ -255,7 +253,7 @@ class ScanMatcher(object):
             if n_valid < p.min_points or good.sum() < p.min_points // 2:
                 return self._fail(t, 'too few valid returns (%d)' % n_valid, n_valid)
             self._insert(pts, self.pose, nb, good)
-            self.prev, self.last_t, self.good_t = None, t, t
+            self.good_t = t
             return Result(True, tuple(self.pose), np.diag([1e-6, 1e-6, 1e-8]), '', n_valid,
                           n_valid, 0.0, 1.0, True, 0.0)
         if n_valid < p.min_points:
@@ -265,7 +263,7 @@ class ScanMatcher(object):
         # tracking (the scan before matched, the prediction has its velocity): the narrow
         # gate from the first look-up, which may then be the last; else (a start, a
         # recovery) the wide one first
-        tracking = self.ok and self.prev is not None and not self._after_gap(t)
+        tracking = self.ok and self.velocity is not None and not self._after_gap(t)
         x, H, rms, n_in = self._match(pts, x0, tracking)
         if not tracking and p.recovery_radius > 0 and \
                 not self._passes(n_in, n_valid, rms, H):
@@ -383,20 +381,21 @@ class ScanMatcher(object):
         ``recovery_radius``, the yaw theirs; on every 4th point. None if none has 6."""
         p = self.p
         sub = pts[::4]
-        best, best_n = None, 5
+        a = np.arange(8) * math.pi / 4
         rings = np.arange(0.25, p.recovery_radius + 1e-9, 0.25)
-        dirs = [(math.cos(a), math.sin(a)) for a in np.arange(8) * math.pi / 4]
+        offsets = np.vstack([np.zeros((1, 2))] +
+                            [r * np.stack([np.cos(a), np.sin(a)], 1) for r in rings])
+        best, best_n = None, 5
         for c in centres:
             c = np.asarray(c, dtype=float)
-            R = rot2(c[2])
-            q0 = sub @ R.T
-            starts = [c[:2]] + [c[:2] + r * np.array(d) for r in rings for d in dirs]
-            for xy in starts:
-                d, _ = self.map.tree.query(q0 + xy, k=1,
-                                           distance_upper_bound=p.max_correspondence)
-                n = int(np.isfinite(d).sum())
-                if n > best_n:
-                    best, best_n = np.array([xy[0], xy[1], c[2]]), n
+            starts = c[:2] + offsets                              # (S, 2)
+            q = (sub @ rot2(c[2]).T)[None, :, :] + starts[:, None, :]
+            d, _ = self.map.tree.query(q.reshape(-1, 2), k=1,
+                                       distance_upper_bound=p.max_correspondence)
+            n = np.isfinite(d).reshape(len(starts), -1).sum(axis=1)
+            k = int(np.argmax(n))
+            if n[k] > best_n:
+                best, best_n = np.array([starts[k, 0], starts[k, 1], c[2]]), int(n[k])
         return best
 
     def _observable(self, H, n, dx):
@@ -424,9 +423,8 @@ class ScanMatcher(object):
             d = x - self.pose
             d[2] = wrap_angle(d[2])
             self.velocity, self.period = d / (t - self.good_t), t - self.good_t
-        self.prev = (self.last_t, self.pose.copy()) if self.last_t is not None else None
         self.pose = x
-        self.last_t = self.good_t = t
+        self.good_t = t
 
     def hold(self, t, reason):
         """A scan at ``t`` (s) that cannot be matched (``reason``): failed, the pose held,
@@ -442,8 +440,6 @@ class ScanMatcher(object):
                 self.reset(self.pose)
                 reason += '; the kept map does not match: a new map starts here'
         self.ok = False
-        self.prev = None
-        self.last_t = t
         if self.p.max_gap <= 0:
             self.velocity = None           # held, not predicted, until a match
         return Result(False, tuple(self.pose), np.diag([1e3, 1e3, 1e2]), reason, n_valid,

@@ -180,6 +180,7 @@
     <param name="transform" value="$(arg transform)"/>
     <param name="output_dir" value="$(arg output_dir)"/>
     <param name="max_duration" value="$(arg max_duration)"/>
+    <param name="world_file" value="$(arg world_file)"/>
     <rosparam param="lookalike_ns" subst_value="true">$(eval str(['lookalike%d' % i for i in range(1, int(arg('lookalikes')) + 1)]))</rosparam>
   </node>
   <!-- look-alikes (#36): each crosses the target's path, lookalike_distance ahead or behind -->

@@ -877,3 +877,30 @@
   find: "start = self._search(pts, [x0, self.pose])"
   replace: "start = None"
   tests: [test/unit/test_scan_matcher.py]
+
+- name: target_filter_coast_not_turned
+  component: estimation
+  what: "a coasted target's prediction carries its constant acceleration on for seconds (~live/target/turn_after ignored): it runs away through an occlusion"
+  file: src/vision_tracking/estimation/target_filter.py
+  scope: TargetFilter.predict
+  find: "xy, v, _ = self._turn(t)"
+  replace: "xy, v = (self._F(dt) @ self.x)[:2], (self._F(dt) @ self.x)[2:4]"
+  tests: [test/unit/test_control.py]
+
+- name: target_filter_fit_velocity_at_the_middle
+  component: estimation
+  what: "the coast's velocity is the fit's at the middle of its window, not at the latest estimate: an accelerating target is coasted too slow"
+  file: src/vision_tracking/estimation/target_filter.py
+  scope: TargetFilter._fit
+  find: "e = self.t - tc"
+  replace: "e = 0.0"
+  tests: [test/unit/test_control.py]
+
+- name: occlusions_timed_from_the_start
+  component: evaluation
+  what: "the time back on the target after an occlusion counts from when the target went under, not from when it came out"
+  file: src/vision_tracking/evaluation/metrics.py
+  scope: occlusions
+  find: "delay = float(t[back[0]] - end) if len(back) else float(t1 - end)"
+  replace: "delay = float(t[back[0]] - start) if len(back) else float(t1 - start)"
+  tests: [test/unit/test_evaluation.py]

@@ -352,6 +352,8 @@ CASE_COLUMNS = (
     ('tracking p90', 'tracking_rmse_m', 0.9), ('tracked median', 'tracked_fraction', 0.5),
     ('lost s median', 'lost_s', 0.5), ('lost episodes', 'lost_episodes', 'sum'),
     ('re-acq. max s', 'reacquisition_delay_max_s', 'max'),
+    ('occlusions', 'occlusions', 'sum'),
+    ('back after occlusion max s', 'occlusion_reacquisition_max_s', 'max'),
     ('id switches', 'identity_switches', 'sum'),
     ('on look-alike s median', 'lookalike_time_s', 0.5),
     ('capture to command s median', 'capture_to_command_p50_s', 0.5),

@@ -839,6 +839,57 @@ def test_a_hidden_target_is_followed_on_its_prediction_a_dead_camera_is_not():
     assert g.lost(8.0) and not g.occluded(9.0 + LIVE['timeout'] + 0.1)
 
 
+def _circle(t, r=0.8, speed=0.6):
+    """A target on a circle of ``r`` m at ``speed`` m/s (xy, m)."""
+    w = speed / r
+    return np.array([r * math.cos(w * t), r * math.sin(w * t)])
+
+
+@pytest.mark.parametrize('turn_after', [0.3, 0.0])
+def test_a_coasted_target_keeps_turning_as_it_turned(turn_after):
+    """A target on a circle of 0.8 m at 0.6 m/s, estimates at 20 Hz with 8 mm noise, eight
+    seeds, the acceleration model (jerk_psd 5, live.yaml's): with turn_after 0.3 and the
+    whole turn carried on (turn_share 1) its prediction 2 s after the last estimate is a
+    turn, median 0.35 m off at most (measured 0.223, max 0.469); after 2 s hidden and 0.5 s
+    seen again, 1 s ahead, median 0.25 m at most (measured 0.146: the rate of the fit before
+    the gap kept); with turn_after 0 (the constant acceleration carried on) more than
+    0.8 m off (measured 1.365) and 0.3 m (0.372)."""
+    ahead, again = [], []
+    for seed in range(8):
+        rng = np.random.default_rng(seed)
+        f = TargetFilter(noise=0.008, model='acceleration', jerk_psd=5.0,
+                         turn_after=turn_after, turn_share=1.0)
+        for k in range(80):
+            f.update(k * 0.05, _circle(k * 0.05) + rng.normal(0, 0.008, 2))
+        ahead.append(np.linalg.norm(f.predict(3.95 + 2.0)[0] - _circle(5.95)))
+        for k in range(120, 130):                          # hidden 3.95-6.0 s
+            f.update(k * 0.05, _circle(k * 0.05) + rng.normal(0, 0.008, 2))
+        again.append(np.linalg.norm(f.predict(6.45 + 1.0)[0] - _circle(7.45)))
+    if turn_after > 0:
+        assert np.median(ahead) < 0.35 and max(ahead) < 0.6, ahead
+        assert np.median(again) < 0.25 and max(again) < 0.45, again
+    else:
+        assert np.median(ahead) > 0.8 and np.median(again) > 0.3, (ahead, again)
+
+
+def test_a_target_hidden_in_a_turn_is_followed_round_it():
+    """The follower with occlusion_coast 2.5 and the acceleration model, the target on a
+    circle of 0.8 m at 0.6 m/s hidden 5-7 s: with turn_after 0.3 and turn_share 1 it is
+    within 0.12 m of it throughout (measured 0.058 at most); with half the turn (live.yaml's
+    0.5) within 0.6 m (0.445); with turn_after 0 it is 0.4 m off when it comes out
+    (0.591)."""
+    out = {}
+    for turn_after, share in ((0.3, 1.0), (0.3, 0.5), (0.0, 1.0)):
+        kw = dict(LIVE, target={'noise': 0.008, 'model': 'acceleration', 'jerk_psd': 5.0,
+                                'turn_after': turn_after, 'turn_share': share})
+        f = LiveController(occlusion_coast=2.5, **kw)
+        path, truth = _fly_hidden(f, _circle, 8.0, (5.0, 7.0))
+        out[turn_after, share] = np.linalg.norm(path - truth, axis=1)
+    assert out[0.3, 1.0][100:140].max() < 0.12, out[0.3, 1.0][100:140]
+    assert out[0.3, 0.5][100:140].max() < 0.6, out[0.3, 0.5][100:140]
+    assert out[0.0, 1.0][139] > 0.4, out[0.0, 1.0][139]
+
+
 def test_the_follower_states_are_one_type_read_back_from_their_text():
     from vision_tracking.control.tracker import make_controller
     assert [S(s.value) for s in S] == list(S)

@@ -572,3 +572,43 @@ def test_live_metrics_judge_a_formation_tracker_at_its_offset():
     assert not above['success'] and above['tracking_rmse_m'] == pytest.approx(1.03, abs=1e-6)
     on = ev.evaluate(_live_series(lambda t, p: p), mode='live', follow_offset=[1.0, 0.0])
     assert not on['success'] and on['tracking_rmse_m'] == pytest.approx(1.0, abs=1e-6)
+
+
+def test_under_takes_a_footprints_yaw():
+    fp = [(1.0, 0.0, 1.0, 0.1, math.pi / 2)]           # 2 m along y, 0.2 m along x
+    inside = metrics.under([[1.0, 0.9], [1.05, -0.9], [1.9, 0.0], [1.0, 1.2]], fp)
+    assert inside.tolist() == [True, True, False, False]
+
+
+def test_occlusions_time_the_tracker_back_on_the_target_after_each():
+    """A target along +x at 0.5 m/s (0-10 s) under a footprint of x in [1, 2] (2-4 s) and
+    one of x in [3.9, 4.1] (0.4 s: under min_length 0.5, not counted); the tracker on it but
+    1 m off from 2 to 5 s: back 1.0 s after the target came out. A tracker that never left
+    it: 0. A run ending with the target hidden: the stretch open, its delay NaN."""
+    t = np.arange(0.0, 10.0, 0.05)
+    target = np.stack([t, 0.5 * t, 0 * t, 0 * t], axis=1)
+    off = target.copy()
+    off[(t >= 2.0) & (t < 5.0), 2] += 1.0
+    fps = [(1.5, 0.0, 0.5, 0.5, 0.0), (4.0, 0.0, 0.1, 0.5, 0.0)]
+    m = metrics.occlusions(off, target, target, fps, 0.0, 9.95, 0.5, 0.25)
+    assert m['occlusions'] == 1 and abs(m['occluded_s'] - 2.0) < 0.11, m
+    assert abs(m['occlusion_reacquisition_max_s'] - 1.0) < 0.06, m
+    on = metrics.occlusions(target, target, target, fps, 0.0, 9.95, 0.5, 0.25)
+    assert on['occlusion_reacquisition_max_s'] == 0.0, on
+    end = metrics.occlusions(off, target, target, [(4.5, 0.0, 0.5, 0.5, 0.0)], 0.0, 9.95,
+                             0.5, 0.25)
+    assert end['occlusions'] == 1 and math.isnan(end['occlusion_episodes_s'][0][2]), end
+    assert math.isnan(end['occlusion_reacquisition_max_s'])
+    none = metrics.occlusions(off, target, target, [], 0.0, 9.95, 0.5, 0.25)
+    assert none['occlusions'] == 0 and math.isnan(none['occlusion_reacquisition_max_s'])
+
+
+def test_a_worlds_overhead_boxes_are_its_occluders():
+    """config/worlds/occluders.yaml: its shelf top and canopy pass over the target (0.3 m),
+    their posts and wall and the indoor furniture do not."""
+    from vision_tracking.resources import data_path
+    from vision_tracking.sim.world import load_world
+    occ = load_world(data_path('config', 'worlds', 'occluders.yaml')).overhead(0.3)
+    assert sorted((round(o[0], 2), round(o[1], 2)) for o in occ) == [(-2.4, -1.0),
+                                                                      (-1.4, 0.0)], occ
+    assert load_world(data_path('config', 'worlds', 'indoor.yaml')).overhead(0.3) == []

@@ -3,6 +3,7 @@ acceleration (which follows a turning target without the velocity lagging the tu
 
 State (x, y, vx, vy[, ax, ay]) in map (m, m/s, m/s²); times in s.
 """
+import collections
 import math
 
 import numpy as np
@@ -21,6 +22,20 @@ SCHEMA = P.Schema('target_filter', [
     P.pos('jerk_psd', 1.0, "model acceleration: spectral density of the target's white jerk",
           'm²/s⁵'),
     P.pos('gate', 0.5, 'an estimate this far from the prediction restarts the filter', 'm'),
+    P.nonneg('turn_after', 0.0, 'model acceleration: a prediction further than this past the '
+             'latest estimate goes on as a turn at constant speed (fitted to the latest estimates: '
+             'turn_window): a target coasted through an occlusion keeps turning '
+             'as it turned, where a constant acceleration carried over seconds runs away (0: '
+             'the model at every horizon)', 's'),
+    P.pos('turn_window', 0.75, "turn_after: the turn's velocity and rate are fitted to the "
+          'estimates of this long before the latest (a quadratic in time: the velocity at its '
+          'end, the rate at its middle; with less than half of it a line, and the rate of the '
+          'last quadratic)', 's'),
+    P.num('turn_share', 0.5, 'turn_after: the share of the fitted turn rate carried on (1: a '
+          "circle is followed round, 0: straight on; 0.5: over the rectangle's, the circle's "
+          "and the figure 8's turns, 1 s ahead the nearest on the whole, doc/realism.md)",
+          '-', 0.0, 1.0),
+    P.pos('max_turn_rate', 1.5, "turn_after: the turn's rate at most this", 'rad/s'),
 ])
 
 
@@ -31,7 +46,15 @@ class TargetFilter(object):
     estimate has a sigma of ``noise`` (m) per axis. An estimate farther than ``gate`` (m)
     from the prediction (a wrong blob, or the target found again elsewhere) restarts the
     filter there, at rest. ``update(t, xy)`` feeds an estimate stamped ``t`` (s);
-    ``predict(t)`` -> (xy (2,), v (2,)) at ``t``, without changing the state.
+    ``predict(t)`` -> (xy (2,), v (2,)) at ``t``, without changing the state. With
+    ``turn_after`` > 0 (model acceleration) a prediction beyond that horizon goes on from the
+    model's state there as a coordinated turn: the speed |v| held, the heading turning at
+    ``turn_share`` omega, omega = (v x a) / |v|^2 (|omega| <= ``max_turn_rate``), no
+    tangential acceleration; v at the latest estimate and omega at the middle of a quadratic
+    fitted to the estimates of the last ``turn_window`` s (steadier than the filter's: white
+    jerk lets its acceleration follow the noise), the turn carried on from the model's
+    position at the horizon. An estimate after such a gap updates that prediction (its
+    velocity turned, the acceleration the turn's).
     """
 
     def __init__(self, params=None, **overrides):
@@ -46,8 +69,13 @@ class TargetFilter(object):
         self.t = None
         self.x = np.zeros(2 * self.order)
         self.P = np.eye(2 * self.order)
+        self.history = collections.deque()     # (t, x, y) of the last turn_window s
+        self.rate = 0.0                        # the turn rate of the last quadratic fit
 
     def _start(self, t, xy):
+        self.history.clear()
+        self.rate = 0.0
+        self.history.append((t, xy[0], xy[1]))
         self.t = t
         self.x = np.zeros(2 * self.order)
         self.x[:2] = xy
@@ -70,8 +98,56 @@ class TargetFilter(object):
         return np.kron(Q1, np.eye(2))
 
     def _propagate(self, dt):
-        F = self._F(dt)
-        return F @ self.x, F @ self.P @ F.T + self._Q(dt)
+        if not self._turns(dt):
+            F = self._F(dt)
+            return F @ self.x, F @ self.P @ F.T + self._Q(dt)
+        # across a coast: the turn's state, the model's covariance at the horizon with the
+        # position's grown over the whole gap (the estimate resets the position, the turn's
+        # velocity stays)
+        h0 = self.p.turn_after
+        F = self._F(h0)
+        P = F @ self.P @ F.T + self._Q(h0)
+        P[:2, :2] += self._Q(dt)[:2, :2]
+        xy, v, w = self._turn(self.t + dt)
+        return np.concatenate([xy, v, w * np.array([-v[1], v[0]])]), P
+
+    def _turns(self, dt):
+        return self.order == 3 and self.p.turn_after > 0 and dt > self.p.turn_after
+
+    def _fit(self):
+        """(xy, v, omega) at the latest estimate, fitted to the history: a quadratic when
+        it spans half of ``turn_window`` (v at its end, omega ``turn_share`` of the rate
+        at its middle, where the fit is steadiest; kept), a line when it spans less (back
+        after a coast: omega the one kept), None with under 0.2 s of it."""
+        h = np.array(self.history)
+        span = h[-1, 0] - h[0, 0] if len(h) else 0.0
+        if len(h) < 3 or span < 0.2:
+            return None
+        tc = float(np.mean(h[:, 0]))
+        d = h[:, 0] - tc
+        quadratic = len(h) >= 5 and span >= 0.5 * self.p.turn_window
+        cols = [np.ones_like(d), d] + ([0.5 * d * d] if quadratic else [])
+        c = np.linalg.lstsq(np.stack(cols, axis=1), h[:, 1:], rcond=None)[0]
+        e = self.t - tc
+        if not quadratic:
+            return c[0] + c[1] * e, c[1], self.rate
+        self.rate = self.p.turn_share * turn_rate(c[1], c[2], self.p.max_turn_rate)
+        return c[0] + c[1] * e + 0.5 * c[2] * e * e, c[1] + c[2] * e, self.rate
+
+    def _turn(self, t):
+        """(xy, v, omega) at ``t``, more than ``turn_after`` past the latest estimate: the
+        model to that horizon, a coordinated turn beyond (class doc)."""
+        h0 = self.p.turn_after
+        x0 = self._F(h0) @ self.x
+        fit = self._fit()
+        if fit is None:
+            w = self.p.turn_share * turn_rate(x0[2:4], x0[4:6], self.p.max_turn_rate)
+            xy, v = turn(x0[:2], x0[2:4], w, t - self.t - h0)
+            return xy, v, w
+        pf, vf, w = fit
+        base = turn(pf, vf, w, h0)[0]
+        xy, v = turn(pf, vf, w, t - self.t)
+        return x0[:2] + xy - base, v, w
 
     def update(self, t, xy):
         """Take the estimate ``xy`` (m, map) stamped ``t`` (s)."""
@@ -88,6 +164,10 @@ class TargetFilter(object):
         self.x = x + K @ (xy - x[:2])
         self.P = P - K @ P[:2, :]                      # (I - K H) P, H = [I 0]
         self.t = max(t, self.t)
+        if self.p.turn_after > 0:
+            self.history.append((t, xy[0], xy[1]))
+            while self.history and self.history[0][0] < self.t - self.p.turn_window:
+                self.history.popleft()
 
     @property
     def velocity(self):
@@ -96,5 +176,28 @@ class TargetFilter(object):
     def predict(self, t):
         """(xy (2,), v (2,)) at ``t`` (s), the state unchanged."""
         dt = max(0.0, t - self.t) if self.t is not None else 0.0
+        if self._turns(dt):
+            xy, v, _ = self._turn(t)
+            return xy, v
         x = self._F(dt) @ self.x
         return x[:2], x[2:4].copy()
+
+
+def turn_rate(v, a, max_rate):
+    """The rate (rad/s) at which the acceleration ``a`` (m/s^2) turns the velocity ``v``
+    (m/s), omega = (v x a) / |v|^2, within +-``max_rate`` (0 at rest)."""
+    s2 = float(v @ v)
+    return 0.0 if s2 < 1e-6 else float(np.clip((v[0] * a[1] - v[1] * a[0]) / s2,
+                                                -max_rate, max_rate))
+
+
+def turn(xy, v, w, h):
+    """(xy (2,), v (2,)) after ``h`` s of a coordinated turn from ``xy`` (m) at velocity
+    ``v`` (m/s), turning at ``w`` rad/s: the speed held."""
+    if abs(w) * h < 1e-9:
+        return xy + v * h, v.copy()
+    c, s = math.cos(w * h), math.sin(w * h)
+    rot = np.array([[c, -s], [s, c]])
+    # the integral of rot(w tau) v over [0, h]
+    integral = np.array([[s, c - 1.0], [1.0 - c, s]]) / w
+    return xy + integral @ v, rot @ v

@@ -50,6 +50,8 @@ EMPTY = np.zeros((0, 4))
 class Series(object):
     """What a run recorded; every trajectory (N, 4) of (t, x, y, z), world/map, m.
     lookalikes: {name: trajectory} of other vehicles of the target's look.
+    occluders: footprints (cx, cy, half_x, half_y, yaw) (m, rad; world) of things the
+    target passes under and the camera cannot see through.
 
     tracker, target: ground truth; estimate: the tracker's pose estimate;
     target_estimates: the target positions the pipeline gave; waypoints (W, 3): the
@@ -60,12 +62,14 @@ class Series(object):
 
     def __init__(self, tracker=EMPTY, target=EMPTY, estimate=EMPTY, target_estimates=EMPTY,
                  waypoints=None, reached=0, follow=(None, None), run=(None, None), end=0.0,
-                 lookalikes=None):
+                 lookalikes=None, occluders=None):
         def arr(a):
             a = np.asarray(a, dtype=float)
             return a.reshape(-1, 4) if a.size else EMPTY
         #: {name: (N, 4)} the ground truth of vehicles of the target's look (#36)
         self.lookalikes = {k: arr(v) for k, v in (lookalikes or {}).items()}
+        #: [(cx, cy, half_x, half_y, yaw)] footprints of occluders (#37)
+        self.occluders = [tuple(float(v) for v in o) for o in (occluders or [])]
         self.tracker, self.target = arr(tracker), arr(target)
         self.estimate, self.target_estimates = arr(estimate), arr(target_estimates)
         self.waypoints = None if waypoints is None else np.asarray(waypoints, dtype=float)
@@ -208,6 +212,58 @@ def distances(tracker, target, t0=-np.inf, t1=np.inf):
     sel = (tracker[:, 0] >= t0) & (tracker[:, 0] <= t1)
     tt = interpolate(target, tracker[sel, 0])
     return tracker[sel, 0], np.linalg.norm(tracker[sel, 1:3] - tt[:, :2], axis=1)
+
+
+def under(xy, footprints):
+    """(N,) bool: which of the points ``xy`` (N, 2) m lie in one of the ``footprints``
+    [(cx, cy, half_x, half_y, yaw)] (m, rad)."""
+    xy = np.asarray(xy, dtype=float).reshape(-1, 2)
+    out = np.zeros(len(xy), bool)
+    for cx, cy, hx, hy, yaw in footprints:
+        c, s = math.cos(yaw), math.sin(yaw)
+        dx, dy = xy[:, 0] - cx, xy[:, 1] - cy
+        out |= (np.abs(c * dx + s * dy) <= hx) & (np.abs(-s * dx + c * dy) <= hy)
+    return out
+
+
+def occlusions(tracker, target, goal, footprints, t0, t1, min_length, radius):
+    """The stretches in [t0, t1] s, longer than ``min_length`` s, in which the target's
+    ground truth (``target`` (N, 4)) is under one of the ``footprints`` (:func:`under`),
+    and how long after each the tracker took to be within ``radius`` m of the ``goal``
+    (N, 4) again. {'occlusions': their count, 'occluded_s': their total,
+    'occlusion_reacquisition_max_s' and '_median_s': from each stretch's end (the target
+    out again) to the tracker within ``radius`` (0 when it was there; to t1 when it never
+    came back; NaN without stretches), 'occlusion_episodes_s': [[start, length, delay],
+    ...] (one still open at t1: delay NaN, not counted in the max)}."""
+    out = {'occlusions': 0, 'occluded_s': 0.0, 'occlusion_reacquisition_max_s': float('nan'),
+           'occlusion_reacquisition_median_s': float('nan'), 'occlusion_episodes_s': []}
+    tgt = window(target, t0, t1)
+    if not footprints or len(tgt) < 2:
+        return out
+    hidden = under(tgt[:, 1:3], footprints).astype(int)
+    edges = np.diff(np.concatenate([[0], hidden, [0]]))
+    starts, ends = np.nonzero(edges == 1)[0], np.nonzero(edges == -1)[0]
+    t, d = distances(tracker, goal, t0, t1)
+    episodes, delays = [], []
+    for a, b in zip(starts, ends):
+        start = float(tgt[a, 0])
+        end = float(tgt[b, 0]) if b < len(tgt) else float(tgt[-1, 0])
+        if end - start <= min_length:
+            continue
+        if b >= len(tgt):                      # hidden still when the run ended
+            episodes.append([start, end - start, float('nan')])
+            continue
+        back = np.nonzero((t >= end) & (d <= radius))[0]
+        delay = float(t[back[0]] - end) if len(back) else float(t1 - end)
+        episodes.append([start, end - start, delay])
+        delays.append(delay)
+    out['occlusions'] = len(episodes)
+    out['occluded_s'] = float(sum(e[1] for e in episodes))
+    out['occlusion_episodes_s'] = episodes
+    if delays:
+        out['occlusion_reacquisition_max_s'] = float(max(delays))
+        out['occlusion_reacquisition_median_s'] = float(np.median(delays))
+    return out
 
 
 def identity(tracker, target, lookalikes, radius, t0=-np.inf, t1=np.inf):
@@ -502,6 +558,9 @@ def _live(s, p, run0, run1, tgt_run):
         float('nan')
     m['waypoints_total'] = 0
     m['waypoints_reached'] = 0
+    if s.occluders:              # hidden under something: how soon it was back after
+        m.update(occlusions(s.tracker, s.target, goal, s.occluders, run0, run1, p.lost_gap,
+                            p.acquire_radius))
     if s.lookalikes:             # whom it followed: the target, or one of its look-alikes
         m.update(identity(s.tracker, goal, {k: shifted(v, p.follow_offset)
                                             for k, v in s.lookalikes.items()},

@@ -37,6 +37,11 @@ SCHEMA = P.Schema('evaluator', [
     P.items('lookalike_ns', [], "namespaces of vehicles of the target's look (their "
             'ground_truth/state): whom the tracker followed, metrics identity_switches, '
             'lookalike_time_s, lookalike_min_distance_m'),
+    P.text('world_file', '', "the simulator's world (config/worlds/*.yaml): its boxes at "
+           'least occluder_clearance above the ground hide the target, metrics occlusions, '
+           "occlusion_reacquisition_max_s ('': none)"),
+    P.pos('occluder_clearance', 0.3, "world_file: a box whose underside is this high passes "
+          "over the target (its height)", 'm'),
     P.text('map_frame', 'map', "the frame of the tracker's pose estimate in tf (world -> it: "
            'identity)'),
     P.nonneg('error_rate', 20.0, 'rate of ~tracking_error, the live distance to the target '
@@ -57,6 +62,10 @@ class Evaluator(object):
         self.p = p = node_params(SCHEMA)
         self.out = os.path.abspath(os.path.expanduser(p.output_dir))
         os.makedirs(self.out, exist_ok=True)
+        self.occluders = []
+        if p.world_file:
+            from vision_tracking.sim.world import load_world
+            self.occluders = load_world(p.world_file).overhead(p.occluder_clearance)
         self.wall0, self.sim0 = None, 0.0   # wall, sim time when the clock was first seen run
         self.lookalikes = ['lookalike:%s' % ns for ns in p.lookalike_ns]
         self.rec = recorder.Recorder(p.max_abs_position, self.lookalikes)
@@ -203,7 +212,7 @@ class Evaluator(object):
         series = ev.Series(rows['tracker'], rows['target'], rows['estimate'],
                            rows['target_estimates'], self.waypoints, self.reached,
                            self.windows.follow, self.windows.run, now,
-                           {k: rows[k] for k in self.lookalikes})
+                           {k: rows[k] for k in self.lookalikes}, self.occluders)
         m = ev.evaluate(series, self.p.section(''))
         m.update(ev.command_delays(rows['target_estimates'][:, 0], self.references))
         m.update(ev.wind_met(self.p.wind_param and rospy.get_param(self.p.wind_param, None)))

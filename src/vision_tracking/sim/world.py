@@ -61,6 +61,14 @@ class World(object):
             out.append((b.center[0] - hx, b.center[1] - hy, b.center[0] + hx, b.center[1] + hy))
         return np.array(out, dtype=float).reshape(-1, 4)
 
+    def overhead(self, clearance):
+        """[(cx, cy, half_x, half_y, yaw)] (m, rad) of the boxes whose underside is at least
+        ``clearance`` m above the ground: what a target that tall passes under, hidden from
+        a camera above (a shelf, a canopy; their posts and walls reach the ground)."""
+        return [(float(b.center[0]), float(b.center[1]), float(b.size[0]) / 2,
+                 float(b.size[1]) / 2, float(b.yaw)) for b in self.boxes
+                if b.center[2] - b.size[2] / 2 >= clearance]
+
     def interior(self, margin=0.0, seed=None, resolution=0.05):
         """x_min, y_min, x_max, y_max (m) of the room around ``seed`` (x, y; default: the
         middle of the boxes' extent), ``margin`` m in from its walls: the boxes' footprints

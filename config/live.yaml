@@ -19,13 +19,8 @@ trajectory_follower:
       noise: 0.008    # m, sigma of a target estimate (the IMU's attitude noise at 2.4 m, and margin)
       model: acceleration # follows turns, and predicts over a camera's delay
       jerk_psd: 5.0   # m^2/s^5, how hard its acceleration may change
-      turn_after: 0.5 # s: coasted longer (hidden), a turn at constant speed (half the fitted
-                      # rate) rather than a constant acceleration that runs away
     vehicle_lag: 0.33 # s, the vehicle's velocity time constant (1/3 s: hector's kp 3), fed forward
     approach_accel: 0.6 # m/s^2: closing speed <= sqrt(2 a |e|), no overshoot
     wind_observer: 4.0 # rad/s: the push of a wind found and taken out (a 3 m/s wind with
                        # 1.5 m/s gusts, 3 paths x 2 seeds: tracking median 0.083 -> 0.043 m)
     coast: 0.3        # s: a 20 Hz camera losing an image in ten, with jitter, goes 0.1 s without an estimate
-    occlusion_coast: 2.5 # s: images without the target (hidden under a shelf): follow its
-                         # prediction this long (the occluders world: back on it 0.7-1.6 s
-                         # after it comes out, where it was 1.3-4.6 s)

@@ -1,7 +1,7 @@
 # The tracker's capabilities of #37 in the case each is for, against the same case of
 # config/sweeps/realism.yaml: <case>_no_<capability> turns off one that live.yaml has on,
 # <case>_with_<capability> turns on one it has off (config/ablation/*.yaml over
-# config/live.yaml). make sweep SPEC=config/sweeps/ablation.yaml OUT=output/ablation; 66
+# config/live.yaml). make sweep SPEC=config/sweeps/ablation.yaml OUT=output/ablation; 60
 # runs; make realism-doc puts the table (tools/ablation_table.py) in doc/realism.md.
 # lockstep: every case paced alike (a case with a link on is in lockstep anyway: with
 # it off the ideal and the models without links ran free, the others not)
@@ -23,9 +23,7 @@ cases:
                                                 overrides: ablation/no_acceleration_model.yaml}
   frozen_camera_with_frozen_check: {camera_freeze_rate: 0.1,
                                     overrides: ablation/with_frozen_check.yaml}
-  occluders_no_occlusion_coast: {world: occluders,
-                                 overrides: ablation/no_occlusion_coast.yaml}
-  occluders_with_association: {world: occluders, overrides: ablation/with_association.yaml}
+  occluders_with_occlusion_coast: {world: occluders, overrides: occlusions.yaml}
   delay_200ms_drop_10_no_wind_observer: {camera_delay: 0.2, camera_jitter: 0.02,
                                          camera_drop: 0.1,
                                          overrides: ablation/no_wind_observer.yaml}

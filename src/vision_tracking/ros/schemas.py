@@ -33,4 +33,5 @@ CONFIGS = {
                   'target_localizer': 'target_localizer',
                   'trajectory_follower': 'trajectory_follower'},
     'fast_targets.yaml': {'trajectory_follower': 'trajectory_follower'},   # over live.yaml
+    'occlusions.yaml': {'trajectory_follower': 'trajectory_follower'},     # over live.yaml
 }

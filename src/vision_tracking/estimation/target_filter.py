@@ -33,7 +33,7 @@ SCHEMA = P.Schema('target_filter', [
           'last quadratic)', 's'),
     P.num('turn_share', 0.5, 'turn_after: the share of the fitted turn rate carried on (1: a '
           "circle is followed round, 0: straight on; 0.5: over the rectangle's, the circle's "
-          "and the figure 8's turns, 1 s ahead the nearest on the whole, doc/realism.md)",
+          "and the figure 8's turns, 1 s ahead the nearest on the whole, CHANGELOG.rst)",
           '-', 0.0, 1.0),
     P.pos('max_turn_rate', 1.5, "turn_after: the turn's rate at most this", 'rad/s'),
 ])

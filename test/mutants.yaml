@@ -904,3 +904,12 @@
   find: "delay = float(t[back[0]] - end) if len(back) else float(t1 - end)"
   replace: "delay = float(t[back[0]] - start) if len(back) else float(t1 - start)"
   tests: [test/unit/test_evaluation.py]
+
+- name: target_output_covariance_not_grown
+  component: control
+  what: "the follower's ~target covariance is the latest estimate's, not grown to now: a coasted target looks as sure as a seen one"
+  file: src/vision_tracking/control/tracker.py
+  scope: LiveTracker.live_outputs
+  find: "filt = None if f.t is None else (f.predict(t)[0], f.covariance(t))"
+  replace: "filt = None if f.t is None else (f.predict(t)[0], f.P[:2, :2].copy())"
+  tests: [test/unit/test_control.py]

@@ -890,6 +890,21 @@ def test_a_target_hidden_in_a_turn_is_followed_round_it():
     assert out[0.0, 1.0][139] > 0.4, out[0.0, 1.0][139]
 
 
+def test_the_target_filters_covariance_grows_while_the_target_is_not_seen():
+    """The live tracker's target output (``~target``: the filter's position and xy
+    covariance) at the time asked, not the latest estimate's: its variance 1 s after the
+    last estimate at least 20 times that at it (acceleration model, jerk_psd 5), and
+    growing with the time."""
+    from vision_tracking.control.tracker import make_controller
+    ctl = make_controller(mode='live', **{'live/target/model': 'acceleration',
+                                          'live/target/jerk_psd': 5.0})
+    for k in range(40):
+        ctl.target(k * 0.05, (0.03 * k, 0.0))
+    t = 39 * 0.05
+    var = [np.trace(ctl.live_outputs(t + h)[3][1]) for h in (0.0, 0.5, 1.0)]
+    assert var[0] < var[1] < var[2] and var[2] > 20 * var[0], var
+
+
 def test_the_follower_states_are_one_type_read_back_from_their_text():
     from vision_tracking.control.tracker import make_controller
     assert [S(s.value) for s in S] == list(S)

@@ -501,7 +501,7 @@ class LiveTracker(TrackerController):
         aim = None if live is None or live.setpoint is None else live.setpoint.copy()
         ref = None if live is None or live.v_ref is None else live.v_ref.copy()
         f = self.live.filter
-        filt = None if f.t is None else (f.predict(t)[0], f.P[:2, :2].copy())
+        filt = None if f.t is None else (f.predict(t)[0], f.covariance(t))
         return aim, ref, self._altitude_shown(), filt
 
 

@@ -169,6 +169,14 @@ class TargetFilter(object):
             while self.history and self.history[0][0] < self.t - self.p.turn_window:
                 self.history.popleft()
 
+    def covariance(self, t):
+        """(2, 2) m^2: the xy covariance of the prediction at ``t`` (s): the model's, grown
+        from the latest estimate's (over a coast too, where the turn is an estimate no
+        surer than the model)."""
+        dt = max(0.0, t - self.t) if self.t is not None else 0.0
+        F = self._F(dt)
+        return (F @ self.P @ F.T + self._Q(dt))[:2, :2]
+
     @property
     def velocity(self):
         return self.x[2:4].copy()

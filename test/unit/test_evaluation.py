@@ -612,3 +612,18 @@ def test_a_worlds_overhead_boxes_are_its_occluders():
     assert sorted((round(o[0], 2), round(o[1], 2)) for o in occ) == [(-2.4, -1.0),
                                                                       (-1.4, 0.0)], occ
     assert load_world(data_path('config', 'worlds', 'indoor.yaml')).overhead(0.3) == []
+
+
+def test_a_runs_files_hold_each_lookalikes_ground_truth(tmp_path):
+    """write_results: the TUM files of the tracker, the target and each look-alike
+    (lookalike1_ground_truth.tum), their samples as recorded."""
+    t = np.arange(0.0, 2.0, 0.1)
+    traj = np.stack([t, t, 0 * t, 0 * t + 0.3], axis=1)
+    other = traj + np.array([0.0, 0.0, 0.5, 0.0])
+    s = metrics.Series(tracker=traj, target=traj, lookalikes={'lookalike:lookalike1': other},
+                       end=2.0)
+    m = ev.evaluate(s, mode='live')
+    ev.write_results(str(tmp_path), s, m)
+    got = np.loadtxt(str(tmp_path / 'lookalike1_ground_truth.tum'))
+    assert got.shape == (len(t), 8) and np.allclose(got[:, 1:4], other[:, 1:4])
+    assert (tmp_path / 'target_ground_truth.tum').exists()

@@ -47,7 +47,8 @@ def summary_table(metrics):
 
 def write_results(out, series, metrics, quats=None, title=''):
     """What a run leaves in the folder ``out`` but its figures: metrics.json, summary.txt
-    (the table, returned) and the TUM files (tracker/target ground truth and estimates).
+    (the table, returned) and the TUM files (tracker/target ground truth and estimates, and
+    each look-alike's ground truth: <ns>_ground_truth.tum).
     ``quats``: {'tracker', 'target', 'estimate'} -> [(x, y, z, w)] per sample. The figures
     are write_figures', apart, so that a broken plotting library loses no metric."""
     quats = quats or {}
@@ -60,6 +61,8 @@ def write_results(out, series, metrics, quats=None, title=''):
                           ('target_estimate', s.target_estimates, None)):
         write_tum(os.path.join(out, name + '.tum'), traj,
                   q[:len(traj)] if q is not None else None)
+    for name, traj in sorted(s.lookalikes.items()):    # 'lookalike:<ns>' -> <ns>_ground_truth
+        write_tum(os.path.join(out, name.split(':')[-1] + '_ground_truth.tum'), traj)
     table = summary_table(metrics)
     with open(os.path.join(out, 'summary.txt'), 'w') as f:
         f.write(table + '\n')

@@ -913,3 +913,21 @@
   find: "filt = None if f.t is None else (f.predict(t)[0], f.covariance(t))"
   replace: "filt = None if f.t is None else (f.predict(t)[0], f.P[:2, :2].copy())"
   tests: [test/unit/test_control.py]
+
+- name: detector_merged_area_not_split
+  component: perception
+  what: "a merged area of the target and a look-alike is taken by its whole centroid, between the two (~track_split ignored)"
+  file: src/vision_tracking/perception/detector.py
+  scope: TargetDetector._expected
+  find: "u, v, n = _shifted(labels, b[i], keep[i], self.previous, 0.5 * math.sqrt(expected * p.target_width ** 2 / p.target_area))"
+  replace: "u, v, n = (float(cents[i, 0]), float(cents[i, 1]), int(areas[keep[i]]))"
+  tests: [test/unit/test_detector.py]
+
+- name: estimate_identity_counts_nobody_as_a_switch
+  component: evaluation
+  what: "an estimate on nobody between two on the target counts as two identity switches"
+  file: src/vision_tracking/evaluation/metrics.py
+  scope: estimate_identity
+  find: "seen = who[who >= 0]"
+  replace: "seen = who"
+  tests: [test/unit/test_evaluation.py]

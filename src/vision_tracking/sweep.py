@@ -355,6 +355,7 @@ CASE_COLUMNS = (
     ('occlusions', 'occlusions', 'sum'),
     ('back after occlusion max s', 'occlusion_reacquisition_max_s', 'max'),
     ('id switches', 'identity_switches', 'sum'),
+    ('estimate id switches', 'estimate_identity_switches', 'sum'),
     ('on look-alike s median', 'lookalike_time_s', 0.5),
     ('capture to command s median', 'capture_to_command_p50_s', 0.5),
     ('wind m/s median', 'wind_mean_speed_mps', 0.5),

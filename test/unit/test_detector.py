@@ -386,3 +386,8 @@ def test_two_lookalikes_touching_are_not_taken_for_the_target_while_tracking(ahe
     on = TargetDetector(selection='expected', target_area=0.254, track_tolerance=1.5)
     on.previous = (u, v)
     assert not on.detect(gray, expected).found
+    # split: the merged area's part around the last detection, a mean shift
+    split = TargetDetector(selection='expected', target_area=0.254, track_split=1.3)
+    split.previous = (u, v)
+    got = split.detect(gray, expected)
+    assert got.found and math.hypot(got.u - u, got.v - v) < 12.0, got

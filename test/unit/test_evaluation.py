@@ -452,6 +452,31 @@ def test_identity_counts_the_time_on_a_lookalike_and_the_switches():
         run=(0.0, 10.0), end=10.0), mode='live')
 
 
+def test_estimate_identity_counts_what_was_taken_for_the_target():
+    """The crossing of the test above: estimates at 10 Hz on the target but for 4-7 s on the
+    look-alike: 2 switches, 0.3 of them on it; all on the target: none, even though a
+    tracker on the target passes within 0.25 m of the look-alike at the crossing (which
+    identity counts); estimates off everyone keep the last."""
+    t = np.arange(0.0, 10.0, 0.01)
+    target = np.column_stack([t, 0.5 * t, np.zeros_like(t), np.zeros_like(t)])
+    other = np.column_stack([t, np.full_like(t, 2.0), 0.5 * (t - 4.0), np.zeros_like(t)])
+    est = target[::10].copy()
+    on = (est[:, 0] >= 4.0) & (est[:, 0] < 7.0)
+    est[on] = other[::10][on]
+    m = ev.estimate_identity(est, target, {'lookalike': other}, 0.25)
+    assert m['estimate_identity_switches'] == 2
+    assert m['estimate_lookalike_share'] == pytest.approx(0.3, abs=0.011)
+    right = ev.estimate_identity(target[::10], target, {'lookalike': other}, 0.25)
+    assert right['estimate_identity_switches'] == 0, right
+    off = est.copy()
+    off[(est[:, 0] >= 7.0) & (est[:, 0] < 8.0), 2] += 5.0      # nobody, then the target
+    assert ev.estimate_identity(off, target, {'lookalike': other},
+                                0.25)['estimate_identity_switches'] == 2
+    s = ev.Series(tracker=target, target=target, estimate=target, target_estimates=est,
+                  run=(0.0, 10.0), end=10.0, lookalikes={'lookalike': other})
+    assert ev.evaluate(s, mode='live')['estimate_identity_switches'] == 2
+
+
 def test_lost_episodes_give_each_gap_and_the_time_back_on_the_target():
     """A target along +x at 0.5 m/s, estimates at 10 Hz but for two gaps (2-4 s, 6-7 s);
     the tracker on the target but for 4-4.8 s, when it is 1 m off (it flew on after the

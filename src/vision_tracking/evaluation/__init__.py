@@ -6,8 +6,8 @@ from vision_tracking.evaluation.files import (add_cost, save_metrics,  # noqa: F
                                               write_tum)
 from vision_tracking.evaluation.metrics import (SCHEMA, WINDOWS, RunWindows,  # noqa: F401
                                                 Series, command_delays, distances, evaluate,
-                                                interpolate, identity, lost_episodes,
-                                                matched_error, wind_met,
+                                                interpolate, identity, estimate_identity,
+                                                lost_episodes, matched_error, wind_met,
                                                 path_errors, path_rmse, point_to_polyline,
                                                 rms, tracking_rmse, waypoints_reached,
                                                 window)

@@ -294,6 +294,31 @@ def identity(tracker, target, lookalikes, radius, t0=-np.inf, t1=np.inf):
     return out
 
 
+def estimate_identity(estimates, target, lookalikes, radius, t0=-np.inf, t1=np.inf):
+    """Whom the pipeline's target estimates (``estimates`` (N, 4)) were on, from ground
+    truth: at each estimate in [t0, t1] s the nearest of the target and the ``lookalikes``
+    if within ``radius`` m, else nobody. {'estimate_identity_switches': how often that
+    changed from one vehicle to another (nobody between keeps the last),
+    'estimate_lookalike_share': the share of the estimates on a look-alike}. Unlike
+    :func:`identity` (the tracker's position), a tracker flying over a look-alike on its
+    way to the target does not count: what it took for the target does."""
+    est = window(np.asarray(estimates, dtype=float).reshape(-1, 4), t0, t1)
+    out = {'estimate_identity_switches': 0, 'estimate_lookalike_share': 0.0}
+    if not len(est) or len(target) < 1 or not lookalikes:
+        return out
+    t = est[:, 0]
+    others = [interpolate(target, t)] + [interpolate(v, t) for _, v in sorted(
+        lookalikes.items()) if len(v)]
+    d = np.stack([np.linalg.norm(est[:, 1:3] - o[:, :2], axis=1) for o in others], axis=1)
+    near = np.argmin(d, axis=1)
+    who = np.where(d[np.arange(len(t)), near] <= radius, near, -1)
+    seen = who[who >= 0]
+    out['estimate_identity_switches'] = int(np.count_nonzero(np.diff(seen))) if len(seen) \
+        else 0
+    out['estimate_lookalike_share'] = float(np.mean(who > 0))
+    return out
+
+
 def lost_episodes(tracker, goal, stamps, t0, t1, gap, radius):
     """The stretches in [t0, t1] s with no target estimate for longer than ``gap`` s
     (``stamps``: the estimates' times), and how long the tracker then took to be back on
@@ -565,6 +590,9 @@ def _live(s, p, run0, run1, tgt_run):
         m.update(identity(s.tracker, goal, {k: shifted(v, p.follow_offset)
                                             for k, v in s.lookalikes.items()},
                           p.acquire_radius, run0, run1))
+        m.update(estimate_identity(tpos, goal, {k: shifted(v, p.follow_offset)
+                                                for k, v in s.lookalikes.items()},
+                                   p.acquire_radius, run0, run1))
     m['success'] = bool(m['acquired'] and math.isfinite(m['tracking_rmse_m']) and
                         m['tracking_rmse_m'] <= p.success_tracking_rmse and
                         m['tracked_fraction'] >= p.success_tracked_fraction)

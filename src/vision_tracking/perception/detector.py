@@ -75,6 +75,12 @@ SCHEMA = P.Schema('target_detector', [
           'factor of the expected one (tighter than size_tolerance: two look-alikes touching '
           'make one area of about twice the size, not to be taken for the target; 0: '
           'size_tolerance)', '-', lo=0.0),
+    P.num('track_split', 0.0, "expected, while tracking: a candidate larger than this factor "
+          "of the expected area (the target and a look-alike merged into one area) is taken "
+          "by its part around the last detection: the centroid of its pixels within half the "
+          "target's width of it, moved there three times (a mean shift), not the whole "
+          "area's centroid, which lies between the two (0: off; track_tolerance, when set, "
+          'drops such an area first)', '-', lo=0.0),
     P.num('max_aspect', 3.0, "expected: a candidate's bounding box at most this long for its "
           'width', '-', lo=1.0),
     P.num('max_fill', 0.7, "expected: a candidate fills at most this share of its bounding box "
@@ -322,10 +328,35 @@ class TargetDetector(object):
         else:
             j = int(np.argmin(score))
         i = cand[j]
+        if tracking and p.track_split > 0 and \
+                areas[keep[i]] > p.track_split * float(expected) * share[i]:
+            u, v, n = _shifted(labels, b[i], keep[i], self.previous,
+                               0.5 * math.sqrt(expected * p.target_width ** 2 /
+                                               p.target_area))
+            if n:
+                return Detection(True, u, v, n, len(keep))
         # a completed area's moments would be those of its part in view: none then
         sp = (0.0, 0.0, 0.0) if completed[i] else spread(labels, b[i], keep[i])
         return Detection(True, float(cents[i, 0]), float(cents[i, 1]), int(areas[keep[i]]),
                          len(keep), sp)
+
+
+def _shifted(labels, box, k, start, radius, steps=3):
+    """(u, v, n): the centroid (px) of area ``k``'s pixels (label k + 1, bounding box
+    ``box``) within ``radius`` px of ``start`` (u, v), moved there ``steps`` times (a mean
+    shift), and how many pixels it holds at the end (0: none near ``start``)."""
+    x, y, w, h = (int(c) for c in box)
+    vs, us = np.nonzero(labels[y:y + h, x:x + w] == k + 1)
+    us, vs = us + x, vs + y
+    cu, cv = float(start[0]), float(start[1])
+    n = 0
+    for _ in range(steps):
+        near = (us - cu) ** 2 + (vs - cv) ** 2 <= radius * radius
+        n = int(np.count_nonzero(near))
+        if not n:
+            return cu, cv, 0
+        cu, cv = float(us[near].mean()), float(vs[near].mean())
+    return cu, cv, n
 
 
 def draw_cross(img, u, v, size=12, color=(255, 0, 0), thickness=2):

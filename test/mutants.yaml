@@ -925,9 +925,9 @@
 
 - name: estimate_identity_counts_nobody_as_a_switch
   component: evaluation
-  what: "an estimate on nobody between two on the target counts as two identity switches"
+  what: "an estimate (or a tracker sample) on nobody between two on the target counts as two identity switches"
   file: src/vision_tracking/evaluation/metrics.py
-  scope: estimate_identity
+  scope: _switches
   find: "seen = who[who >= 0]"
   replace: "seen = who"
   tests: [test/unit/test_evaluation.py]

@@ -266,6 +266,25 @@ def occlusions(tracker, target, goal, footprints, t0, t1, min_length, radius):
     return out
 
 
+def _whom(points, target, lookalikes, radius):
+    """(who (N,), others): at each of ``points`` (N, 4) the index of the nearest of the
+    target (0) and the ``lookalikes`` (1..) within ``radius`` m (xy), -1 for nobody; and
+    their trajectories at the points' times."""
+    t = points[:, 0]
+    others = [interpolate(target, t)] + [interpolate(v, t) for _, v in sorted(
+        lookalikes.items()) if len(v)]
+    d = np.stack([np.linalg.norm(points[:, 1:3] - o[:, :2], axis=1) for o in others], axis=1)
+    near = np.argmin(d, axis=1)
+    return np.where(d[np.arange(len(t)), near] <= radius, near, -1), others
+
+
+def _switches(who):
+    """How often ``who`` changes from one vehicle to another (nobody between keeps the
+    last)."""
+    seen = who[who >= 0]
+    return int(np.count_nonzero(np.diff(seen))) if len(seen) else 0
+
+
 def identity(tracker, target, lookalikes, radius, t0=-np.inf, t1=np.inf):
     """Whom the tracker followed, from ground truth: at each tracker sample in [t0, t1] s,
     the nearest of the target and the ``lookalikes`` ({name: (N, 4)}) if within
@@ -279,15 +298,10 @@ def identity(tracker, target, lookalikes, radius, t0=-np.inf, t1=np.inf):
     if len(trk) < 2 or len(target) < 1 or not lookalikes:
         return out
     t = trk[:, 0]
-    others = [interpolate(target, t)] + [interpolate(v, t) for _, v in sorted(
-        lookalikes.items()) if len(v)]
-    d = np.stack([np.linalg.norm(trk[:, 1:3] - o[:, :2], axis=1) for o in others], axis=1)
-    near = np.argmin(d, axis=1)
-    who = np.where(d[np.arange(len(t)), near] <= radius, near, -1)
+    who, others = _whom(trk, target, lookalikes, radius)
     dt = np.diff(t, append=t[-1])
     out['lookalike_time_s'] = float(np.sum(dt[who > 0]))
-    seen = who[who >= 0]
-    out['identity_switches'] = int(np.count_nonzero(np.diff(seen))) if len(seen) else 0
+    out['identity_switches'] = _switches(who)
     gaps = [np.linalg.norm(others[0][:, :2] - o[:, :2], axis=1) for o in others[1:]]
     out['lookalike_min_distance_m'] = float(min(g.min() for g in gaps)) if gaps else \
         float('nan')
@@ -306,15 +320,8 @@ def estimate_identity(estimates, target, lookalikes, radius, t0=-np.inf, t1=np.i
     out = {'estimate_identity_switches': 0, 'estimate_lookalike_share': 0.0}
     if not len(est) or len(target) < 1 or not lookalikes:
         return out
-    t = est[:, 0]
-    others = [interpolate(target, t)] + [interpolate(v, t) for _, v in sorted(
-        lookalikes.items()) if len(v)]
-    d = np.stack([np.linalg.norm(est[:, 1:3] - o[:, :2], axis=1) for o in others], axis=1)
-    near = np.argmin(d, axis=1)
-    who = np.where(d[np.arange(len(t)), near] <= radius, near, -1)
-    seen = who[who >= 0]
-    out['estimate_identity_switches'] = int(np.count_nonzero(np.diff(seen))) if len(seen) \
-        else 0
+    who, _ = _whom(est, target, lookalikes, radius)
+    out['estimate_identity_switches'] = _switches(who)
     out['estimate_lookalike_share'] = float(np.mean(who > 0))
     return out
 

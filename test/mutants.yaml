@@ -88,6 +88,33 @@
   replace: self.x = self.x - K * y
   tests: [test/unit/test_scan_matcher.py, test/unit/test_pose_fusion.py]
 
+- name: altitude_no_velocity
+  component: estimation
+  what: the altitude filter's z does not move with its vertical velocity (a random walk that lags a descent past the sonar's gate)
+  file: src/vision_tracking/estimation/altitude.py
+  scope: AltitudeFilter._predict
+  find: F[0, 1] = dt
+  replace: F[0, 1] = 0.0
+  tests: [test/unit/test_scan_matcher.py]
+
+- name: altitude_top_not_a_surface
+  component: estimation
+  what: a sonar edge onto the target's top is dropped, not taken as a surface (the ranges off the top are lost)
+  file: src/vision_tracking/estimation/altitude.py
+  scope: AltitudeFilter.sonar
+  find: self._on_top(z_s)
+  replace: self.edges += 1
+  tests: [test/unit/test_scan_matcher.py]
+
+- name: altitude_vz_kept_without_sonar
+  component: estimation
+  what: the vertical velocity is kept on the barometer alone, where its noise makes it wander
+  file: src/vision_tracking/estimation/altitude.py
+  scope: AltitudeFilter._predict
+  find: self._pin_vz()
+  replace: self.x[1] = self.x[1]
+  tests: [test/unit/test_scan_matcher.py]
+
 - name: pose_memory_keeps_lost_poses
   component: estimation
   what: a pose predicted while localization is lost is kept for a respawned scan matcher

@@ -88,31 +88,40 @@
   replace: self.x = self.x - K * y
   tests: [test/unit/test_scan_matcher.py, test/unit/test_pose_fusion.py]
 
-- name: altitude_no_velocity
+- name: altitude_edge_not_a_top
   component: estimation
-  what: the altitude filter's z does not move with its vertical velocity (a random walk that lags a descent past the sonar's gate)
-  file: src/vision_tracking/estimation/altitude.py
-  scope: AltitudeFilter._predict
-  find: F[0, 1] = dt
-  replace: F[0, 1] = 0.0
-  tests: [test/unit/test_scan_matcher.py]
-
-- name: altitude_top_not_a_surface
-  component: estimation
-  what: a sonar edge onto the target's top is dropped, not taken as a surface (the ranges off the top are lost)
+  what: a sonar range that jumps short (onto the target's top) is not marked as off a top, so the top's ranges that follow are judged by the gate alone
   file: src/vision_tracking/estimation/altitude.py
   scope: AltitudeFilter.sonar
-  find: self._on_top(z_s)
-  replace: self.edges += 1
+  find: self.on_top = True
+  replace: self.on_top = False
   tests: [test/unit/test_scan_matcher.py]
 
-- name: altitude_vz_kept_without_sonar
+- name: altitude_top_kept_forever
   component: estimation
-  what: the vertical velocity is kept on the barometer alone, where its noise makes it wander
+  what: a range that jumps back long (off the top) does not end the top, and the floor is never fused again
   file: src/vision_tracking/estimation/altitude.py
-  scope: AltitudeFilter._predict
-  find: self._pin_vz()
-  replace: self.x[1] = self.x[1]
+  scope: AltitudeFilter.sonar
+  find: z_s - last[1] <= jump
+  replace: "True"
+  tests: [test/unit/test_scan_matcher.py]
+
+- name: altitude_gate_fixed
+  component: estimation
+  what: the sonar's gate does not grow with the time since the last fused range, so a descent that missed a range falls past it for good
+  file: src/vision_tracking/estimation/altitude.py
+  scope: AltitudeFilter.sonar
+  find: self.gate + self.max_vz * max(missed, 0.0)
+  replace: self.gate
+  tests: [test/unit/test_scan_matcher.py]
+
+- name: altitude_edge_fixed
+  component: estimation
+  what: an edge is a fixed jump, whatever the time between the ranges, so a descent that missed a range is taken for an edge onto a top
+  file: src/vision_tracking/estimation/altitude.py
+  scope: AltitudeFilter.sonar
+  find: self.edge + self.max_vz * (t - last[0])
+  replace: self.edge + 0.1
   tests: [test/unit/test_scan_matcher.py]
 
 - name: pose_memory_keeps_lost_poses
@@ -210,7 +219,7 @@
   what: a sonar range off the floor (a box, the target) enters the altitude
   file: src/vision_tracking/estimation/altitude.py
   scope: AltitudeFilter.sonar
-  find: abs(y) > self.gate
+  find: abs(y) > min(self.gate + self.max_vz * max(missed, 0.0), self.max_gate)
   replace: abs(y) > 1e9
   tests: [test/unit/test_scan_matcher.py, test/unit/test_pose_fusion.py]
 
@@ -958,3 +967,21 @@
   find: "seen = who[who >= 0]"
   replace: "seen = who"
   tests: [test/unit/test_evaluation.py]
+
+- name: sweep_end_misses_the_nodes
+  component: tools
+  what: a run ended early kills roslaunch alone, and its nodes (sessions of their own) live on
+  file: src/vision_tracking/sweep.py
+  scope: _kill_tree
+  find: _descendants(proc.pid) + [proc.pid]
+  replace: "[proc.pid]"
+  tests: [test/unit/test_sweep.py]
+
+- name: sweep_end_waits_for_the_shutdown
+  component: tools
+  what: a run whose evaluator has ended waits for roslaunch's orderly shutdown
+  file: src/vision_tracking/sweep.py
+  scope: _wait
+  find: EVALUATOR_ENDED.encode() in new
+  replace: "False"
+  tests: [test/unit/test_sweep.py]

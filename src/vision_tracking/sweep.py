@@ -166,16 +166,13 @@ def run_one(run, out, timeout, command=launch_command, env=None):
     for attempt in range(3):                 # a port taken meanwhile: another one
         port = launching.free_port()
         e = launching.master_env(port, env, ROS_HOME=os.path.join(run_dir, 'ros_home'))
-        with open(os.path.join(run_dir, 'launch.log'), 'w') as log:
+        log_path = os.path.join(run_dir, 'launch.log')
+        with open(log_path, 'w') as log:
             proc = subprocess.Popen(command(run['args'], run_dir, port), env=e, stdout=log,
                                     stderr=subprocess.STDOUT, start_new_session=True)
-            try:
-                rc = proc.wait(timeout=timeout)
-                reason = '' if rc == 0 else 'exit status %d' % rc
-            except subprocess.TimeoutExpired:
-                _stop(proc)
-                reason = 'timed out after %.0f s' % timeout
-        with open(os.path.join(run_dir, 'launch.log')) as f:
+            reason = _wait(proc, log_path, timeout, end_early=not _true(
+                run['args'].get('record')))
+        with open(log_path) as f:
             if not launching.port_taken(f.read()):
                 break
     result['wall_s'] = time.time() - t0
@@ -184,6 +181,77 @@ def run_one(run, out, timeout, command=launch_command, env=None):
     else:
         result['reason'] = reason or 'no metrics.json'
     return result
+
+
+#: what roslaunch prints when the evaluator (required: the run's end) has ended
+EVALUATOR_ENDED = 'REQUIRED process [evaluator'
+#: how often (s) a run's process and its output are looked at
+POLL_S = 0.1
+
+
+def _true(v):
+    return str(v).lower() in ('true', '1', 'yes')
+
+
+def _wait(proc, log_path, timeout, end_early=True):
+    """Wait for the run's roslaunch ``proc`` (its output in ``log_path``) to end within
+    ``timeout`` s: '' or why it failed ('exit status N', 'timed out after T s').
+
+    ``end_early``: once the evaluator has ended (metrics.json and the figures are written
+    then) nothing of the run is left to do, so its processes are killed at once rather than
+    shut down: roslaunch's orderly shutdown took 1.3-1.9 s a run (rospy nodes take ~1 s to
+    leave on SIGINT), 10 % of an uncapped run's wall time, with the CPU it burns taken from
+    the run beside it. Not with a bag being recorded: rosbag must close it."""
+    t_end = time.time() + timeout
+    seen = 0
+    while True:
+        try:
+            rc = proc.wait(timeout=POLL_S)
+            return '' if rc == 0 else 'exit status %d' % rc
+        except subprocess.TimeoutExpired:
+            pass
+        if time.time() > t_end:
+            _stop(proc)
+            return 'timed out after %.0f s' % timeout
+        if end_early:
+            with open(log_path, 'rb') as f:
+                f.seek(seen)
+                new = f.read()
+            if EVALUATOR_ENDED.encode() in new:
+                _kill_tree(proc)
+                return ''
+            seen += max(0, len(new) - len(EVALUATOR_ENDED))
+
+
+def _descendants(pid):
+    """The pids of every process under ``pid`` (Linux /proc), children first."""
+    parent = {}
+    for d in os.listdir('/proc'):
+        if d.isdigit():
+            try:
+                with open('/proc/%s/stat' % d) as f:
+                    stat = f.read()
+            except OSError:
+                continue
+            parent[int(d)] = int(stat.rsplit(')', 1)[1].split()[1])
+    out, todo = [], [pid]
+    while todo:
+        p = todo.pop()
+        kids = [c for c, pp in parent.items() if pp == p]
+        out.extend(kids)
+        todo.extend(kids)
+    return out
+
+
+def _kill_tree(proc):
+    """SIGKILL roslaunch ``proc`` and every process under it (its nodes and its master run
+    in sessions of their own, so its process group is not all of them), and reap it."""
+    for pid in _descendants(proc.pid) + [proc.pid]:
+        try:
+            os.kill(pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+    proc.wait()
 
 
 def _stop(proc):

@@ -288,53 +288,60 @@ def test_a_lost_matcher_finds_its_pose_again_by_the_recovery_search(gap):
         assert fails <= 20 and last < 0.01, (gap, seed, err, fails, last)
 
 
-def _search_descent(f, rng, top=0.4, top_from=3.0, top_until=8.0, vz=1.0, floor_every=7):
-    """10 Hz barometer (bias 1.7 m) and sonar: hover at 2.7 m, come down to 1.6 m at ``vz``
-    (m/s) from t = 2 s, hover; the sonar's ray on a top ``top`` m high (the target under
-    the tracker) from ``top_from`` to ``top_until`` s, except each ``floor_every``-th range
-    (0: none). Yields (t, true z) after each pair of readings."""
-    for k in range(120):
-        t = 0.1 * k
-        z = max(1.6, 2.7 - vz * max(0.0, t - 2.0))
-        f.baro(t, z + 1.7 + rng.normal(0, 0.1))
-        on_top = top_from <= t < top_until and (not floor_every or k % floor_every)
-        f.sonar(t + 0.05, z - (top if on_top else 0.0) + rng.normal(0, 0.005))
-        yield t, z
 
 
-@pytest.mark.parametrize('vz', [0.5, 1.0])
-def test_altitude_follows_a_descent_onto_the_target_and_keeps_the_floor(vz):
-    """The search test's failure (2 runs of 4): the tracker comes down from its search
-    altitude at up to 1 m/s onto the target, whose top (0.4 m) the sonar sees from then on.
-    A random-walk z lagged the descent past the sonar's gate, and the ranges off the top
-    then fitted it: the altitude stayed 0.4 m low. Now z is within 8 cm of the truth all
-    along, the top is a surface 0.4 m high, and the floor's ranges put it back to 0."""
+def test_altitude_a_climb_over_the_target_does_not_lock_onto_its_top():
+    """The search test's failure (2 runs of 4): the estimate lagged the tracker's climb
+    while the sonar's ray was on the target's top, 0.4 m above the floor; once the lag
+    reached the gate the top's ranges fitted it, and the old filter took them for the
+    floor: 0.4 m low for good (here: -0.40 m after 22 s, 217 of the top's ranges fused).
+    Now the jump onto the top is an edge and none of the top's ranges is fused: the
+    barometer alone holds z (within 0.2 m, the gate), and the floor's ranges, when the ray
+    is off the top again, put it right."""
     rng = np.random.default_rng(3)
-    f = altitude_filter(None, 2.7, sonar_offset=0.0)
-    errors = [abs(f.z - z) for t, z in _search_descent(f, rng, vz=vz) if t >= 1.0]
-    assert max(errors) < 0.08, max(errors)
-    assert f.edges >= 2 and f.surface == 0.0
+    f = altitude_filter(None, 1.1, sonar_offset=0.0)
+    fused = 0
+    for k in range(250):                 # 3 s at 1.1 m, a climb to 1.6 m at 1 m/s on the top
+        t = 0.1 * k
+        z = min(1.6, 1.1 + max(0.0, t - 3.0))
+        f.baro(t, z + 1.7 + rng.normal(0, 0.1))
+        took = f.sonar(t + 0.05, z - (0.4 if t >= 3.0 else 0.0) + rng.normal(0, 0.005))
+        fused += took and t >= 3.0
+    assert fused == 0 and f.on_top and f.edges == 1
+    assert abs(f.z - 1.6) < 0.2, f.z
+    for k in range(250, 260):            # the ray off the top: the floor again
+        f.baro(0.1 * k, 1.6 + 1.7 + rng.normal(0, 0.1))
+        f.sonar(0.1 * k + 0.05, 1.6 + rng.normal(0, 0.005))
+    assert not f.on_top and abs(f.z - 1.6) < 0.03, f.z
 
 
-def test_altitude_on_a_top_the_barometer_still_tells_the_level():
-    """Ranges off a top for 5 s give z's motion; its level comes from the barometer, with
-    the surface correlated with z: the surface ends within 5 cm of the top's 0.4 m."""
-    rng = np.random.default_rng(4)
-    f = altitude_filter(None, 2.7, sonar_offset=0.0)
-    for t, z in _search_descent(f, rng, top_until=99.0, floor_every=0):
-        pass
-    assert abs(f.z - 1.6) < 0.05 and abs(f.surface - 0.4) < 0.05, (f.z, f.surface)
-
-
-def test_altitude_a_jump_after_a_gap_is_no_edge():
-    """A range 0.4 m short after 1 s without one may be the vehicle's own motion: dropped,
-    not taken as a top; and a velocity held without the sonar goes back to 0."""
+def test_altitude_after_a_gap_the_gate_alone_decides():
+    """A range 0.4 m short after 1 s without one may be the vehicle's own motion: no edge;
+    the gate drops it, and a range that fits is fused."""
     rng = np.random.default_rng(5)
     f = altitude_filter(None, 2.7, sonar_offset=0.0)
     for k in range(20):
         f.baro(0.1 * k, 2.7 + 1.7 + rng.normal(0, 0.1))
-        assert f.sonar(0.1 * k + 0.05, 2.7 + rng.normal(0, 0.005)) or k < 10
+        f.sonar(0.1 * k + 0.05, 2.7 + rng.normal(0, 0.005))
     for k in range(20, 40):                          # the sonar out of range for 2 s
         f.baro(0.1 * k, 2.7 + 1.7 + rng.normal(0, 0.1))
-    assert f.vz == 0.0
-    assert not f.sonar(4.05, 2.3) and f.edges == 0 and f.surface == 0.0
+    assert not f.sonar(4.05, 2.3) and f.edges == 0 and not f.on_top
+    assert f.sonar(4.15, 2.69)
+
+
+def test_altitude_a_descent_that_misses_a_range_is_followed():
+    """At 1 m/s a range 0.2 s after the last is 0.2 m shorter: no edge (the vehicle moved
+    it), and the gate has grown with the time since, so the estimate's lag (0.06 m at 1
+    m/s, 0.16 m just after a missed range) never passes it: within 0.2 m all along. With a
+    fixed edge of 0.15 m the missed range was an edge, and on the barometer alone the
+    estimate fell 0.75 m behind."""
+    rng = np.random.default_rng(6)
+    f = altitude_filter(None, 2.7, sonar_offset=0.0)
+    errors = []
+    for k in range(60):                  # 3 s at 2.7 m, then down to 1.6 m at 1 m/s
+        t = 0.1 * k
+        z = max(1.6, 2.7 - max(0.0, t - 3.0))
+        f.baro(t, z + 1.7 + rng.normal(0, 0.1))
+        f.sonar(t + 0.05, float('inf') if k in (33, 37) else z + rng.normal(0, 0.005))
+        errors.append(abs(f.z - z))
+    assert max(errors[30:]) < 0.2 and f.edges == 0 and not f.on_top, max(errors[30:])

@@ -4,6 +4,7 @@ import csv
 import math
 import os
 import sys
+import time
 
 import pytest
 
@@ -249,3 +250,52 @@ def test_the_case_table_gives_the_spread_and_what_went_wrong(tmp_path):
     written = sw.plots(spec, table, str(tmp_path))
     assert os.path.join(str(tmp_path), 'cases.png') in written
     assert os.path.getsize(os.path.join(str(tmp_path), 'cases.png')) > 5000
+
+
+ENDS = r'''
+import json, os, subprocess, sys, time
+args = dict(a.split(':=', 1) for a in sys.argv[1:] if ':=' in a)
+out = args['output_dir']
+# a node in a session of its own, as roslaunch starts them, that outlives the run
+node = subprocess.Popen([sys.executable, '-c', 'import time; time.sleep(60)'],
+                        start_new_session=True)
+with open(os.path.join(out, 'node.pid'), 'w') as f:
+    f.write(str(node.pid))
+json.dump({'success': True, 'tracking_rmse_m': 0.02}, open(os.path.join(out, 'metrics.json'), 'w'))
+print('[evaluator-9] process has finished cleanly')
+print('REQUIRED process [evaluator-9] has died!', flush=True)
+time.sleep(60)                                   # roslaunch's orderly shutdown, slowed down
+'''
+
+
+@pytest.mark.parametrize('record', [False, True])
+def test_a_run_ends_when_its_evaluator_has_ended_and_its_nodes_with_it(tmp_path, record):
+    """Once roslaunch says the (required) evaluator ended, the run's processes are killed,
+    those in sessions of their own too, not shut down for another 1.3-1.9 s; but not while
+    a bag is recorded (rosbag must close it): then the run waits for roslaunch."""
+    script = tmp_path / 'ends.py'
+    script.write_text(ENDS)
+    command = _fake_command(str(script))
+    run = {'id': 'r', 'args': {'mode': 'live', 'record': record}}
+    t0 = time.time()
+    result = sw.run_one(run, str(tmp_path), 4.0, command=command)
+    took = time.time() - t0
+    node = int((tmp_path / 'runs' / 'r' / 'node.pid').read_text())
+
+    def alive():                                 # a SIGKILL lands within moments
+        for _ in range(20):
+            try:
+                with open('/proc/%d/stat' % node) as f:
+                    if f.read().rsplit(')', 1)[1].split()[0] in 'ZX':
+                        return False
+            except OSError:
+                return False
+            time.sleep(0.05)
+        return True
+    if record:                                   # waited for roslaunch: to the timeout
+        assert took >= 4.0 and alive()
+        os.kill(node, 9)
+    else:
+        assert result['status'] == 'ok' and result['reason'] == '' and took < 3.0, \
+            (result, took)
+        assert not alive()

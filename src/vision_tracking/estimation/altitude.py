@@ -1,20 +1,16 @@
 """Altitude from the barometer (biased, drifting) fused with the sonar when it sees the
-floor: a Kalman filter on (z, vz, baro_bias, surface), z at constant velocity driven by
-white acceleration noise, the sonar measuring z above the surface under it (0: the floor).
+floor: a two-state Kalman filter on (z, baro_bias).
 
-Why the velocity: a vehicle that climbs and descends at up to 1 m/s (the follower's
-``max_vz``) is a ramp to the filter. A random-walk z lags a ramp, and a sonar reading beyond
-the gate of a lagging estimate is dropped, so the lag grows on the slow barometer alone;
-then a range off the top of the target under the camera (0.4 m above the floor) falls within
-the gate and the estimate locks onto it, 0.4 m low, for the rest of the run (2 of 4 runs of
-``demo_live_search.test``). At constant velocity the prediction follows the ramp and the
-floor stays within the gate.
-
-Why the surface: the tracker flies over the target, and the sonar's ray hits the target's
-top most of the time it tracks (400 of 413 ranges in that test). A jump between two ranges
-0.1 s apart beyond what the vehicle can climb is an edge: the surface is set to what keeps
-z continuous there (correlated with z, so the ranges on the top tell z's motion, not its
-level, and the barometer corrects both), and it is 0 again when a range fits the floor.
+The sonar's ray hits the target's top (0.4 m above the floor) in 400 of its 413 ranges
+once the tracker flies over it (``demo_live_search.test``). A range within the gate of the
+estimate used to be fused as the floor, whatever it was off: when a descent had left the
+estimate lagging, the top's ranges came within the gate and z locked onto them, 0.4 m low,
+for the rest of the run (2 of 4 runs). Now a range shorter than the last one by more than
+the vehicle can descend in between is an edge onto a top, and the ranges that follow it
+are not the floor's until one jumps back: the estimate's lag no longer decides what the
+sonar sees. And the gate grows with the time since the last fused range: at 1 m/s one
+missed range left the estimate 0.16 m behind and the next beyond a fixed 0.2 m gate, and
+from there it fell behind on the barometer alone (0.6 m in another search run).
 
 The barometer reads z + bias + noise with a bias of metres possible (hector's Gauss-Markov
 drift); the filter starts with bias = the mean of the first ``init_samples`` readings
@@ -38,8 +34,6 @@ ALTITUDE = [
     P.pos('baro_noise', 0.1, 'barometer white noise sigma', 'm'),
     P.pos('sonar_noise', 0.01, 'sonar sigma (fused when within range and gate)', 'm'),
     P.pos('altitude_q', 0.001, 'random walk of the altitude in the filter', 'm²/s'),
-    P.nonneg('altitude_accel_psd', 0.2, 'white vertical acceleration of the filter\'s '
-             'altitude (spectral density); 0: no vertical velocity in the filter', 'm²/s³'),
     P.pos('baro_gate', 1.0, 'a barometer innovation beyond this + 5 sigma is dropped', 'm'),
     P.num('baro_min', -100.0, 'a barometer reading below this cannot be true', 'm'),
     P.num('baro_max', 1000.0, 'nor above this', 'm'),
@@ -70,43 +64,45 @@ def altitude_filter(p, z0, **fixed):
     or None: its defaults); ``fixed``: its keywords that are not params."""
     p = p if p is not None else P.Schema('altitude', ALTITUDE).resolve()
     return AltitudeFilter(z0, baro_noise=p.baro_noise, sonar_noise=p.sonar_noise,
-                          q_z=p.altitude_q, q_a=p.altitude_accel_psd, baro_gate=p.baro_gate,
-                          z_min=p.baro_min, z_max=p.baro_max,
-                          reanchor_after=p.baro_reanchor_after, **fixed)
+                          q_z=p.altitude_q, baro_gate=p.baro_gate, z_min=p.baro_min,
+                          z_max=p.baro_max, reanchor_after=p.baro_reanchor_after, **fixed)
 
 
 class AltitudeFilter(object):
-    """z (m) in map, state (z, vz, bias, surface) in (m, m/s, m, m). ``z0`` initial
-    altitude, at rest; noise sigmas in m; ``q_z`` (m^2/s) random walk of z, ``q_a``
-    (m^2/s^3) its white acceleration (0: vz stays 0), ``q_bias`` (m^2/s) random walk of the
-    bias; ``gate`` (m) sonar consistency gate about the predicted z above the surface;
-    ``edge_dt`` (s) how soon after a fused range a jump is an edge (see :meth:`sonar`);
-    ``vz_hold`` (s) how long after the last fused range vz is kept: the barometer alone
-    (10 cm of noise) would make it wander, so then vz is 0 and z a random walk."""
+    """z (m) in map. ``z0`` initial altitude; noise sigmas in m; ``q_z`` (m^2/s) random
+    walk of z, ``q_bias`` (m^2/s) of the bias; ``gate`` (m) sonar consistency gate;
+    ``edge`` (m) how much more than the vehicle can move between two ranges at most
+    ``edge_dt`` s apart (``max_vz`` m/s) a jump must be for the second to be off something
+    else; the gate grows by ``max_vz`` times the time since the last fused range beyond
+    the sonar's ``period`` (s), to ``max_gate`` (m): a descent at 1 m/s that missed a
+    range is past a fixed gate for good."""
 
-    def __init__(self, z0, *, baro_noise, sonar_noise, q_z, q_a, baro_gate, z_min, z_max,
+    def __init__(self, z0, *, baro_noise, sonar_noise, q_z, baro_gate, z_min, z_max,
                  reanchor_after, q_bias=1e-5, gate=0.2, sonar_offset=0.07, init_samples=10,
-                 edge_dt=0.3, vz_hold=1.0):
+                 edge=0.05, edge_dt=0.3, max_vz=1.0, max_gate=0.5, period=0.1):
         self.z0 = float(z0)
         self.baro_gate, self.z_min, self.z_max = baro_gate, z_min, z_max
         self.reanchor_after = int(reanchor_after)
         self.rejected = 0          # barometer readings dropped as impossible
         self.init_samples = int(init_samples)
         self.rb, self.rs = baro_noise ** 2, sonar_noise ** 2
-        self.q_z, self.q_a, self.q_b = q_z, q_a, q_bias
+        self.q_z, self.q_b = q_z, q_bias
         self.gate = gate
         self.sonar_offset = sonar_offset
-        self.edge_dt, self.vz_hold = float(edge_dt), float(vz_hold)
-        self.edges = 0             # the surface's edges the sonar crossed
+        self.edge, self.edge_dt = float(edge), float(edge_dt)
+        self.max_vz, self.max_gate, self.period = float(max_vz), float(max_gate), float(period)
+        self.edges = 0             # edges onto a top the sonar crossed
         self.reset()
 
     def reset(self):
-        self.x = None               # (z, vz, bias, surface)
+        self.x = None               # (z, bias)
         self.P = None
         self.t = None
         self._init = []             # first readings, averaged into the start bias
         self._outliers = 0          # gated barometer readings in a row
-        self._sonar_t = None        # the last fused (or edge) sonar range's time
+        self._last = None           # (t, z) of the last valid sonar range
+        self._fused_t = None        # the last fused range's time
+        self.on_top = False         # the sonar's ray is on a top, not the floor
 
     @property
     def z(self):
@@ -116,40 +112,17 @@ class AltitudeFilter(object):
     def variance(self):
         return 1.0 if self.P is None else float(self.P[0, 0])
 
-    @property
-    def surface(self):
-        """Height (m) above the floor of what the sonar sees: 0 the floor."""
-        return 0.0 if self.x is None else float(self.x[3])
-
-    @property
-    def vz(self):
-        """Vertical velocity (m/s), 0 before the first barometer readings."""
-        return 0.0 if self.x is None else float(self.x[1])
-
     def _predict(self, t):
-        """Propagate to ``t`` (s); a reading older than the state is fused at the state's
-        time (readings arrive within a few ms of one another)."""
         if self.t is not None and t > self.t:
             dt = t - self.t
-            F = np.eye(4)
-            F[0, 1] = dt
-            q = self.q_a
-            Q = np.zeros((4, 4))
-            Q[:2, :2] = [[q * dt ** 3 / 3, q * dt ** 2 / 2], [q * dt ** 2 / 2, q * dt]]
-            Q[0, 0] += self.q_z * dt
-            Q[2, 2] = self.q_b * dt
-            if self.q_a > 0 and (self._sonar_t is None or t - self._sonar_t > self.vz_hold):
-                self._pin_vz()      # no sonar: the barometer alone cannot tell vz
-                Q[:2, :2] = [[self.q_z * dt, 0.0], [0.0, 0.0]]
-            self.x = F @ self.x
-            self.P = F @ self.P @ F.T + Q
+            self.P = self.P + np.diag([self.q_z * dt, self.q_b * dt])
         self.t = t if self.t is None else max(self.t, t)
 
     def _update(self, H, y, R):
         S = H @ self.P @ H + R
         K = self.P @ H / S
         self.x = self.x + K * y
-        self.P = (np.eye(4) - np.outer(K, H)) @ self.P
+        self.P = (np.eye(2) - np.outer(K, H)) @ self.P
 
     def baro(self, t, z_baro):
         """Take a barometer reading (m) at time ``t`` (s); False when it was dropped (not
@@ -162,18 +135,18 @@ class AltitudeFilter(object):
             self._init.append(z_baro)
             if len(self._init) >= self.init_samples:
                 n = len(self._init)
-                self.x = np.array([self.z0, 0.0, float(np.mean(self._init)) - self.z0, 0.0])
-                self.P = np.diag([1e-4, 0.0, self.rb / n, 0.0])
+                self.x = np.array([self.z0, float(np.mean(self._init)) - self.z0])
+                self.P = np.diag([1e-4, self.rb / n])
                 self.t = t
             return True
         self._predict(t)
-        H = np.array([1.0, 0.0, 1.0, 0.0])
-        y = z_baro - (self.x[0] + self.x[2])
+        H = np.array([1.0, 1.0])
+        y = z_baro - (self.x[0] + self.x[1])
         if abs(y) > self.baro_gate + 5.0 * math.sqrt(H @ self.P @ H + self.rb):
             self._outliers += 1
             self.rejected += 1
             if self._outliers >= self.reanchor_after:
-                self.x[2] = z_baro - self.x[0]        # the barometer jumped: new bias
+                self.x[1] = z_baro - self.x[0]        # the barometer jumped: new bias
                 self._outliers = 0
             return False
         self._outliers = 0
@@ -181,52 +154,38 @@ class AltitudeFilter(object):
         return True
 
     def sonar(self, t, r, tilt_cos=1.0, r_min=0.03, r_max=3.0):
-        """Take a sonar range (m) at ``t`` (s); True when fused. It measures z above the
-        surface under it (:attr:`surface`, m above the floor), fused when in range and
-        within the gate of the predicted z. Beyond the gate:
-
-        - back on the floor: a range that fits the floor (surface 0) puts the surface
-          back to 0 and is fused;
-        - an edge: a jump beyond the gate within ``edge_dt`` s of a fused range cannot be
-          the vehicle's own motion (1 m/s moves it 0.1 m between two ranges), so the range
-          is off a top (the target's, a table's): the surface becomes what makes this range
-          fit the predicted z (its error that of the prediction), and later ranges are
-          fused above it;
-        - anything else (an outlier, a range after a long gap that fits neither) is
-          dropped."""
+        """Take a sonar range (m): used when in range, off the floor and within the gate of
+        the estimate. Off the floor: a range shorter than the last (within ``edge_dt`` s)
+        by more than ``edge`` m plus what the vehicle can move in between is an edge onto a
+        top (the target's, a table's), and until
+        one longer by as much (off it) or a gap of ``edge_dt`` the ranges are the top's
+        (:attr:`on_top`), not fused. The gate grows with the time since the last range
+        fused or on a top beyond one ``period`` while the ranges come without a gap (a
+        range missed or dropped); after a gap the fixed gate alone decides."""
         if self.x is None or not math.isfinite(r) or not r_min < r < r_max:
             return False
         z_s = r * tilt_cos + self.sonar_offset
-        self._predict(t)
-        y = z_s + self.x[3] - self.x[0]
-        if abs(y) > self.gate:
-            if self.x[3] != 0.0 and abs(z_s - self.x[0]) <= self.gate:
-                self._on_floor()                    # back on the floor
-                y = z_s - self.x[0]
-            else:
-                if self._sonar_t is not None and t - self._sonar_t <= self.edge_dt:
-                    self._on_top(z_s)               # an edge: onto a top, or off one
-                    self._sonar_t = t
+        last, self._last = self._last, (t, z_s)
+        chain = last is not None and t - last[0] <= self.edge_dt
+        jump = self.edge + self.max_vz * (t - last[0]) if chain else 0.0
+        if not chain:
+            self.on_top = False
+        elif self.on_top:
+            if z_s - last[1] <= jump:
+                self._fused_t = t                 # still on the top: not a missed range
                 return False
-        self._sonar_t = t
-        self._update(np.array([1.0, 0.0, 0.0, -1.0]), y, self.rs)
+            self.on_top = False                   # off it
+        elif z_s - last[1] < -jump:
+            self.on_top = True                    # onto a top
+            self.edges += 1
+            self._fused_t = t
+            return False
+        self._predict(t)
+        y = z_s - self.x[0]
+        missed = t - self._fused_t - self.period if chain and self._fused_t is not None \
+            else 0.0
+        if abs(y) > min(self.gate + self.max_vz * max(missed, 0.0), self.max_gate):
+            return False
+        self._fused_t = t
+        self._update(np.array([1.0, 0.0]), y, self.rs)
         return True
-
-    def _pin_vz(self):
-        self.x[1] = 0.0
-        self.P[1, :] = 0.0
-        self.P[:, 1] = 0.0
-
-    def _on_floor(self):
-        self.x[3] = 0.0
-        self.P[3, :] = 0.0
-        self.P[:, 3] = 0.0
-
-    def _on_top(self, z_s):
-        """The surface from a range ``z_s`` (m, above it) at the predicted z: its error is
-        z's error plus the range's noise, correlated with z as z is with everything."""
-        self.edges += 1
-        self.x[3] = self.x[0] - z_s
-        self.P[3, :] = self.P[0, :]
-        self.P[:, 3] = self.P[:, 0]
-        self.P[3, 3] = self.P[0, 0] + self.rs

@@ -198,8 +198,10 @@ class Evaluator(object):
                 self.failed = 'the evaluation failed'
                 rospy.logerr('evaluator: the evaluation failed:\n%s' % traceback.format_exc())
             finally:
-                # give latched ~metrics a moment to reach its subscribers (tests)
-                rospy.rostime.wallsleep(1.0)
+                # give latched ~metrics a moment to reach its subscribers (tests); with
+                # none (a sweep's run) that second is a tenth of the run's wall time
+                if self.metrics_pub.get_num_connections():
+                    rospy.rostime.wallsleep(1.0)
                 missing = wait_for_all(self.others, self.p.end_timeout)
                 if missing:
                     rospy.logwarn('evaluator: ending without the metrics of %s'

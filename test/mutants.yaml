@@ -111,7 +111,7 @@
   what: the sonar's gate does not grow with the time since the last fused range, so a descent that missed a range falls past it for good
   file: src/vision_tracking/estimation/altitude.py
   scope: AltitudeFilter.sonar
-  find: self.gate + self.max_vz * max(missed, 0.0)
+  find: self.gate + self.max_climb * max(missed, 0.0)
   replace: self.gate
   tests: [test/unit/test_scan_matcher.py]
 
@@ -120,7 +120,7 @@
   what: an edge is a fixed jump, whatever the time between the ranges, so a descent that missed a range is taken for an edge onto a top
   file: src/vision_tracking/estimation/altitude.py
   scope: AltitudeFilter.sonar
-  find: self.edge + self.max_vz * (t - last[0])
+  find: self.edge + self.max_climb * (t - last[0])
   replace: self.edge + 0.1
   tests: [test/unit/test_scan_matcher.py]
 
@@ -219,7 +219,7 @@
   what: a sonar range off the floor (a box, the target) enters the altitude
   file: src/vision_tracking/estimation/altitude.py
   scope: AltitudeFilter.sonar
-  find: abs(y) > min(self.gate + self.max_vz * max(missed, 0.0), self.max_gate)
+  find: abs(y) > min(self.gate + self.max_climb * max(missed, 0.0), self.max_gate)
   replace: abs(y) > 1e9
   tests: [test/unit/test_scan_matcher.py, test/unit/test_pose_fusion.py]
 

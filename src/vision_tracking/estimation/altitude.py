@@ -72,14 +72,15 @@ class AltitudeFilter(object):
     """z (m) in map. ``z0`` initial altitude; noise sigmas in m; ``q_z`` (m^2/s) random
     walk of z, ``q_bias`` (m^2/s) of the bias; ``gate`` (m) sonar consistency gate;
     ``edge`` (m) how much more than the vehicle can move between two ranges at most
-    ``edge_dt`` s apart (``max_vz`` m/s) a jump must be for the second to be off something
-    else; the gate grows by ``max_vz`` times the time since the last fused range beyond
-    the sonar's ``period`` (s), to ``max_gate`` (m): a descent at 1 m/s that missed a
-    range is past a fixed gate for good."""
+    ``edge_dt`` s apart (``max_climb`` m/s: the vertical speed the filter allows between
+    ranges) a jump must be for the second to be off something else; the gate grows by
+    ``max_climb`` times the time since the last fused range beyond the sonar's ``period``
+    (s), to ``max_gate`` (m): a descent at 1 m/s that missed a range is past a fixed gate
+    for good."""
 
     def __init__(self, z0, *, baro_noise, sonar_noise, q_z, baro_gate, z_min, z_max,
                  reanchor_after, q_bias=1e-5, gate=0.2, sonar_offset=0.07, init_samples=10,
-                 edge=0.05, edge_dt=0.3, max_vz=1.0, max_gate=0.5, period=0.1):
+                 edge=0.05, edge_dt=0.3, max_climb=1.0, max_gate=0.5, period=0.1):
         self.z0 = float(z0)
         self.baro_gate, self.z_min, self.z_max = baro_gate, z_min, z_max
         self.reanchor_after = int(reanchor_after)
@@ -90,7 +91,8 @@ class AltitudeFilter(object):
         self.gate = gate
         self.sonar_offset = sonar_offset
         self.edge, self.edge_dt = float(edge), float(edge_dt)
-        self.max_vz, self.max_gate, self.period = float(max_vz), float(max_gate), float(period)
+        self.max_climb, self.max_gate = float(max_climb), float(max_gate)
+        self.period = float(period)
         self.edges = 0             # edges onto a top the sonar crossed
         self.reset()
 
@@ -167,7 +169,7 @@ class AltitudeFilter(object):
         z_s = r * tilt_cos + self.sonar_offset
         last, self._last = self._last, (t, z_s)
         chain = last is not None and t - last[0] <= self.edge_dt
-        jump = self.edge + self.max_vz * (t - last[0]) if chain else 0.0
+        jump = self.edge + self.max_climb * (t - last[0]) if chain else 0.0
         if not chain:
             self.on_top = False
         elif self.on_top:
@@ -184,7 +186,7 @@ class AltitudeFilter(object):
         y = z_s - self.x[0]
         missed = t - self._fused_t - self.period if chain and self._fused_t is not None \
             else 0.0
-        if abs(y) > min(self.gate + self.max_vz * max(missed, 0.0), self.max_gate):
+        if abs(y) > min(self.gate + self.max_climb * max(missed, 0.0), self.max_gate):
             return False
         self._fused_t = t
         self._update(np.array([1.0, 0.0]), y, self.rs)

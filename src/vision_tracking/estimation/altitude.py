@@ -103,7 +103,7 @@ class AltitudeFilter(object):
         self._init = []             # first readings, averaged into the start bias
         self._outliers = 0          # gated barometer readings in a row
         self._last = None           # (t, z) of the last valid sonar range
-        self._fused_t = None        # the last fused range's time
+        self._fused_t = None        # the last range fused or on a top: not missed
         self.on_top = False         # the sonar's ray is on a top, not the floor
 
     @property

@@ -112,10 +112,13 @@
     <arg name="lidar_blackout_rate" value="$(arg lidar_blackout_rate)"/>
     <arg name="command_delay" value="$(arg command_delay)"/>
     <arg name="lockstep" value="$(arg lockstep)"/>
-    <arg name="vehicles" value="$(eval str([{'ns': 'lookalike%d' % i, 'spawn': s, 'sensors': []}
-                                            for i, s in zip((1, 2, 3), ([-2.4, -1.25, 0.3, 0.0],
-                                                                        [-1.2, 0.8, 0.3, 0.0],
-                                                                        [-3.6, 0.8, 0.3, 0.0]))
+    <!-- the look-alikes start outside the tracker's first image (its footprint at 2.4 m
+         reaches 2.9 m out) and set off when the target does; not solid: at 0.5 m their
+         0.79 m collision boxes and the target's would crash -->
+    <arg name="vehicles" value="$(eval str([{'ns': 'lookalike%d' % i, 'spawn': s, 'sensors': [], 'solid': False}
+                                            for i, s in zip((1, 2, 3), ([-5.4, 0.6, 0.3, 0.0],
+                                                                        [0.8, 1.0, 0.3, 0.0],
+                                                                        [-2.4, 3.0, 0.3, 0.0]))
                                             ][:int(arg('lookalikes'))]))"/>
     <arg name="camera_noise" value="$(arg camera_noise)"/>
     <arg name="camera_exposure" value="$(arg camera_exposure)"/>

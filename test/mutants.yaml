@@ -955,8 +955,17 @@
   what: "a merged area of the target and a look-alike is taken by its whole centroid, between the two (~track_split ignored)"
   file: src/vision_tracking/perception/detector.py
   scope: TargetDetector._expected
-  find: "u, v, n = _shifted(labels, b[i], keep[i], self.previous, 0.5 * math.sqrt(expected * p.target_width ** 2 / p.target_area))"
-  replace: "u, v, n = (float(cents[i, 0]), float(cents[i, 1]), int(areas[keep[i]]))"
+  find: "centre[j] = parts[j]"
+  replace: "centre[j] = cents[cand[j]]"
+  tests: [test/unit/test_detector.py]
+
+- name: detector_split_by_mean_shift_only
+  component: perception
+  what: "a merged area is never split by its moments, only by the mean shift around the last detection"
+  file: src/vision_tracking/perception/detector.py
+  scope: TargetDetector._split
+  find: "d2 = lam[1] - lam[0]"
+  replace: "d2 = 0.0"
   tests: [test/unit/test_detector.py]
 
 - name: estimate_identity_counts_nobody_as_a_switch
@@ -985,3 +994,12 @@
   find: EVALUATOR_ENDED.encode() in new
   replace: "False"
   tests: [test/unit/test_sweep.py]
+
+- name: detector_track_motion_ignored
+  component: perception
+  what: "the last detection is not carried into the new image by the camera's motion (~track_motion ignored): the areas are chosen around its old pixel"
+  file: src/vision_tracking/perception/detector.py
+  scope: TargetDetector._carried
+  find: "return carried(self.view, view, *self.previous)"
+  replace: "return self.previous"
+  tests: [test/unit/test_detector.py]

@@ -386,8 +386,130 @@ def test_two_lookalikes_touching_are_not_taken_for_the_target_while_tracking(ahe
     on = TargetDetector(selection='expected', target_area=0.254, track_tolerance=1.5)
     on.previous = (u, v)
     assert not on.detect(gray, expected).found
-    # split: the merged area's part around the last detection, a mean shift
+    # split: the merged area cut in two by its moments, the part nearest the last detection
     split = TargetDetector(selection='expected', target_area=0.254, track_split=1.3)
     split.previous = (u, v)
     got = split.detect(gray, expected)
-    assert got.found and math.hypot(got.u - u, got.v - v) < 12.0, got
+    assert got.found and math.hypot(got.u - u, got.v - v) < 4.0, got
+
+
+def render_pair(ahead, angle, lookalike_yaw=0.0):
+    """The testbed's camera 2.4 m over the target (at (-2.4, -0.2)) with a look-alike
+    ``ahead`` m from it at ``angle`` rad (world): (grey image, the target's (u, v) px,
+    the look-alike's (u, v), the expected area px)."""
+    import os
+    import sys
+    sys.path.insert(0, os.path.dirname(__file__))
+    from sim_helpers import make_sim
+    from vision_tracking.perception.detector import expected_area
+    x, y = -2.4, -0.2
+    lx, ly = x + ahead * math.cos(angle), y + ahead * math.sin(angle)
+    sim = make_sim(tracker={'spawn': [x - 0.4, y, 2.4 + constants.TARGET_TOP, 0.0]},
+                   target={'spawn': [x, y, 0.3, 0.0]},
+                   vehicles=[{'ns': 'lookalike', 'spawn': [lx, ly, 0.3, lookalike_yaw],
+                              'sensors': [], 'solid': False}])
+    try:
+        gray = cv2.cvtColor(sim.render('tracker'), cv2.COLOR_RGB2GRAY)
+        T = sim.camera_pose('tracker')
+        cam = sim.cfg.camera
+        pix = []
+        for px, py in ((x, y), (lx, ly)):
+            p = T.inverse().apply(np.array([px, py, constants.TARGET_TOP]))
+            pix.append((cam.fx * p[0] / p[2] + cam.cx, cam.fy * p[1] / p[2] + cam.cy))
+        expected = expected_area(0.254, cam.fx, cam.fy, T.t[2] - constants.TARGET_TOP)
+    finally:
+        sim.close()
+    return gray, pix[0], pix[1], expected
+
+
+@pytest.mark.parametrize('ahead,angle', [(0.4, 0.0), (0.5, 0.6), (0.6, 1.57), (0.8, 0.0),
+                                         (0.8, 2.4)])
+def test_a_merged_pair_is_split_by_its_moments(ahead, angle):
+    """A look-alike 0.4-0.8 m from the target (one dark area of 1.8-2.0 times the target's,
+    the merged centroid 20-40 px off it): with track_split 1.5, the part nearest the last
+    detection is within 4 px (4 cm) of the target's centre, whichever side the look-alike
+    is on (the mean shift before it: 1-11 px; at 0.8 m the merged area, 2.04 times the
+    target's, was no candidate at all: the target was lost); and with the last detection
+    nearer the look-alike, it is the look-alike's part that is taken."""
+    gray, (u, v), (lu, lv), expected = render_pair(ahead, angle)
+    det = TargetDetector(selection='expected', target_area=0.254, track_split=1.5)
+    det.previous = (u, v)
+    got = det.detect(gray, expected)
+    assert got.found and math.hypot(got.u - u, got.v - v) < 4.0, (got, u, v)
+    other = TargetDetector(selection='expected', target_area=0.254, track_split=1.5)
+    other.previous = (lu, lv)
+    got = other.detect(gray, expected)
+    assert got.found and math.hypot(got.u - lu, got.v - lv) < 4.0, (got, lu, lv)
+
+
+def test_a_point_of_the_plane_is_carried_from_one_view_into_another():
+    """``carried``: a point of the target's plane seen at (u, v) from one camera pose is
+    where that camera, moved and turned, sees it (to 1e-6 px); a ray that misses the plane
+    is a ValueError."""
+    from vision_tracking.geometry import rpy_to_matrix
+    from vision_tracking.perception.detector import View, carried
+    K = np.array([[268.5, 0.0, 319.5], [0.0, 268.5, 239.5], [0.0, 0.0, 1.0]])
+    down = rpy_to_matrix(math.pi, 0.0, 0.0)            # optical z down
+    a = View(K, down, np.array([0.0, 0.0, 2.7]), 0.335)
+    b = View(K, rpy_to_matrix(0.12, -0.05, 0.3) @ down, np.array([0.2, -0.1, 2.6]), 0.335)
+    P = np.array([0.4, -0.3, 0.335])
+
+    def project(view):
+        q = view.R.T @ (P - view.t)
+        return K[0, 0] * q[0] / q[2] + K[0, 2], K[1, 1] * q[1] / q[2] + K[1, 2]
+    u, v = carried(a, b, *project(a))
+    assert (u, v) == pytest.approx(project(b), abs=1e-6)
+    up = View(K, np.eye(3), np.array([0.0, 0.0, 2.7]), 0.335)   # looking up
+    with pytest.raises(ValueError):
+        carried(up, b, 319.5, 239.5)
+
+
+@pytest.mark.parametrize('ahead,angle,roll,pitch,fails', [
+    (0.55, 0.0, -0.12, 0.0, True), (0.55, 1.57, 0.0, -0.12, True),
+    (0.55, 0.0, 0.12, 0.0, False), (0.55, 1.57, 0.0, 0.12, False)])
+def test_the_last_detection_is_carried_by_the_cameras_motion(ahead, angle, roll, pitch,
+                                                              fails):
+    """The target tracked level with a look-alike merged beside it; in the next image the
+    camera has rolled or pitched 0.12 rad (the whole scene moves 32 px, as a tracker
+    braking hard did in a closed-loop run): with ``track_motion`` the last detection is
+    carried into the new image and the target's part is taken (within 4 px); without it,
+    in two of these four the look-alike's part is nearer the old pixel and is taken (60
+    px off the target)."""
+    from vision_tracking.geometry import rpy_to_matrix
+    from vision_tracking.perception.detector import View, expected_area
+    import os
+    import sys
+    sys.path.insert(0, os.path.dirname(__file__))
+    from sim_helpers import make_sim
+    x, y = -2.4, -0.2
+    sim = make_sim(tracker={'spawn': [x, y - 0.4, 2.4 + constants.TARGET_TOP, 1.5708]},
+                   target={'spawn': [x, y, 0.3, 0.0]},
+                   vehicles=[{'ns': 'lookalike', 'spawn': [x + ahead * math.cos(angle),
+                                                           y + ahead * math.sin(angle), 0.3,
+                                                           0.0],
+                              'sensors': [], 'solid': False}])
+    try:
+        cam = sim.cfg.camera
+        K = np.array([[cam.fx, 0.0, cam.cx], [0.0, cam.fy, cam.cy], [0.0, 0.0, 1.0]])
+        shots = []
+        for r, p in ((0.0, 0.0), (roll, pitch)):
+            sim.drones['tracker'].R = rpy_to_matrix(r, p, 1.5708)
+            gray = cv2.cvtColor(sim.render('tracker'), cv2.COLOR_RGB2GRAY)
+            T = sim.camera_pose('tracker')
+            q = T.inverse().apply(np.array([x, y, constants.TARGET_TOP]))
+            shots.append((gray, View(K, T.R, T.t, constants.TARGET_TOP),
+                          (cam.fx * q[0] / q[2] + cam.cx, cam.fy * q[1] / q[2] + cam.cy),
+                          expected_area(0.254, cam.fx, cam.fy, T.t[2] - constants.TARGET_TOP)))
+    finally:
+        sim.close()
+    (_, view0, uv0, _), (gray, view1, (u, v), expected) = shots
+    errors = {}
+    for on in (True, False):
+        det = TargetDetector(selection='expected', target_area=0.254, track_split=1.5,
+                             track_motion=on)
+        det.previous, det.view = uv0, view0            # tracking: the target was there
+        got = det.detect(gray, expected, view1)
+        assert got.found
+        errors[on] = math.hypot(got.u - u, got.v - v)
+    assert errors[True] < 4.0, errors
+    assert (errors[False] > 40.0) if fails else (errors[False] < 4.0), errors

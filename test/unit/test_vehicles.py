@@ -116,3 +116,43 @@ def test_seeds_of_the_default_vehicles_do_not_depend_on_the_others(n):
     extra = [{'ns': 'u%d' % i, 'spawn': [8.0 + i, 8.0, 1.0, 0.0], 'sensors': ['baro']}
              for i in range(n)]
     assert np.array_equal(baro(), baro(vehicles=extra))
+
+
+@pytest.mark.parametrize('solid', [True, False])
+def test_a_vehicle_that_is_not_solid_passes_through_the_others(solid):
+    """A look-alike spawned 0.3 m beside the target, their 0.79 m collision boxes
+    overlapping: solid, the two are pushed apart; not solid (``solid`` false, the
+    look-alikes'), both hover where they were spawned."""
+    sim = make_sim()
+    x, y, z = sim.drones['target'].pos.tolist()
+    sim.close()
+    spawn = [x + 0.3, y, z, 0.0]
+    sim = make_sim(vehicles=[{'ns': 'twin', 'spawn': spawn, 'sensors': [], 'solid': solid}])
+    try:
+        gt = {}
+        run_for(sim, 1.0, lambda s, r: gt.update({x.role: x.data for x in r
+                                                  if x.sensor == 'ground_truth'}))
+        moved = np.linalg.norm(gt['twin'].pos[:2] - spawn[:2])
+        moved_target = np.linalg.norm(gt['target'].pos[:2] - [x, y])
+        if solid:
+            assert moved + moved_target > 0.1
+        else:
+            assert moved < 0.02 and moved_target < 0.02
+    finally:
+        sim.close()
+
+
+@pytest.mark.parametrize('solid', [True, False])
+def test_a_vehicle_that_is_not_solid_passes_through_the_world(solid):
+    """Spawned inside a pillar of the indoor world (pillar_1, 0.35 m square at (-0.2, 1.6)):
+    solid, it is pushed out of it; not solid, it hovers where it was spawned."""
+    spawn = [-0.2, 1.6, 0.3, 0.0]
+    sim = make_sim(vehicles=[{'ns': 'twin', 'spawn': spawn, 'sensors': [], 'solid': solid}])
+    try:
+        gt = {}
+        run_for(sim, 1.0, lambda s, r: gt.update({x.role: x.data for x in r
+                                                  if x.sensor == 'ground_truth'}))
+        moved = np.linalg.norm(gt['twin'].pos - spawn[:3])
+        assert (moved > 0.1) if solid else (moved < 0.02), moved
+    finally:
+        sim.close()

@@ -181,7 +181,9 @@ class TargetDriver(object):
     ``step(t, pos, yaw, target)`` -> Command (body frame) or None while it waits;
     ``state``: waiting | transit | running | done; ``key(ch, t)`` for teleop. Path
     ``crossing`` (a look-alike, :class:`~vision_tracking.control.lookalike.Crossing`) needs
-    ``target``: (position (3,), velocity (3,)) of the vehicle it crosses, None: it waits.
+    ``target``: (position (3,), velocity (3,)) of the vehicle it crosses, None: it waits;
+    it too waits ``start_delay`` (it sets off when the target does, not while the tracker
+    is finding the target); its vehicle's lag is ``vehicle_lag``.
     """
 
     def __init__(self, params=None, **overrides):
@@ -196,7 +198,9 @@ class TargetDriver(object):
         self.state = 'waiting'
         if self.crossing:
             self.driver = Crossing(p['crossing/distance'], p['crossing/span'],
-                                   p['crossing/speed'], p['crossing/seed'], kp=p.kp)
+                                   p['crossing/speed'], p['crossing/seed'], kp=p.kp,
+                                   lag=p.vehicle_lag,
+                                   keep_out_gain=p['crossing/keep_out_gain'])
         elif self.teleop is None:
             self.driver = PathDriver(self.path, p.speed, p.altitude, p.repeats, kp=p.kp,
                                      accel=p.accel, lag=p.vehicle_lag)
@@ -210,8 +214,8 @@ class TargetDriver(object):
             v = self.teleop.step(t)
             self.state = 'running'
         elif self.crossing:
-            if target is None:
-                return None
+            if target is None or t < self.p.start_delay:
+                return None           # it sets off when the target does
             v = self.driver.step(t, pos, *target)
             self.state = 'running'
         else:

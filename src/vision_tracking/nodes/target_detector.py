@@ -8,7 +8,8 @@ Subscribes: downward_cam/camera/image (sensor_msgs/Image: rgb8, bgr8 or mono8), 
             tf ~map_frame -> the image's frame (selection expected): the camera's height
             above the floor, for the target's expected size, whoever publishes the pose
             (the scan matcher, pose_fusion, mocap); without it no target can be expected:
-            a throttled warning and the diagnostics say so
+            a throttled warning and the diagnostics say so; its pose at each image's
+            stamp (~track_motion: the last detection carried into the new image)
 Publishes:  target_detection (vision_tracking/TargetDetection), the image's stamp, frame
             and size
             ~debug_image (sensor_msgs/Image rgb8): the image with a red cross on the
@@ -23,11 +24,16 @@ A malformed image (other encoding, size not matching the data or the camera_info
 stamp that cannot be now) is logged (throttled), counted and dropped; no target gives
 found = false.
 """
+import math
+
+import numpy as np
 import rospy
+import tf2_ros
 from sensor_msgs.msg import CameraInfo, CompressedImage, Image
 
 from vision_tracking import conversions as conv
 from vision_tracking import params as P
+from vision_tracking.geometry import quat_to_matrix
 from vision_tracking.msg import TargetDetection
 from vision_tracking.health import OK, WARN, Steady
 from vision_tracking.ros.diagnostics import Health, Warnings
@@ -37,8 +43,8 @@ from vision_tracking.ros.publishers import sync_publisher
 from vision_tracking.ros.transforms import TfPoses, base_frame
 from vision_tracking.perception import detector
 from vision_tracking.perception import target_localizer
-from vision_tracking.perception.detector import (TargetDetector, draw_cross, expected_area,
-                                                 to_gray, to_rgb)
+from vision_tracking.perception.detector import (TargetDetector, View, draw_cross,
+                                                 expected_area, to_gray, to_rgb)
 
 SCHEMA = P.Schema('target_detector', detector.SCHEMA.prefixed('') + [
     P.integer('image_queue_size', 1, lo=1, unit='-', doc='images waiting for the detector '
@@ -69,6 +75,7 @@ class DetectorNode(object):
         self.size = None                 # (width, height) px of camera_info
         self.camera_size = Steady(3)     # taken when three camera_infos in a row agree
         self.focal = None                # (fx, fy) px of camera_info
+        self.K = None                    # its intrinsics (3, 3)
         self.pose_timeout = p.pose_timeout
         self.target_height = p.target_height
         self.target_area = p.target_area
@@ -105,23 +112,47 @@ class DetectorNode(object):
             ('images dropped', self.dropped), ('frozen images', self.frozen)]
 
     def on_info(self, msg):
-        fx, fy = float(msg.K[0]), float(msg.K[4])
-        if msg.width > 0 and msg.height > 0 and 0 < fx < 1e6 and 0 < fy < 1e6:
-            cam = self.camera_size.offer((msg.width, msg.height, fx, fy))
+        fx, fy, cx, cy = float(msg.K[0]), float(msg.K[4]), float(msg.K[2]), float(msg.K[5])
+        good = msg.width > 0 and msg.height > 0 and 0 < fx < 1e6 and 0 < fy < 1e6
+        if good and math.isfinite(cx) and math.isfinite(cy):
+            cam = self.camera_size.offer((msg.width, msg.height, fx, fy, cx, cy))
             if cam is not None:
-                self.size, self.focal = cam[:2], cam[2:]
+                self.size, self.focal = cam[:2], cam[2:4]
+                self.K = np.array([[fx, 0.0, cx], [0.0, fy, cy], [0.0, 0.0, 1.0]])
         else:
             self.warn('camera_info with an empty image size or a bad K dropped')
 
-    def expected(self, frame):
-        """The target's expected area (px) in an image of the camera ``frame``, or None (no
-        camera_info or no recent camera pose in tf yet: said, throttled)."""
+    def camera_pose(self, frame, stamp):
+        """(stamp s, pos, quat) of map -> the camera ``frame`` at the image's ``stamp``
+        (rospy.Time) in tf, or its latest when tf has not reached it; None: none."""
+        if self.poses is None:
+            return None
+        try:
+            if self.poses.buffer.can_transform(self.poses.map_frame, frame, stamp):
+                tr = self.poses.buffer.lookup_transform(self.poses.map_frame, frame, stamp)
+                pos, quat = conv.transform_arrays(tr)
+                return (stamp.to_sec(), pos, quat)
+        except (tf2_ros.TransformException, ValueError):
+            pass
+        return self.poses.latest(frame)
+
+    def view(self, pose):
+        """The detector's View (~track_motion) of an image taken from ``pose`` (stamp, pos,
+        quat of its optical frame in map), or None."""
+        if pose is None or self.K is None:
+            return None
+        return View(self.K, quat_to_matrix(pose[2]), np.asarray(pose[1], dtype=float),
+                    self.target_height)
+
+    def expected(self, frame, pose):
+        """The target's expected area (px) in an image of the camera ``frame`` seen from
+        ``pose`` (see :meth:`camera_pose`), or None (no camera_info or no recent camera pose
+        in tf yet: said, throttled)."""
         if self.poses is None:
             return None
         if self.focal is None:
             self.warn('no camera_info yet: no target size to expect')
             return None
-        pose = self.poses.latest(frame)
         age = None if pose is None else rospy.get_time() - pose[0]
         if pose is None or age > self.pose_timeout:
             self.warn('no camera pose: tf %s -> %s %s; no target size to expect, nothing '
@@ -151,8 +182,10 @@ class DetectorNode(object):
             self.dropped += 1
             return
         self.counts[0] += 1
-        det, back = self.detector.step(msg.header.stamp.to_sec(), to_gray(img, enc),
-                                       self.expected(msg.header.frame_id))
+        pose = self.camera_pose(msg.header.frame_id, msg.header.stamp)
+        expected = self.expected(msg.header.frame_id, pose)
+        det, back = self.detector.step(msg.header.stamp.to_sec(), to_gray(img, enc), expected,
+                                       self.view(pose) if expected else None)
         self.counts[1] += int(det.found)
         if back:
             rospy.logwarn('target_detector: time went backwards, detector reset')

@@ -43,6 +43,7 @@ import numpy as np
 from vision_tracking import params as P
 from vision_tracking.config import ConfigError
 from vision_tracking.params import configure
+from vision_tracking.perception.transform import intersect_plane
 
 Detection = collections.namedtuple('Detection', 'found u v area num_areas spread',
                                    defaults=((0.0, 0.0, 0.0),))
@@ -75,12 +76,22 @@ SCHEMA = P.Schema('target_detector', [
           'factor of the expected one (tighter than size_tolerance: two look-alikes touching '
           'make one area of about twice the size, not to be taken for the target; 0: '
           'size_tolerance)', '-', lo=0.0),
-    P.num('track_split', 0.0, "expected, while tracking: a candidate larger than this factor "
-          "of the expected area (the target and a look-alike merged into one area) is taken "
-          "by its part around the last detection: the centroid of its pixels within half the "
-          "target's width of it, moved there three times (a mean shift), not the whole "
-          "area's centroid, which lies between the two (0: off; track_tolerance, when set, "
-          'drops such an area first)', '-', lo=0.0),
+    P.num('track_split', 0.0, "expected, while tracking: a candidate of this factor of the "
+          'expected area up to twice size_tolerance (the target and a look-alike merged into '
+          'one area) is split in two by its second moments, two of the target\'s look side '
+          "by side (their centres at its centroid +- d along its long axis, d^2 its variance "
+          'along it beyond its variance across it), and the part nearest the last detection '
+          "taken, not the whole area's centroid, which lies between the two; an area not "
+          'that long one way: its part around the last detection, the centroid of its '
+          "pixels within half the target's width of it, moved there three times (a mean "
+          'shift); 0: off', '-', lo=0.0),
+    P.flag('track_motion', True, "expected, while tracking: the last detection is carried "
+           "into the new image by the camera's motion between the two (its pose in tf at "
+           "each image's stamp; the point on the target's plane at target_height): the areas "
+           'are gated (max_jump), chosen and split around where it is now, not around its '
+           "pixel in the last image (a camera that rolls 0.12 rad between two images moves "
+           'the whole scene 32 px: the look-alike beside the target was nearer the old '
+           'pixel); without a camera pose, its pixel'),
     P.num('max_aspect', 3.0, "expected: a candidate's bounding box at most this long for its "
           'width', '-', lo=1.0),
     P.num('max_fill', 0.7, "expected: a candidate fills at most this share of its bounding box "
@@ -200,6 +211,7 @@ class TargetDetector(object):
 
     def reset(self):
         self.previous = None
+        self.view = None          # the View of the image of the previous detection
         self.misses = 0
         self.t = None
         self.last_gray = None     # the image before (frozen_images)
@@ -220,7 +232,7 @@ class TargetDetector(object):
         p = detector_params(dict(self.p, **changes))
         self.p.update(p)
 
-    def step(self, t, gray, expected=None):
+    def step(self, t, gray, expected=None, view=None):
         """``detect`` of an image stamped ``t`` (s); time going back (a bag looped) resets
         the detector first; with ``frozen_images``, a frozen camera gives no target
         (:attr:`frozen`). Returns (Detection, True if it was reset)."""
@@ -237,16 +249,17 @@ class TargetDetector(object):
             if self.frozen:
                 self.misses += 1
                 return Detection(False, 0.0, 0.0, 0, 0), back
-        return self.detect(gray, expected), back
+        return self.detect(gray, expected, view), back
 
-    def detect(self, gray, expected=None):
+    def detect(self, gray, expected=None, view=None):
         """The Detection in ``gray`` (H, W) uint8; ``expected``: the target's expected area
-        (px, see :func:`expected_area`; selection 'expected')."""
+        (px, see :func:`expected_area`; selection 'expected'); ``view``: the camera of this
+        image, a :class:`View` (``track_motion``; None: not known)."""
         p = self.p
         if p.selection == 'expected':
             if not expected:
                 return Detection(False, 0.0, 0.0, 0, 0)      # no size to expect yet
-            det = self._expected(gray, expected)
+            det = self._expected(gray, expected, self._carried(view))
         elif p.selection == 'rank' or self.previous is None:
             det = algorithm1(gray, p.level, p.connectivity, p.rank, p.min_area)
             if det.found and p.selection == 'nearest' and \
@@ -267,12 +280,28 @@ class TargetDetector(object):
                                     int(areas[i]), len(keep))
         if det.found:
             self.previous = (det.u, det.v)
+            self.view = view
             self.misses = 0
         else:
             self.misses += 1
         return det
 
-    def _expected(self, gray, expected):
+    def _carried(self, view):
+        """(u, v) px: the previous detection where it is in an image seen from ``view``
+        (``track_motion``, both views known), else its pixel in its own image; None before
+        the first."""
+        if self.previous is None:
+            return None
+        if not self.p.track_motion or view is None or self.view is None:
+            return self.previous
+        try:
+            return carried(self.view, view, *self.previous)
+        except ValueError:
+            return self.previous
+
+    def _expected(self, gray, expected, ref):
+        """The detection by expected size and shape; ``ref`` (u, v) px: where the last
+        detection is in this image (tracking: the areas around it), or None."""
         p = self.p
         areas, cents, box, labels = dark_areas(gray, p.level, p.connectivity, boxes=True,
                                                labels=True)
@@ -308,37 +337,89 @@ class TargetDetector(object):
         wh = b[:, 2:]
         aspect = wh.max(axis=1) / np.maximum(wh.min(axis=1), 1)
         fill = areas[keep] / np.maximum(wh[:, 0] * wh[:, 1], 1)
-        ok = (ratio <= math.log(p.size_tolerance)) & (aspect <= p.max_aspect) & \
-            (fill <= p.max_fill)
-        tracking = self.previous is not None and self.misses < p.reacquire_after
+        shaped = (aspect <= p.max_aspect) & (fill <= p.max_fill)
+        ok = (ratio <= math.log(p.size_tolerance)) & shaped
+        tracking = ref is not None and self.misses < p.reacquire_after
+        merged = np.zeros(len(keep), bool)
         if not tracking:
             # to acquire, the area must be whole or completed: a wall's corner cut by the
             # image border can look like anything
             ok &= whole | completed
-        elif p.track_tolerance > 0:
-            ok &= ratio <= math.log(max(p.track_tolerance, 1.0))
+        else:
+            if p.track_split > 0:
+                # two of the target's look side by side: up to twice the largest single area
+                merged = shaped & (ratio >= math.log(p.track_split)) & \
+                    (ratio <= math.log(2.0 * p.size_tolerance))
+            if p.track_tolerance > 0:
+                ok &= ratio <= math.log(max(p.track_tolerance, 1.0))
+            ok |= merged
         cand, score = np.nonzero(ok)[0], ratio[ok]
         if not len(cand):
             return Detection(False, 0.0, 0.0, 0, len(keep))
+        centre = cents[cand].copy()
+        parts = {}
         if tracking:
-            d = np.hypot(cents[cand, 0] - self.previous[0], cents[cand, 1] - self.previous[1])
+            for j in np.nonzero(merged[cand])[0]:
+                parts[j] = self._split(labels, b[cand[j]], keep[cand[j]], expected, ref)
+                if parts[j] is not None:
+                    centre[j] = parts[j]
+            d = np.hypot(centre[:, 0] - ref[0], centre[:, 1] - ref[1])
             j = int(np.argmin(d))
             if d[j] > p.max_jump:
                 return Detection(False, 0.0, 0.0, 0, len(keep))
         else:
             j = int(np.argmin(score))
         i = cand[j]
-        if tracking and p.track_split > 0 and \
-                areas[keep[i]] > p.track_split * float(expected) * share[i]:
-            u, v, n = _shifted(labels, b[i], keep[i], self.previous,
-                               0.5 * math.sqrt(expected * p.target_width ** 2 /
-                                               p.target_area))
-            if n:
-                return Detection(True, u, v, n, len(keep))
+        if parts.get(j) is not None:
+            return Detection(True, float(centre[j, 0]), float(centre[j, 1]),
+                             int(areas[keep[i]]), len(keep))
         # a completed area's moments would be those of its part in view: none then
         sp = (0.0, 0.0, 0.0) if completed[i] else spread(labels, b[i], keep[i])
         return Detection(True, float(cents[i, 0]), float(cents[i, 1]), int(areas[keep[i]]),
                          len(keep), sp)
+
+    def _split(self, labels, box, k, expected, ref):
+        """(u, v) px of the part of the merged area ``k`` (label k + 1, bounding box ``box``)
+        nearest ``ref`` (the last detection, px): two of the target's look side by side,
+        their centres at the area's centroid +- d along its long axis, d^2 the area's
+        variance along that axis beyond its variance across it (one target's, if its look
+        is the same turned any way: the testbed's quadrotor, 414 against 426 px^2 at 2.4
+        m). An area no longer one way than the other by a quarter of the target's width
+        (not two side by side): the mean shift around ``ref`` (:func:`_shifted`), or
+        None."""
+        x, y, w, h = (int(c) for c in box)
+        m = cv2.moments((labels[y:y + h, x:x + w] == k + 1).astype(np.uint8), binaryImage=True)
+        width = math.sqrt(expected * self.p.target_width ** 2 / self.p.target_area)   # px
+        if m['m00'] > 0:
+            c = np.array([x + m['m10'] / m['m00'], y + m['m01'] / m['m00']])
+            cov = np.array([[m['mu20'], m['mu11']], [m['mu11'], m['mu02']]]) / m['m00']
+            lam, vec = np.linalg.eigh(cov)                 # ascending
+            d2 = lam[1] - lam[0]
+            if d2 > (0.125 * width) ** 2:
+                e = vec[:, 1] * math.sqrt(d2)
+                a, b = c + e, c - e
+                prev = np.asarray(ref, dtype=float)
+                return a if np.linalg.norm(a - prev) <= np.linalg.norm(b - prev) else b
+        u, v, n = _shifted(labels, box, k, ref, 0.5 * width)
+        return np.array([u, v]) if n else None
+
+
+View = collections.namedtuple('View', 'K R t height')
+"""A camera's view of the target's plane: intrinsics ``K`` (3, 3), the optical frame's
+rotation ``R`` (3, 3) and position ``t`` (3,) in map (m), the plane's ``height`` z (m)."""
+
+
+def carried(before, now, u, v):
+    """(u, v) px: the point of the target's plane at pixel (u, v) of an image seen from
+    ``before`` (a :class:`View`), in an image seen from ``now``: its ray meets the plane,
+    and that point is projected (pinhole, no distortion). ValueError when the ray misses
+    the plane or the point is behind the camera now."""
+    P = intersect_plane(before.K, before.R, before.t, u, v, before.height)
+    q = np.asarray(now.R, dtype=float).T @ (P - np.asarray(now.t, dtype=float))
+    if q[2] <= 1e-6:
+        raise ValueError('the point is behind the camera')
+    h = np.asarray(now.K, dtype=float) @ (q / q[2])
+    return float(h[0]), float(h[1])
 
 
 def _shifted(labels, box, k, start, radius, steps=3):

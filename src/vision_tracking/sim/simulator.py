@@ -59,7 +59,8 @@ SCHEMA = P.Schema('simulator', [
     P.items('target/sensors', [], 'its sensors'),
     P.flag('target/ground_truth_tf', True, 'publish world -> <ns>/base_link from ground truth'),
     P.items('vehicles', [], 'more vehicles, each a dict: ns, spawn [x, y, z, yaw] (both '
-            'required), sensors (default all), ground_truth_tf (default false)'),
+            'required), sensors (default all), ground_truth_tf (default false), solid '
+            '(default true; false: it meets nothing)'),
     P.pos('camera/rate', 20.0, 'downward camera rate', 'Hz'),
     P.integer('camera/width', 640, lo=1, unit='px', doc='image width'),
     P.integer('camera/height', 480, lo=1, unit='px', doc='image height'),
@@ -119,6 +120,10 @@ VEHICLE = P.Schema('vehicle', [
              'm, rad'),
     P.items('sensors', SENSORS, 'its sensors'),
     P.flag('ground_truth_tf', False, 'publish world -> <ns>/base_link from ground truth'),
+    P.flag('solid', True, "its collision box meets the other vehicles' and the world's "
+           '(false: nothing, so that a look-alike can pass nearer to the target than their '
+           "0.79 m boxes, and through an occluder's posts, without a crash; the lidars "
+           'still see it)'),
 ])
 """One entry of ``~vehicles``."""
 
@@ -218,7 +223,8 @@ class SimConfig(object):
                                   % (label, x, ', '.join(SENSORS)))
         self.vehicles[name] = {'ns': ns, 'spawn': tuple(v['spawn']),
                                'sensors': list(v['sensors']),
-                               'ground_truth_tf': v['ground_truth_tf']}
+                               'ground_truth_tf': v['ground_truth_tf'],
+                               'solid': v.get('solid', True)}
 
     def rate(self, sensor):
         """Configured rate (Hz) of ``sensor`` ('camera', ..., 'ground_truth')."""
@@ -279,6 +285,12 @@ class Simulator(object):
         for i, (role, r) in enumerate(config.vehicles.items()):
             self.drones[role] = quad.Quadrotor(self.client, r['ns'], config.quad_params,
                                                r['spawn'], group=2 << i)
+        # a vehicle that is not solid meets nothing (PyBullet's filter ORs the two sides,
+        # (group A & mask B) or (group B & mask A), by default: both 0)
+        for role, r in config.vehicles.items():
+            if not r['solid']:
+                p.setCollisionFilterGroupMask(self.drones[role].body, -1, 0, 0,
+                                              physicsClientId=self.client)
         self.profile = Profile()
         self.reset()
 

@@ -4,9 +4,6 @@ target_detector:
   area_min: 800       # px: the target is ~3400 px at 2.4 m
   area_max: 12000
   max_jump: 100.0     # px between images
-  track_split: 1.5    # an area of 1.5-4 targets (a look-alike merged with it): split in two by
-                      # its moments (look-alike at 0.5 m, 3 paths x 2 seeds: 0/6 -> 6/6, no
-                      # identity switch)
 target_localizer:
   transform: pinhole
   desired_path: above

@@ -961,7 +961,7 @@
 
 - name: detector_split_by_mean_shift_only
   component: perception
-  what: "a merged area is never split by its moments, only by the mean shift around the last detection"
+  what: "a merged area is never split by its moments: taken whole, its centroid between the two"
   file: src/vision_tracking/perception/detector.py
   scope: TargetDetector._split
   find: "d2 = lam[1] - lam[0]"
@@ -1002,4 +1002,12 @@
   scope: TargetDetector._carried
   find: "return carried(self.view, view, *self.previous)"
   replace: "return self.previous"
+  tests: [test/unit/test_detector.py]
+
+- name: detector_split_takes_an_oblique_target_for_two
+  component: perception
+  what: "one target stretched by a tilted camera is split as if two were side by side (the split's least separation halved)"
+  file: src/vision_tracking/perception/detector.py
+  find: "SPLIT_MIN = 0.25"
+  replace: "SPLIT_MIN = 0.125"
   tests: [test/unit/test_detector.py]

@@ -1,7 +1,7 @@
 # The tracker's capabilities of #37 in the case each is for, against the same case of
 # config/sweeps/realism.yaml: <case>_no_<capability> turns off one that live.yaml has on,
 # <case>_with_<capability> turns on one it has off (config/ablation/*.yaml over
-# config/live.yaml). make sweep SPEC=config/sweeps/ablation.yaml OUT=output/ablation; 72
+# config/live.yaml). make sweep SPEC=config/sweeps/ablation.yaml OUT=output/ablation; 66
 # runs; make realism-doc puts the table (tools/ablation_table.py) in doc/realism.md.
 # lockstep: every case paced alike (a case with a link on is in lockstep anyway: with
 # it off the ideal and the models without links ran free, the others not)
@@ -31,9 +31,7 @@ cases:
                                      overrides: ablation/no_wind_observer.yaml}
   lookalike_0.5m_with_association: {lookalikes: 1, lookalike_distance: 0.5,
                                     overrides: ablation/with_association.yaml}
-  lookalike_0.5m_no_split: {lookalikes: 1, lookalike_distance: 0.5,
-                            overrides: ablation/no_split.yaml}
-  lookalike_0.5m_no_track_motion: {lookalikes: 1, lookalike_distance: 0.5,
-                                   overrides: ablation/no_track_motion.yaml}
+  lookalike_0.5m_with_lookalikes_preset: {lookalikes: 1, lookalike_distance: 0.5,
+                                          overrides: lookalikes.yaml}
 seeds: [0, 1]
 timeout: 900

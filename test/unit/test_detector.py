@@ -513,3 +513,40 @@ def test_the_last_detection_is_carried_by_the_cameras_motion(ahead, angle, roll,
         errors[on] = math.hypot(got.u - u, got.v - v)
     assert errors[True] < 4.0, errors
     assert (errors[False] > 40.0) if fails else (errors[False] < 4.0), errors
+
+
+@pytest.mark.parametrize('height,tilt,aside', [(2.4, 0.5, 0.6), (1.6, 0.5, 0.6)])
+def test_one_target_seen_obliquely_is_not_split(height, tilt, aside):
+    """The camera ``height`` m over the target, tilted ``tilt`` rad, ``aside`` m to its side:
+    the target's one area is 1.4-1.5 times the expected (a tilted camera stretches it),
+    its halves' centres 0.16-0.19 of its width apart at most: with track_split 1.3 it is
+    taken whole, as with the split off (a split took half of it, 13 px off, and a fast
+    target's estimates went 0.07 m off where they were 0.01)."""
+    from vision_tracking.geometry import rpy_to_matrix
+    from vision_tracking.perception.detector import expected_area
+    import os
+    import sys
+    sys.path.insert(0, os.path.dirname(__file__))
+    from sim_helpers import make_sim
+    x, y = -2.4, -0.2
+    sim = make_sim(tracker={'spawn': [x + aside, y - 0.4, height + constants.TARGET_TOP,
+                                      1.5708]},
+                   target={'spawn': [x, y, 0.3, 0.0]})
+    try:
+        sim.drones['tracker'].R = rpy_to_matrix(0.0, tilt, 1.5708)
+        gray = cv2.cvtColor(sim.render('tracker'), cv2.COLOR_RGB2GRAY)
+        T = sim.camera_pose('tracker')
+        cam = sim.cfg.camera
+        q = T.inverse().apply(np.array([x, y, constants.TARGET_TOP]))
+        uv = (cam.fx * q[0] / q[2] + cam.cx, cam.fy * q[1] / q[2] + cam.cy)
+        expected = expected_area(0.254, cam.fx, cam.fy, T.t[2] - constants.TARGET_TOP)
+    finally:
+        sim.close()
+    got = {}
+    for split in (0.0, 1.3):
+        det = TargetDetector(selection='expected', target_area=0.254, track_split=split)
+        det.previous = uv
+        got[split] = det.detect(gray, expected)
+        assert got[split].found
+    assert got[1.3].area > 1.3 * expected               # a split candidate by its size
+    assert (got[1.3].u, got[1.3].v) == (got[0.0].u, got[0.0].v)

@@ -46,6 +46,10 @@ from vision_tracking.perception import target_localizer
 from vision_tracking.perception.detector import (TargetDetector, View, draw_cross,
                                                  expected_area, to_gray, to_rgb)
 
+#: s a camera pose may be off an image's stamp and still be its view (~track_motion): the
+#: testbed lidar's period, within which a pose of tf is the latest at each image
+VIEW_SLACK = 0.03
+
 SCHEMA = P.Schema('target_detector', detector.SCHEMA.prefixed('') + [
     P.integer('image_queue_size', 1, lo=1, unit='-', doc='images waiting for the detector '
               '(1: a late image is dropped for the newest; more for a bag replay that must '
@@ -123,23 +127,30 @@ class DetectorNode(object):
             self.warn('camera_info with an empty image size or a bad K dropped')
 
     def camera_pose(self, frame, stamp):
-        """(stamp s, pos, quat) of map -> the camera ``frame`` at the image's ``stamp``
-        (rospy.Time) in tf, or its latest when tf has not reached it; None: none."""
+        """((stamp s, pos, quat) of map -> the camera ``frame``, at): at the image's
+        ``stamp`` (rospy.Time) in tf, or its latest when tf has not reached it; ``at``: the
+        pose stands for the image's (at its stamp, or within :data:`VIEW_SLACK` of it);
+        (None, False): none."""
         if self.poses is None:
-            return None
+            return None, False
         try:
             if self.poses.buffer.can_transform(self.poses.map_frame, frame, stamp):
                 tr = self.poses.buffer.lookup_transform(self.poses.map_frame, frame, stamp)
                 pos, quat = conv.transform_arrays(tr)
-                return (stamp.to_sec(), pos, quat)
+                return (stamp.to_sec(), pos, quat), True
         except (tf2_ros.TransformException, ValueError):
             pass
-        return self.poses.latest(frame)
+        pose = self.poses.latest(frame)
+        # the latest pose stands for the image's when it is within one scan period of it
+        # (tf has not reached the image's stamp: the scan at that instant is still being
+        # matched); not a delayed image's (its camera has moved on since)
+        return pose, pose is not None and abs(pose[0] - stamp.to_sec()) <= VIEW_SLACK
 
-    def view(self, pose):
+    def view(self, pose, at):
         """The detector's View (~track_motion) of an image taken from ``pose`` (stamp, pos,
-        quat of its optical frame in map), or None."""
-        if pose is None or self.K is None:
+        quat of its optical frame in map), or None: not known at the image's stamp (``at``
+        False: a pose of another time would carry the last detection by the wrong motion)."""
+        if pose is None or not at or self.K is None:
             return None
         return View(self.K, quat_to_matrix(pose[2]), np.asarray(pose[1], dtype=float),
                     self.target_height)
@@ -182,10 +193,10 @@ class DetectorNode(object):
             self.dropped += 1
             return
         self.counts[0] += 1
-        pose = self.camera_pose(msg.header.frame_id, msg.header.stamp)
+        pose, at = self.camera_pose(msg.header.frame_id, msg.header.stamp)
         expected = self.expected(msg.header.frame_id, pose)
         det, back = self.detector.step(msg.header.stamp.to_sec(), to_gray(img, enc), expected,
-                                       self.view(pose) if expected else None)
+                                       self.view(pose, at) if expected else None)
         self.counts[1] += int(det.found)
         if back:
             rospy.logwarn('target_detector: time went backwards, detector reset')

@@ -81,17 +81,16 @@ SCHEMA = P.Schema('target_detector', [
           'one area) is split in two by its second moments, two of the target\'s look side '
           "by side (their centres at its centroid +- d along its long axis, d^2 its variance "
           'along it beyond its variance across it), and the part nearest the last detection '
-          "taken, not the whole area's centroid, which lies between the two; an area not "
-          'that long one way: its part around the last detection, the centroid of its '
-          "pixels within half the target's width of it, moved there three times (a mean "
-          'shift); 0: off', '-', lo=0.0),
-    P.flag('track_motion', True, "expected, while tracking: the last detection is carried "
+          "taken, not the whole area's centroid, which lies between the two; an area whose d "
+          "is under a quarter of the target's width is one target seen obliquely (a tilted "
+          'camera stretches it), a candidate as any other; 0: off', '-', lo=0.0),
+    P.flag('track_motion', False, "expected, while tracking: the last detection is carried "
            "into the new image by the camera's motion between the two (its pose in tf at "
            "each image's stamp; the point on the target's plane at target_height): the areas "
            'are gated (max_jump), chosen and split around where it is now, not around its '
            "pixel in the last image (a camera that rolls 0.12 rad between two images moves "
            'the whole scene 32 px: the look-alike beside the target was nearer the old '
-           'pixel); without a camera pose, its pixel'),
+           'pixel); without a camera pose of that time, its pixel (off: its pixel)'),
     P.num('max_aspect', 3.0, "expected: a candidate's bounding box at most this long for its "
           'width', '-', lo=1.0),
     P.num('max_fill', 0.7, "expected: a candidate fills at most this share of its bounding box "
@@ -339,6 +338,7 @@ class TargetDetector(object):
         fill = areas[keep] / np.maximum(wh[:, 0] * wh[:, 1], 1)
         shaped = (aspect <= p.max_aspect) & (fill <= p.max_fill)
         ok = (ratio <= math.log(p.size_tolerance)) & shaped
+        single = ok.copy()
         tracking = ref is not None and self.misses < p.reacquire_after
         merged = np.zeros(len(keep), bool)
         if not tracking:
@@ -352,6 +352,7 @@ class TargetDetector(object):
                     (ratio <= math.log(2.0 * p.size_tolerance))
             if p.track_tolerance > 0:
                 ok &= ratio <= math.log(max(p.track_tolerance, 1.0))
+                single &= ok
             ok |= merged
         cand, score = np.nonzero(ok)[0], ratio[ok]
         if not len(cand):
@@ -359,11 +360,14 @@ class TargetDetector(object):
         centre = cents[cand].copy()
         parts = {}
         if tracking:
+            d = np.zeros(len(cand))
             for j in np.nonzero(merged[cand])[0]:
                 parts[j] = self._split(labels, b[cand[j]], keep[cand[j]], expected, ref)
                 if parts[j] is not None:
                     centre[j] = parts[j]
-            d = np.hypot(centre[:, 0] - ref[0], centre[:, 1] - ref[1])
+                elif not single[cand[j]]:
+                    d[j] = np.inf            # not two side by side, and too large for one
+            d += np.hypot(centre[:, 0] - ref[0], centre[:, 1] - ref[1])
             j = int(np.argmin(d))
             if d[j] > p.max_jump:
                 return Detection(False, 0.0, 0.0, 0, len(keep))
@@ -384,9 +388,9 @@ class TargetDetector(object):
         their centres at the area's centroid +- d along its long axis, d^2 the area's
         variance along that axis beyond its variance across it (one target's, if its look
         is the same turned any way: the testbed's quadrotor, 414 against 426 px^2 at 2.4
-        m). An area no longer one way than the other by a quarter of the target's width
-        (not two side by side): the mean shift around ``ref`` (:func:`_shifted`), or
-        None."""
+        m). None when d is under :data:`SPLIT_MIN` of the target's width: not two side by
+        side, but one target seen obliquely (a camera tilted 0.5 rad stretches it to 1.5
+        times its area, d 0.16-0.19 of its width), taken whole."""
         x, y, w, h = (int(c) for c in box)
         m = cv2.moments((labels[y:y + h, x:x + w] == k + 1).astype(np.uint8), binaryImage=True)
         width = math.sqrt(expected * self.p.target_width ** 2 / self.p.target_area)   # px
@@ -395,14 +399,18 @@ class TargetDetector(object):
             cov = np.array([[m['mu20'], m['mu11']], [m['mu11'], m['mu02']]]) / m['m00']
             lam, vec = np.linalg.eigh(cov)                 # ascending
             d2 = lam[1] - lam[0]
-            if d2 > (0.125 * width) ** 2:
+            if d2 >= (SPLIT_MIN * width) ** 2:
                 e = vec[:, 1] * math.sqrt(d2)
                 a, b = c + e, c - e
                 prev = np.asarray(ref, dtype=float)
                 return a if np.linalg.norm(a - prev) <= np.linalg.norm(b - prev) else b
-        u, v, n = _shifted(labels, box, k, ref, 0.5 * width)
-        return np.array([u, v]) if n else None
+        return None
 
+
+#: a merged area is split only when d, half the distance between its halves' centres, is
+#: at least this share of the target's width (a look-alike 0.45 m from the target: 0.28;
+#: one target stretched by a camera tilted 0.5 rad: 0.16-0.19)
+SPLIT_MIN = 0.25
 
 View = collections.namedtuple('View', 'K R t height')
 """A camera's view of the target's plane: intrinsics ``K`` (3, 3), the optical frame's
@@ -420,24 +428,6 @@ def carried(before, now, u, v):
         raise ValueError('the point is behind the camera')
     h = np.asarray(now.K, dtype=float) @ (q / q[2])
     return float(h[0]), float(h[1])
-
-
-def _shifted(labels, box, k, start, radius, steps=3):
-    """(u, v, n): the centroid (px) of area ``k``'s pixels (label k + 1, bounding box
-    ``box``) within ``radius`` px of ``start`` (u, v), moved there ``steps`` times (a mean
-    shift), and how many pixels it holds at the end (0: none near ``start``)."""
-    x, y, w, h = (int(c) for c in box)
-    vs, us = np.nonzero(labels[y:y + h, x:x + w] == k + 1)
-    us, vs = us + x, vs + y
-    cu, cv = float(start[0]), float(start[1])
-    n = 0
-    for _ in range(steps):
-        near = (us - cu) ** 2 + (vs - cv) ** 2 <= radius * radius
-        n = int(np.count_nonzero(near))
-        if not n:
-            return cu, cv, 0
-        cu, cv = float(us[near].mean()), float(vs[near].mean())
-    return cu, cv, n
 
 
 def draw_cross(img, u, v, size=12, color=(255, 0, 0), thickness=2):

@@ -34,4 +34,5 @@ CONFIGS = {
                   'trajectory_follower': 'trajectory_follower'},
     'fast_targets.yaml': {'trajectory_follower': 'trajectory_follower'},   # over live.yaml
     'occlusions.yaml': {'trajectory_follower': 'trajectory_follower'},     # over live.yaml
+    'lookalikes.yaml': {'target_detector': 'target_detector'},             # over live.yaml
 }

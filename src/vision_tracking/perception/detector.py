@@ -332,7 +332,8 @@ class TargetDetector(object):
                     cents[k, a] = b[k, a] - 0.5 + 0.5 * side
                 share[k] = seen / side
                 completed[k] = True
-        ratio = np.abs(np.log(np.maximum(areas[keep], 1) / (float(expected) * share)))
+        signed = np.log(np.maximum(areas[keep], 1) / (float(expected) * share))
+        ratio = np.abs(signed)
         wh = b[:, 2:]
         aspect = wh.max(axis=1) / np.maximum(wh.min(axis=1), 1)
         fill = areas[keep] / np.maximum(wh[:, 0] * wh[:, 1], 1)
@@ -348,8 +349,8 @@ class TargetDetector(object):
         else:
             if p.track_split > 0:
                 # two of the target's look side by side: up to twice the largest single area
-                merged = shaped & (ratio >= math.log(p.track_split)) & \
-                    (ratio <= math.log(2.0 * p.size_tolerance))
+                merged = shaped & (signed >= math.log(p.track_split)) & \
+                    (signed <= math.log(2.0 * p.size_tolerance))
             if p.track_tolerance > 0:
                 ok &= ratio <= math.log(max(p.track_tolerance, 1.0))
                 single &= ok

@@ -194,7 +194,9 @@ class DetectorNode(object):
             return
         self.counts[0] += 1
         pose, at = self.camera_pose(msg.header.frame_id, msg.header.stamp)
-        expected = self.expected(msg.header.frame_id, pose)
+        # the size expected from the latest pose, as before the view at the stamp was asked
+        expected = self.expected(msg.header.frame_id,
+                                 self.poses.latest(msg.header.frame_id) if self.poses else None)
         det, back = self.detector.step(msg.header.stamp.to_sec(), to_gray(img, enc), expected,
                                        self.view(pose, at) if expected else None)
         self.counts[1] += int(det.found)

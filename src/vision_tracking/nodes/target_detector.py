@@ -193,12 +193,15 @@ class DetectorNode(object):
             self.dropped += 1
             return
         self.counts[0] += 1
-        pose, at = self.camera_pose(msg.header.frame_id, msg.header.stamp)
-        # the size expected from the latest pose, as before the view at the stamp was asked
+        # the size expected from the latest pose; the camera's view at the image's stamp
+        # only for ~track_motion (a tf lookup per image that nothing else needs)
         expected = self.expected(msg.header.frame_id,
                                  self.poses.latest(msg.header.frame_id) if self.poses else None)
+        view = None
+        if expected and self.detector.p.track_motion:
+            view = self.view(*self.camera_pose(msg.header.frame_id, msg.header.stamp))
         det, back = self.detector.step(msg.header.stamp.to_sec(), to_gray(img, enc), expected,
-                                       self.view(pose, at) if expected else None)
+                                       view)
         self.counts[1] += int(det.found)
         if back:
             rospy.logwarn('target_detector: time went backwards, detector reset')

@@ -4,6 +4,12 @@ target_detector:
   area_min: 800       # px: the target is ~3400 px at 2.4 m
   area_max: 12000
   max_jump: 100.0     # px between images
+  # a look-alike merged with the target (an area of 1.5-4 targets) split in two by its
+  # moments, and the last detection carried into each image by the camera's motion: a
+  # look-alike crossing 0.5 m from it, 3 paths x seeds 0-4, 0 -> 15 of 15, no identity
+  # switch; the realism sweep's other cases within their spread (CHANGELOG.rst)
+  track_split: 1.5
+  track_motion: true
 target_localizer:
   transform: pinhole
   desired_path: above

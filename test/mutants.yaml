@@ -445,7 +445,7 @@
   component: nodes
   what: the detector node publishes no spread (the localizer falls back to the image centroid)
   file: src/vision_tracking/nodes/target_detector.py
-  scope: DetectorNode.on_image
+  scope: DetectorNode.detect
   find: out.spread = list(det.spread)
   replace: pass
   tests: [test/node/test_detector_node.py]
@@ -658,7 +658,7 @@
   scope: expand
   find: "args = dict(spec['base'], **cases.get(cell.get('case'), {}))"
   replace: "args = dict(spec['base'])"
-  tests: [test/unit/test_sweep.py]
+  tests: ["test/unit/test_sweep.py::test_cases_are_named_conditions_times_the_grid_and_the_seeds"]
 
 # -- the tracker in the unkind testbed (#37) ------------------------------------------------
 - name: live_delay_not_compensated
@@ -984,7 +984,7 @@
   scope: _kill_tree
   find: _descendants(proc.pid) + [proc.pid]
   replace: "[proc.pid]"
-  tests: [test/unit/test_sweep.py]
+  tests: ["test/unit/test_sweep.py::test_a_run_ends_when_its_evaluator_has_ended_and_its_nodes_with_it"]
 
 - name: sweep_end_waits_for_the_shutdown
   component: tools
@@ -993,7 +993,7 @@
   scope: _wait
   find: EVALUATOR_ENDED.encode() in new
   replace: "False"
-  tests: [test/unit/test_sweep.py]
+  tests: ["test/unit/test_sweep.py::test_a_run_ends_when_its_evaluator_has_ended_and_its_nodes_with_it"]
 
 - name: detector_track_motion_ignored
   component: perception
@@ -1010,4 +1010,22 @@
   file: src/vision_tracking/perception/detector.py
   find: "SPLIT_MIN = 0.25"
   replace: "SPLIT_MIN = 0.125"
+  tests: [test/unit/test_detector.py]
+
+- name: detector_split_takes_a_small_area_for_two
+  component: perception
+  what: "an area as much smaller than the expected as track_split (a target half hidden) is split as if two were merged (the size ratio's sign)"
+  file: src/vision_tracking/perception/detector.py
+  scope: TargetDetector._expected
+  find: "signed >= math.log(p.track_split)"
+  replace: "ratio >= math.log(p.track_split)"
+  tests: [test/unit/test_detector.py]
+
+- name: detector_view_wait_holds_nothing
+  component: perception
+  what: "an image that came before its instant's pose is detected at once (~track_motion: the last detection carried by the latest pose, not the image's)"
+  file: src/vision_tracking/perception/detector.py
+  scope: ViewWait.offer
+  find: "not reached and latest is not None and stamp - self.slack <= latest < stamp"
+  replace: "False"
   tests: [test/unit/test_detector.py]

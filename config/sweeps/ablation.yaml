@@ -31,7 +31,7 @@ cases:
                                      overrides: ablation/no_wind_observer.yaml}
   lookalike_0.5m_with_association: {lookalikes: 1, lookalike_distance: 0.5,
                                     overrides: ablation/with_association.yaml}
-  lookalike_0.5m_with_lookalikes_preset: {lookalikes: 1, lookalike_distance: 0.5,
-                                          overrides: lookalikes.yaml}
+  lookalike_0.5m_no_merge_split: {lookalikes: 1, lookalike_distance: 0.5,
+                                  overrides: ablation/no_merge_split.yaml}
 seeds: [0, 1]
 timeout: 900

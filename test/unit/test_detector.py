@@ -550,3 +550,48 @@ def test_one_target_seen_obliquely_is_not_split(height, tilt, aside):
         assert got[split].found
     assert got[1.3].area > 1.3 * expected               # a split candidate by its size
     assert (got[1.3].u, got[1.3].v) == (got[0.0].u, got[0.0].v)
+
+
+def test_an_image_waits_for_the_pose_at_its_stamp():
+    """``ViewWait``: an image that came before its instant's pose (the latest 25 ms before
+    it: a lidar period) is held, and handed on when a pose at or after its stamp comes; the
+    next image hands on one whose pose never came; an image whose pose is there, or whose
+    latest pose is further behind than the slack (a slow pose source), or with no pose at
+    all, is not held."""
+    from vision_tracking.perception.detector import ViewWait
+    w = ViewWait(0.03)
+    assert w.offer(1.00, 'a', False, 0.975) == []          # its pose is due: held
+    assert w.pose(0.99) == []                               # not yet its stamp
+    assert w.pose(1.00) == ['a']                            # its pose: handed on
+    assert w.pose(1.05) == []                               # once
+    assert w.offer(1.05, 'b', True, 1.05) == ['b']          # its pose is there
+    assert w.offer(1.10, 'c', False, 1.05) == ['c']         # 50 ms behind: not waited for
+    assert w.offer(1.15, 'd', False, None) == ['d']         # no pose at all
+    assert w.offer(1.20, 'e', False, 1.175) == []
+    assert w.offer(1.25, 'f', False, 1.175) == ['e', 'f']   # e's pose never came
+    assert w.offer(1.30, 'g', False, 1.30) == ['g']         # latest at its stamp: not before
+
+
+def test_a_merged_candidate_is_larger_than_track_split_targets_not_smaller():
+    """Two of the target's look touching make one area of twice the expected: it is split
+    and the part nearest the last detection taken. The same area where the expected is
+    twice as large (it is half the expected: a target half hidden) is not split: it is
+    taken whole (a split took one half of it: the sign of the size ratio)."""
+    side = 40                                               # px, one square's side
+    img = np.full((480, 640), 255, np.uint8)
+    img[200:200 + side, 200:200 + 2 * side] = 0             # two squares side by side
+    whole = (199.5 + side, 199.5 + 0.5 * side)              # the area's centroid
+    # (the expected width, from target_width, under twice the halves' distance: a split
+    # candidate would be split)
+    for expected, width, split in ((side * side, 0.504, True), (4 * side * side, 0.3, False)):
+        # solid squares fill their box (max_fill 1)
+        det = TargetDetector(selection='expected', target_area=0.254, track_split=1.5,
+                             max_fill=1.0, size_tolerance=3.0, target_width=width)
+        det.previous = (200 + 0.5 * side, 200 + 0.5 * side)
+        got = det.detect(img, float(expected))
+        assert got.found
+        off = math.hypot(got.u - whole[0], got.v - whole[1])
+        if split:
+            assert abs(off - 0.5 * side) < 1.0, (got, whole)    # the left square's centre
+        else:
+            assert off < 1.0, (got, whole)

@@ -9,7 +9,9 @@ Subscribes: downward_cam/camera/image (sensor_msgs/Image: rgb8, bgr8 or mono8), 
             above the floor, for the target's expected size, whoever publishes the pose
             (the scan matcher, pose_fusion, mocap); without it no target can be expected:
             a throttled warning and the diagnostics say so; its pose at each image's
-            stamp (~track_motion: the last detection carried into the new image)
+            stamp (~track_motion: the last detection carried into the new image; an
+            image that comes before its instant's pose, tf's latest at most VIEW_SLACK
+            older, waits for it)
 Publishes:  target_detection (vision_tracking/TargetDetection), the image's stamp, frame
             and size
             ~debug_image (sensor_msgs/Image rgb8): the image with a red cross on the
@@ -25,6 +27,7 @@ stamp that cannot be now) is logged (throttled), counted and dropped; no target 
 found = false.
 """
 import math
+import threading
 
 import numpy as np
 import rospy
@@ -43,11 +46,12 @@ from vision_tracking.ros.publishers import sync_publisher
 from vision_tracking.ros.transforms import TfPoses, base_frame
 from vision_tracking.perception import detector
 from vision_tracking.perception import target_localizer
-from vision_tracking.perception.detector import (TargetDetector, View, draw_cross,
+from vision_tracking.perception.detector import (TargetDetector, View, ViewWait, draw_cross,
                                                  expected_area, to_gray, to_rgb)
 
 #: s a camera pose may be off an image's stamp and still be its view (~track_motion): the
-#: testbed lidar's period, within which a pose of tf is the latest at each image
+#: testbed lidar's period, within which a pose of tf is the latest at each image; an image
+#: whose latest pose is that near before it waits for the pose at its stamp (ViewWait)
 VIEW_SLACK = 0.03
 
 SCHEMA = P.Schema('target_detector', detector.SCHEMA.prefixed('') + [
@@ -90,8 +94,13 @@ class DetectorNode(object):
         self.info_sub = self.health.subscribe('downward_cam/camera/camera_info', CameraInfo,
                                               self.on_info, queue_size=1, required=False)
         self.poses = None
+        # ~track_motion: an image waits for the pose at its stamp (in the tf thread)
+        self.wait = ViewWait(VIEW_SLACK) if p.track_motion and p.selection == 'expected' \
+            else None
+        self.lock = threading.Lock()
         if p.selection == 'expected':
-            self.poses = TfPoses(p.map_frame, base_frame(p.base_frame), None, self.health,
+            self.poses = TfPoses(p.map_frame, base_frame(p.base_frame),
+                                 self.on_pose if self.wait else None, self.health,
                                  p.pose_timeout)
         raw = p.image_transport == 'raw'
         self.sub = self.health.subscribe(
@@ -192,6 +201,32 @@ class DetectorNode(object):
         if not self.health.fresh(msg.header.stamp.to_sec(), 'image'):
             self.dropped += 1
             return
+        if self.wait is None:
+            self.detect(msg, img, enc, size)
+            return
+        frame, stamp = msg.header.frame_id, msg.header.stamp
+        # under the lock: a pose that comes between the look at tf and the hold would find
+        # nothing held, and the image would wait for the next one (in lockstep the clock
+        # waits for this image's detection: it would stall until ~answer_timeout)
+        with self.lock:
+            latest = self.poses.latest(frame)
+            try:
+                reached = self.poses.buffer.can_transform(self.poses.map_frame, frame, stamp)
+            except tf2_ros.TransformException:
+                reached = False
+            for item in self.wait.offer(stamp.to_sec(), (msg, img, enc, size), reached,
+                                        None if latest is None else latest[0]):
+                self.detect(*item)
+
+    def on_pose(self, t, pos, quat):
+        """A new pose of the tracker at ``t`` s (tf): the image waiting for it, detected."""
+        with self.lock:
+            for item in self.wait.pose(t):
+                self.detect(*item)
+
+    def detect(self, msg, img, enc, size):
+        """Detect in an image checked by :meth:`on_image` (``img`` its array of encoding
+        ``enc`` and ``size`` (width, height) px) and publish the detection."""
         self.counts[0] += 1
         # the size expected from the latest pose; the camera's view at the image's stamp
         # only for ~track_motion (a tf lookup per image that nothing else needs)

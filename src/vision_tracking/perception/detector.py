@@ -86,7 +86,8 @@ SCHEMA = P.Schema('target_detector', [
           'camera stretches it), a candidate as any other; 0: off', '-', lo=0.0),
     P.flag('track_motion', False, "expected, while tracking: the last detection is carried "
            "into the new image by the camera's motion between the two (its pose in tf at "
-           "each image's stamp; the point on the target's plane at target_height): the areas "
+           "each image's stamp, for which an image waits when tf's latest pose is at most 30 "
+           "ms older; the point on the target's plane at target_height): the areas "
            'are gated (max_jump), chosen and split around where it is now, not around its '
            "pixel in the last image (a camera that rolls 0.12 rad between two images moves "
            'the whole scene 32 px: the look-alike beside the target was nearer the old '
@@ -416,6 +417,40 @@ SPLIT_MIN = 0.25
 View = collections.namedtuple('View', 'K R t height')
 """A camera's view of the target's plane: intrinsics ``K`` (3, 3), the optical frame's
 rotation ``R`` (3, 3) and position ``t`` (3,) in map (m), the plane's ``height`` z (m)."""
+
+
+class ViewWait(object):
+    """One image held until the camera's pose at its stamp is known (``track_motion``): a
+    localization that matches the scan taken with the image (the testbed's scan matcher)
+    puts that instant's pose in tf only after the image has come; carried by the latest
+    pose instead, the last detection would move by the wrong motion (a tracker braking hard
+    rolls its camera so fast that the scene moves about 60 px between two images).
+
+    ``offer(stamp, item, reached, latest)`` -> the items to detect in now, in order: the one
+    held before (its pose never came: with what is known), then ``item`` (an image stamped
+    ``stamp`` s) unless it is held: not ``reached`` (no pose at its stamp yet) while the
+    ``latest`` pose's stamp (s, or None) is within ``slack`` s before it (its pose is due; a
+    pose stream further behind, or none, is not waited for). ``pose(t)`` -> the held item
+    once a pose stamped t >= its stamp has come, else nothing. At most one is held."""
+
+    def __init__(self, slack):
+        self.slack = float(slack)
+        self.held = None                 # (stamp s, item)
+
+    def offer(self, stamp, item, reached, latest):
+        out = [] if self.held is None else [self.held[1]]
+        self.held = None
+        if not reached and latest is not None and stamp - self.slack <= latest < stamp:
+            self.held = (stamp, item)
+        else:
+            out.append(item)
+        return out
+
+    def pose(self, t):
+        if self.held is None or t < self.held[0] - 1e-9:
+            return []
+        item, self.held = self.held[1], None
+        return [item]
 
 
 def carried(before, now, u, v):

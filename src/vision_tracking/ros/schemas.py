@@ -34,5 +34,4 @@ CONFIGS = {
                   'trajectory_follower': 'trajectory_follower'},
     'fast_targets.yaml': {'trajectory_follower': 'trajectory_follower'},   # over live.yaml
     'occlusions.yaml': {'trajectory_follower': 'trajectory_follower'},     # over live.yaml
-    'lookalikes.yaml': {'target_detector': 'target_detector'},             # over live.yaml
 }

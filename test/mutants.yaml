@@ -78,6 +78,24 @@
   replace: pass
   tests: [test/unit/test_transform.py]
 
+- name: scan_range_limits_unchecked
+  component: perception
+  what: a LaserScan whose range limits drop every return (range_min NaN or huge) is taken as a scan
+  file: src/vision_tracking/conversions.py
+  scope: scan_to_arrays
+  find: math.isfinite(msg.range_min) and math.isfinite(msg.range_max) and 0.0 <= msg.range_min < msg.range_max
+  replace: "True"
+  tests: [test/unit/test_conversions.py]
+
+- name: scan_matcher_imu_checked_after_its_stamp
+  component: estimation
+  what: the scan matcher takes an IMU sample's stamp before it checks its orientation, so a malformed copy that comes first makes the real sample "not after the last"
+  file: src/vision_tracking/nodes/scan_matcher.py
+  scope: ScanMatcherNode.on_imu
+  find: quat, var = conv.imu_orientation(m)
+  replace: quat, var = ([m.orientation.x, m.orientation.y, m.orientation.z, m.orientation.w], m.orientation_covariance[0])
+  tests: [test/node/test_scan_matcher_node.py]
+
 # -- estimation ----------------------------------------------------------------------------
 - name: altitude_update_sign
   component: estimation

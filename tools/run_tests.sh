@@ -8,6 +8,9 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
 passed=0; failed=0; skipped=0; status=0
 log=$(mktemp -d)
+# stage_time NAME SINCE: a stage's wall seconds (from SECONDS at SINCE) into the list of
+# where the run's time went (its slowest stages end the output and output/tests.md)
+stage_time() { echo "$((SECONDS - $2)) $1" >> "$log/times.txt"; echo "   ($((SECONDS - $2)) s)"; }
 # every run in a fresh ROS_HOME: rostest output folders ($ROS_HOME/demo_*) hold no stale
 # bag or metrics of an earlier run; kept (and named) when something failed
 export ROS_HOME="$log/ros_home"
@@ -32,6 +35,7 @@ check() {   # check NAME CMD...: one test that passes when CMD exits 0
 }
 
 echo "== lint and launch files"
+t0=$SECONDS
 check "catkin_lint -W2" tools/lint.sh
 for f in launch/*.launch; do
   args=(); case "$(basename "$f")" in view_bag.launch|replay.launch) args=(bag:=run.bag) ;;
@@ -40,8 +44,10 @@ for f in launch/*.launch; do
     -o "$log/check_$(basename "$f").xml" "$f" "${args[@]}"
 done
 
+stage_time "lint and launch files" $t0
 stop_if_failed
 echo "== pytest"
+t0=$SECONDS
 # count_junit FILE: a pytest run's results into the totals (0 tests run is a failure)
 count_junit() {
   if [ -f "$1" ]; then
@@ -67,10 +73,12 @@ VT_CCL_RECORD="$log/ccl.txt" ./env.sh python -m pytest -q -rfEs "${xflag[@]}" \
 rc=${PIPESTATUS[0]}
 count_junit "$log/pytest.xml"
 [ "$rc" -ne 0 ] && status=1
+stage_time pytest $t0
 stop_if_failed
 
 # Ubuntu 20.04's Python 3.8 and library versions (ROS Noetic): tools/py38.sh
 echo "== Python 3.8 tier (ROS Noetic's Python and libraries)"
+t0=$SECONDS
 ./env.sh tools/py38.sh "$log/py38" "$log/ccl.txt" > "$log/py38.txt" 2>&1
 rc38=$?
 grep -vE '^WARNING: Location|DEPRECATION: PyYAML|build time' "$log/py38.txt" | tail -40
@@ -80,11 +88,13 @@ if [ "$rc38" -ne 0 ]; then
 else
   passed=$((passed + 1)); echo "  ok    Python 3.8 tier: versions, imports, vermin, api_check, labels"
 fi
+stage_time "Python 3.8 tier" $t0
 stop_if_failed
 
 # the mutation check's fast tier (test/mutants.yaml: the mutants that unit and node tests
 # catch); only on a tree whose tests pass (a failing test would catch every mutant)
 echo "== mutants (fast tier)"
+t0=$SECONDS
 if [ "$rc" -eq 0 ]; then
   ./env.sh python tools/mutants.py --tier fast --no-baseline --table "$log/mutants.md" \
     > "$log/mutants.txt" 2>&1
@@ -98,11 +108,13 @@ if [ "$rc" -eq 0 ]; then
 else
   echo "  (not run: pytest failed)"
 fi
+stage_time "mutants (fast tier)" $t0
 stop_if_failed
 
 for t in test/rostest/*.test; do
   name=$(basename "$t")
   echo "== rostest $name"
+  t0=$SECONDS
   # each in a ROS_HOME of its own: no rostest can read what another one left (each runs
   # as it would alone); rostest starts its master on a free port
   mkdir -p "$ROS_HOME/${name%.test}"
@@ -120,6 +132,7 @@ for t in test/rostest/*.test; do
     echo "rostest $name failed (exit $rc); its output:"; tail -60 "$log/$name.txt"
   fi
   passed=$((passed + n - (n < bad ? n : bad))); failed=$((failed + bad))
+  stage_time "$name" $t0
   stop_if_failed
 done
 if [ "$skipped" -gt 0 ] && [ "${VT_ALLOW_SKIPS:-0}" != 1 ]; then
@@ -130,11 +143,14 @@ fi
 # again (doc/testing.md); a list, not a failure
 thin=$(grep -h 'thin margin' "$log"/*.test.txt 2>/dev/null | sed -E 's/.*thin margin: //')
 echo "bounds passed by a thin margin (under 10 %): ${thin:-none}"
+slowest=$(sort -rn "$log/times.txt" | head -8 | awk '{n=$1; $1=""; printf "%s%s %d s", (NR>1 ? ", " : ""), substr($0, 2), n}')
+echo "slowest stages: $slowest"
 echo "tests: $passed passed, $failed failed, $skipped skipped"
 # the run's counts, for doc/testing.md (make test-doc): generated, never typed
 mkdir -p "$ROOT/output"
 {
   echo "Last \`make test\` of this checkout: **$passed passed, $failed failed, $skipped skipped**"
   echo "in $SECONDS s on $(date -u +%Y-%m-%d), $(nproc) cores$(git -C "$ROOT" diff --quiet 2>/dev/null || echo ', with changes not committed')."
+  echo "The slowest stages: $slowest."
 } > "$ROOT/output/tests.md"
 exit $status

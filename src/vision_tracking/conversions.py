@@ -142,7 +142,8 @@ def scan_to_arrays(msg):
     last beam's angle (hokuyo, this testbed), one increment past it (a 360 deg scanner:
     angle_max - angle_min = N increments), or in between (a span that is not a whole
     number of increments); all are taken. ValueError when the ranges do not fill the span
-    (more than one increment short or over) or the angles are not finite."""
+    (more than one increment short or over), the angles are not finite, or the range
+    limits are not 0 <= range_min < range_max, both finite."""
     n = len(msg.ranges)
     if n < 2:
         raise ValueError('scan has %d ranges' % n)
@@ -155,8 +156,34 @@ def scan_to_arrays(msg):
                          % (msg.angle_max, msg.angle_increment))
     if not n - 1 - SCAN_SPAN_SLACK <= span <= n + SCAN_SPAN_SLACK:
         raise ValueError('scan has %d ranges but its angles give %d' % (n, int(round(span)) + 1))
+    if not (math.isfinite(msg.range_min) and math.isfinite(msg.range_max)
+            and 0.0 <= msg.range_min < msg.range_max):
+        # every return would be dropped (or none, with a range_min of -inf): not a scan
+        raise ValueError('scan range limits [%r, %r] are not a range' % (msg.range_min,
+                                                                        msg.range_max))
     angles = msg.angle_min + msg.angle_increment * np.arange(n)
     return angles, np.asarray(msg.ranges, dtype=float)
+
+
+def imu_orientation(msg):
+    """(quaternion [x, y, z, w], its variance rad^2) of a sensor_msgs/Imu; ValueError
+    when the orientation is not finite or not a unit quaternion (the variance is as given:
+    the estimators take a non-finite or non-positive one as unknown)."""
+    q = msg.orientation
+    return _unit('IMU orientation', _finite('IMU orientation', (q.x, q.y, q.z, q.w))), \
+        float(msg.orientation_covariance[0])
+
+
+def range_check(msg):
+    """ValueError when a sensor_msgs/Range cannot be a reading: limits that are not
+    0 <= min_range < max_range, both finite, or a range that is NaN (+-inf is REP-117's
+    "no return" and "too close")."""
+    if not (math.isfinite(msg.min_range) and math.isfinite(msg.max_range)
+            and 0.0 <= msg.min_range < msg.max_range):
+        raise ValueError('range limits [%r, %r] are not a range' % (msg.min_range,
+                                                                   msg.max_range))
+    if math.isnan(msg.range):
+        raise ValueError('range is NaN')
 
 
 def range_msg(model, value, hdr):

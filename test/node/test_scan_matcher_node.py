@@ -75,6 +75,11 @@ def test_bad_scans_warn_and_are_dropped_never_crash(matcher):
     # a stamp before the last while the clock goes on (wall clock here): out of order or a
     # copy, dropped (only a clock that goes back too, a bag looping, resets the matcher)
     send(cast((0.0, 0, 0), room()), t - 50.0, answer=False)
+    # a malformed copy of the next scan, with its stamp, comes first (range limits that
+    # drop every return): dropped before its stamp is taken, so the real one is matched
+    bad = _scan(cast((0.11, 0, 0), room()), t + 0.3)
+    bad.range_min = float('nan')
+    pub.publish(bad)
     send(cast((0.11, 0, 0), room()), t + 0.3)    # and it goes on where it was
     if matcher.poll() is not None:
         pytest.fail('scan_matcher died: ' + output(matcher)[-3000:])
@@ -84,7 +89,7 @@ def test_bad_scans_warn_and_are_dropped_never_crash(matcher):
     assert not answered(t - 50.0)                # nor the one from the past
     assert abs(answered(t + 0.225)[0][1] - 0.09) < 0.005
     assert abs(answered(t + 0.25)[0][1] - 0.10) < 0.005      # the NaN scan still matched
-    assert abs(answered(t + 0.3)[0][1] - 0.11) < 0.005
+    assert len(answered(t + 0.3)) == 1 and abs(answered(t + 0.3)[0][1] - 0.11) < 0.005
     # the last matched pose is kept where a respawned node starts from (10 Hz here): the
     # pose at t + 0.2 or t + 0.3 (x 0.09-0.11), z the initial 1 m, yaw 0
     def kept():
@@ -100,6 +105,7 @@ def test_bad_scans_warn_and_are_dropped_never_crash(matcher):
     rospy.set_param('/sm_test/scan_matcher/initial_pose', [9.0, 9.0, 9.0, 0.0])
     out = stop(matcher)
     assert 'NaN ranges' in out and 'scan dropped' in out and 'not after the last' in out, out
+    assert 'scan range limits [nan, 30.0] are not a range' in out, out
     # going down it says so (the follower brakes at once) and keeps its last pose and map
     assert wait_for(lambda: oks[-1:] == [False], 5), oks
     assert abs(kept()[0] - 0.11) < 0.005, kept()                # the last matched, at once
@@ -157,6 +163,11 @@ def test_a_scan_waits_for_the_imu_and_is_levelled_at_its_own_stamp(imu_matcher):
         return [r for r in rolls if abs(r[0] - 10.0) < 1e-6]
     imu(9.99, 0.0)
     scan(10.0)
+    # a malformed copy of the next sample, with its stamp, first (a zero quaternion):
+    # dropped before its stamp is taken, so the real one is not "not after the last"
+    bad = Imu()
+    bad.header.stamp = rospy.Time.from_sec(10.01)
+    imu_pub.publish(bad)
     imu(10.01, 0.02)
     assert wait_for(at_10, 10)
     assert len(at_10()) == 1
@@ -171,6 +182,7 @@ def test_a_scan_waits_for_the_imu_and_is_levelled_at_its_own_stamp(imu_matcher):
     assert wait_for(lambda: [r for r in rolls if abs(r[0] - 10.15) < 1e-6], 10)
     out = stop(imu_matcher)
     assert 'no IMU attitude within 0.10 s of the scan (the nearest 0.14 s away)' in out, out
+    assert 'IMU sample dropped: IMU orientation quaternion is not unit (norm 0)' in out, out
     assert 'localization lost' in out, out
 
 

@@ -41,8 +41,12 @@ def test_a_delayed_camera_and_a_lidar_blackout(ros_node, master):
         assert len(got) > 50, (len(images), log[-2000:])
         lag = np.array([c - s for s, c in got])
         # the clock's last message before the image: 0.2 s past its stamp, within a clock
-        # period (50 Hz) and the loop's order
-        assert np.median(lag) > 0.17 and lag.min() > 0.15 and lag.max() < 0.3, lag
+        # period (50 Hz) and the loop's order. The two topics come on connections of their
+        # own, so on a loaded machine the clock seen with an image can be a few periods
+        # old (a clean clone's run saw 0.145 once among ~100 at 0.19-0.22): the median and
+        # the 10th percentile hold the delay, the minimum only that it is there at all
+        assert 0.18 < np.median(lag) < 0.24 and np.percentile(lag, 10) > 0.17 and \
+            lag.min() > 0.1 and lag.max() < 0.3, lag
         stamps = np.array(sorted(s for s, _ in images))
         assert np.allclose(np.round(stamps / 0.05) * 0.05, stamps, atol=1e-6)   # capture grid
         gaps = np.diff(np.array(sorted(scans)))

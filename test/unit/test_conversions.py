@@ -51,16 +51,59 @@ def test_scan_round_trip_and_mismatch():
     assert len(a) == 1081 and a[0] == pytest.approx(math.radians(-135))
     assert a[-1] == pytest.approx(math.radians(135)) and np.allclose(rr, r)
     bad = LaserScan(angle_min=m.angle_min, angle_max=m.angle_max,
-                    angle_increment=m.angle_increment, ranges=list(r[:1000]))
-    with pytest.raises(ValueError):
+                    angle_increment=m.angle_increment, range_min=0.1, range_max=30.0,
+                    ranges=list(r[:1000]))
+    with pytest.raises(ValueError, match='1000 ranges but its angles give 1081'):
         conv.scan_to_arrays(bad)
     # angles whose beam count is infinite or absurd: a ValueError too (not an OverflowError)
     for amax, inc in ((float('inf'), m.angle_increment), (m.angle_max, 1e-310),
                       (float('nan'), m.angle_increment)):
         bad = LaserScan(angle_min=m.angle_min, angle_max=amax, angle_increment=inc,
-                        ranges=list(r))
-        with pytest.raises(ValueError):
+                        range_min=0.1, range_max=30.0, ranges=list(r))
+        with pytest.raises(ValueError, match='no beam count'):
             conv.scan_to_arrays(bad)
+
+
+def test_a_scan_whose_range_limits_are_not_a_range_is_refused():
+    """Range limits that would drop every return (range_min NaN, inf or huge; range_max
+    NaN or -inf; range_min >= range_max) or none (range_min -inf): not a scan. A scan
+    matcher that took one would lose its pose on a good scan's stamp."""
+    lid = LidarModel(1081, math.radians(-135), math.radians(135), 0.1, 30.0, 0.0, 2)
+    m = conv.scan_msg(lid, np.linspace(1, 2, 1081), 40.0, conv.header('l', None))
+    conv.scan_to_arrays(m)
+    for rmin, rmax in ((float('nan'), 30.0), (float('inf'), 30.0), (1e12, 30.0),
+                       (float('-inf'), 30.0), (-0.1, 30.0), (0.1, float('nan')),
+                       (0.1, float('-inf')), (0.1, float('inf')), (30.0, 30.0), (0.1, 0.05)):
+        m.range_min, m.range_max = rmin, rmax
+        with pytest.raises(ValueError, match='range limits'):
+            conv.scan_to_arrays(m)
+    m.range_min, m.range_max = 0.0, 1e3               # 0: no lower limit; a long range
+    conv.scan_to_arrays(m)
+
+
+def test_an_imu_orientation_and_a_range_are_checked():
+    from sensor_msgs.msg import Imu, Range
+    m = Imu()
+    m.orientation.w = 1.0
+    m.orientation_covariance[0] = 1e-4
+    assert conv.imu_orientation(m) == ([0.0, 0.0, 0.0, 1.0], 1e-4)
+    for q in ((0, 0, 0, 0), (0, 0, 0, 2.0), (float('nan'), 0, 0, 1), (1e12, 0, 0, 1)):
+        m.orientation.x, m.orientation.y, m.orientation.z, m.orientation.w = q
+        with pytest.raises(ValueError, match='IMU orientation'):
+            conv.imu_orientation(m)
+    r = Range(min_range=0.03, max_range=3.0, range=1.2)
+    conv.range_check(r)
+    for v in (float('inf'), float('-inf')):          # REP-117: no return, too close
+        r.range = v
+        conv.range_check(r)
+    r.range = float('nan')
+    with pytest.raises(ValueError, match='NaN'):
+        conv.range_check(r)
+    r.range = 1.2
+    for lo, hi in ((float('nan'), 3.0), (0.03, float('inf')), (3.0, 3.0), (-1.0, 3.0)):
+        r.min_range, r.max_range = lo, hi
+        with pytest.raises(ValueError, match='range limits'):
+            conv.range_check(r)
 
 
 def test_compressed_images_decode_and_bad_ones_raise():

@@ -7,6 +7,11 @@ grid's origin (its lower left corner in ``map``), x along a row. Metres, cells.
 """
 import math
 
+# at import (the node's start), not at the first cast: cv2 takes 0.5-1.7 s to import and
+# holds the interpreter meanwhile; imported at the first cast, the scan matcher froze that
+# long at its grid's first period (2 s into every run), its IMU samples were lost, its
+# scans not matched, and it relocalized
+import cv2
 import numpy as np
 
 from vision_tracking import params as P
@@ -47,7 +52,6 @@ class OccupancyGrid(object):
         order. The polygons they sweep (origin, then the points in turn, cut where the
         range jumps), a cell in from their edges, and the beams at the cuts are seen free,
         the points' cells occupied. cv2 draws it (about a millisecond for 1081 beams)."""
-        import cv2        # here: 0.5-1 s to import, and a grid nobody asks for is never cast
         pts = np.asarray(points, float).reshape(-1, 2)
         if len(pts) < 2 or not np.all(np.isfinite(pts)) or \
                 not all(math.isfinite(v) for v in origin):

@@ -36,7 +36,7 @@ from vision_tracking.estimation import pose_fusion
 from vision_tracking.estimation.pose_fusion import PoseFusion
 from vision_tracking.geometry import rpy_to_quat
 from vision_tracking.health import ERROR, OK, WARN
-from vision_tracking.ros.diagnostics import Health, Warnings
+from vision_tracking.ros.diagnostics import IMU_QUEUE, Health, Warnings
 from vision_tracking.ros.lifecycle import quiet_at_shutdown, start
 from vision_tracking.ros.params import HEALTH, STAMPS, node_params
 from vision_tracking.ros.publishers import sync_publisher
@@ -66,7 +66,7 @@ class PoseFusionNode(object):
         self.ok_pub = sync_publisher('localization_ok', Bool, latch=True)
         self.health = h = Health('pose_fusion', p, self.warn, self.state)
         self.subs = [
-            h.subscribe('raw_imu', Imu, self.on_imu, queue_size=20, timeout=0.5),
+            h.subscribe('raw_imu', Imu, self.on_imu, queue_size=IMU_QUEUE, timeout=0.5),
             h.subscribe('pressure_height', PointStamped, self.on_baro, queue_size=20,
                         timeout=1.0),
             h.subscribe('sonar_height', Range, self.on_sonar, queue_size=20, required=False),
@@ -94,19 +94,31 @@ class PoseFusionNode(object):
             except Exception as e:  # the master gone first
                 rospy.logwarn('pose_fusion: altitude not kept at shutdown: %s' % e)
 
+    # each input checked before its stamp (scan_matcher's inputs: a malformed copy that
+    # came first would take the real message's stamp)
     def on_imu(self, m):
-        q = m.orientation
+        try:
+            quat, var = conv.imu_orientation(m)
+        except ValueError as e:
+            return self.warn('IMU sample dropped: %s' % e)
         if self.health.fresh(m.header.stamp.to_sec(), 'IMU sample'):
             with self.lock:
-                self.publish(self.fusion.imu(m.header.stamp.to_sec(), (q.x, q.y, q.z, q.w),
-                                             m.orientation_covariance[0]) or [])
+                self.publish(self.fusion.imu(m.header.stamp.to_sec(), quat, var) or [])
 
     def on_baro(self, m):
-        if self.health.fresh(m.header.stamp.to_sec(), 'pressure_height'):
+        try:
+            t, xyz = conv.point_arrays(m)
+        except ValueError as e:
+            return self.warn('pressure_height dropped: %s' % e)
+        if self.health.fresh(t, 'pressure_height'):
             with self.lock:
-                self.fusion.baro(m.header.stamp.to_sec(), m.point.z)
+                self.fusion.baro(t, xyz[2])
 
     def on_sonar(self, m):
+        try:
+            conv.range_check(m)
+        except ValueError as e:
+            return self.warn('sonar_height dropped: %s' % e)
         if self.health.fresh(m.header.stamp.to_sec(), 'sonar_height'):
             with self.lock:
                 self.fusion.sonar(m.header.stamp.to_sec(), m.range, m.min_range, m.max_range)

@@ -29,7 +29,7 @@ from vision_tracking.estimation.tracker_pose import Localizer
 from vision_tracking.geometry import yaw_of_quat
 from vision_tracking.health import ERROR, OK, WARN
 from vision_tracking.ros import scan_outputs
-from vision_tracking.ros.diagnostics import Health, Warnings
+from vision_tracking.ros.diagnostics import IMU_QUEUE, Health, Warnings
 from vision_tracking.ros.lifecycle import start
 from vision_tracking.ros.params import HEALTH, STAMPS, node_params
 from vision_tracking.ros.transforms import StaticTfListener, base_frame, lookup
@@ -78,7 +78,7 @@ class ScanMatcherNode(object):
         self.reset_srv = rospy.Service('reset_map', Trigger, self.on_reset_map)
         self.health = h = Health('scan_matcher', p, self.warn, self.state)
         self.subs = [
-            h.subscribe('raw_imu', Imu, self.on_imu, queue_size=20, timeout=p.scan_timeout),
+            h.subscribe('raw_imu', Imu, self.on_imu, queue_size=IMU_QUEUE, timeout=p.scan_timeout),
             h.subscribe('pressure_height', PointStamped, self.on_baro, queue_size=20,
                         timeout=1.0),
             h.subscribe('sonar_height', Range, self.on_sonar, queue_size=20, required=False),
@@ -107,20 +107,28 @@ class ScanMatcherNode(object):
         return TriggerResponse(True, 'map reset: starting again at ~initial_pose')
 
     # -- inputs ------------------------------------------------------------------
+    # Each input is checked before its stamp is: a malformed copy of a message, with its
+    # stamp, that comes first would otherwise take the stamp and the real one be dropped
+    # as "not after the last" (tools that replay or fuzz topics do send such copies)
     def on_imu(self, m):
-        q = m.orientation
+        try:
+            quat, var = conv.imu_orientation(m)
+        except ValueError as e:
+            return self.warn('IMU sample dropped: %s' % e)
         if not self.health.fresh(m.header.stamp.to_sec(), 'IMU sample'):
             return
         with self.lock:
-            out = self.loc.imu(m.header.stamp.to_sec(), [q.x, q.y, q.z, q.w],
-                               m.orientation_covariance[0])
-            self.publish(out)
+            self.publish(self.loc.imu(m.header.stamp.to_sec(), quat, var))
 
     def on_baro(self, m):
-        if not self.health.fresh(m.header.stamp.to_sec(), 'pressure_height'):
+        try:
+            t, xyz = conv.point_arrays(m)
+        except ValueError as e:
+            return self.warn('pressure_height dropped: %s' % e)
+        if not self.health.fresh(t, 'pressure_height'):
             return
         with self.lock:
-            self.loc.baro(m.header.stamp.to_sec(), m.point.z)
+            self.loc.baro(t, xyz[2])
 
     def on_initialpose(self, m):
         if m.header.frame_id and m.header.frame_id.strip('/') != self.map_frame:
@@ -139,6 +147,10 @@ class ScanMatcherNode(object):
             self.restart('reset (syscommand)')
 
     def on_sonar(self, m):
+        try:
+            conv.range_check(m)
+        except ValueError as e:
+            return self.warn('sonar_height dropped: %s' % e)
         if not self.health.fresh(m.header.stamp.to_sec(), 'sonar_height'):
             return
         with self.lock:

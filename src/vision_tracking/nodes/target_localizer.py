@@ -5,6 +5,7 @@ In:  target_detection, downward_cam/camera/camera_info, tf map -> the camera fra
 Out: target_position, desired_point (per detection), desired_path (latched, every
      ~path_every), target_marker (rviz, while subscribed), /diagnostics
 """
+import math
 import threading
 import time
 
@@ -23,7 +24,7 @@ from vision_tracking.evaluation.trail import Trail
 from vision_tracking.geometry import Transform
 from vision_tracking.msg import TargetDetection
 from vision_tracking.health import OK, WARN, Steady
-from vision_tracking.ros.diagnostics import Health, Warnings
+from vision_tracking.ros.diagnostics import IMU_QUEUE, Health, Warnings
 from vision_tracking.ros.lifecycle import start
 from vision_tracking.ros.params import HEALTH, STAMPS, node_params
 from vision_tracking.ros.publishers import sync_publisher
@@ -72,7 +73,7 @@ class LocalizerNode(object):
                                  queue_size=1, timeout=1.0, required=p.transform == 'pinhole'),
                      h.subscribe('target_detection', TargetDetection, self.on_detection,
                                  queue_size=20, timeout=p.detection_timeout)] + \
-            ([h.subscribe('raw_imu', Imu, self.on_imu, queue_size=50, timeout=0.5,
+            ([h.subscribe('raw_imu', Imu, self.on_imu, queue_size=IMU_QUEUE, timeout=0.5,
                           required=False)] if self.predictor is not None else [])
 
     def state(self):
@@ -91,12 +92,19 @@ class LocalizerNode(object):
             self.predictor.clear()
 
     def on_imu(self, m):
+        # checked before its stamp: a malformed copy that came first would take the real
+        # sample's stamp, and the real one be dropped as "not after the last"
+        w = m.angular_velocity
+        try:
+            quat, _ = conv.imu_orientation(m)
+            if not all(math.isfinite(v) and abs(v) <= MAX_RATE for v in (w.x, w.y, w.z)):
+                raise ValueError('angular velocity not finite or beyond %.0f rad/s' % MAX_RATE)
+        except ValueError as e:
+            return self.warn('IMU sample dropped: %s' % e)
         if not self.health.fresh(m.header.stamp.to_sec(), 'IMU sample'):
             return
-        q, w = m.orientation, m.angular_velocity
         with self.imu_lock:              # not self.lock: a detection waiting holds it
-            if not self.predictor.imu(m.header.stamp.to_sec(), (q.x, q.y, q.z, q.w),
-                                      (w.x, w.y, w.z)):
+            if not self.predictor.imu(m.header.stamp.to_sec(), quat, (w.x, w.y, w.z)):
                 self.warn('IMU sample dropped: its orientation is not a unit quaternion or its '
                           'angular velocity not finite or beyond %.0f rad/s' % MAX_RATE)
 

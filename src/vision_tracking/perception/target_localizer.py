@@ -5,6 +5,9 @@ Pixel coordinates (u, v) px; positions in map (m); times in s.
 """
 import math
 
+# at import (the node's start): imported at a distorted camera's first detection, cv2's
+# 0.5-1.7 s of loading would freeze the node there (estimation/grid.py)
+import cv2
 import numpy as np
 
 from vision_tracking import constants
@@ -158,7 +161,6 @@ class TargetLocalizer(object):
         uv = np.asarray(uv, dtype=np.float64).reshape(-1, 2)
         if D is None:
             return uv
-        import cv2
         ideal = cv2.undistortPoints(uv.reshape(-1, 1, 2), K, D, P=K).reshape(-1, 2)
         ideal[~undistortion_valid(K, D, uv, ideal)] = np.nan
         return ideal

@@ -31,6 +31,14 @@ class Warnings(object):
             rospy.logwarn('%s: %s%s' % (self.name, text, ' (%d so far)' % n if n > 1 else ''))
 
 
+#: the subscription queue of an IMU (sensor_msgs/Imu): 2 s at 200 Hz. A node whose
+#: callbacks stall (a busy machine: the simulated clock goes on after ~max_hold) takes the
+#: samples it missed when it runs again, not a gap: with 20 (0.2 s at hector's 100 Hz) a
+#: stall of 0.6 s lost them, and the scans that came with them were not matched ("no IMU
+#: attitude within 0.10 s of the scan") and the scan matcher relocalized
+IMU_QUEUE = 400
+
+
 class Health(object):
     """One node's health on /diagnostics (diagnostic_updater, every ~diagnostic_period):
     status '<node>: inputs' (e.g. 'tracker/scan_matcher: inputs') has the rate and age

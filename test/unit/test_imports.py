@@ -8,6 +8,7 @@ import sys
 import pytest
 
 
+@pytest.mark.needs_tf2
 @pytest.mark.parametrize('node', ['scan_matcher', 'target_localizer', 'target_detector'])
 def test_a_node_that_uses_cv2_loads_it_at_its_start(node):
     code = ('import sys; import vision_tracking.nodes.%s; '

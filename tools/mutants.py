@@ -2,7 +2,7 @@
 """Mutation check: each plausible bug of test/mutants.yaml must fail a test it names.
 
   ./env.sh python tools/mutants.py [--tier fast|all] [--only NAME,...] [--check]
-                                   [--keep] [--table FILE]
+                                   [--keep] [--table FILE] [--workers N]
 
 A mutant names its file, the scope it lives in (a function or ``Class.method``; empty: the
 module), the code it changes (``find``: one Python statement or expression, matched on
@@ -13,9 +13,11 @@ whose attributes to ``set``. ``find`` must match exactly once in its scope, and 
 change must compile and change the syntax tree: a mutant that no longer applies is an
 error with its name (``--check`` only does that, for every mutant, in a second).
 
-The check itself: one copy of this checkout (git's files) with its own catkin build, and
-for each mutant, its change made there, the tests it names run there (pytest node ids or
-``rostest:NAME.test``), the file restored. A mutant counts as caught only when one of its
+The check itself: copies of this checkout (git's files), each with its own catkin build
+(``--workers``, default one per core), and for each mutant, in a copy that holds no other
+mutant, its change made there, the tests it names run there (pytest node ids or
+``rostest:NAME.test``), the file restored. The fast tier's mutants run side by side, one
+per copy; the rostest tier's one at a time. A mutant counts as caught only when one of its
 own tests fails; before any mutant, the named pytest tests must pass on the unchanged copy
 (a test that fails anyway would catch everything). ``--tier fast`` (what ``make test``
 runs): the mutants whose tests are all pytest; ``all`` (``make mutants``): every mutant,
@@ -26,12 +28,14 @@ mutant was not caught or does not apply.
 import argparse
 import ast
 import os
+import queue
 import re
 import shutil
 import subprocess
 import sys
 import tempfile
 import time
+from concurrent.futures import ThreadPoolExecutor
 
 import yaml
 
@@ -256,7 +260,10 @@ def main():
     ap.add_argument('--only', help='comma-separated mutant names')
     ap.add_argument('--check', action='store_true',
                     help='only check that every mutant applies to this checkout')
-    ap.add_argument('--keep', action='store_true', help='keep the copy and its logs')
+    ap.add_argument('--keep', action='store_true', help='keep the copies and their logs')
+    ap.add_argument('--workers', type=int, default=os.cpu_count() or 1,
+                    help='copies of the checkout, each running one fast-tier mutant at a '
+                    'time (default: one per core)')
     ap.add_argument('--table', default=os.path.join(ROOT, 'output', 'mutants.md'))
     ap.add_argument('--doc', help="also write the table into this file's "
                     '<!-- mutants --> ... <!-- /mutants --> block (make mutants: '
@@ -282,32 +289,50 @@ def main():
               (not args.only or m['name'] in args.only.split(','))]
     chosen.sort(key=lambda m: not fast(m))          # the fast tier first
     work = tempfile.mkdtemp(prefix='vt_mutants_')
-    copy = os.path.join(work, 'vision_tracking')
+    n_copies = max(1, min(args.workers, sum(map(fast, chosen)) or 1))
+    copies = [os.path.join(work, 'copy%d' % i, 'vision_tracking') for i in range(n_copies)]
     t0 = time.time()
-    make_copy(copy)
-    print('mutants: %d to run, copy built in %.0f s (%s)' % (len(chosen), time.time() - t0,
-                                                              work), flush=True)
+    with ThreadPoolExecutor(n_copies) as pool:      # the copies build side by side
+        list(pool.map(make_copy, copies))
+    print('mutants: %d to run on %d cop%s, built in %.0f s (%s)'
+          % (len(chosen), n_copies, 'y' if n_copies == 1 else 'ies', time.time() - t0, work),
+          flush=True)
     base = sorted({t for m in chosen for t in m['tests'] if not t.startswith('rostest:')})
     ok, first = (True, '') if args.no_baseline else \
-        run_tests(copy, base, os.path.join(work, 'baseline.log'))
+        run_tests(copies[0], base, os.path.join(work, 'baseline.log'))
     if not ok:
         print('mutants: a named test fails without any mutant: %s (log: %s)' % (first, work))
         return 1
-    rows = []
-    for m in chosen:
-        path, text, new = mutate(copy, m)
-        t1 = time.time()
+    free = queue.Queue()
+    for c in copies:
+        free.put(c)
+
+    def one(m):
+        """Mutant ``m`` in a free copy (each copy holds one mutant at a time): its row."""
+        copy = free.get()
         try:
-            with open(path, 'w') as f:
-                f.write(new)
-            passed, first = run_tests(copy, m['tests'], os.path.join(work, m['name'] + '.log'))
+            path, text, new = mutate(copy, m)
+            t1 = time.time()
+            try:
+                with open(path, 'w') as f:
+                    f.write(new)
+                passed, first = run_tests(copy, m['tests'],
+                                          os.path.join(work, m['name'] + '.log'))
+            finally:
+                with open(path, 'w') as f:
+                    f.write(text)
         finally:
-            with open(path, 'w') as f:
-                f.write(text)
-        rows.append(dict(m, by='' if passed else first, time=time.time() - t1))
+            free.put(copy)
+        row = dict(m, by='' if passed else first, time=time.time() - t1)
         print('%-34s %-11s %s (%.0f s)' % (m['name'], m['component'],
                                           'caught by ' + first if not passed else 'NOT CAUGHT',
-                                          time.time() - t1), flush=True)
+                                          row['time']), flush=True)
+        return row
+    # the fast tier's mutants side by side (pytest only: each node test starts its own
+    # master on a free port); the rostest tier's one at a time, each run as it runs alone
+    with ThreadPoolExecutor(n_copies) as pool:
+        rows = list(pool.map(one, [m for m in chosen if fast(m)]))
+    rows += [one(m) for m in chosen if not fast(m)]
     out = table(rows)
     os.makedirs(os.path.dirname(os.path.abspath(args.table)), exist_ok=True)
     with open(args.table, 'w') as f:

@@ -76,24 +76,16 @@ count_junit "$log/pytest.xml"
 stage_time pytest $t0
 stop_if_failed
 
-# Ubuntu 20.04's Python 3.8 and library versions (ROS Noetic): tools/py38.sh
-echo "== Python 3.8 tier (ROS Noetic's Python and libraries)"
-t0=$SECONDS
-./env.sh tools/py38.sh "$log/py38" "$log/ccl.txt" > "$log/py38.txt" 2>&1
-rc38=$?
-grep -vE '^WARNING: Location|DEPRECATION: PyYAML|build time' "$log/py38.txt" | tail -40
-count_junit "$log/py38/py38.xml"
-if [ "$rc38" -ne 0 ]; then
-  status=1; failed=$((failed + 1)); echo "  FAIL  Python 3.8 tier (exit $rc38)"
-else
-  passed=$((passed + 1)); echo "  ok    Python 3.8 tier: versions, imports, vermin, api_check, labels"
-fi
-stage_time "Python 3.8 tier" $t0
-stop_if_failed
+# Ubuntu 20.04's Python 3.8 and library versions (ROS Noetic): tools/py38.sh, in the
+# background beside the mutation check below (its unit tests are timeless: no master, no
+# clock), its output printed after it
+t38=$SECONDS
+( ./env.sh tools/py38.sh "$log/py38" "$log/ccl.txt" > "$log/py38.txt" 2>&1; echo $? > "$log/py38.rc" ) &
+py38_pid=$!
 
 # the mutation check's fast tier (test/mutants.yaml: the mutants that unit and node tests
 # catch); only on a tree whose tests pass (a failing test would catch every mutant)
-echo "== mutants (fast tier)"
+echo "== mutants (fast tier, beside the Python 3.8 tier)"
 t0=$SECONDS
 if [ "$rc" -eq 0 ]; then
   ./env.sh python tools/mutants.py --tier fast --no-baseline --table "$log/mutants.md" \
@@ -109,6 +101,18 @@ else
   echo "  (not run: pytest failed)"
 fi
 stage_time "mutants (fast tier)" $t0
+
+echo "== Python 3.8 tier (ROS Noetic's Python and libraries)"
+wait "$py38_pid"
+rc38=$(cat "$log/py38.rc" 2>/dev/null || echo 1)
+grep -vE '^WARNING: Location|DEPRECATION: PyYAML|build time' "$log/py38.txt" | tail -40
+count_junit "$log/py38/py38.xml"
+if [ "$rc38" -ne 0 ]; then
+  status=1; failed=$((failed + 1)); echo "  FAIL  Python 3.8 tier (exit $rc38)"
+else
+  passed=$((passed + 1)); echo "  ok    Python 3.8 tier: versions, imports, vermin, api_check, labels"
+fi
+stage_time "Python 3.8 tier (from its start)" $t38
 stop_if_failed
 
 for t in test/rostest/*.test; do

@@ -108,20 +108,29 @@
 
 - name: altitude_edge_not_a_top
   component: estimation
-  what: a sonar range that jumps short (onto the target's top) is not marked as off a top, so the top's ranges that follow are judged by the gate alone
+  what: a sonar range that jumps short (onto the target's top) does not raise the surface under the ray, so the top's ranges are taken for the floor's (0.4 m low, or gated out and z on the barometer alone)
   file: src/vision_tracking/estimation/altitude.py
   scope: AltitudeFilter.sonar
-  find: self.on_top = True
-  replace: self.on_top = False
+  find: self.top -= d
+  replace: self.top -= 0.0
   tests: [test/unit/test_scan_matcher.py]
 
 - name: altitude_top_kept_forever
   component: estimation
-  what: a range that jumps back long (off the top) does not end the top, and the floor is never fused again
+  what: a range that jumps back long (off the top) leaves what is left of the top's height, not the floor's zero
   file: src/vision_tracking/estimation/altitude.py
   scope: AltitudeFilter.sonar
-  find: z_s - last[1] <= jump
-  replace: "True"
+  find: self.top = 0.0
+  replace: self.top = self.top
+  tests: [test/unit/test_scan_matcher.py]
+
+- name: altitude_rate_not_predicted
+  component: estimation
+  what: the altitude between ranges a random walk, not moved on by the sonar's vertical rate, so a 1 m/s descent leaves it behind the gate
+  file: src/vision_tracking/estimation/altitude.py
+  scope: AltitudeFilter._predict
+  find: self.x[0] += self.rate * dt
+  replace: self.x[0] += 0.0
   tests: [test/unit/test_scan_matcher.py]
 
 - name: altitude_gate_fixed
@@ -133,13 +142,13 @@
   replace: self.gate
   tests: [test/unit/test_scan_matcher.py]
 
-- name: altitude_edge_fixed
+- name: altitude_edge_off_the_range_alone
   component: estimation
-  what: an edge is a fixed jump, whatever the time between the ranges, so a descent that missed a range is taken for an edge onto a top
+  what: an edge judged on the range's change alone, not off the vehicle's vertical rate, so a descent faster than 1.5 m/s is taken for edges onto tops
   file: src/vision_tracking/estimation/altitude.py
   scope: AltitudeFilter.sonar
-  find: self.edge + self.max_climb * (t - last[0])
-  replace: self.edge + 0.1
+  find: d = z_s - (last[1] + self.rate * dt)
+  replace: d = z_s - last[1]
   tests: [test/unit/test_scan_matcher.py]
 
 - name: pose_memory_keeps_lost_poses

@@ -5,10 +5,13 @@ The sonar's ray hits the target's top (0.4 m above the floor) in 400 of its 413 
 once the tracker flies over it (``demo_live_search.test``). A range within the gate of the
 estimate used to be fused as the floor, whatever it was off: when a descent had left the
 estimate lagging, the top's ranges came within the gate and z locked onto them, 0.4 m low,
-for the rest of the run (2 of 4 runs). Now a range shorter than the last one by more than
-the vehicle can descend in between is an edge onto a top, and the ranges that follow it
-are not the floor's until one jumps back: the estimate's lag no longer decides what the
-sonar sees. And the gate grows with the time since the last fused range: at 1 m/s one
+for the rest of the run (2 of 4 runs). Then a range shorter than the last one by more than
+the vehicle can descend in between was an edge onto a top, and the ranges that followed
+it were not fused until one jumped back: on the barometer alone (its filter a random walk,
+no vertical rate), a descent from 2.7 m to the 1.6 m of following, over the target, left
+z 0.5-0.8 m high and the tracker fell to 1.0 m (the search test, 2 runs of 3). Now the
+jump at an edge is the top's height, and the top's ranges are fused with it added: z
+follows the sonar over the target as over the floor. And the gate grows with the time since the last fused range: at 1 m/s one
 missed range left the estimate 0.16 m behind and the next beyond a fixed 0.2 m gate, and
 from there it fell behind on the barometer alone (0.6 m in another search run).
 
@@ -73,14 +76,16 @@ class AltitudeFilter(object):
     walk of z, ``q_bias`` (m^2/s) of the bias; ``gate`` (m) sonar consistency gate;
     ``edge`` (m) how much more than the vehicle can move between two ranges at most
     ``edge_dt`` s apart (``max_climb`` m/s: the vertical speed the filter allows between
-    ranges) a jump must be for the second to be off something else; the gate grows by
+    ranges) a jump must be for the second to be off something else (a top's height is
+    known to ``top_noise`` m, added to the sonar's); the gate grows by
     ``max_climb`` times the time since the last fused range beyond the sonar's ``period``
     (s), to ``max_gate`` (m): a descent at 1 m/s that missed a range is past a fixed gate
     for good."""
 
     def __init__(self, z0, *, baro_noise, sonar_noise, q_z, baro_gate, z_min, z_max,
                  reanchor_after, q_bias=1e-5, gate=0.2, sonar_offset=0.07, init_samples=10,
-                 edge=0.05, edge_dt=0.3, max_climb=1.0, max_gate=0.5, period=0.1):
+                 edge=0.05, edge_dt=0.3, max_climb=1.0, max_gate=0.5, period=0.1,
+                 top_noise=0.02):
         self.z0 = float(z0)
         self.baro_gate, self.z_min, self.z_max = baro_gate, z_min, z_max
         self.reanchor_after = int(reanchor_after)
@@ -93,6 +98,7 @@ class AltitudeFilter(object):
         self.edge, self.edge_dt = float(edge), float(edge_dt)
         self.max_climb, self.max_gate = float(max_climb), float(max_gate)
         self.period = float(period)
+        self.top_noise = float(top_noise)
         self.edges = 0             # edges onto a top the sonar crossed
         self.reset()
 
@@ -103,8 +109,9 @@ class AltitudeFilter(object):
         self._init = []             # first readings, averaged into the start bias
         self._outliers = 0          # gated barometer readings in a row
         self._last = None           # (t, z) of the last valid sonar range
-        self._fused_t = None        # the last range fused or on a top: not missed
-        self.on_top = False         # the sonar's ray is on a top, not the floor
+        self._fused_t = None        # the last range fused: not missed
+        self.top = 0.0              # m: the height above the floor of what the ray hits
+        self.rate = 0.0             # m/s: the vertical rate of the ranges
 
     @property
     def z(self):
@@ -115,8 +122,13 @@ class AltitudeFilter(object):
         return 1.0 if self.P is None else float(self.P[0, 0])
 
     def _predict(self, t):
+        """The state at ``t``: z moved on by the sonar's vertical rate while its ranges
+        come (the last within ``edge_dt``; a random walk alone lags a 1 m/s descent by
+        0.15 m, past the gate), its variance grown."""
         if self.t is not None and t > self.t:
             dt = t - self.t
+            if self._last is not None and t - self._last[0] <= self.edge_dt:
+                self.x[0] += self.rate * dt
             self.P = self.P + np.diag([self.q_z * dt, self.q_b * dt])
         self.t = t if self.t is None else max(self.t, t)
 
@@ -156,38 +168,50 @@ class AltitudeFilter(object):
         return True
 
     def sonar(self, t, r, tilt_cos=1.0, r_min=0.03, r_max=3.0):
-        """Take a sonar range (m): used when in range, off the floor and within the gate of
-        the estimate. Off the floor: a range shorter than the last (within ``edge_dt`` s)
-        by more than ``edge`` m plus what the vehicle can move in between is an edge onto a
-        top (the target's, a table's), and until
-        one longer by as much (off it) or a gap of ``edge_dt`` the ranges are the top's
-        (:attr:`on_top`), not fused. The gate grows with the time since the last range
-        fused or on a top beyond one ``period`` while the ranges come without a gap (a
-        range missed or dropped); after a gap the fixed gate alone decides."""
+        """Take a sonar range (m): used when in range and within the gate of the estimate,
+        as the height above the floor of what the ray hits plus that surface's height.
+        Each range is compared with the last (within ``edge_dt`` s) moved on by the
+        vehicle's vertical rate from the ranges before: off by more than ``edge`` m plus
+        ``max_climb`` times the time between, the ray has crossed an edge, and the jump is
+        the surface's change of height (onto the target's or a table's top: it rises by
+        the jump; off it: back to the floor, within ``edge``). The ranges on a top are
+        fused with its height added (:attr:`top`; :attr:`on_top`): z follows them, not
+        the barometer alone, through a descent while the tracker is over the target. The
+        gate grows with the time since the last range fused beyond one ``period`` while
+        the ranges come without a gap (a range missed or dropped); after a gap the surface
+        is taken for the floor and the fixed gate alone decides."""
         if self.x is None or not math.isfinite(r) or not r_min < r < r_max:
             return False
         z_s = r * tilt_cos + self.sonar_offset
-        last, self._last = self._last, (t, z_s)
+        last = self._last
+        if last is not None and t <= last[0]:
+            return False                                 # not after the last: nothing new
+        self._last = (t, z_s)
         chain = last is not None and t - last[0] <= self.edge_dt
-        jump = self.edge + self.max_climb * (t - last[0]) if chain else 0.0
-        if not chain:
-            self.on_top = False
-        elif self.on_top:
-            if z_s - last[1] <= jump:
-                self._fused_t = t                 # still on the top: not a missed range
-                return False
-            self.on_top = False                   # off it
-        elif z_s - last[1] < -jump:
-            self.on_top = True                    # onto a top
-            self.edges += 1
-            self._fused_t = t
-            return False
+        if chain:
+            dt = t - last[0]
+            d = z_s - (last[1] + self.rate * dt)         # off the vehicle's own motion
+            if abs(d) > self.edge + self.max_climb * dt:
+                self.top -= d                            # a short range: the surface rose
+                if abs(self.top) <= self.edge:
+                    self.top = 0.0                       # back on the floor
+                self.edges += d < 0
+            else:
+                self.rate += 0.7 * ((z_s - last[1]) / dt - self.rate)
+        else:
+            self.top, self.rate = 0.0, 0.0
         self._predict(t)
-        y = z_s - self.x[0]
+        y = z_s + self.top - self.x[0]
         missed = t - self._fused_t - self.period if chain and self._fused_t is not None \
             else 0.0
         if abs(y) > min(self.gate + self.max_climb * max(missed, 0.0), self.max_gate):
             return False
         self._fused_t = t
-        self._update(np.array([1.0, 0.0]), y, self.rs)
+        self._update(np.array([1.0, 0.0]), y, self.rs + (self.top_noise ** 2 if self.top
+                                                           else 0.0))
         return True
+
+    @property
+    def on_top(self):
+        """The sonar's ray is on a top (a surface :attr:`top` m above the floor)."""
+        return self.top != 0.0

@@ -25,6 +25,9 @@ trajectory_follower:
       noise: 0.008    # m, sigma of a target estimate (the IMU's attitude noise at 2.4 m, and margin)
       model: acceleration # follows turns, and predicts over a camera's delay
       jerk_psd: 5.0   # m^2/s^5, how hard its acceleration may change
+      accel_decay: 0.1 # s: a prediction over a camera's delay decays the acceleration (its
+                       # noise amplified least): 400 ms 2/6 -> 4-5/6, 200 ms median -5 %,
+                       # the ideal and 1 m/s unchanged, in two sweeps (CHANGELOG.rst)
     vehicle_lag: 0.33 # s, the vehicle's velocity time constant (1/3 s: hector's kp 3), fed forward
     approach_accel: 0.6 # m/s^2: closing speed <= sqrt(2 a |e|), no overshoot
     wind_observer: 4.0 # rad/s: the push of a wind found and taken out (a 3 m/s wind with

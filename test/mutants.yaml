@@ -108,28 +108,37 @@
 
 - name: altitude_edge_not_a_top
   component: estimation
-  what: a sonar range that jumps short (onto the target's top) does not raise the surface under the ray, so the top's ranges are taken for the floor's (0.4 m low, or gated out and z on the barometer alone)
+  what: a sonar range that jumps short (onto the target's top) is not marked as off a top, so the top's ranges that follow are judged by the gate alone
   file: src/vision_tracking/estimation/altitude.py
   scope: AltitudeFilter.sonar
-  find: self.top -= d
-  replace: self.top -= 0.0
+  find: self.on_top = True
+  replace: self.on_top = False
   tests: [test/unit/test_scan_matcher.py]
 
 - name: altitude_top_kept_forever
   component: estimation
-  what: a range that jumps back long (off the top) leaves what is left of the top's height, not the floor's zero
+  what: a range that jumps back long (off the top) does not end the top, and the floor is never fused again
   file: src/vision_tracking/estimation/altitude.py
   scope: AltitudeFilter.sonar
-  find: self.top = 0.0
-  replace: self.top = self.top
+  find: d <= jump
+  replace: "True"
   tests: [test/unit/test_scan_matcher.py]
 
 - name: altitude_rate_not_predicted
   component: estimation
-  what: the altitude between ranges a random walk, not moved on by the sonar's vertical rate, so a 1 m/s descent leaves it behind the gate
+  what: the altitude between ranges a random walk, not moved on by the vertical rate of the ranges, so a descent over the target (its ranges not fused) is left to the barometer
   file: src/vision_tracking/estimation/altitude.py
   scope: AltitudeFilter._predict
   find: self.x[0] += self.rate * dt
+  replace: self.x[0] += 0.0
+  tests: [test/unit/test_scan_matcher.py]
+
+- name: altitude_top_changes_not_taken
+  component: estimation
+  what: on a top, z moved on by the rate alone, not by each range's change, so the rate's lag through a descent's start is integrated (0.2 m)
+  file: src/vision_tracking/estimation/altitude.py
+  scope: AltitudeFilter.sonar
+  find: self.x[0] += z_s - last[1] - self._advanced
   replace: self.x[0] += 0.0
   tests: [test/unit/test_scan_matcher.py]
 
@@ -137,7 +146,7 @@
   component: estimation
   what: the sonar's gate does not grow with the time since the last fused range, so a descent that missed a range falls past it for good
   file: src/vision_tracking/estimation/altitude.py
-  scope: AltitudeFilter.sonar
+  scope: AltitudeFilter._fuse
   find: self.gate + self.max_climb * max(missed, 0.0)
   replace: self.gate
   tests: [test/unit/test_scan_matcher.py]
@@ -245,7 +254,7 @@
   component: estimation
   what: a sonar range off the floor (a box, the target) enters the altitude
   file: src/vision_tracking/estimation/altitude.py
-  scope: AltitudeFilter.sonar
+  scope: AltitudeFilter._fuse
   find: abs(y) > min(self.gate + self.max_climb * max(missed, 0.0), self.max_gate)
   replace: abs(y) > 1e9
   tests: [test/unit/test_scan_matcher.py, test/unit/test_pose_fusion.py]
@@ -713,6 +722,15 @@
   scope: LiveController.occluded
   find: "0.0 <= t - self.blind <= self.p.timeout"
   replace: "True"
+  tests: [test/unit/test_control.py]
+
+- name: target_filter_decay_ignored
+  component: estimation
+  what: the target filter's prediction carries the acceleration whole over the horizon, whatever ~accel_decay says (the noise of its estimate amplified over a camera's delay)
+  file: src/vision_tracking/estimation/target_filter.py
+  scope: TargetFilter.predict
+  find: self.order == 3 and self.p.accel_decay > 0
+  replace: "False"
   tests: [test/unit/test_control.py]
 
 - name: target_filter_acceleration_term

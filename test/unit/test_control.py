@@ -11,6 +11,7 @@ from vision_tracking.control.live import LiveController
 from vision_tracking.control.pid import PID
 from vision_tracking.control.tracker import make_controller, world_to_body
 from vision_tracking.control.waypoints import PointToPoint, pick_frames
+from vision_tracking.estimation import target_filter
 from vision_tracking.estimation.target_filter import TargetFilter
 from vision_tracking.control.states import FollowerState as S
 
@@ -759,6 +760,42 @@ def test_delay_compensation_follows_a_target_seen_late():
     # with no delay, the arrival is the stamp: the same as before
     assert _fly_delayed(LiveController(compensate=False, **LIVE), circle, 20.0, 0.0) == \
         pytest.approx(none, rel=1e-9)
+
+
+def test_a_decaying_acceleration_predicts_over_a_delay_with_less_error():
+    """The circle of the test above (0.6 m/s), 10 % of the estimates lost and 8 mm of noise
+    on each, live.yaml's filter (constant acceleration, jerk_psd 5), three seeds: carried
+    whole over the horizon, the acceleration estimate's noise is the larger part of a
+    prediction's error; decayed over it (``accel_decay`` 0.1 s) the prediction 0.2 s ahead
+    is nearer the truth (bound 0.95x the held acceleration's, every seed; measured
+    0.86-0.88x), and 0.4 s ahead more so (bound 0.85x; measured 0.73-0.75x). The decay
+    itself: h s ahead, x + v h + a tau (h - tau (1 - exp(-h / tau))), between the
+    constant velocity and the constant acceleration."""
+    w = 0.6 / 0.8
+
+    def circle(t):
+        return np.array([0.8 * math.cos(w * t), 0.8 * math.sin(w * t)])
+
+    def error(decay, seed, h):
+        rng = np.random.default_rng(seed)
+        f = TargetFilter(model='acceleration', jerk_psd=5.0, noise=0.008, accel_decay=decay)
+        errs = []
+        for k in range(400):
+            t = 0.05 * k
+            if rng.random() >= 0.1:
+                f.update(t, circle(t) + rng.normal(0.0, 0.008, 2))
+            if t > 3.0:
+                errs.append(np.linalg.norm(f.predict(t + h)[0] - circle(t + h)))
+        return float(np.sqrt(np.mean(np.square(errs))))
+    for h, bound in ((0.2, 0.95), (0.4, 0.85)):
+        ratios = [error(0.1, s, h) / error(0.0, s, h) for s in (0, 1, 2)]
+        assert max(ratios) < bound, (h, ratios)
+    x = np.array([0.0, 0.0, 1.0, 0.0, 2.0, 0.0])
+    tau, h = 0.2, 0.4
+    xy, v = target_filter.decayed(x, h, tau)
+    assert xy[0] == pytest.approx(h + 2.0 * tau * (h - tau * (1 - math.exp(-h / tau))))
+    assert h < xy[0] < h + 0.5 * 2.0 * h * h and 1.0 < v[0] < 1.0 + 2.0 * h
+    assert target_filter.decayed(x, h, 1e4)[0][0] == pytest.approx(h + h * h, rel=1e-3)
 
 
 def test_the_timeout_counts_from_the_arrival_with_compensation():

@@ -137,11 +137,8 @@ def test_altitude_filter_uses_baro_relative_and_sonar():
         f.baro(k * 0.1, z + bias + rng.normal(0, 0.1))
         assert f.sonar(k * 0.1 + 0.05, z + rng.normal(0, 0.005))
     assert abs(f.z - 2.88) < 0.02
+    assert not f.sonar(20.1, 2.0)                     # an object below: gated out
     assert not f.sonar(20.1, 3.5)                     # beyond the sonar's range
-    assert f.sonar(20.15, 2.0)                        # onto a top 0.88 m high: its height
-    assert f.on_top and f.top == pytest.approx(0.88, abs=0.03) and abs(f.z - 2.88) < 0.03
-    assert f.sonar(20.25, 2.88) and not f.on_top      # off it: the floor again
-    assert not f.sonar(20.35, 2.30) or f.on_top       # a range that fits neither: a top
     for k in range(200, 400):                         # climb 0.6 m more, barometer only
         z = min(2.88 + 0.006 * (k - 200), 3.48)
         f.baro(k * 0.1, z + bias + rng.normal(0, 0.1))
@@ -298,55 +295,74 @@ def test_altitude_a_climb_over_the_target_does_not_lock_onto_its_top():
     while the sonar's ray was on the target's top, 0.4 m above the floor; once the lag
     reached the gate the top's ranges fitted it, and the old filter took them for the
     floor: 0.4 m low for good (here: -0.40 m after 22 s, 217 of the top's ranges fused).
-    Now the jump onto the top is an edge and its height, and the top's ranges are fused
-    with it added: z follows the climb within 0.07 m (measured 0.040-0.046 over seeds
-    3-5; on the barometer alone, as the filter before this one held it, within 0.2 m), and the floor's ranges, when the ray is
-    off the top again, are the floor's."""
+    Now the jump onto the top is an edge and none of the top's ranges is fused as the
+    floor's; their changes carry z up the climb (on the barometer alone, as the filter
+    before this one had it, z was within 0.2 m, the gate; now within 0.05 m at the top of
+    the climb, measured 0.001-0.006 over seeds 3-5), and the floor's ranges, when the ray
+    is off the top again, put it right."""
     rng = np.random.default_rng(3)
     f = altitude_filter(None, 1.1, sonar_offset=0.0)
-    fused, errors = 0, []
+    fused = 0
     for k in range(250):                 # 3 s at 1.1 m, a climb to 1.6 m at 1 m/s on the top
         t = 0.1 * k
         z = min(1.6, 1.1 + max(0.0, t - 3.0))
         f.baro(t, z + 1.7 + rng.normal(0, 0.1))
         took = f.sonar(t + 0.05, z - (0.4 if t >= 3.0 else 0.0) + rng.normal(0, 0.005))
         fused += took and t >= 3.0
-        errors.append(abs(f.z - z))
-    assert fused >= 215 and f.on_top and f.edges == 1 and abs(f.top - 0.4) < 0.03
-    assert max(errors) < 0.07, max(errors)
+    assert fused == 0 and f.on_top and f.edges == 1
+    assert abs(f.z - 1.6) < 0.05, f.z
     for k in range(250, 260):            # the ray off the top: the floor again
         f.baro(0.1 * k, 1.6 + 1.7 + rng.normal(0, 0.1))
         f.sonar(0.1 * k + 0.05, 1.6 + rng.normal(0, 0.005))
     assert not f.on_top and abs(f.z - 1.6) < 0.03, f.z
 
 
-def test_altitude_a_descent_over_the_target_is_followed():
+def _descent(t, t0=3.0, z0=2.7, z1=1.6, v=1.0, a=2.0):
+    """z (m) at ``t`` (s) of a descent from ``z0`` to ``z1`` starting at ``t0``: its speed
+    ramped at ``a`` (m/s²) to ``v`` (m/s), held, ramped down (as a velocity loop does)."""
+    tr = v / a
+    tc = (z0 - z1 - v * tr) / v
+    s = t - t0
+    if s <= 0:
+        return z0
+    if s < tr:
+        return z0 - 0.5 * a * s * s
+    if s < tr + tc:
+        return z0 - 0.5 * a * tr * tr - v * (s - tr)
+    if s < 2 * tr + tc:
+        u = s - tr - tc
+        return z0 - 0.5 * a * tr * tr - v * tc - v * u + 0.5 * a * u * u
+    return z1
+
+
+@pytest.mark.parametrize('seed', [7, 8, 9])
+def test_altitude_a_descent_over_the_target_is_followed(seed):
     """The search test's failure after that one (2 runs of 3): the tracker, once it had
     found the target, descended from 2.7 m to 1.6 m over it, its sonar on the target's top;
-    with the top's ranges not fused, z on the barometer alone stayed 0.5-0.8 m high and the
-    tracker fell to 1.0 m. Now the top's ranges, with its height, and the sonar's vertical
-    rate hold z within 0.12 m through the descent (at 1 m/s, a range missed on the way;
-    measured 0.056-0.089 over seeds 7-9), and the ray's edges as the target drives from
-    under it and back do not move it."""
-    rng = np.random.default_rng(7)
+    the top's ranges not fused, z on the barometer alone stayed 0.5-0.8 m high and the
+    tracker fell to 1.0 m (here: 0.70-0.71 m). Now z moves on at the vertical rate of the
+    ranges, and on the top by each range's change: within 0.2 m through the descent at 1
+    m/s with a range missed on the way (measured 0.107-0.129 over the three seeds), and the
+    ray's edges as the target drives from under it and back do not move it."""
+    rng = np.random.default_rng(seed)
     f = altitude_filter(None, 2.7, sonar_offset=0.0)
     errors = []
     for k in range(120):                 # 3 s at 2.7 m, down to 1.6 m at 1 m/s, then hold
         t = 0.1 * k
-        z = max(1.6, 2.7 - max(0.0, t - 3.0))
         top = 0.4 if 2.5 <= t < 7.0 or 8.0 <= t else 0.0      # the target under the ray
-        f.baro(t, z + 1.7 + rng.normal(0, 0.1))
-        f.sonar(t + 0.05, float('inf') if k == 35 else z - top + rng.normal(0, 0.005))
-        errors.append(abs(f.z - z))
-    assert max(errors[20:]) < 0.12, max(errors[20:])
-    assert f.edges == 2 and f.on_top and abs(f.top - 0.4) < 0.03
+        f.baro(t, _descent(t) + 1.7 + rng.normal(0, 0.1))
+        f.sonar(t + 0.05, float('inf') if k == 35 else
+                _descent(t + 0.05) - top + rng.normal(0, 0.005))
+        errors.append(abs(f.z - _descent(t + 0.05)))
+    assert max(errors[20:]) < 0.2, max(errors[20:])
+    assert f.edges == 2 and f.on_top and abs(f.z - 1.6) < 0.05, (f.edges, f.z)
 
 
 def test_altitude_a_fast_descent_is_no_edge():
     """A descent that speeds up at 2 m/s² to 2 m/s (0.2 m between two ranges, more than
     an edge's 0.15 m): each range is judged off the vehicle's vertical rate from the
     ranges before, so no range is an edge onto a top, and z follows within 0.1 m (measured
-    0.035; judged on the range's change alone, the ranges past 1.5 m/s are edges, each
+    0.066; judged on the range's change alone, the ranges past 1.5 m/s are edges, each
     taken for a higher top, and z falls behind the descent)."""
     rng = np.random.default_rng(8)
     f = altitude_filter(None, 2.9, sonar_offset=0.0)
@@ -359,6 +375,26 @@ def test_altitude_a_fast_descent_is_no_edge():
         f.sonar(t + 0.05, z + rng.normal(0, 0.005))
         errors.append(abs(f.z - z))
     assert f.edges == 0 and not f.on_top and max(errors) < 0.1, (f.edges, max(errors))
+
+
+def test_altitude_a_descent_that_starts_unseen_is_caught_up():
+    """The vehicle starts down at 1 m/s while three ranges are missed: the first range
+    after them is 0.3 m below the estimate (it had no rate to move on at), beyond the fixed
+    gate; the gate, grown with the time since the last fused range, takes it and the ones
+    after, and z is within 0.1 m from 0.5 s into the descent (measured 0.039; with the gate
+    fixed every range after was beyond it, and z 0.8 m off on the barometer alone)."""
+    rng = np.random.default_rng(11)
+    f = altitude_filter(None, 2.7, sonar_offset=0.0)
+    errors = []
+    for k in range(80):
+        t = 0.1 * k
+        f.baro(t, max(1.6, 2.7 - max(0.0, t - 3.0)) + 1.7 + rng.normal(0, 0.1))
+        z = max(1.6, 2.7 - max(0.0, t + 0.05 - 3.0))
+        if k not in (29, 30, 31):                    # ranges missed as it starts
+            f.sonar(t + 0.05, z + rng.normal(0, 0.005))
+        if t > 3.5:
+            errors.append(abs(f.z - z))
+    assert max(errors) < 0.1, max(errors)
 
 
 def test_altitude_after_a_gap_the_gate_alone_decides():

@@ -9,11 +9,15 @@ for the rest of the run (2 of 4 runs). Then a range shorter than the last one by
 the vehicle can descend in between was an edge onto a top, and the ranges that followed
 it were not fused until one jumped back: on the barometer alone (its filter a random walk,
 no vertical rate), a descent from 2.7 m to the 1.6 m of following, over the target, left
-z 0.5-0.8 m high and the tracker fell to 1.0 m (the search test, 2 runs of 3). Now the
-jump at an edge is the top's height, and the top's ranges are fused with it added: z
-follows the sonar over the target as over the floor. And the gate grows with the time since the last fused range: at 1 m/s one
-missed range left the estimate 0.16 m behind and the next beyond a fixed 0.2 m gate, and
-from there it fell behind on the barometer alone (0.6 m in another search run).
+z 0.5-0.8 m high and the tracker fell to 1.0 m (the search test, 2 runs of 3). Now z
+moves on between ranges at the vehicle's vertical rate from the ranges (on the floor or
+on a top: their changes, not their values), and an edge is judged off that motion. (The
+top's ranges fused with its height, the jump at its edge, followed the descent too, but in
+live tracking the ray crosses the target's parts, each edge's height a little off: z
+0.03-0.09 m off in hover, against 0.02-0.03 on the barometer.) And the gate grows with
+the time since the last fused range: at 1 m/s one missed range left the estimate 0.16 m
+behind and the next beyond a fixed 0.2 m gate, and from there it fell behind on the
+barometer alone (0.6 m in another search run).
 
 The barometer reads z + bias + noise with a bias of metres possible (hector's Gauss-Markov
 drift); the filter starts with bias = the mean of the first ``init_samples`` readings
@@ -26,6 +30,7 @@ innovation exceeds ``baro_gate`` + 5 sigma (a vehicle cannot climb that fast bet
 readings) is dropped; ``reanchor_after`` such readings in a row mean the barometer itself
 jumped (weather, a door): the bias is re-anchored there, z is kept.
 """
+import collections
 import math
 
 import numpy as np
@@ -76,8 +81,8 @@ class AltitudeFilter(object):
     walk of z, ``q_bias`` (m^2/s) of the bias; ``gate`` (m) sonar consistency gate;
     ``edge`` (m) how much more than the vehicle can move between two ranges at most
     ``edge_dt`` s apart (``max_climb`` m/s: the vertical speed the filter allows between
-    ranges) a jump must be for the second to be off something else (a top's height is
-    known to ``top_noise`` m, added to the sonar's); the gate grows by
+    ranges) a jump must be for the second to be off something else, judged off the
+    vertical rate of the ranges (``rate_deadband`` m/s: :meth:`_rate`); the gate grows by
     ``max_climb`` times the time since the last fused range beyond the sonar's ``period``
     (s), to ``max_gate`` (m): a descent at 1 m/s that missed a range is past a fixed gate
     for good."""
@@ -85,7 +90,7 @@ class AltitudeFilter(object):
     def __init__(self, z0, *, baro_noise, sonar_noise, q_z, baro_gate, z_min, z_max,
                  reanchor_after, q_bias=1e-5, gate=0.2, sonar_offset=0.07, init_samples=10,
                  edge=0.05, edge_dt=0.3, max_climb=1.0, max_gate=0.5, period=0.1,
-                 top_noise=0.02):
+                 rate_deadband=0.1, step_rate=0.5):
         self.z0 = float(z0)
         self.baro_gate, self.z_min, self.z_max = baro_gate, z_min, z_max
         self.reanchor_after = int(reanchor_after)
@@ -98,7 +103,8 @@ class AltitudeFilter(object):
         self.edge, self.edge_dt = float(edge), float(edge_dt)
         self.max_climb, self.max_gate = float(max_climb), float(max_gate)
         self.period = float(period)
-        self.top_noise = float(top_noise)
+        self.rate_deadband = float(rate_deadband)
+        self.step_rate = float(step_rate)
         self.edges = 0             # edges onto a top the sonar crossed
         self.reset()
 
@@ -109,9 +115,11 @@ class AltitudeFilter(object):
         self._init = []             # first readings, averaged into the start bias
         self._outliers = 0          # gated barometer readings in a row
         self._last = None           # (t, z) of the last valid sonar range
-        self._fused_t = None        # the last range fused: not missed
-        self.top = 0.0              # m: the height above the floor of what the ray hits
-        self.rate = 0.0             # m/s: the vertical rate of the ranges
+        self._fused_t = None        # the last range fused or on a top: not missed
+        self.on_top = False         # the sonar's ray is on a top, not the floor
+        self.rate = 0.0             # m/s: the vehicle's vertical rate from the ranges
+        self._changes = collections.deque(maxlen=3)   # m/s: the last changes on a surface
+        self._advanced = 0.0        # m: z moved on at the rate since the last range
 
     @property
     def z(self):
@@ -129,6 +137,7 @@ class AltitudeFilter(object):
             dt = t - self.t
             if self._last is not None and t - self._last[0] <= self.edge_dt:
                 self.x[0] += self.rate * dt
+                self._advanced += self.rate * dt
             self.P = self.P + np.diag([self.q_z * dt, self.q_b * dt])
         self.t = t if self.t is None else max(self.t, t)
 
@@ -168,18 +177,21 @@ class AltitudeFilter(object):
         return True
 
     def sonar(self, t, r, tilt_cos=1.0, r_min=0.03, r_max=3.0):
-        """Take a sonar range (m): used when in range and within the gate of the estimate,
-        as the height above the floor of what the ray hits plus that surface's height.
-        Each range is compared with the last (within ``edge_dt`` s) moved on by the
-        vehicle's vertical rate from the ranges before: off by more than ``edge`` m plus
-        ``max_climb`` times the time between, the ray has crossed an edge, and the jump is
-        the surface's change of height (onto the target's or a table's top: it rises by
-        the jump; off it: back to the floor, within ``edge``). The ranges on a top are
-        fused with its height added (:attr:`top`; :attr:`on_top`): z follows them, not
-        the barometer alone, through a descent while the tracker is over the target. The
-        gate grows with the time since the last range fused beyond one ``period`` while
-        the ranges come without a gap (a range missed or dropped); after a gap the surface
-        is taken for the floor and the fixed gate alone decides."""
+        """Take a sonar range (m): used when in range, off the floor and within the gate of
+        the estimate. Each range is compared with the last (within ``edge_dt`` s) moved on
+        by the vehicle's vertical rate (:attr:`rate`): shorter by more than ``edge`` m plus
+        ``max_climb`` times the time between (and off the last range alone by as much) is
+        an edge onto a top (the target's, a table's), and until one longer by as much (off
+        it) or a gap of ``edge_dt`` the ranges are the top's (:attr:`on_top`), not fused.
+        The rate comes from the changes between ranges on one surface (no edge between
+        them), robust to a step between two parts of a top (:meth:`_rate`); between ranges
+        z moves on at it, and on a top each range's change that is within ``step_rate``
+        m/s of it (not a step) takes the place of what the rate moved z by. The gate grows
+        with the time since the last range fused or on a top beyond one ``period`` while
+        the ranges come without a gap (a range missed or dropped); after a gap the fixed
+        gate alone decides. A floor's range beyond the
+        gate zeroes the rate (the floor and the motion disagree: a stop the rate has not
+        seen yet must not carry z on)."""
         if self.x is None or not math.isfinite(r) or not r_min < r < r_max:
             return False
         z_s = r * tilt_cos + self.sonar_offset
@@ -188,30 +200,61 @@ class AltitudeFilter(object):
             return False                                 # not after the last: nothing new
         self._last = (t, z_s)
         chain = last is not None and t - last[0] <= self.edge_dt
-        if chain:
-            dt = t - last[0]
-            d = z_s - (last[1] + self.rate * dt)         # off the vehicle's own motion
-            if abs(d) > self.edge + self.max_climb * dt:
-                self.top -= d                            # a short range: the surface rose
-                if abs(self.top) <= self.edge:
-                    self.top = 0.0                       # back on the floor
-                self.edges += d < 0
-            else:
-                self.rate += 0.7 * ((z_s - last[1]) / dt - self.rate)
+        if not chain:
+            self.on_top = False
+            self._changes.clear()
+            self.rate = 0.0
+            return self._fuse(t, z_s, chain)
+        dt = t - last[0]
+        jump = self.edge + self.max_climb * dt
+        # an edge: a jump both off the last range and off the vehicle's own motion since
+        d = z_s - (last[1] + self.rate * dt)
+        if abs(z_s - last[1]) <= jump or abs(d) <= jump:     # one surface: a change of z
+            d, change = 0.0, (z_s - last[1]) / dt
+            if self.on_top and abs(change - self.rate) <= self.step_rate:
+                # the ranges' change, not the rate's, carries z across the top: their
+                # noise telescopes, and the rate's lag is not integrated
+                self._predict(t)
+                self.x[0] += (z_s - last[1]) - self._advanced
+            self._changes.append(change)
+            self.rate = self._rate()
+        self._advanced = 0.0
+        if self.on_top:
+            if d <= jump:
+                self._fused_t = t                 # still on the top: not a missed range
+                return False
+            self.on_top = False                   # off it
+        elif d < -jump:
+            self.on_top = True                    # onto a top
+            self.edges += 1
+            self._fused_t = t
+            return False
+        return self._fuse(t, z_s, chain)
+
+    def _rate(self):
+        """m/s: the vertical rate from the last changes between ranges on one surface: the
+        mean of the last two when they agree within ``rate_deadband`` (a step between two
+        parts of a top is one change off the others), else the median of the last three;
+        zero below ``rate_deadband``."""
+        c = list(self._changes)
+        if len(c) >= 2 and abs(c[-1] - c[-2]) <= self.rate_deadband:
+            rate = 0.5 * (c[-1] + c[-2])
+        elif len(c) == 3:
+            rate = float(np.median(c))
         else:
-            self.top, self.rate = 0.0, 0.0
+            rate = 0.0
+        return rate if abs(rate) >= self.rate_deadband else 0.0
+
+    def _fuse(self, t, z_s, chain):
+        """Fuse the floor's range ``z_s`` (m) at ``t`` when within the (grown) gate."""
         self._predict(t)
-        y = z_s + self.top - self.x[0]
+        y = z_s - self.x[0]
         missed = t - self._fused_t - self.period if chain and self._fused_t is not None \
             else 0.0
         if abs(y) > min(self.gate + self.max_climb * max(missed, 0.0), self.max_gate):
+            self._changes.clear()         # the floor and the motion disagree: no rate
+            self.rate = 0.0
             return False
         self._fused_t = t
-        self._update(np.array([1.0, 0.0]), y, self.rs + (self.top_noise ** 2 if self.top
-                                                           else 0.0))
+        self._update(np.array([1.0, 0.0]), y, self.rs)
         return True
-
-    @property
-    def on_top(self):
-        """The sonar's ray is on a top (a surface :attr:`top` m above the floor)."""
-        return self.top != 0.0

@@ -21,6 +21,10 @@ SCHEMA = P.Schema('target_filter', [
           'acceleration', 'm²/s³'),
     P.pos('jerk_psd', 1.0, "model acceleration: spectral density of the target's white jerk",
           'm²/s⁵'),
+    P.nonneg('accel_decay', 0.0, 'model acceleration: a prediction carries the acceleration '
+             'decaying with this time constant, a(h) = a exp(-h / accel_decay) (a prediction '
+             'over a camera delay amplifies the noise of the acceleration estimate least; the '
+             "filter's own steps keep the model; 0: the acceleration held)", 's'),
     P.pos('gate', 0.5, 'an estimate this far from the prediction restarts the filter', 'm'),
     P.nonneg('turn_after', 0.0, 'model acceleration: a prediction further than this past the '
              'latest estimate goes on as a turn at constant speed (fitted to the latest estimates: '
@@ -46,7 +50,8 @@ class TargetFilter(object):
     estimate has a sigma of ``noise`` (m) per axis. An estimate farther than ``gate`` (m)
     from the prediction (a wrong blob, or the target found again elsewhere) restarts the
     filter there, at rest. ``update(t, xy)`` feeds an estimate stamped ``t`` (s);
-    ``predict(t)`` -> (xy (2,), v (2,)) at ``t``, without changing the state. With
+    ``predict(t)`` -> (xy (2,), v (2,)) at ``t``, without changing the state (with
+    ``accel_decay`` > 0 the acceleration decays over the prediction's horizon). With
     ``turn_after`` > 0 (model acceleration) a prediction beyond that horizon goes on from the
     model's state there as a coordinated turn: the speed |v| held, the heading turning at
     ``turn_share`` omega, omega = (v x a) / |v|^2 (|omega| <= ``max_turn_rate``), no
@@ -187,8 +192,18 @@ class TargetFilter(object):
         if self._turns(dt):
             xy, v, _ = self._turn(t)
             return xy, v
+        if self.order == 3 and self.p.accel_decay > 0:
+            return decayed(self.x, dt, self.p.accel_decay)
         x = self._F(dt) @ self.x
         return x[:2], x[2:4].copy()
+
+
+def decayed(x, h, tau):
+    """(xy (2,), v (2,)) ``h`` s after the state ``x`` (x, y, vx, vy, ax, ay) with its
+    acceleration decaying at time constant ``tau`` (s): a(s) = a exp(-s / tau)."""
+    e = math.exp(-h / tau)
+    return (x[:2] + x[2:4] * h + x[4:6] * tau * (h - tau * (1.0 - e)),
+            x[2:4] + x[4:6] * tau * (1.0 - e))
 
 
 def turn_rate(v, a, max_rate):

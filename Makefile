@@ -69,6 +69,9 @@ faults-doc: build
 
 # a sweep of demo.launch over a grid: make sweep SPEC=config/sweeps/smoke.yaml OUT=output/sweep
 SPEC ?= config/sweeps/smoke.yaml
+# $(call own_spec,DEFAULT): SPEC when the user gave one, else a target's own DEFAULT (not
+# make sweep's smoke.yaml above: make loaded and make uncapped ran the smoke spec)
+own_spec = $(if $(filter file,$(origin SPEC)),$(1),$(SPEC))
 OUT ?= $(CURDIR)/output/sweep
 sweep: build
 	tools/setup.sh sweep-deps
@@ -122,13 +125,13 @@ topics-doc: build
 # the tracking median moves more than 5 % or uncapped is not 2x the cells per hour (#39)
 uncapped: build
 	tools/setup.sh sweep-deps
-	./env.sh python tools/uncapped.py $(SPEC) --out $(CURDIR)/output/uncapped $(if $(WORKERS),--workers $(WORKERS))
+	./env.sh python tools/uncapped.py $(call own_spec,config/sweeps/envelope.yaml) --out $(CURDIR)/output/uncapped $(if $(WORKERS),--workers $(WORKERS))
 
 # the same runs (SPEC, default config/sweeps/loaded.yaml: the sensors' links on; or
 # config/sweeps/loaded_demo.yaml: the demo as it ships, #39) idle and beside
 # CPU-bound processes (LOAD, default the cores): output/loaded/loaded.md; exit 1 if unequal
 loaded: build
-	./env.sh python tools/loaded.py $(SPEC) --out $(CURDIR)/output/loaded $(if $(LOAD),--load $(LOAD))
+	./env.sh python tools/loaded.py $(call own_spec,config/sweeps/loaded.yaml) --out $(CURDIR)/output/loaded $(if $(LOAD),--load $(LOAD))
 
 clean:
 	rm -rf .build

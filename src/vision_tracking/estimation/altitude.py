@@ -189,9 +189,8 @@ class AltitudeFilter(object):
         m/s of it (not a step) takes the place of what the rate moved z by. The gate grows
         with the time since the last range fused or on a top beyond one ``period`` while
         the ranges come without a gap (a range missed or dropped); after a gap the fixed
-        gate alone decides. A floor's range beyond the
-        gate zeroes the rate (the floor and the motion disagree: a stop the rate has not
-        seen yet must not carry z on)."""
+        gate alone decides. A floor's range beyond the gate zeroes the rate (the floor and
+        the motion disagree: a stop the rate has not seen yet must not carry z on)."""
         if self.x is None or not math.isfinite(r) or not r_min < r < r_max:
             return False
         z_s = r * tilt_cos + self.sonar_offset
@@ -203,7 +202,7 @@ class AltitudeFilter(object):
         if not chain:
             self.on_top = False
             self._changes.clear()
-            self.rate = 0.0
+            self.rate, self._advanced = 0.0, 0.0
             return self._fuse(t, z_s, chain)
         dt = t - last[0]
         jump = self.edge + self.max_climb * dt

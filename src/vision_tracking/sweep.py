@@ -33,6 +33,7 @@ import itertools
 import json
 import math
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -185,6 +186,12 @@ def run_one(run, out, timeout, command=launch_command, env=None):
 
 #: what roslaunch prints when the evaluator (required: the run's end) has ended
 EVALUATOR_ENDED = 'REQUIRED process [evaluator'
+#: what roslaunch prints when the run's clock source (the simulator, or the player of a
+#: replay) exits with an error: not required in demo.launch (it ends at ~duration and the
+#: evaluator then writes the metrics), but nothing moves on without its /clock, so the run
+#: would hang to its timeout (a sim_bridge whose pybullet could not be imported did: 900 s)
+CLOCK_DIED = re.compile(r'\[((?:[^\]\s]*/)?(?:sim_bridge|replay_player)-\d+)\] '
+                        r'(process has died[^\n]*?)(?:, cmd [^\n]*)?$', re.M)
 #: how often (s) a run's process and its output are looked at
 POLL_S = 0.1
 
@@ -195,7 +202,8 @@ def _true(v):
 
 def _wait(proc, log_path, timeout, end_early=True):
     """Wait for the run's roslaunch ``proc`` (its output in ``log_path``) to end within
-    ``timeout`` s: '' or why it failed ('exit status N', 'timed out after T s').
+    ``timeout`` s: '' or why it failed ('exit status N', 'timed out after T s', 'the clock
+    source died: ...': the simulator's death ends the run at once, its processes killed).
 
     ``end_early``: once the evaluator has ended (metrics.json and the figures are written
     then) nothing of the run is left to do, so its processes are killed at once rather than
@@ -204,6 +212,7 @@ def _wait(proc, log_path, timeout, end_early=True):
     the run beside it. Not with a bag being recorded: rosbag must close it."""
     t_end = time.time() + timeout
     seen = 0
+    ended = False                            # the evaluator: the run is over, bag or not
     while True:
         try:
             rc = proc.wait(timeout=POLL_S)
@@ -213,14 +222,20 @@ def _wait(proc, log_path, timeout, end_early=True):
         if time.time() > t_end:
             _stop(proc)
             return 'timed out after %.0f s' % timeout
-        if end_early:
-            with open(log_path, 'rb') as f:
-                f.seek(seen)
-                new = f.read()
-            if EVALUATOR_ENDED.encode() in new:
-                _kill_tree(proc)
-                return ''
-            seen += max(0, len(new) - len(EVALUATOR_ENDED))
+        with open(log_path, 'rb') as f:
+            f.seek(seen)
+            new = f.read()
+        new = new[:new.rfind(b'\n') + 1]        # whole lines only: the rest comes again
+        seen += len(new)
+        text = new.decode('utf-8', 'replace')
+        ended = ended or EVALUATOR_ENDED in text
+        if ended and end_early:
+            _kill_tree(proc)
+            return ''
+        died = None if ended else CLOCK_DIED.search(text)
+        if died:
+            _kill_tree(proc)
+            return 'the clock source died: [%s] %s]' % died.groups()
 
 
 def _descendants(pid):

@@ -299,3 +299,30 @@ def test_a_run_ends_when_its_evaluator_has_ended_and_its_nodes_with_it(tmp_path,
         assert result['status'] == 'ok' and result['reason'] == '' and took < 3.0, \
             (result, took)
         assert not alive()
+
+
+DIES = r'''
+import sys, time
+print('[sim_bridge-2] process has died [pid 4242, exit code 1, cmd /opt/x/sim_bridge '
+      '__name:=sim_bridge].', flush=True)
+print('log file: /tmp/sim_bridge-2*.log', flush=True)
+time.sleep(60)                                   # the nodes wait for a clock that never comes
+'''
+
+
+def test_a_run_whose_simulator_dies_ends_at_once_and_says_why(tmp_path):
+    """The simulator is not required in demo.launch (the evaluator writes the metrics after
+    its ~duration), but with it dead no clock moves: the run ends at once, failed, with
+    roslaunch's line as its reason, not at its timeout."""
+    script = tmp_path / 'dies.py'
+    script.write_text(DIES)
+    run = {'id': 'd', 'args': {'mode': 'live'}}
+    t0 = time.time()
+    result = sw.run_one(run, str(tmp_path), 20.0, command=_fake_command(str(script)))
+    took = time.time() - t0
+    assert result['status'] == 'failed' and took < 5.0, (result, took)
+    assert result['reason'] == ('the clock source died: [sim_bridge-2] process has died '
+                                '[pid 4242, exit code 1]'), result['reason']
+    assert not sw.CLOCK_DIED.search('[sim_bridge-2] process has finished cleanly\n')
+    assert sw.CLOCK_DIED.search('[tracker/replay_player-3] process has died [pid 1, exit '
+                                'code -11, cmd x].\n').group(1) == 'tracker/replay_player-3'

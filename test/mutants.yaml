@@ -144,10 +144,10 @@
 
 - name: altitude_gate_fixed
   component: estimation
-  what: the sonar's gate does not grow with the time since the last fused range, so a descent that missed a range falls past it for good
+  what: the sonar's gate does not grow with the time no range came, so a descent that missed a range falls past it for good
   file: src/vision_tracking/estimation/altitude.py
   scope: AltitudeFilter._fuse
-  find: self.gate + self.max_climb * max(missed, 0.0)
+  find: min(self.gate + grown, self.max_gate)
   replace: self.gate
   tests: [test/unit/test_scan_matcher.py]
 
@@ -255,7 +255,7 @@
   what: a sonar range off the floor (a box, the target) enters the altitude
   file: src/vision_tracking/estimation/altitude.py
   scope: AltitudeFilter._fuse
-  find: abs(y) > min(self.gate + self.max_climb * max(missed, 0.0), self.max_gate)
+  find: abs(y) > min(self.gate + grown, self.max_gate)
   replace: abs(y) > 1e9
   tests: [test/unit/test_scan_matcher.py, test/unit/test_pose_fusion.py]
 
@@ -1036,9 +1036,18 @@
   what: a run whose evaluator has ended waits for roslaunch's orderly shutdown
   file: src/vision_tracking/sweep.py
   scope: _wait
-  find: EVALUATOR_ENDED.encode() in new
-  replace: "False"
+  find: ended = ended or EVALUATOR_ENDED in text
+  replace: ended = False
   tests: ["test/unit/test_sweep.py::test_a_run_ends_when_its_evaluator_has_ended_and_its_nodes_with_it"]
+
+- name: sweep_hangs_on_a_dead_simulator
+  component: tools
+  what: a run whose simulator died waits for its timeout (nothing moves without /clock)
+  file: src/vision_tracking/sweep.py
+  scope: _wait
+  find: died = None if ended else CLOCK_DIED.search(text)
+  replace: died = None
+  tests: ["test/unit/test_sweep.py::test_a_run_whose_simulator_dies_ends_at_once_and_says_why"]
 
 - name: detector_track_motion_ignored
   component: perception

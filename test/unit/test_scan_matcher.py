@@ -427,3 +427,29 @@ def test_altitude_a_descent_that_misses_a_range_is_followed():
         f.sonar(t + 0.05, float('inf') if k in (33, 37) else z + rng.normal(0, 0.005))
         errors.append(abs(f.z - z))
     assert max(errors[30:]) < 0.2 and f.edges == 0 and not f.on_top, max(errors[30:])
+
+
+@pytest.mark.parametrize('seed', [0, 1, 2])
+def test_altitude_a_top_after_a_top_is_no_floor(seed):
+    """The occluders world's figure 8 (4 runs of 4): from a tracker holding 2.7 m the
+    sonar's cone saw a shelf's edge (1 m up), then the target's top (0.4 m), the edge
+    again, the floor between the target's parts. Off the edge onto the target's top is a
+    jump up, not back to the floor, and the top's ranges sat 0.33 m below the estimate: the
+    gate, grown with the time since the last fused range, took the third (z 0.35-0.5 m low
+    for 3-8 s; here 2-6 of the top's ranges fused, z 0.39-0.41 m off). Now it grows by what
+    the estimate may have missed (the time no range came), and ranges that came off it
+    are a surface: none fused, z within 0.08 m (measured 0.042: the
+    slow climb, below the rate's deadband, is the barometer's while on the tops)."""
+    rng = np.random.default_rng(seed)
+    f = altitude_filter(None, 2.7, sonar_offset=0.0)
+    under = [0.0] * 20 + [1.0] * 4 + [0.4] * 3 + [1.0] * 2 + [0.4, 0.0, 0.4, 0.0, 1.0,
+                                                             0.4, 0.4, 0.4, 0.4] + [0.0] * 10
+    errors, fused_tops = [], 0
+    for k, top in enumerate(under):
+        t = 0.1 * k
+        z = 2.7 + 0.05 * t                   # climbing slowly, as the tracker did
+        f.baro(t, z + 1.7 + rng.normal(0, 0.1))
+        fused_tops += f.sonar(t + 0.05, z + 0.05 * 0.05 - top + rng.normal(0, 0.01)) and \
+            top > 0
+        errors.append(abs(f.z - (z + 0.0025)))
+    assert fused_tops == 0 and max(errors) < 0.08, (fused_tops, max(errors))

@@ -17,7 +17,11 @@ live tracking the ray crosses the target's parts, each edge's height a little of
 0.03-0.09 m off in hover, against 0.02-0.03 on the barometer.) And the gate grows with
 the time since the last fused range: at 1 m/s one missed range left the estimate 0.16 m
 behind and the next beyond a fixed 0.2 m gate, and from there it fell behind on the
-barometer alone (0.6 m in another search run).
+barometer alone (0.6 m in another search run). It grows by what the estimate may have
+missed, not with the time alone: in the occluders world the sonar's cone saw a shelf's edge
+(1 m up) and then the target's top (0.4 m) from a tracker holding 2.7 m, and the gate grown
+over those 0.2-0.6 s took the top for the floor: z 0.35-0.5 m low for 3-8 s, in 4 of 4
+figure 8 runs (the expected size of the target, from z, then made its detection late).
 
 The barometer reads z + bias + noise with a bias of metres possible (hector's Gauss-Markov
 drift); the filter starts with bias = the mean of the first ``init_samples`` readings
@@ -83,9 +87,9 @@ class AltitudeFilter(object):
     ``edge_dt`` s apart (``max_climb`` m/s: the vertical speed the filter allows between
     ranges) a jump must be for the second to be off something else, judged off the
     vertical rate of the ranges (``rate_deadband`` m/s: :meth:`_rate`); the gate grows by
-    ``max_climb`` times the time since the last fused range beyond the sonar's ``period``
-    (s), to ``max_gate`` (m): a descent at 1 m/s that missed a range is past a fixed gate
-    for good."""
+    ``max_climb`` times the time no range came beyond the sonar's ``period`` (s), to
+    ``max_gate`` (m) (:meth:`_fuse`): a descent at 1 m/s that missed a range is past a
+    fixed gate for good."""
 
     def __init__(self, z0, *, baro_noise, sonar_noise, q_z, baro_gate, z_min, z_max,
                  reanchor_after, q_bias=1e-5, gate=0.2, sonar_offset=0.07, init_samples=10,
@@ -115,7 +119,8 @@ class AltitudeFilter(object):
         self._init = []             # first readings, averaged into the start bias
         self._outliers = 0          # gated barometer readings in a row
         self._last = None           # (t, z) of the last valid sonar range
-        self._fused_t = None        # the last range fused or on a top: not missed
+        self._heard = None          # the stamp of the last range, valid or not
+        self._unseen = 0.0          # s without one since the last range fused or on a top
         self.on_top = False         # the sonar's ray is on a top, not the floor
         self.rate = 0.0             # m/s: the vehicle's vertical rate from the ranges
         self._changes = collections.deque(maxlen=3)   # m/s: the last changes on a surface
@@ -187,12 +192,15 @@ class AltitudeFilter(object):
         them), robust to a step between two parts of a top (:meth:`_rate`); between ranges
         z moves on at it, and on a top each range's change that is within ``step_rate``
         m/s of it (not a step) takes the place of what the rate moved z by. The gate grows
-        with the time since the last range fused or on a top beyond one ``period`` while
-        the ranges come without a gap (a range missed or dropped); after a gap the fixed
-        gate alone decides. A floor's range beyond the gate zeroes the rate (the floor and
+        with what the estimate may have missed since the last range fused or on a top (a
+        range missed or dropped: :meth:`_fuse`) while the ranges come
+        without a gap of ``edge_dt``; after such a gap the fixed gate alone decides. A floor's range beyond the gate zeroes the rate (the floor and
         the motion disagree: a stop the rate has not seen yet must not carry z on)."""
+        heard, self._heard = self._heard, t if self._heard is None else max(self._heard, t)
+        if heard is not None:            # time no range came at all (missed, dropped)
+            self._unseen += max(0.0, t - heard - self.period)
         if self.x is None or not math.isfinite(r) or not r_min < r < r_max:
-            return False
+            return False                 # out of range (above it: the barometer has z)
         z_s = r * tilt_cos + self.sonar_offset
         last = self._last
         if last is not None and t <= last[0]:
@@ -220,15 +228,19 @@ class AltitudeFilter(object):
         self._advanced = 0.0
         if self.on_top:
             if d <= jump:
-                self._fused_t = t                 # still on the top: not a missed range
+                self._seen()                      # still on the top: z carried across it
                 return False
             self.on_top = False                   # off it
         elif d < -jump:
             self.on_top = True                    # onto a top
             self.edges += 1
-            self._fused_t = t
+            self._seen()
             return False
         return self._fuse(t, z_s, chain)
+
+    def _seen(self):
+        """A range fused, or on a top (z moved on by it): nothing unseen since."""
+        self._unseen = 0.0
 
     def _rate(self):
         """m/s: the vertical rate from the last changes between ranges on one surface: the
@@ -245,15 +257,20 @@ class AltitudeFilter(object):
         return rate if abs(rate) >= self.rate_deadband else 0.0
 
     def _fuse(self, t, z_s, chain):
-        """Fuse the floor's range ``z_s`` (m) at ``t`` when within the (grown) gate."""
+        """Fuse the floor's range ``z_s`` (m) at ``t`` when within the gate, grown (with
+        ``chain``: no gap before it) by what the estimate may have missed since the last
+        range fused or on a top: ``max_climb`` times the time no range came at all (missed,
+        dropped; not out of range: the barometer carries z there), to ``max_gate``. Not
+        with the time alone: ranges that came and sat off the estimate are a surface, not
+        a motion (the target's top between ranges off a shelf's edge, taken after 0.2 s by
+        a gate grown with the time since the last fused range: z 0.35 m low for seconds)."""
         self._predict(t)
         y = z_s - self.x[0]
-        missed = t - self._fused_t - self.period if chain and self._fused_t is not None \
-            else 0.0
-        if abs(y) > min(self.gate + self.max_climb * max(missed, 0.0), self.max_gate):
+        grown = self.max_climb * self._unseen if chain else 0.0
+        if abs(y) > min(self.gate + grown, self.max_gate):
             self._changes.clear()         # the floor and the motion disagree: no rate
             self.rate = 0.0
             return False
-        self._fused_t = t
+        self._seen()
         self._update(np.array([1.0, 0.0]), y, self.rs)
         return True

@@ -193,9 +193,10 @@ class AltitudeFilter(object):
         z moves on at it, and on a top each range's change that is within ``step_rate``
         m/s of it (not a step) takes the place of what the rate moved z by. The gate grows
         with what the estimate may have missed since the last range fused or on a top (a
-        range missed or dropped: :meth:`_fuse`) while the ranges come
-        without a gap of ``edge_dt``; after such a gap the fixed gate alone decides. A floor's range beyond the gate zeroes the rate (the floor and
-        the motion disagree: a stop the rate has not seen yet must not carry z on)."""
+        range missed or dropped: :meth:`_fuse`) while the ranges come without a gap of
+        ``edge_dt``; after such a gap the fixed gate alone decides. A floor's range beyond
+        the gate zeroes the rate (the floor and the motion disagree: a stop the rate has
+        not seen yet must not carry z on)."""
         heard, self._heard = self._heard, t if self._heard is None else max(self._heard, t)
         if heard is not None:            # time no range came at all (missed, dropped)
             self._unseen += max(0.0, t - heard - self.period)

@@ -19,7 +19,7 @@
   <arg name="target_x" default="-3.4" doc="m, the target's start (its path starts at the rectangle's corner)"/>
   <arg name="target_y" default="-1.0"/>
   <arg name="world" default="indoor"
-       doc="a world of config/worlds: indoor | hall | occluders (indoor with a shelf and a canopy over the target's paths)"/>
+       doc="a world of config/worlds: indoor | hall | occluders (a shelf and a canopy over the paths) | canopy (one canopy)"/>
   <arg name="world_file" default="$(find vision_tracking)/config/worlds/$(arg world).yaml"
        doc="a world file of your own (the format of config/worlds/*.yaml); overrides world"/>
   <arg name="localization" default="scan_matcher"

@@ -295,15 +295,18 @@ def test_acquisition_takes_the_candidate_nearest_the_expected_size(first):
     assert d.found and abs(d.u - u_s) < 0.6 and abs(d.v - v_s) < 0.6, (d, u_s, v_s)
 
 
-@pytest.mark.parametrize('under, visible', [((-2.4, -1.0), False), ((-1.4, 0.0), False),
-                                            ((-3.4, -1.0), True), ((-2.4, 0.6), True)])
-def test_the_occluders_world_hides_the_target_under_its_shelf_and_canopy(under, visible):
-    """config/worlds/occluders.yaml: from 2.2 m the target under the shelf or the
-    canopy is not found (their tops are light: nothing of the target's size is dark);
-    beside them it is."""
+@pytest.mark.parametrize('world, under, visible', [
+    ('occluders', (-2.4, -1.0), False), ('occluders', (-1.4, 0.0), False),
+    ('occluders', (-3.4, -1.0), True), ('occluders', (-2.4, 0.6), True),
+    ('canopy', (-2.4, 0.6), False), ('canopy', (-2.9, 0.6), False),
+    ('canopy', (-3.4, 0.6), True), ('canopy', (-2.4, -1.0), True)])
+def test_the_occluders_worlds_hide_the_target_under_their_tops(world, under, visible):
+    """config/worlds/occluders.yaml and canopy.yaml: from 2.2 m the target under the
+    shelf or a canopy is not found (their tops are light: nothing of the target's size is
+    dark); beside them it is."""
     from vision_tracking.perception.detector import TargetDetector
     from vision_tracking.resources import data_path
-    gray, expected, (u, v) = _scene(2.2, data_path('config', 'worlds', 'occluders.yaml'),
+    gray, expected, (u, v) = _scene(2.2, data_path('config', 'worlds', world + '.yaml'),
                                     target_xy=under)
     det = TargetDetector(selection='expected', target_area=0.254).detect(gray, expected)
     assert det.found == visible, (under, det)
@@ -311,17 +314,18 @@ def test_the_occluders_world_hides_the_target_under_its_shelf_and_canopy(under, 
         assert math.hypot(det.u - u, det.v - v) < 6.0
 
 
+@pytest.mark.parametrize('world', ['occluders', 'canopy'])
 @pytest.mark.parametrize('shape', ['rectangle', 'circle', 'figure8', 'star'])
-def test_nothing_in_the_occluders_world_stands_in_the_targets_way(shape):
+def test_nothing_in_the_occluders_worlds_stands_in_the_targets_way(shape, world):
     """The target's collision box (0.79 m square at 0.22-0.38 m, yaw 0) along the default
     path and on its way there from its start clears every box of config/worlds/occluders.yaml
-    at its height: by 5 cm at least (measured 7.5 cm, the shelf's posts; the first version's
-    footbridge wall and table legs overlapped it by up to 0.43 m)."""
+    and canopy.yaml at its height: by 5 cm at least (measured 7.5 cm, the shelf's posts;
+    the first version's footbridge wall and table legs overlapped it by up to 0.43 m)."""
     from vision_tracking.control.driver import target_path
     from vision_tracking.resources import data_path
     from vision_tracking.sim.world import load_world
     half, z0, z1 = 0.395, 0.22, 0.38
-    world = load_world(data_path('config', 'worlds', 'occluders.yaml'))
+    world = load_world(data_path('config', 'worlds', world + '.yaml'))
     boxes = [b for b in world.boxes if b.center[2] - b.size[2] / 2 < z1 and
              b.center[2] + b.size[2] / 2 > z0]
     path = target_path(path=shape)

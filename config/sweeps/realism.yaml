@@ -2,7 +2,7 @@
 # alone and in a realistic preset of them all at once (the baseline of #37). A case is a
 # set of demo.launch args over the base; each case runs on the three paths and two seeds.
 # make realism-doc (or make sweep SPEC=config/sweeps/realism.yaml OUT=output/realism);
-# 84 runs, at real time (max_rtf 1): runs side by side must not starve each other's nodes.
+# 90 runs, at real time (max_rtf 1): runs side by side must not starve each other's nodes.
 # lockstep: every case paced alike (a case with a link on is in lockstep anyway: with
 # it off the ideal and the models without links ran free, the others not)
 base: {mode: live, max_rtf: 1.0, target_speed: 0.6, lockstep: true}
@@ -25,6 +25,8 @@ cases:
   speed_2.0: {target_speed: 2.0, target_accel: 3.0, target_lag: 0.33,
               overrides: fast_targets.yaml}
   occluders: {world: occluders}
+  # #37's "occluded for 2 s under an object": one canopy, about 2 s a lap (rectangle, circle)
+  occluded_2s: {world: canopy}
   lookalike_0.5m: {lookalikes: 1, lookalike_distance: 0.5}
   realistic: {camera_delay: 0.1, camera_jitter: 0.05, camera_drop: 0.05,
               camera_burst_rate: 0.05, lidar_delay: 0.02, command_delay: 0.02,

@@ -21,7 +21,7 @@ barometer alone (0.6 m in another search run). It grows by what the estimate may
 missed, not with the time alone: in the occluders world the sonar's cone saw a shelf's edge
 (1 m up) and then the target's top (0.4 m) from a tracker holding 2.7 m, and the gate grown
 over those 0.2-0.6 s took the top for the floor: z 0.35-0.5 m low for 3-8 s, in 4 of 4
-figure 8 runs (the expected size of the target, from z, then made its detection late).
+figure 8 runs.
 
 The barometer reads z + bias + noise with a bias of metres possible (hector's Gauss-Markov
 drift); the filter starts with bias = the mean of the first ``init_samples`` readings
@@ -201,7 +201,7 @@ class AltitudeFilter(object):
         if heard is not None:            # time no range came at all (missed, dropped)
             self._unseen += max(0.0, t - heard - self.period)
         if self.x is None or not math.isfinite(r) or not r_min < r < r_max:
-            return False                 # out of range (above it: the barometer has z)
+            return False                 # out of range: the barometer has z
         z_s = r * tilt_cos + self.sonar_offset
         last = self._last
         if last is not None and t <= last[0]:

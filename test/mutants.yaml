@@ -1036,7 +1036,7 @@
   what: a run whose evaluator has ended waits for roslaunch's orderly shutdown
   file: src/vision_tracking/sweep.py
   scope: _wait
-  find: ended = ended or EVALUATOR_ENDED in text
+  find: ended = EVALUATOR_ENDED in text
   replace: ended = False
   tests: ["test/unit/test_sweep.py::test_a_run_ends_when_its_evaluator_has_ended_and_its_nodes_with_it"]
 

@@ -222,13 +222,15 @@ def _wait(proc, log_path, timeout, end_early=True):
         if time.time() > t_end:
             _stop(proc)
             return 'timed out after %.0f s' % timeout
+        if ended:
+            continue                         # a bag is being closed: roslaunch's to end
         with open(log_path, 'rb') as f:
             f.seek(seen)
             new = f.read()
         new = new[:new.rfind(b'\n') + 1]        # whole lines only: the rest comes again
         seen += len(new)
         text = new.decode('utf-8', 'replace')
-        ended = ended or EVALUATOR_ENDED in text
+        ended = EVALUATOR_ENDED in text
         if ended and end_early:
             _kill_tree(proc)
             return ''

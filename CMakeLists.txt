@@ -5,7 +5,7 @@ find_package(catkin REQUIRED COMPONENTS actionlib_msgs message_generation nav_ms
 
 catkin_python_setup()
 
-add_message_files(FILES TargetDetection.msg)
+add_message_files(FILES TargetDetection.msg Tick.msg)
 # trajectory_follower's actions (actionlib): track_target, follow_path
 add_action_files(FILES FollowPath.action TrackTarget.action)
 generate_messages(DEPENDENCIES actionlib_msgs nav_msgs std_msgs)

@@ -130,6 +130,12 @@
          and as fast as it goes, never faster than the pipeline's stamped outputs keep up -->
     <arg name="wait_for_nodes" value="$(arg wait_for_nodes)"/>
     <arg name="lag_topics" value="[$(arg _pose_lag)tracker/target_detection$(arg _follower_lag)]"/>
+    <!-- in lockstep the commands made on ticks of a pose too: the follower's (its pose from
+         tf, seen by the clock on the localization's pose topic) and the target drivers' -->
+    <arg name="tick_topics" value="$(eval str(['tracker/trajectory_follower/tick:' + {'scan_matcher': 'tracker/slam_out_pose',
+                                                                                      'external_2d': 'tracker/pose'}.get(arg('localization'), '/tf'),
+                                               'target/target_driver/tick'] +
+                                              ['lookalike%d/target_driver/tick' % i for i in range(1, int(arg('lookalikes')) + 1)]))"/>
   </include>
   <include file="$(find vision_tracking)/launch/localization.launch">
     <arg name="localization" value="$(arg localization)"/>
@@ -214,7 +220,7 @@
               /tracker/trajectory_follower/waypoints /tracker/trajectory_follower/state
               /tracker/trajectory_follower/reached
               /tracker/pressure_height /tracker/sonar_height /tracker/raw_imu
-              /target/target_driver/state"/>
+              /target/target_driver/state /target/target_driver/tick /tracker/trajectory_follower/tick"/>
   <!-- in the tracker's namespace: the config's topics are relative -->
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" ns="tracker"
         args="-d $(find vision_tracking)/rviz/tracking.rviz"/>

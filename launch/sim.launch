@@ -58,6 +58,8 @@
   <arg name="required" default="true" doc="end the launch when the simulator exits"/>
   <arg name="lag_topics" default="[]"
        doc="YAML list of the pipeline's stamped outputs the clock waits for (~lag_topics)"/>
+  <arg name="tick_topics" default="[]"
+       doc="YAML list of the periodic nodes' ~tick topics the clock steps to and waits for with the links on (~tick_topics)"/>
   <arg name="wait_for" default="[]"
        doc="YAML list of topics ('topic' or 'topic:n') whose nodes must be up before the clock starts"/>
   <arg name="wait_for_nodes" default="[]"
@@ -115,6 +117,7 @@
     <rosparam param="wait_for" subst_value="true">$(arg wait_for)</rosparam>
     <rosparam param="wait_for_nodes" subst_value="true">$(arg wait_for_nodes)</rosparam>
     <rosparam param="lag_topics" subst_value="true">$(arg lag_topics)</rosparam>
+    <rosparam param="tick_topics" subst_value="true">$(arg tick_topics)</rosparam>
   </node>
   <!-- no localization runs then: map = world -->
   <node if="$(eval arg('tracker_tf') == 'ground_truth')" pkg="tf2_ros"

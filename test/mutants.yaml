@@ -1083,3 +1083,39 @@
   find: "not reached and latest is not None and stamp - self.slack <= latest < stamp"
   replace: "False"
   tests: [test/unit/test_detector.py]
+
+- name: heights_fused_as_they_come
+  component: estimation
+  what: the barometer's and the sonar's readings are fused as they come, not before each scan in stamp order (a scan's altitude depends on which reading of its instant came first, a run differs on every machine)
+  file: src/vision_tracking/estimation/tracker_pose.py
+  scope: Localizer._height
+  find: self._fuse(t - self.HEIGHTS_SPAN, inclusive=True)
+  replace: self._fuse(t, inclusive=True)
+  tests: [test/unit/test_tracker_pose.py]
+
+- name: tick_commands_not_waited_for
+  component: testbed
+  what: the clock goes on once a tick is announced, before the cmd_vel its node says it sent has come (applied whenever it comes)
+  file: src/vision_tracking/sim/pacing.py
+  scope: Ticks.owed
+  find: due or self.commands.get(caller, 0) < commands
+  replace: due
+  tests: [test/unit/test_links.py]
+
+- name: first_reference_owed_nothing
+  component: testbed
+  what: a lag topic not heard yet is owed nothing (the follower's first reference, and its command, come whenever they come)
+  file: src/vision_tracking/sim/links.py
+  scope: Answers.owed
+  find: here += [t for t in self.topics if t not in self.of and t not in self.quiet]
+  replace: pass
+  tests: [test/unit/test_links.py]
+
+- name: heights_of_one_instant_in_arrival_order
+  component: estimation
+  what: a barometer reading and a sonar range of one instant are fused in the order they came (the filter's updates do not commute, and z differs between runs of one seed)
+  file: src/vision_tracking/estimation/tracker_pose.py
+  scope: Localizer._height
+  find: (float(t), kind != 'baro', self._n, kind, args)
+  replace: (float(t), 0, self._n, kind, args)
+  tests: [test/unit/test_tracker_pose.py]

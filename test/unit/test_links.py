@@ -137,7 +137,7 @@ def test_links_for_the_vehicles_and_what_each_lag_topic_answers():
                            ('tracker2', 'camera')], {'camera': 20.0, 'lidar': 40.0}, 0)
     assert sorted(got) == [('tracker', 'camera'), ('tracker', 'lidar'), ('tracker2', 'camera')]
     cam = got['tracker', 'camera']
-    answers = L.Answers(got, timeout=0.5, silence=0.5)
+    answers = L.Answers(got, timeout=0.5, silence=0.5, topics=[])
     cam.offer(1 * NS, 'a')
     cam.offer(int(1.05 * NS), 'b')
     assert cam.due(int(1.1 * NS)) == []
@@ -177,7 +177,7 @@ def test_each_delivery_is_owed_its_answers_before_the_clock_goes_on():
     got = L.links(params, [('tracker', 'camera'), ('tracker', 'lidar')],
                   {'camera': 20.0, 'lidar': 40.0}, 0)
     cam, lidar = got['tracker', 'camera'], got['tracker', 'lidar']
-    answers = L.Answers(got, timeout=0.5, silence=2.0)
+    answers = L.Answers(got, timeout=0.5, silence=2.0, topics=[])
     det, ref, pose = 'det', 'ref', 'pose'
 
     def deliver(link, stamp_s, wall):
@@ -234,6 +234,42 @@ def test_each_delivery_is_owed_its_answers_before_the_clock_goes_on():
     assert answers.owed(4.0) == []
 
 
+def test_a_lag_topic_not_heard_yet_is_owed_by_the_first_image_that_found_the_target():
+    """Which link a topic follows is learnt from its first message: the follower's first
+    reference (its first estimate followed) was owed nothing, and its command came whenever
+    it came. A lag topic not heard yet is owed by an image whose detection found the target,
+    until it answers or the timeout (then not again until it is heard)."""
+    params = P.Params(dict(L.SCHEMA.defaults(), **{'camera/delay': 0.2}))
+    got = L.links(params, [('tracker', 'camera')], {'camera': 20.0}, 0)
+    cam = got['tracker', 'camera']
+    answers = L.Answers(got, timeout=0.5, silence=2.0, topics=['det', 'ref'])
+
+    def deliver(stamp_s, wall):
+        cam.offer(int(stamp_s * NS), 'x')
+        for d in cam.due(int((stamp_s + 1.0) * NS)):
+            answers.delivered(cam, d.stamp_ns, wall)
+
+    deliver(1.0, 0.0)
+    answers.heard('det', 1 * NS, 0.01, found=False)
+    assert answers.owed(0.02) == []                # no target: nothing else owed
+    deliver(1.05, 0.1)
+    answers.heard('det', int(1.05 * NS), 0.11, found=True)
+    assert answers.owed(0.11) == ['ref']           # never heard, and now owed
+    answers.heard('ref', int(1.05 * NS), 0.12)
+    assert answers.owed(0.12) == ['tracker/cmd_vel']
+    answers.command('tracker')
+    assert answers.owed(0.13) == []
+    # one that never answers: owed until the timeout once, then not waited for
+    late = L.Answers(got, timeout=0.5, silence=2.0, topics=['det', 'ref'])
+    answers = late
+    deliver(1.1, 1.0)
+    late.heard('det', int(1.1 * NS), 1.01, found=True)
+    assert late.owed(1.4) == ['ref'] and late.owed(1.51) == []
+    deliver(1.15, 2.0)
+    late.heard('det', int(1.15 * NS), 2.01, found=True)
+    assert late.owed(2.02) == []
+
+
 def test_a_detection_s_found_flag_is_read_without_deserializing():
     from io import BytesIO
     from vision_tracking import conversions as conv
@@ -282,3 +318,56 @@ def test_lockstep_gives_every_camera_and_lidar_a_link_with_none_on():
         cam.offer(k * 50000000, k)
         assert [(d.stamp_ns, d.data) for d in cam.due(k * 50000000)] == [(k * 50000000, k)]
     assert L.links(P.Params(dict(L.SCHEMA.defaults(), lockstep=False)), sensors, rates, 0) == {}
+
+
+def test_a_tick_holds_until_its_node_announces_the_next_and_its_commands_came():
+    from vision_tracking.sim.pacing import Ticks
+    ms = 1000000
+    ticks = Ticks(timeout=0.5)
+    assert ticks.owed(100 * ms, 0.0, {'/f/pose'}, {'/f/pose': 100 * ms}) == []   # not heard
+    ticks.heard('/f/tick', 50 * ms, '/f', 0, '/f/pose')
+    # a pipeline's pose (stamps heard): due once the pose of the tick's instant is out
+    assert ticks.owed(60 * ms, 0.0, (), {'/f/pose': 25 * ms}) == []
+    assert ticks.owed(60 * ms, 0.0, (), {'/f/pose': 50 * ms}) == ['/f/tick']
+    ticks.heard('/f/tick', 100 * ms, '/f', 1, '/f/pose')     # done, one cmd_vel sent ...
+    assert ticks.owed(60 * ms, 0.01, (), {'/f/pose': 50 * ms}) == ['/f/tick']   # ... not come
+    ticks.command('/g')                              # another node's command
+    assert ticks.owed(60 * ms, 0.02, (), {'/f/pose': 50 * ms}) == ['/f/tick']
+    ticks.command('/f')
+    assert ticks.owed(60 * ms, 0.03, (), {'/f/pose': 50 * ms}) == []
+
+
+def test_a_tick_on_a_simulator_topic_is_due_once_its_message_of_that_instant_is_out():
+    from vision_tracking.sim.pacing import Ticks
+    ms = 1000000
+    ticks = Ticks(timeout=0.5)
+    ticks.heard('/d/tick', 20 * ms, '/d', 0, '/d/pose')
+    assert ticks.owed(20 * ms, 0.0) == []            # before the instant's readings
+    assert ticks.owed(20 * ms, 0.0, {'/other'}) == []
+    assert ticks.owed(10 * ms, 0.0, {'/d/pose'}) == []     # a pose before the tick
+    assert ticks.owed(20 * ms, 0.0, {'/d/pose'}) == ['/d/tick']
+    ticks.heard('/d/tick', 40 * ms, '/d', 0, '/d/pose')
+    assert ticks.owed(30 * ms, 0.0, {'/d/pose'}) == []
+
+
+def test_a_tick_not_answered_is_let_go_at_the_timeout_until_its_node_answers_again():
+    from vision_tracking.sim.pacing import Ticks
+    ms = 1000000
+    ticks = Ticks(timeout=0.5)
+    ticks.heard('/f/tick', 50 * ms, '/f', 0, '/p')
+    assert ticks.owed(50 * ms, 10.0, {'/p'}) == ['/f/tick']
+    assert ticks.owed(50 * ms, 10.4, {'/p'}) == ['/f/tick']
+    assert ticks.owed(50 * ms, 10.6, {'/p'}) == [] and ticks.missed == 1    # its node died
+    assert ticks.owed(100 * ms, 20.0, {'/p'}) == []  # not waited for again ...
+    ticks.heard('/f/tick', 150 * ms, '/f', 0, '/p')  # ... until it answers
+    assert ticks.owed(150 * ms, 30.0, {'/p'}) == ['/f/tick']
+
+
+def test_tick_topics_name_their_pose_topic_or_not():
+    from vision_tracking.config import ConfigError
+    from vision_tracking.sim.pacing import parse_tick_topics
+    assert parse_tick_topics(['a/tick:a/pose', 'b/tick'], lambda n: '/' + n) == {
+        '/a/tick': '/a/pose', '/b/tick': ''}
+    for bad in ('a/tick', [':a/pose']):
+        with pytest.raises(ConfigError, match='tick_topics'):
+            parse_tick_topics(bad)

@@ -199,3 +199,70 @@ def test_a_tilted_scan_high_up_keeps_the_far_walls(min_return_height, ok):
     if ok:
         assert min(r.degeneracy for r in tilted) > 0.05
         assert np.hypot(tilted[-1].pose[0] - x0, tilted[-1].pose[1] - y0) < 0.02
+
+
+def _arrivals(order):
+    """A localizer fed 2 s of IMU (100 Hz), barometer (10 Hz), sonar (20 Hz, half of its
+    ranges at the barometer's instants) and scans (40 Hz) of a tracker climbing at 0.4
+    m/s; at each
+    instant the sensors' messages come in ``order`` (each on its own connection: any
+    order can happen). Returns the altitudes of the scans' estimates."""
+    rng = np.random.default_rng(3)
+    loc, _, _ = _loc()
+    noise = {k: rng.normal(0, 0.05, 400) for k in ('baro', 'sonar')}
+    out = []
+    for k in range(400):                           # 5 ms steps
+        t = round(0.005 * k, 3)
+        z = 2.5 + 0.4 * t
+        msgs = {}
+        if k % 2 == 0:
+            msgs['imu'] = lambda t=t: loc.imu(t, rpy_to_quat(0.0, 0.0, 0.0), 1e-4)
+        if k % 20 == 0:
+            msgs['baro'] = lambda t=t, z=z, k=k: loc.baro(t, z + 1.3 + noise['baro'][k])
+        if k % 20 in (0, 10):                      # at the barometer's instants too
+            msgs['sonar'] = lambda t=t, z=z, k=k: loc.sonar(t, z + 0.1 * noise['sonar'][k],
+                                                             0.03, 5.0)
+        if k % 5 == 0:
+            msgs['scan'] = lambda t=t: _scan(loc, t)
+        for name in order:
+            if name in msgs:
+                got = msgs[name]()
+                if name in ('imu', 'scan') and got:
+                    out += [(e.stamp[1], e.xyz[2]) for e in got]
+    return out
+
+
+def test_a_scan_s_altitude_is_that_of_the_readings_before_it_whichever_came_first():
+    """The barometer's and the sonar's readings of a scan's instant come before that
+    scan's IMU sample or after it (their own connections): each scan gets the altitude of
+    the readings stamped before it, the same in either order (fused as they came, the
+    scans' altitudes differed with the order, and with them the run)."""
+    a = _arrivals(('baro', 'sonar', 'imu', 'scan'))
+    b = _arrivals(('scan', 'imu', 'sonar', 'baro'))
+    assert len(a) == len(b) > 70
+    assert [s for s, _ in a] == [s for s, _ in b]
+    assert [z for _, z in a] == [z for _, z in b]      # to the bit
+    z = dict(a)
+    assert z[1.975] > z[0.0] + 0.05                # the climb is followed
+
+
+def test_readings_of_one_instant_are_fused_barometer_first_whichever_came_first():
+    """Equal stamps (the testbed's barometer and sonar at 10 Hz, in phase): fused in arrival
+    order, the altitude filter's gates and the two updates did not commute (one run's z
+    0.3 mm off the other's from there on)."""
+    def fused(order):
+        loc, _, _ = _loc()
+        calls = []
+        baro, sonar = loc.alt.baro, loc.alt.sonar
+        loc.alt.baro = lambda t, *a: calls.append(('baro', t)) or baro(t, *a)
+        loc.alt.sonar = lambda t, *a: calls.append(('sonar', t)) or sonar(t, *a)
+        loc.imu(0.0, rpy_to_quat(0.0, 0.0, 0.0), 1e-4)
+        for name in order:
+            if name == 'baro':
+                loc.baro(0.1, 2.5 + 1.3)
+            else:
+                loc.sonar(0.1, 2.5, 0.03, 5.0)
+        loc.imu(0.15, rpy_to_quat(0.0, 0.0, 0.0), 1e-4)
+        _scan(loc, 0.125)
+        return calls
+    assert fused(('baro', 'sonar')) == fused(('sonar', 'baro')) == [('baro', 0.1), ('sonar', 0.1)]

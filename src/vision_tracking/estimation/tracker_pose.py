@@ -9,6 +9,7 @@ the nearest attitude, or as if level (and at once) while there is no IMU at all.
 going back (a bag looping) resets everything. Poses in ``map`` (m, rad), times in s.
 """
 import collections
+import heapq
 import math
 
 import numpy as np
@@ -68,6 +69,13 @@ class Localizer(object):
         self.attitude = AttitudeHistory(1.0)
         self.pending = collections.deque()
         self.rp = None                   # (roll, pitch, var), the latest IMU sample
+        # the barometer's and the sonar's readings not yet fused: each scan fuses those
+        # stamped before it, in stamp order (fused as they came, the altitude a scan got
+        # was that of whichever had come: a reading of the scan's instant, on its own
+        # connection, came before the scan's IMU sample or after it, a run different on
+        # every machine)
+        self.heights = []                # heap of (t, not baro, n, kind, args)
+        self._n = 0
         self.last_t = None               # stamp of the last scan (s)
         self.last = None                 # the last scan matcher Result
 
@@ -82,6 +90,7 @@ class Localizer(object):
         self.alt.reset()
         self.attitude.clear()
         self.pending.clear()
+        del self.heights[:]
         self.rp = None
         self.last_t = None
 
@@ -109,18 +118,42 @@ class Localizer(object):
         return self._drain()
 
     def baro(self, t, z):
-        """A barometer altitude ``z`` (m) at ``t``; False when it was dropped. Only the
-        scans tell that time went back: a reading ``time_jump_back`` s older than the last
-        scan is a late one (a starved callback), dropped, not a reason to reset."""
+        """A barometer altitude ``z`` (m) at ``t``, fused with the next scan after it
+        (:meth:`_fuse`); False when it was dropped. Only the scans tell that time went
+        back: a reading ``time_jump_back`` s older than the last scan is a late one (a
+        starved callback), dropped, not a reason to reset."""
         if self.last_t is not None and t < self.last_t - self.p.time_jump_back:
             self.warn('a barometer reading %.2f s older than the last scan: dropped'
                       % (self.last_t - t))
             return False
-        return take_baro(self.alt, t, z, self.warn)
+        self._height(t, 'baro', (z,))
+        return True
 
     def sonar(self, t, r, r_min, r_max):
-        """A sonar range ``r`` (m; valid in (r_min, r_max)) at ``t``; True when fused."""
-        return take_sonar(self.alt, t, r, self.rp, r_min, r_max)
+        """A sonar range ``r`` (m; valid in (r_min, r_max)) at ``t``, fused with the next
+        scan after it, tilted by the attitude at its stamp."""
+        self._height(t, 'sonar', (r, r_min, r_max))
+
+    #: s: readings this much older than the newest one are fused without waiting for a
+    #: scan (the lidar is out: the altitude goes on)
+    HEIGHTS_SPAN = 0.5
+
+    def _height(self, t, kind, args):
+        # in stamp order, and at one stamp the barometer first: not in the order they came
+        heapq.heappush(self.heights, (float(t), kind != 'baro', self._n, kind, args))
+        self._n += 1
+        self._fuse(t - self.HEIGHTS_SPAN, inclusive=True)
+
+    def _fuse(self, t, inclusive=False):
+        """Fuse the altitude readings stamped before ``t`` (s), oldest first."""
+        while self.heights and (self.heights[0][0] < t or
+                                (inclusive and self.heights[0][0] <= t)):
+            ts, _, _, kind, args = heapq.heappop(self.heights)
+            if kind == 'baro':
+                take_baro(self.alt, ts, args[0], self.warn)
+            else:
+                att = self.attitude.at(ts)
+                take_sonar(self.alt, ts, args[0], att or self.rp, args[1], args[2])
 
     def scan(self, t, angles, ranges, range_min, range_max, laser, stamp=None):
         """A scan at ``t`` (s): beam ``angles`` and ``ranges`` (N,), the lidar's range
@@ -141,6 +174,9 @@ class Localizer(object):
             if behind and len(self.pending) < p.sync_depth:
                 break
             t, stamp, angles, ranges, rmin, rmax, T = self.pending.popleft()
+            # the altitude of the readings before the scan (those of its instant may have
+            # come or not)
+            self._fuse(t - 1e-6)
             age = self.attitude.age(t)
             if p.imu_required and age > p.max_attitude_age:
                 # what the tilt was is not known: no scan levelled on a guess enters the map

@@ -42,7 +42,7 @@ SCHEMA = P.Schema('replay_player', [
              'order)', 's'),
 ] + pacing.SCHEMA.prefixed('', exclude=(
     'duration', 'wait_for', 'wait_for_launch', 'wait_for_nodes', 'lag_topics', 'max_lag',
-    'answer_timeout'))
+    'answer_timeout', 'tick_topics'))
     + RECONNECT)
 
 

@@ -28,6 +28,7 @@ from vision_tracking import params as P
 from vision_tracking.config import ConfigError
 from vision_tracking.environment import EnvironmentProblem
 from vision_tracking.health import OK
+from vision_tracking.msg import Tick
 from vision_tracking.ros import startup
 from vision_tracking.ros.diagnostics import Health, Warnings
 from vision_tracking.ros.lifecycle import init
@@ -91,7 +92,8 @@ class SimBridge(object):
         self.links = links.links(
             params, [(r, s) for r, v in self.cfg.vehicles.items() for s in v['sensors']],
             {'camera': self.cfg.camera_rate, 'lidar': self.cfg.lidar_rate}, self.cfg.seed)
-        self.answers = links.Answers(self.links, params.answer_timeout, params.lag_silence)
+        self.answers = links.Answers(self.links, params.answer_timeout, params.lag_silence,
+                                     [rospy.resolve_name(t) for t in params.lag_topics])
         self._delivery_order = sorted(self.links.items(), key=link_order)
         # a scan is answered (its pose) only once the IMU sample at or after its stamp is
         # out (the scan matcher levels it with the attitude interpolated there): a
@@ -105,12 +107,12 @@ class SimBridge(object):
         self._lock = threading.Lock()
         self._pending = {}
         self._pubs = {}
+        self._published = set()          # the topics published at this instant (resolved)
         def small(topic, cls, queue_size):
             return sync_publisher(topic, cls) if params.synchronous else \
                 rospy.Publisher(topic, cls, queue_size=queue_size)
         self.tf_pub = small('/tf', TFMessage, 100)
-        self.out = Publishers(self.cfg, self._publish,
-                              lambda t: self.tf_pub.publish(TFMessage([t])))
+        self.out = Publishers(self.cfg, self._publish, self._publish_tf)
         for topic, cls in self.out.topics():
             # ~synchronous_images false: an image is written by a thread of its own per
             # subscriber, a slow reader never stalls the loop
@@ -131,6 +133,13 @@ class SimBridge(object):
         self.lag_topics = [rospy.resolve_name(t) for t in params.lag_topics]
         self._lag_subs = [rospy.Subscriber(t, rospy.AnyMsg, lambda m, t=t: self._on_lag(m, t),
                                            queue_size=5) for t in self.lag_topics]
+        # the periodic nodes' ticks (their timers' commands), waited for with the links on
+        self.ticks = pacing.Ticks(params.answer_timeout)
+        self.tick_inputs = pacing.parse_tick_topics(params.tick_topics, rospy.resolve_name)
+        self._tick_subs = [rospy.Subscriber(t, Tick, lambda m, t=t: self._on_tick(m, t),
+                                            queue_size=5) for t in self.tick_inputs] \
+            if self.links else []
+        self._stamps = {}                # lag topic -> its latest stamp heard (ns)
         self._subs = [self.health.subscribe('%s/cmd_vel' % v['ns'], Twist,
                                             lambda m, r=r: self._on_cmd(m, r), queue_size=5,
                                             required=False)
@@ -145,11 +154,25 @@ class SimBridge(object):
         """Hold the clock at 0 until the nodes it serves are up (at most ~wait_timeout s
         of wall time): startup.wait_for_nodes."""
         startup.wait_for_nodes(self.wait_for, list(self._pubs.values()) +
-                               [self.static_tf.pub_tf, self.clock], self._subs, self.clock,
+                               [self.static_tf.pub_tf, self.clock], self._subs + self._tick_subs,
+                               self.clock,
                                self.wait_timeout, self.wait_for_launch, self.wait_for_names)
+        # and the first tick of each periodic node connected (latched: it comes with the
+        # connection, but in its own time), so that the clock stops at it
+        t_end = time.perf_counter() + min(self.wait_timeout, 5.0)
+        while not rospy.is_shutdown() and time.perf_counter() < t_end and any(
+                s.get_num_connections() and s.resolved_name not in self.ticks.next
+                for s in self._tick_subs):
+            rospy.rostime.wallsleep(0.005)
+
+    def _publish_tf(self, transform):
+        self.tf_pub.publish(TFMessage([transform]))
+        self._published.add('/tf')
 
     def _publish(self, topic, msg):
-        self._pubs[topic].publish(msg)
+        pub = self._pubs[topic]
+        pub.publish(msg)
+        self._published.add(pub.resolved_name)
 
     def _on_lag(self, msg, topic):
         """A ~lag_topics message: only its header's stamp is read (the first 12 bytes
@@ -162,7 +185,16 @@ class SimBridge(object):
                 if msg._connection_header.get('type') == DETECTION_TYPE:
                     found = (conv.raw_after_header(msg._buff, '<?') or (None,))[0]
                 self.answers.heard(topic, st[0] * 1000000000 + st[1], wall, found)
+                ns = st[0] * 1000000000 + st[1]
+                if ns > self._stamps.get(topic, -1):
+                    self._stamps[topic] = ns
             self.gate.heard(topic, st[0] + 1e-9 * st[1], wall)
+
+    def _on_tick(self, msg, topic):
+        """A ~tick_topics message: a periodic node's next tick (pacing.Ticks)."""
+        caller = getattr(msg, '_connection_header', {}).get('callerid', '')
+        self.ticks.heard(topic, msg.next.to_nsec(), caller, msg.commands,
+                         self.tick_inputs[topic] or msg.input)
 
     def _publish_clock(self, clock, now_ns):
         """/clock at ``now_ns`` (sim ns), in the reused Clock message ``clock``."""
@@ -171,6 +203,8 @@ class SimBridge(object):
         self.clock_count += 1
 
     def _on_cmd(self, msg, role):
+        if self._tick_subs:              # counted as sent, before it is checked
+            self.ticks.command(getattr(msg, '_connection_header', {}).get('callerid', ''))
         try:
             cmd = conv.twist_command(msg, self.cfg.quad_params['absurd_vel'])
         except ValueError as e:
@@ -216,6 +250,7 @@ class SimBridge(object):
             publishing = time.perf_counter() - t0
             # each reading published as soon as it is read: the scan (read before the
             # image) is out while the image is drawn, and its pose comes sooner
+            self._published.clear()
             for r in self.sim.readings():
                 t0 = time.perf_counter()
                 if r.sensor == 'imu':
@@ -226,6 +261,10 @@ class SimBridge(object):
                 else:                    # delivered when its link says (maybe never)
                     link.offer(r.stamp_ns, r.data)
                 publishing += time.perf_counter() - t0
+            if self._tick_subs and self._published:
+                # the ticks made on this instant's readings (a target driver's on its pose)
+                self.held += pacing.hold(lambda: self._owed(now_ns, answers=False),
+                                         self.answer_timeout, rospy.rostime.wallsleep)
             scans_owed = False
             # the scans first (link_order): an image goes out once the scans before it have
             # their poses, so that its detection finds the camera's pose at its stamp in tf
@@ -239,7 +278,7 @@ class SimBridge(object):
                 if due and sensor == 'camera' and not scans_owed:
                     self._scans_owed()
                     scans_owed = True
-                    self.held += pacing.hold(lambda: self.answers.owed(time.perf_counter()),
+                    self.held += pacing.hold(lambda: self._owed(now_ns),
                                              self.answer_timeout, rospy.rostime.wallsleep)
                 for d in due:
                     t0 = time.perf_counter()
@@ -253,8 +292,9 @@ class SimBridge(object):
             self.sim.profile.add('publishing', publishing)
             t = self.sim.time
             if self.links:
-                # the pipeline's answers to what the links delivered, before the clock goes on
-                self.held += pacing.hold(lambda: self.answers.owed(time.perf_counter()),
+                # the pipeline's answers to what the links delivered, and the ticks made on
+                # them (the follower's on the pose answering a scan), before the clock goes on
+                self.held += pacing.hold(lambda: self._owed(now_ns),
                                          self.answer_timeout, rospy.rostime.wallsleep)
             if self.gate.latest and self.gate.max_lag > 0:
                 # with links: a topic made from a delayed sensor lags behind what the
@@ -282,6 +322,15 @@ class SimBridge(object):
         self.summary(wall)
         self.sim.close()
 
+    def _owed(self, now_ns, answers=True):
+        """What the clock still waits for at ``now_ns``: the links' deliveries' answers
+        (``answers``) and the ticks due (pacing.Ticks)."""
+        wall = time.perf_counter()
+        out = self.answers.owed(wall) if answers else []
+        if self._tick_subs:
+            out += self.ticks.owed(now_ns, wall, self._published, self._stamps)
+        return out
+
     def _scans_owed(self):
         """The delivered scans whose IMU sample (at or after their stamps) is out: owed
         their poses from now on."""
@@ -296,6 +345,9 @@ class SimBridge(object):
         for (role, sensor), link in sorted(self.links.items()):
             rospy.loginfo('sim_bridge: the %s %s link: %s' % (role, sensor, ', '.join(
                 '%s %d' % kv for kv in sorted(link.counts.items()))))
+        if self.ticks.missed:
+            rospy.logwarn('sim_bridge: ticks not done within ~answer_timeout (%.2f s wall): %d'
+                          % (self.answer_timeout, self.ticks.missed))
         if self.answers.missed:
             rospy.logwarn('sim_bridge: deliveries not answered within ~answer_timeout (%.2f s '
                           'wall): %s' % (self.answer_timeout, ', '.join(

@@ -53,6 +53,9 @@ from vision_tracking.perception.detector import (TargetDetector, View, ViewWait,
 #: testbed lidar's period, within which a pose of tf is the latest at each image; an image
 #: whose latest pose is that near before it waits for the pose at its stamp (ViewWait)
 VIEW_SLACK = 0.03
+#: s: until the lens is known, an image waits for its camera_info while the latest one
+#: came within this of it (the camera_info stream is alive, its message on its way)
+LENS_SLACK = 0.5
 
 SCHEMA = P.Schema('target_detector', detector.SCHEMA.prefixed('') + [
     P.integer('image_queue_size', 1, lo=1, unit='-', doc='images waiting for the detector '
@@ -82,6 +85,8 @@ class DetectorNode(object):
         self.seen = None                 # found in the last image (None: no image yet)
         self.size = None                 # (width, height) px of camera_info
         self.camera_size = Steady(3)     # taken when three camera_infos in a row agree
+        self.info_t = None               # s: the latest camera_info's stamp
+        self.lens_wait = None            # an image waiting for its camera_info (at start)
         self.focal = None                # (fx, fy) px of camera_info
         self.K = None                    # its intrinsics (3, 3)
         self.pose_timeout = p.pose_timeout
@@ -127,13 +132,21 @@ class DetectorNode(object):
     def on_info(self, msg):
         fx, fy, cx, cy = float(msg.K[0]), float(msg.K[4]), float(msg.K[2]), float(msg.K[5])
         good = msg.width > 0 and msg.height > 0 and 0 < fx < 1e6 and 0 < fy < 1e6
+        held = None
         if good and math.isfinite(cx) and math.isfinite(cy):
-            cam = self.camera_size.offer((msg.width, msg.height, fx, fy, cx, cy))
-            if cam is not None:
-                self.size, self.focal = cam[:2], cam[2:4]
-                self.K = np.array([[fx, 0.0, cx], [0.0, fy, cy], [0.0, 0.0, 1.0]])
+            with self.lock:
+                cam = self.camera_size.offer((msg.width, msg.height, fx, fy, cx, cy))
+                if cam is not None:
+                    self.size, self.focal = cam[:2], cam[2:4]
+                    self.K = np.array([[fx, 0.0, cx], [0.0, fy, cy], [0.0, 0.0, 1.0]])
+                self.info_t = msg.header.stamp.to_sec()
+                if self.lens_wait is not None and \
+                        self.lens_wait[0].header.stamp.to_sec() <= self.info_t + 1e-9:
+                    held, self.lens_wait = self.lens_wait, None
         else:
             self.warn('camera_info with an empty image size or a bad K dropped')
+        if held is not None:                     # the image that waited for this info
+            self.take(*held)
 
     def camera_pose(self, frame, stamp):
         """((stamp s, pos, quat) of map -> the camera ``frame``, at): at the image's
@@ -201,6 +214,22 @@ class DetectorNode(object):
         if not self.health.fresh(msg.header.stamp.to_sec(), 'image'):
             self.dropped += 1
             return
+        # until the lens is known, an image whose camera_info (of its stamp) is on its way
+        # waits for it (its own connection: the third in a row that gives the lens raced
+        # the third image, and the run's first detection came one image early or late)
+        t = msg.header.stamp.to_sec()
+        with self.lock:
+            before, self.lens_wait = self.lens_wait, None
+            if self.K is None and self.info_t is not None and t - LENS_SLACK <= self.info_t < t:
+                self.lens_wait, msg = (msg, img, enc, size), None
+        if before is not None:
+            self.take(*before)
+        if msg is not None:
+            self.take(msg, img, enc, size)
+
+    def take(self, msg, img, enc, size):
+        """An image checked by :meth:`on_image`: detected now, or once the camera's pose
+        at its stamp has come (~track_motion)."""
         if self.wait is None:
             self.detect(msg, img, enc, size)
             return

@@ -3,7 +3,9 @@ tracker's namespace; the reference is doc/nodes.md ("Following").
 In:  tf ~map_frame -> ~base_frame (the pose), localization_ok (once heard), desired_point
      (paper), target_position (live), target_state; target_detection (live with
      ~live/occlusion_coast: images without the target, the camera alive)
-Out: cmd_vel at ~rate (live: on each estimate too; zero at shutdown), ~state, ~waypoints,
+Out: cmd_vel at ~rate, on the pose (a timer when none comes; live: on each estimate too;
+     zero at shutdown), ~tick (each tick on the pose done, for the simulator's lockstep:
+     ros.ticks), ~state, ~waypoints,
      ~reached, ~state_marker, live ~setpoint, ~reference, ~target; /diagnostics; ~progress
      (param: paper mode's, taken up by a restarted follower); services
      ~start, ~stop, ~reset; actions ~track_target, ~follow_path; live gains reconfigurable
@@ -28,6 +30,7 @@ from vision_tracking.ros.diagnostics import Health, Warnings
 from vision_tracking.ros.lifecycle import quiet_at_shutdown, start
 from vision_tracking.ros.params import HEALTH, STAMPS, node_params
 from vision_tracking.ros.publishers import sync_publisher
+from vision_tracking.ros.ticks import CountingPublisher, InputTicks
 from vision_tracking.ros.transforms import TfPoses, base_frame
 
 SCHEMA = P.Schema('trajectory_follower', [
@@ -57,7 +60,7 @@ class FollowerNode(object):
                           % (', '.join('%.2f' % v for v in p.geofence), p.world_file))
         self.warn = Warnings('trajectory_follower')
         self.frame_id = p.map_frame
-        self.cmd_pub = sync_publisher('cmd_vel', Twist)
+        self.cmd_pub = CountingPublisher(sync_publisher('cmd_vel', Twist))
         self.state_pub = rospy.Publisher('~state', String, queue_size=2, latch=True)
         self.wp_pub = rospy.Publisher('~waypoints', Path, queue_size=1, latch=True)
         self.reached_pub = rospy.Publisher('~reached', Int32, queue_size=5, latch=True)
@@ -80,6 +83,9 @@ class FollowerNode(object):
         self.actions = fa.FollowerActions(self, p.action_feedback_period)
         self.progress = fa.Progress(self.ctl, p.progress)
         self.health = h = Health('trajectory_follower', p, self.warn, self.state)
+        self.pose_ticks = InputTicks(self.period, lambda: self.cmd_pub.count,
+                                     'tf %s -> %s' % (p.map_frame, self.base_frame))
+        self.pose_tick_at = None         # sim time (this node's clock) of the last one
         self.poses = TfPoses(p.map_frame, self.base_frame, self.on_pose, h, p.pose_timeout)
         self.subs = [
             h.subscribe('localization_ok', Bool, self.on_ok, queue_size=5,
@@ -101,7 +107,10 @@ class FollowerNode(object):
             names = ['live/' + n for n in LiveController.TUNABLE]
             self.reconfigure = Reconfigure(SCHEMA, names, {n: p[n] for n in names},
                                            self.on_reconfigure)
-        self.timer = rospy.Timer(rospy.Duration(1.0 / p.rate), quiet_at_shutdown(self.tick))
+        # the ticks on the pose (each at most every 1/~rate s of the poses' stamps: made on
+        # that pose, not on whichever had come when a timer fired), and a timer that ticks
+        # only when no pose made one for ~fill_after periods (localization lost, none yet)
+        self.timer = rospy.Timer(rospy.Duration(1.0 / p.rate), quiet_at_shutdown(self.on_timer))
         rospy.on_shutdown(self.on_shutdown)
 
     def on_reconfigure(self, changes):
@@ -142,6 +151,17 @@ class FollowerNode(object):
         if self.health.fresh(t, 'pose'):
             with self.lock:
                 self.ctl.pose(t, pos, yaw_of_quat(quat))
+            if self.pose_ticks.due(t):
+                try:
+                    self.tick(None)
+                finally:
+                    self.pose_tick_at = rospy.get_time()
+                    self.pose_ticks.done(t)
+
+    def on_timer(self, event):
+        if self.pose_tick_at is None or \
+                rospy.get_time() - self.pose_tick_at >= self.fill_after * self.period:
+            self.tick(event)
 
     def on_ok(self, m):
         self.ctl.localization(m.data, rospy.get_time())

@@ -220,13 +220,17 @@ class Answers(object):
     topic that let one go is not waited for again until it answers a reading again (one
     timeout a stretch, not one an image); nor by a topic silent for ``silence`` s (its node
     died); once the follower answered an image, the vehicle's cmd_vel (published before that
-    answer, on another connection) must have come too (:meth:`command`). With it the
+    answer, on another connection) must have come too (:meth:`command`). A topic of
+    ``topics`` (every lag topic) not heard yet is owed by the first image whose detection
+    found the target (which link it follows is learnt from its first message: the
+    follower's first reference would otherwise come whenever it came). With it the
     pipeline's compute time is free in sim time with the links on as without them: a delayed
     estimate reaches the follower at its delivery's clock, whatever the load.
     """
 
-    def __init__(self, links, timeout, silence):
+    def __init__(self, links, timeout, silence, topics):
         self.links = links
+        self.topics = list(topics)      # every lag topic, heard or not
         self.timeout = float(timeout)
         self.silence = float(silence)
         self.of = {}                    # topic -> Link, or None: the clock
@@ -290,12 +294,16 @@ class Answers(object):
             found = any(self.found[t].get(stamp) for t in detections)
             here = [t for t in topics if stamp not in self.stamps.get(t, ()) and
                     (t in detections or not detections or found)]
+            if found:
+                # a topic never heard may answer this link's found targets (the follower's
+                # reference, first made on the run's first estimate it follows)
+                here += [t for t in self.topics if t not in self.of and t not in self.quiet]
             if found and not self.commanded.get(link) and any(
                     t not in detections and t not in here for t in topics):
                 here.append('%s/cmd_vel' % self.role_of[link])     # its command still to come
             if here and wall_s - w > self.timeout:
                 self.missed.update(here)
-                self.quiet.update(t for t in here if t in self.of)
+                self.quiet.update(t for t in here if t in self.of or t in self.topics)
                 here = []
             if not here:
                 del self.owing[link]

@@ -68,10 +68,12 @@ class Publishers(object):
         cfg = self.cfg
         if sensor == 'camera':
             hdr = conv.header(self.frame(role, 'downward_cam_optical_frame'), stamp)
-            self._pub(self.topic(role, 'downward_cam/camera/image'),
-                      conv.image_to_msg(reading.data, cfg.camera_encoding, hdr))
+            # the camera_info first: the detector has the lens of the run's first image
+            # when that image comes (after it, the first images' detections raced it)
             self._pub(self.topic(role, 'downward_cam/camera/camera_info'),
                       conv.camera_info_msg(cfg.camera, hdr, cfg.camera_effects['D']))
+            self._pub(self.topic(role, 'downward_cam/camera/image'),
+                      conv.image_to_msg(reading.data, cfg.camera_encoding, hdr))
         elif sensor == 'lidar':
             hdr = conv.header(self.frame(role, 'laser0_frame'), stamp)
             self._pub(self.topic(role, 'scan'),

@@ -22,6 +22,14 @@ SCHEMA = P.Schema('pacing', [
             'tracker/target_detection) that the clock waits for: it holds while the latest '
             'one is more than ~max_lag behind (as fast as possible, never faster than the '
             'nodes keep up)'),
+    P.items('tick_topics', [], "the ~tick topics of the nodes that command on ticks of "
+            "their pose (vision_tracking/Tick: the follower's, the target drivers'), each "
+            "'topic' or 'topic:input', input the stamped topic the clock sees that pose on "
+            "(the follower's pose from tf: the localization's ~lag_topics pose; default: the "
+            "Tick's own): with the sensors' links on (~lockstep), once that pose of a tick is "
+            'out the clock waits until the tick is done and its cmd_vel is in, so that such a '
+            'command is made on the same inputs and applied at the same instant on a loaded '
+            'machine as on an idle one (Ticks; at most ~answer_timeout a tick)'),
     P.nonneg('max_lag', 0.05, 'sim time a ~lag_topics stream may fall behind the clock', 's'),
     P.pos('max_hold', 0.05, 'wall time the clock holds for the pipeline at most per step '
           '(per message played: replay_player)', 's'),
@@ -64,6 +72,21 @@ def parse_wait_for(items, resolve=lambda name: name):
         if not name or n < 0:
             raise ConfigError('~wait_for: bad entry %r (want "topic" or "topic:n")' % it)
         out.append((resolve(name), n))
+    return out
+
+
+def parse_tick_topics(items, resolve=lambda name: name):
+    """{resolved tick topic: resolved input topic, or '' (the Tick's own)} from ``items``
+    ['topic' | 'topic:input', ...] (~tick_topics)."""
+    if not isinstance(items, (list, tuple)):
+        raise ConfigError('~tick_topics must be a list of "topic" or "topic:input", got %r'
+                          % (items,))
+    out = {}
+    for it in items:
+        name, _, input = str(it).partition(':')
+        if not name:
+            raise ConfigError('~tick_topics: bad entry %r (want "topic" or "topic:input")' % it)
+        out[resolve(name)] = resolve(input) if input else ''
     return out
 
 
@@ -290,3 +313,61 @@ class InputGate(object):
     def lagging(self, wall_s):
         return [o for o, (s, w) in list(self.latest.items())   # see LagGate.lagging
                 if wall_s - w < self.silence and s < self.sent_.get(self.pairs[o], s) - 1e-6]
+
+
+class Ticks(object):
+    """The periodic nodes' ticks the clock waits for (the ~tick_topics, each a node's
+    vision_tracking/Tick): a node that commands on ticks of its pose (the follower, a
+    target driver) makes each on the same inputs, and its command is applied at the same
+    instant, on a loaded machine as on an idle one, not whenever its messages arrive.
+
+    A node announces its next tick (:meth:`heard`: when it is due, the topic whose message
+    makes it, how many cmd_vel the node has published so far). The tick is due once a
+    message of that input stamped at or after it is out: one of the simulator's own topics
+    published at this instant (``published``), or a pipeline's output the clock follows
+    with a stamp (``stamps``: the pose answering a scan). A due tick holds the clock
+    (:meth:`owed`) until the node has announced a later one and every cmd_vel it says it
+    published has come (:meth:`command`, counted by the publishing node: the commands come
+    on another connection). A topic that does not answer within ``timeout`` s (wall) is let
+    go for that tick and not waited for again until it answers (a node that died); one
+    never heard holds nothing (the start). (No silence rule: a node between its ticks is
+    silent by design.) Times: sim ns, wall s.
+    """
+
+    def __init__(self, timeout):
+        self.timeout = float(timeout)
+        self.next = {}                   # topic -> (next tick ns, caller, commands, input)
+        self.since = {}                  # topic -> wall s its owed tick started being owed
+        self.commands = {}               # caller -> cmd_vel messages heard from it
+        self.quiet = set()               # topics let go: not waited for until they answer
+        self.missed = 0                  # ticks let go at the timeout
+
+    def heard(self, topic, next_ns, caller, commands, input):
+        """``topic``'s node ``caller`` announced its next tick at ``next_ns``, made by a
+        message of topic ``input``, having published ``commands`` cmd_vel so far."""
+        self.next[topic] = (int(next_ns), caller, int(commands), input)
+        self.since.pop(topic, None)
+        self.quiet.discard(topic)
+
+    def command(self, caller):
+        """A cmd_vel from node ``caller`` came."""
+        self.commands[caller] = self.commands.get(caller, 0) + 1
+
+    def owed(self, now_ns, wall_s, published=(), stamps=None):
+        """The topics (sorted) whose due tick is not done yet (no later tick announced, or
+        its commands not all in), at ``now_ns``: ``published`` the topics whose messages of
+        this instant are out, ``stamps`` {topic: the latest stamp (ns) heard on it}."""
+        stamps = stamps or {}
+        out = []
+        for topic, (n, caller, commands, input) in list(self.next.items()):
+            if topic in self.quiet:
+                continue
+            due = (input in published and n <= now_ns) or stamps.get(input, -1) >= n
+            if due or self.commands.get(caller, 0) < commands:
+                since = self.since.setdefault(topic, wall_s)
+                if wall_s - since > self.timeout:
+                    self.missed += 1
+                    self.quiet.add(topic)
+                    continue
+                out.append(topic)
+        return sorted(out)

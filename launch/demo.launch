@@ -220,7 +220,7 @@
               /tracker/trajectory_follower/waypoints /tracker/trajectory_follower/state
               /tracker/trajectory_follower/reached
               /tracker/pressure_height /tracker/sonar_height /tracker/raw_imu
-              /target/target_driver/state /target/target_driver/tick /tracker/trajectory_follower/tick"/>
+              /target/target_driver/state"/>
   <!-- in the tracker's namespace: the config's topics are relative -->
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" ns="tracker"
         args="-d $(find vision_tracking)/rviz/tracking.rviz"/>

@@ -133,7 +133,8 @@ class SimBridge(object):
         self.lag_topics = [rospy.resolve_name(t) for t in params.lag_topics]
         self._lag_subs = [rospy.Subscriber(t, rospy.AnyMsg, lambda m, t=t: self._on_lag(m, t),
                                            queue_size=5) for t in self.lag_topics]
-        # the periodic nodes' ticks (their timers' commands), waited for with the links on
+        # the ticks of the nodes that command on their pose (the follower, the target
+        # drivers), waited for with the links on
         self.ticks = pacing.Ticks(params.answer_timeout)
         self.tick_inputs = pacing.parse_tick_topics(params.tick_topics, rospy.resolve_name)
         self._tick_subs = [rospy.Subscriber(t, Tick, lambda m, t=t: self._on_tick(m, t),
@@ -157,8 +158,8 @@ class SimBridge(object):
                                [self.static_tf.pub_tf, self.clock], self._subs + self._tick_subs,
                                self.clock,
                                self.wait_timeout, self.wait_for_launch, self.wait_for_names)
-        # and the first tick of each periodic node connected (latched: it comes with the
-        # connection, but in its own time), so that the clock stops at it
+        # and the first announcement of each ticking node connected (latched: it comes
+        # with the connection, but in its own time), so that the clock stops at its first tick
         t_end = time.perf_counter() + min(self.wait_timeout, 5.0)
         while not rospy.is_shutdown() and time.perf_counter() < t_end and any(
                 s.get_num_connections() and s.resolved_name not in self.ticks.next

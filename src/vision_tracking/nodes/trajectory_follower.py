@@ -45,7 +45,8 @@ SCHEMA = P.Schema('trajectory_follower', [
            '(the ~rate tick then fills in only when none came for ~fill_after periods)'),
     P.num('fill_after', 1.5, 'live, ~act_on_target: periods without an estimate before the '
           'tick commands (at least 1: below it, some timer phases make a second command '
-          'between two estimates, which tracks worse)', '-', lo=1.0),
+          'between two estimates, which tracks worse); and periods without a tick on the '
+          'pose before the timer makes one (localization lost, none yet)', '-', lo=1.0),
 ] + safety.WORLD.prefixed('') + tracker.SCHEMA.prefixed('') + HEALTH + STAMPS,
     renamed=tracker.SCHEMA.renamed)
 

@@ -185,8 +185,8 @@ class SimBridge(object):
                 found = None
                 if msg._connection_header.get('type') == DETECTION_TYPE:
                     found = (conv.raw_after_header(msg._buff, '<?') or (None,))[0]
-                self.answers.heard(topic, st[0] * 1000000000 + st[1], wall, found)
                 ns = st[0] * 1000000000 + st[1]
+                self.answers.heard(topic, ns, wall, found)
                 if ns > self._stamps.get(topic, -1):
                     self._stamps[topic] = ns
             self.gate.heard(topic, st[0] + 1e-9 * st[1], wall)

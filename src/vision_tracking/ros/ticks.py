@@ -5,6 +5,7 @@ cmd_vel the node has published, so that in lockstep the clock stops at each tick
 tick's command is in. Nothing waits for it on a robot; it costs one small message a tick."""
 import rospy
 
+from vision_tracking import conversions as conv
 from vision_tracking.msg import Tick
 
 
@@ -46,8 +47,8 @@ class InputTicks(object):
     def done(self, t):
         ns = int(round(t * 1e9))
         self.next_ns = ns + self.period_ns
-        self.ticks.announce(rospy.Time(*divmod(ns, 1000000000)),
-                            rospy.Time(*divmod(self.next_ns, 1000000000)))
+        self.ticks.announce(rospy.Time(*conv.stamp_from_ns(ns)),
+                            rospy.Time(*conv.stamp_from_ns(self.next_ns)))
 
 
 class CountingPublisher(object):
